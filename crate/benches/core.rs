@@ -1,0 +1,105 @@
+//! Native benchmarks of the core: pattern building, the first step after a strike, a full
+//! shattering, and heap bytes per cell, at 1k, 10k and 100k cells (square outlines).
+//!
+//! `cargo bench -p kiretsu --bench core` (criterion prints the times; the memory figures
+//! are printed first).
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use kiretsu::{Fracture, Model, Options, Outline, Pattern};
+
+const CELL: f64 = 10.0;
+
+/// The side of a square holding about `cells` cells of size `CELL`.
+fn side(cells: f64) -> f64 {
+    (cells / 0.6495).sqrt() * CELL
+}
+
+fn square(cells: f64) -> Vec<[f64; 2]> {
+    let s = side(cells);
+    vec![[0.0, 0.0], [s, 0.0], [s, s], [0.0, s]]
+}
+
+fn options(model: Model) -> Options {
+    Options {
+        cell_size: CELL,
+        seed: 1,
+        model,
+        step: CELL,
+        ..Options::default()
+    }
+}
+
+fn top_centre(cells: f64) -> [f64; 2] {
+    [side(cells) / 2.0, side(cells) - 1.0]
+}
+
+fn bench(c: &mut Criterion) {
+    let sizes = [1_000.0, 10_000.0, 100_000.0];
+    for &n in &sizes {
+        let f = Fracture::new(&square(n), &options(Model::BreakPoints)).unwrap();
+        let cells = f.pattern().cells().len();
+        let mut g = f.clone();
+        g.strike(top_centre(n), [0.0, -1.0], None).unwrap();
+        while !g.tips().is_empty() || g.time() < CELL * 2.0 {
+            g.step();
+        }
+        println!(
+            "memory: {cells} cells: pattern {:.0} B/cell after building; {:.0} B/cell after a full shattering",
+            f.heap_bytes() as f64 / cells as f64,
+            g.heap_bytes() as f64 / cells as f64,
+        );
+    }
+    let mut group = c.benchmark_group("pattern");
+    group.sample_size(10);
+    for &n in &sizes {
+        let outline = Outline::new(&square(n)).unwrap();
+        group.bench_with_input(BenchmarkId::from_parameter(n as u64), &n, |b, _| {
+            b.iter(|| Pattern::new(outline.clone(), CELL, 1).unwrap())
+        });
+    }
+    group.finish();
+
+    for model in [Model::Nodes, Model::BreakPoints] {
+        let name = match model {
+            Model::Nodes => "nodes",
+            Model::BreakPoints => "breakpoints",
+        };
+        let mut group = c.benchmark_group(format!("first_step/{name}"));
+        for &n in &sizes {
+            let f = Fracture::new(&square(n), &options(model)).unwrap();
+            group.bench_with_input(BenchmarkId::from_parameter(n as u64), &n, |b, _| {
+                b.iter_batched_ref(
+                    || f.clone(),
+                    |f| {
+                        f.strike(top_centre(n), [0.0, -1.0], None).unwrap();
+                        f.step();
+                    },
+                    criterion::BatchSize::LargeInput,
+                )
+            });
+        }
+        group.finish();
+        let mut group = c.benchmark_group(format!("shatter/{name}"));
+        group.sample_size(10);
+        for &n in &sizes {
+            let f = Fracture::new(&square(n), &options(model)).unwrap();
+            let diag = side(n) * 2.0;
+            group.bench_with_input(BenchmarkId::from_parameter(n as u64), &n, |b, _| {
+                b.iter_batched_ref(
+                    || f.clone(),
+                    |f| {
+                        f.strike(top_centre(n), [0.0, -1.0], None).unwrap();
+                        while f.time() < diag {
+                            f.step();
+                        }
+                    },
+                    criterion::BatchSize::LargeInput,
+                )
+            });
+        }
+        group.finish();
+    }
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

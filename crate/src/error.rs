@@ -1,0 +1,153 @@
+//! The one error type of the crate: every bad input is named in words.
+
+use std::fmt;
+
+/// Everything that can go wrong in kiretsu. Every variant names the offending input; a
+/// call that returns an error has changed nothing.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Error {
+    /// An input number is NaN or infinite. `what` names it ("outline point 3", "alpha", ...).
+    NotFinite {
+        /// The input that is not finite.
+        what: String,
+    },
+    /// The outline has fewer than three points.
+    TooFewPoints {
+        /// How many points it has.
+        count: usize,
+    },
+    /// Two outline points are the same.
+    RepeatedPoint {
+        /// The first index of the repeated point.
+        first: usize,
+        /// The second index of the repeated point.
+        second: usize,
+    },
+    /// The outline encloses no area (collinear or degenerate points).
+    ZeroArea,
+    /// Two outline edges cross or overlap.
+    SelfIntersecting {
+        /// The first edge (from point `first` to `first + 1`).
+        first: usize,
+        /// The second edge.
+        second: usize,
+    },
+    /// The cell size is not a positive number.
+    BadCellSize {
+        /// The value given.
+        value: f64,
+    },
+    /// The pattern would have more cells than [`MAX_CELLS`](crate::MAX_CELLS).
+    TooManyCells {
+        /// About how many cells the outline and cell size would make.
+        estimated: u64,
+        /// The limit.
+        limit: u64,
+    },
+    /// A material parameter (alpha, beta or gamma) is not a positive number.
+    BadMaterial {
+        /// "alpha", "beta" or "gamma".
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// The propagation step Δd is not a positive number.
+    BadStep {
+        /// The value given.
+        value: f64,
+    },
+    /// A strike direction of zero length (or not finite).
+    ZeroDirection,
+    /// A strike reach that is NaN or not positive.
+    BadReach {
+        /// The value given.
+        value: f64,
+    },
+    /// A propagation distance or seek time that is negative or NaN.
+    BadTime {
+        /// What it was for ("seek time", "propagation distance").
+        what: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// A point (strike or anchor) lies outside the object.
+    Outside {
+        /// What the point was for ("strike", "anchor 2").
+        what: String,
+        /// Its x coordinate.
+        x: f64,
+        /// Its y coordinate.
+        y: f64,
+    },
+    /// The pattern could not be built consistently (a numerically degenerate site set).
+    Pattern {
+        /// What went wrong.
+        message: String,
+    },
+    /// A scenario file could not be read or parsed.
+    Scenario {
+        /// What is wrong, with the position in the file where known.
+        message: String,
+    },
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::NotFinite { what } => write!(f, "{what} is not a finite number"),
+            Error::TooFewPoints { count } => {
+                write!(f, "the outline needs at least 3 points, it has {count}")
+            }
+            Error::RepeatedPoint { first, second } => {
+                write!(f, "outline points {first} and {second} are the same point")
+            }
+            Error::ZeroArea => write!(f, "the outline encloses no area"),
+            Error::SelfIntersecting { first, second } => write!(
+                f,
+                "the outline intersects itself: edge {first} crosses edge {second}"
+            ),
+            Error::BadCellSize { value } => {
+                write!(f, "the cell size must be a positive number, got {value}")
+            }
+            Error::TooManyCells { estimated, limit } => write!(
+                f,
+                "the cell size is too small: the pattern would have about {estimated} cells, \
+                 more than the limit of {limit}"
+            ),
+            Error::BadMaterial { name, value } => {
+                write!(f, "{name} must be a positive number, got {value}")
+            }
+            Error::BadStep { value } => {
+                write!(f, "the step Δd must be a positive number, got {value}")
+            }
+            Error::ZeroDirection => {
+                write!(f, "the strike direction must be a non-zero, finite vector")
+            }
+            Error::BadReach { value } => {
+                write!(
+                    f,
+                    "the reach must be a positive number (or none), got {value}"
+                )
+            }
+            Error::BadTime { what, value } => {
+                write!(f, "the {what} must be a finite number ≥ 0, got {value}")
+            }
+            Error::Outside { what, x, y } => {
+                write!(f, "the {what} point ({x}, {y}) is outside the object")
+            }
+            Error::Pattern { message } => write!(f, "could not build the pattern: {message}"),
+            Error::Scenario { message } => write!(f, "bad scenario: {message}"),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
+
+/// Checks that `value` is finite, naming it in the error.
+pub(crate) fn finite(value: f64, what: impl FnOnce() -> String) -> Result<f64, Error> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(Error::NotFinite { what: what() })
+    }
+}

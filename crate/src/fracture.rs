@@ -1,0 +1,1124 @@
+//! A fracture object: a pattern, a material, and the strikes that crack it over time
+//! (SPEC §2–5).
+//!
+//! The state at world time `t` is a closed-form function of per-strike Dijkstra distances
+//! (SPEC §3, "a design that fits"): a tip that left node `u` at `dist(u)` sits at fraction
+//! `(t − dist(u)) / W(u→v)` along `u→v`. Dijkstra is lazy — advancing to `t` settles only
+//! the nodes with `dist < t`, so the Dijkstra frontier *is* the crack front and a strike
+//! costs O(1). Everything computed is stamped with its time, so looking at an earlier
+//! time ([`Fracture::seek`] backwards) is a view, not a recomputation.
+
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+use glam::DVec2;
+
+use crate::error::{finite, Error};
+use crate::events::{Event, EventKind};
+use crate::pattern::Pattern;
+
+const NONE: u32 = u32::MAX;
+
+/// Which of the paper's two propagation models drives the cracks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Model {
+    /// Model A, node separation: a node separates once its distance is below the time; an
+    /// edge cracks once both of its nodes have separated.
+    Nodes,
+    /// Model B, break points: crack tips run along edges, branch at nodes and meet.
+    BreakPoints,
+}
+
+/// Directional material parameters (paper eq. 2): the weight factor along the force
+/// (`alpha`), across it (`beta`) and against it (`gamma`). All must be positive.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Material {
+    /// Factor for edges along the force.
+    pub alpha: f64,
+    /// Factor for edges across the force.
+    pub beta: f64,
+    /// Factor for edges against the force.
+    pub gamma: f64,
+}
+
+impl Default for Material {
+    fn default() -> Material {
+        Material {
+            alpha: 1.0,
+            beta: 1.0,
+            gamma: 1.0,
+        }
+    }
+}
+
+impl Material {
+    /// Checks that every parameter is a positive finite number.
+    pub fn validate(&self) -> Result<(), Error> {
+        for (name, value) in [
+            ("alpha", self.alpha),
+            ("beta", self.beta),
+            ("gamma", self.gamma),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(Error::BadMaterial { name, value });
+            }
+        }
+        Ok(())
+    }
+
+    /// The weight factor `C` (paper eq. 2) of an edge whose direction `e` (normalised)
+    /// makes `s = e·f` with the normalised force `f`.
+    pub fn factor(&self, s: f64) -> f64 {
+        if s >= 0.0 {
+            (self.alpha - self.beta) * s + self.beta
+        } else {
+            (self.beta - self.gamma) * s + self.beta
+        }
+    }
+}
+
+/// How a fracture object is made: everything but the outline.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Options {
+    /// Poisson-disk minimum distance between sites.
+    pub cell_size: f64,
+    /// Seed of the site sampler.
+    pub seed: u64,
+    /// Directional material parameters.
+    pub material: Material,
+    /// Propagation model.
+    pub model: Model,
+    /// Δd: how far (in weighted distance) one [`Fracture::step`] advances.
+    pub step: f64,
+    /// Cells containing these points are anchored: the main body is the one holding them.
+    pub anchors: Vec<[f64; 2]>,
+}
+
+impl Default for Options {
+    fn default() -> Options {
+        Options {
+            cell_size: 20.0,
+            seed: 0,
+            material: Material::default(),
+            model: Model::BreakPoints,
+            step: 4.0,
+            anchors: Vec::new(),
+        }
+    }
+}
+
+/// A strike as recorded: where, which way, how far, and when.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StrikeInfo {
+    /// Where it landed.
+    pub point: DVec2,
+    /// The force direction, normalised.
+    pub direction: DVec2,
+    /// The largest propagation distance, `None` for unlimited.
+    pub reach: Option<f64>,
+    /// The node nearest to the point within the struck body (`None` for a body without
+    /// inner edges, which a strike cannot crack).
+    pub root: Option<u32>,
+    /// The world time at which it landed.
+    pub time: f64,
+    /// The body it struck.
+    pub body: u32,
+}
+
+/// A body of cells joined across uncracked edges, as of some time.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BodyInfo {
+    /// Its cells, in increasing order.
+    pub cells: Vec<u32>,
+    /// Its area.
+    pub area: f64,
+    /// Its centroid.
+    pub centroid: DVec2,
+    /// Whether it is the main body (the paper's green object).
+    pub main: bool,
+    /// When it broke away as a fragment; `None` while it is the main body.
+    pub detached_at: Option<f64>,
+}
+
+/// A crack tip: the end of a partial crack on an edge.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tip {
+    /// The edge it is on.
+    pub edge: u32,
+    /// The node it started from.
+    pub from: u32,
+    /// Its position.
+    pub pos: DVec2,
+    /// Whether it is still moving (false once it has run out of reach).
+    pub moving: bool,
+}
+
+/// Distances of one strike, allocated zeroed (cheap even for huge graphs): 0 means unset.
+#[derive(Clone, Debug)]
+struct LazyDist {
+    bits: Vec<u64>,
+}
+
+impl LazyDist {
+    fn new(n: usize) -> LazyDist {
+        LazyDist { bits: vec![0; n] }
+    }
+    fn get(&self, n: u32) -> f64 {
+        match self.bits[n as usize] {
+            0 => f64::INFINITY,
+            b => f64::from_bits(!b),
+        }
+    }
+    fn set(&mut self, n: u32, d: f64) {
+        self.bits[n as usize] = !d.to_bits();
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, PartialOrd)]
+struct Key(f64);
+impl Eq for Key {}
+impl Ord for Key {
+    fn cmp(&self, other: &Key) -> std::cmp::Ordering {
+        self.0.total_cmp(&other.0)
+    }
+}
+
+/// One strike with its lazy Dijkstra.
+#[derive(Clone, Debug)]
+struct Strike {
+    info: StrikeInfo,
+    material: Material,
+    reach: f64,
+    dist: LazyDist,
+    settled: Vec<u64>,
+    heap: BinaryHeap<Reverse<(Key, u32)>>,
+}
+
+impl Strike {
+    fn is_settled(&self, n: u32) -> bool {
+        self.settled[n as usize / 64] >> (n % 64) & 1 == 1
+    }
+    fn settle(&mut self, n: u32) {
+        self.settled[n as usize / 64] |= 1 << (n % 64);
+    }
+}
+
+/// A node reached by a strike at a distance (a linked list per node).
+#[derive(Clone, Copy, Debug)]
+struct Hit {
+    strike: u32,
+    dist: f64,
+    next: u32,
+}
+
+#[derive(Clone, Debug)]
+struct Body {
+    parent: u32,
+    created: f64,
+    /// When it stopped being the main body (or was born a fragment); ∞ while main.
+    detached: f64,
+    area: f64,
+    anchored: u32,
+}
+
+/// Everything derived from the strikes: reset and replayed when history branches.
+#[derive(Clone, Debug)]
+struct World {
+    hit_head: Vec<u32>,
+    hits: Vec<Hit>,
+    node_reached: Vec<f64>,
+    /// Best known crack time per edge (final once below the horizon).
+    edge_crack: Vec<f64>,
+    /// Cracked fraction from `nodes[0]` at the moment of cracking.
+    crack_front: Vec<f64>,
+    cracked: Vec<u64>,
+    queue: BinaryHeap<Reverse<(Key, u32)>>,
+    touched: Vec<u32>,
+    touched_flag: Vec<u64>,
+    /// Union-find over nodes plus one "outside" vertex that all surface nodes start in.
+    uf: Vec<u32>,
+    bodies: Vec<Body>,
+    cell_body: Vec<u32>,
+    events: Vec<Event>,
+    stamp: Vec<u32>,
+    stamp_gen: u32,
+}
+
+fn bit(v: &[u64], i: u32) -> bool {
+    v[i as usize / 64] >> (i % 64) & 1 == 1
+}
+fn set_bit(v: &mut [u64], i: u32) {
+    v[i as usize / 64] |= 1 << (i % 64);
+}
+
+impl World {
+    fn new(p: &Pattern, anchored_cells: u32) -> World {
+        let nn = p.node_count();
+        let ne = p.edges().len();
+        let out = nn as u32;
+        let uf = (0..=nn as u32)
+            .map(|n| if n < out && p.is_surface(n) { out } else { n })
+            .collect();
+        World {
+            hit_head: vec![NONE; nn],
+            hits: Vec::new(),
+            node_reached: vec![f64::INFINITY; nn],
+            edge_crack: vec![f64::INFINITY; ne],
+            crack_front: vec![0.0; ne],
+            cracked: vec![0; ne.div_ceil(64)],
+            queue: BinaryHeap::new(),
+            touched: Vec::new(),
+            touched_flag: vec![0; ne.div_ceil(64)],
+            uf,
+            bodies: vec![Body {
+                parent: NONE,
+                created: f64::NEG_INFINITY,
+                detached: f64::INFINITY,
+                area: p.cells().iter().map(|c| c.area).sum(),
+                anchored: anchored_cells,
+            }],
+            cell_body: vec![0; p.cells().len()],
+            events: Vec::new(),
+            stamp: vec![0; p.cells().len()],
+            stamp_gen: 0,
+        }
+    }
+
+    fn find(&mut self, mut x: u32) -> u32 {
+        while self.uf[x as usize] != x {
+            let p = self.uf[x as usize];
+            self.uf[x as usize] = self.uf[p as usize];
+            x = p;
+        }
+        x
+    }
+
+    /// The body cell `c` belonged to at time `t`.
+    fn body_at(&self, c: u32, t: f64) -> u32 {
+        let mut b = self.cell_body[c as usize];
+        while self.bodies[b as usize].created >= t {
+            b = self.bodies[b as usize].parent;
+        }
+        b
+    }
+}
+
+/// A fracture object: a pattern, its material and model, and its crack history.
+#[derive(Clone, Debug)]
+pub struct Fracture {
+    pattern: Pattern,
+    material: Material,
+    model: Model,
+    step: f64,
+    anchors: Vec<DVec2>,
+    anchored: Vec<bool>,
+    anchored_cells: u32,
+    /// World time shown: base + steps·Δd, so n steps land exactly on n·Δd.
+    base: f64,
+    steps: u64,
+    /// Everything before this time has been computed.
+    horizon: f64,
+    strikes: Vec<Strike>,
+    world: World,
+    /// Index into the event log of the first event not yet drained.
+    drained: usize,
+}
+
+impl Fracture {
+    /// Builds a fracture object from an outline (a simple polygon, either orientation,
+    /// concave allowed) and options. Nothing is cracked yet; time is 0.
+    pub fn new(outline: &[[f64; 2]], options: &Options) -> Result<Fracture, Error> {
+        options.material.validate()?;
+        if !(options.step.is_finite() && options.step > 0.0) {
+            return Err(Error::BadStep {
+                value: options.step,
+            });
+        }
+        for (i, a) in options.anchors.iter().enumerate() {
+            finite(a[0], || format!("anchor {i} x"))?;
+            finite(a[1], || format!("anchor {i} y"))?;
+        }
+        let outline = crate::outline::Outline::new(outline)?;
+        let pattern = Pattern::new(outline, options.cell_size, options.seed)?;
+        Fracture::from_pattern(pattern, options)
+    }
+
+    /// Builds a fracture object over an already built pattern (patterns are immutable and
+    /// may be cloned to make several objects). `options.cell_size` and `seed` are ignored.
+    pub fn from_pattern(pattern: Pattern, options: &Options) -> Result<Fracture, Error> {
+        options.material.validate()?;
+        if !(options.step.is_finite() && options.step > 0.0) {
+            return Err(Error::BadStep {
+                value: options.step,
+            });
+        }
+        let mut anchored = vec![false; pattern.cells().len()];
+        let mut anchors = Vec::new();
+        for (i, a) in options.anchors.iter().enumerate() {
+            let p = DVec2::new(
+                finite(a[0], || format!("anchor {i} x"))?,
+                finite(a[1], || format!("anchor {i} y"))?,
+            );
+            let c = pattern.cell_at(p).ok_or_else(|| Error::Outside {
+                what: format!("anchor {i}"),
+                x: p.x,
+                y: p.y,
+            })?;
+            anchored[c as usize] = true;
+            anchors.push(p);
+        }
+        let anchored_cells = anchored.iter().filter(|&&a| a).count() as u32;
+        let world = World::new(&pattern, anchored_cells);
+        Ok(Fracture {
+            pattern,
+            material: options.material,
+            model: options.model,
+            step: options.step,
+            anchors,
+            anchored,
+            anchored_cells,
+            base: 0.0,
+            steps: 0,
+            horizon: 0.0,
+            strikes: Vec::new(),
+            world,
+            drained: 0,
+        })
+    }
+
+    /// The pattern.
+    pub fn pattern(&self) -> &Pattern {
+        &self.pattern
+    }
+    /// The material.
+    pub fn material(&self) -> Material {
+        self.material
+    }
+    /// The propagation model.
+    pub fn model(&self) -> Model {
+        self.model
+    }
+    /// Δd, the distance one [`step`](Self::step) advances.
+    pub fn step_size(&self) -> f64 {
+        self.step
+    }
+    /// The anchor points.
+    pub fn anchors(&self) -> &[DVec2] {
+        &self.anchors
+    }
+    /// Whether cell `c` is anchored.
+    pub fn is_anchored(&self, c: u32) -> bool {
+        self.anchored[c as usize]
+    }
+
+    /// The world time shown.
+    pub fn time(&self) -> f64 {
+        self.base + self.steps as f64 * self.step
+    }
+
+    /// Sets Δd for later steps.
+    pub fn set_step(&mut self, step: f64) -> Result<(), Error> {
+        if !(step.is_finite() && step > 0.0) {
+            return Err(Error::BadStep { value: step });
+        }
+        self.base = self.time();
+        self.steps = 0;
+        self.step = step;
+        Ok(())
+    }
+
+    /// Sets the material for strikes made from now on (earlier strikes keep theirs).
+    pub fn set_material(&mut self, material: Material) -> Result<(), Error> {
+        material.validate()?;
+        self.material = material;
+        Ok(())
+    }
+
+    /// Advances one step of Δd.
+    pub fn step(&mut self) {
+        let target = self.base + (self.steps + 1) as f64 * self.step;
+        self.advance_to(target);
+        self.steps += 1;
+    }
+
+    /// Advances by `distance` (weighted distance, ≥ 0).
+    pub fn propagate(&mut self, distance: f64) -> Result<(), Error> {
+        if !(distance.is_finite() && distance >= 0.0) {
+            return Err(Error::BadTime {
+                what: "propagation distance",
+                value: distance,
+            });
+        }
+        self.seek(self.time() + distance)
+    }
+
+    /// Moves world time to `time` (≥ 0), forwards or backwards. Looking back is a view:
+    /// later strikes stay recorded and replay when time passes them again, unless a new
+    /// strike is made first (which discards them, like an editor's undo).
+    pub fn seek(&mut self, time: f64) -> Result<(), Error> {
+        if !(time.is_finite() && time >= 0.0) {
+            return Err(Error::BadTime {
+                what: "seek time",
+                value: time,
+            });
+        }
+        self.advance_to(time);
+        self.base = time;
+        self.steps = 0;
+        if self.drained > self.emitted() {
+            self.drained = self.emitted();
+        }
+        Ok(())
+    }
+
+    /// Strikes at `point` with force `direction` and an optional `reach` (the largest
+    /// propagation distance; `None` for unlimited). The strike lands at the current time
+    /// on the body containing the point and cracks only that body.
+    ///
+    /// Errors (and nothing changes) for a non-finite point, a zero or non-finite
+    /// direction, a reach that is NaN or ≤ 0, or a point outside the object.
+    pub fn strike(
+        &mut self,
+        point: [f64; 2],
+        direction: [f64; 2],
+        reach: Option<f64>,
+    ) -> Result<u32, Error> {
+        let p = DVec2::new(
+            finite(point[0], || "strike x".into())?,
+            finite(point[1], || "strike y".into())?,
+        );
+        let d = DVec2::from(direction);
+        let len = d.length();
+        if !(len.is_finite() && len > 0.0) {
+            return Err(Error::ZeroDirection);
+        }
+        if let Some(r) = reach {
+            if r.is_nan() || r <= 0.0 {
+                return Err(Error::BadReach { value: r });
+            }
+        }
+        let cell = self.pattern.cell_at(p).ok_or(Error::Outside {
+            what: "strike".into(),
+            x: p.x,
+            y: p.y,
+        })?;
+        let now = self.time();
+        if self.strikes.iter().any(|s| s.info.time > now) || self.horizon > now {
+            self.replay_until(now);
+        }
+        let body = self.world.body_at(cell, now);
+        let info = StrikeInfo {
+            point: p,
+            direction: d / len,
+            reach: reach.filter(|r| r.is_finite()),
+            root: None,
+            time: now,
+            body,
+        };
+        let id = self.strikes.len() as u32;
+        let mut strike = Strike {
+            material: self.material,
+            reach: info.reach.unwrap_or(f64::INFINITY),
+            info,
+            dist: LazyDist::new(self.pattern.node_count()),
+            settled: vec![0; self.pattern.node_count().div_ceil(64)],
+            heap: BinaryHeap::new(),
+        };
+        let root = {
+            let w = &self.world;
+            let pat = &self.pattern;
+            pat.nearest_node(p, |n| {
+                pat.node_edges(n).iter().any(|&e| {
+                    let [a, b] = pat.edges()[e as usize].cells;
+                    w.body_at(a, now) == body && w.body_at(b, now) == body
+                })
+            })
+        };
+        strike.info.root = root;
+        if let Some(r) = root {
+            strike.dist.set(r, 0.0);
+            strike.heap.push(Reverse((Key(0.0), r)));
+        }
+        self.strikes.push(strike);
+        Ok(id)
+    }
+
+    /// Resets the derived world and replays the strikes made at or before `t` up to `t`,
+    /// discarding later ones (a new branch of history).
+    fn replay_until(&mut self, t: f64) {
+        let kept: Vec<(StrikeInfo, Material)> = self
+            .strikes
+            .drain(..)
+            .filter(|s| s.info.time <= t)
+            .map(|s| (s.info, s.material))
+            .collect();
+        self.world = World::new(&self.pattern, self.anchored_cells);
+        self.horizon = 0.0;
+        self.drained = 0;
+        let (base, steps, step, material) = (self.base, self.steps, self.step, self.material);
+        for (info, m) in kept {
+            self.advance_to(info.time);
+            self.base = info.time;
+            self.steps = 0;
+            self.material = m;
+            let dir = info.direction;
+            self.strike(info.point.into(), dir.into(), info.reach)
+                .expect("a recorded strike replays");
+        }
+        self.advance_to(t);
+        (self.base, self.steps, self.step, self.material) = (base, steps, step, material);
+        self.drained = self.emitted();
+    }
+
+    /// Whether edge `e` lies inside the body strike `k` struck (its cracks stay there).
+    fn traversable(&self, k: usize, e: u32) -> bool {
+        let s = &self.strikes[k].info;
+        let [a, b] = self.pattern.edges()[e as usize].cells;
+        self.world.body_at(a, s.time) == s.body && self.world.body_at(b, s.time) == s.body
+    }
+
+    /// The directed weight `W_new(u→v)` for strike `k` (paper eq. 1–2).
+    fn weight(&self, k: usize, e: u32, from: u32) -> f64 {
+        let edge = &self.pattern.edges()[e as usize];
+        let to = self.pattern.other(e, from);
+        let d = self.pattern.node(to) - self.pattern.node(from);
+        let s = &self.strikes[k];
+        let cos = (d.dot(s.info.direction) / edge.length).clamp(-1.0, 1.0);
+        edge.length * s.material.factor(cos)
+    }
+
+    /// Computes everything that happens before `t` (no-op if already computed).
+    fn advance_to(&mut self, t: f64) {
+        if t <= self.horizon {
+            return;
+        }
+        let first_new = self.world.events.len();
+        for k in 0..self.strikes.len() {
+            self.settle_strike(k, t);
+        }
+        while let Some(&Reverse((Key(tau), e))) = self.world.queue.peek() {
+            if tau >= t {
+                break;
+            }
+            self.world.queue.pop();
+            if tau != self.world.edge_crack[e as usize] || bit(&self.world.cracked, e) {
+                continue;
+            }
+            self.crack(e, tau);
+        }
+        self.world.events[first_new..].sort_by(|a, b| {
+            a.time
+                .total_cmp(&b.time)
+                .then(a.kind.order_key().cmp(&b.kind.order_key()))
+        });
+        self.horizon = t;
+    }
+
+    /// Settles the nodes strike `k` reaches before world time `t`.
+    fn settle_strike(&mut self, k: usize, t: f64) {
+        loop {
+            let s = &mut self.strikes[k];
+            let Some(&Reverse((Key(d), n))) = s.heap.peek() else {
+                return;
+            };
+            let at = s.info.time + d;
+            if !(at < t && d < s.reach) {
+                return;
+            }
+            s.heap.pop();
+            if s.is_settled(n) {
+                continue;
+            }
+            s.settle(n);
+            let reach = s.reach;
+            self.record_hit(k, n, d, at);
+            for i in 0..self.pattern.node_edges(n).len() {
+                let e = self.pattern.node_edges(n)[i];
+                if !self.traversable(k, e) {
+                    continue;
+                }
+                let v = self.pattern.other(e, n);
+                if !bit(&self.world.touched_flag, e) {
+                    set_bit(&mut self.world.touched_flag, e);
+                    self.world.touched.push(e);
+                }
+                let nd = d + self.weight(k, e, n);
+                let s = &mut self.strikes[k];
+                if !s.is_settled(v) && nd < s.dist.get(v) && nd < reach {
+                    s.dist.set(v, nd);
+                    s.heap.push(Reverse((Key(nd), v)));
+                }
+                self.crack_candidates(k, e, n, d);
+            }
+        }
+    }
+
+    fn record_hit(&mut self, k: usize, n: u32, d: f64, at: f64) {
+        let w = &mut self.world;
+        w.hits.push(Hit {
+            strike: k as u32,
+            dist: d,
+            next: w.hit_head[n as usize],
+        });
+        w.hit_head[n as usize] = (w.hits.len() - 1) as u32;
+        if at < w.node_reached[n as usize] {
+            if w.node_reached[n as usize] == f64::INFINITY {
+                w.events.push(Event {
+                    time: at,
+                    kind: EventKind::NodeReached {
+                        node: n,
+                        strike: k as u32,
+                        pos: self.pattern.node(n),
+                    },
+                });
+            }
+            w.node_reached[n as usize] = at;
+        }
+    }
+
+    /// The front of strike `k` from node `u` (reached at distance `d`) along edge `e`
+    /// at world time `t`, as a fraction of the edge.
+    fn ramp(&self, k: usize, e: u32, u: u32, d: f64, t: f64) -> f64 {
+        let s = &self.strikes[k];
+        let x = (t - s.info.time).min(s.reach) - d;
+        (x / self.weight(k, e, u)).clamp(0.0, 1.0)
+    }
+
+    /// New crack-time candidates for edge `e` now that strike `k` settled its end `u` at
+    /// distance `d`: one for each strike that already reached the other end.
+    fn crack_candidates(&mut self, k: usize, e: u32, u: u32, d: f64) {
+        if bit(&self.world.cracked, e) {
+            return;
+        }
+        let v = self.pattern.other(e, u);
+        let mut h = self.world.hit_head[v as usize];
+        while h != NONE {
+            let Hit { strike, dist, next } = self.world.hits[h as usize];
+            h = next;
+            let j = strike as usize;
+            if j != k && !self.traversable(j, e) {
+                continue;
+            }
+            let (tau, front_u) = match self.model {
+                Model::Nodes => {
+                    let tau = (self.strikes[k].info.time + d).max(self.strikes[j].info.time + dist);
+                    (tau, 1.0)
+                }
+                Model::BreakPoints => match self.meet(k, u, d, j, v, dist, e) {
+                    Some(m) => m,
+                    None => continue,
+                },
+            };
+            if tau < self.world.edge_crack[e as usize] {
+                let nodes = self.pattern.edges()[e as usize].nodes;
+                self.world.edge_crack[e as usize] = tau;
+                self.world.crack_front[e as usize] = if nodes[0] == u {
+                    front_u
+                } else {
+                    1.0 - front_u
+                };
+                self.world.queue.push(Reverse((Key(tau), e)));
+            }
+        }
+    }
+
+    /// When the front of strike `k` from `u` and that of strike `j` from `v` meet on edge
+    /// `e` (their fractions sum to 1), and the fraction from `u` then.
+    #[allow(clippy::too_many_arguments)]
+    fn meet(
+        &self,
+        k: usize,
+        u: u32,
+        du: f64,
+        j: usize,
+        v: u32,
+        dv: f64,
+        e: u32,
+    ) -> Option<(f64, f64)> {
+        let (sk, sj) = (&self.strikes[k], &self.strikes[j]);
+        let (wu, wv) = (self.weight(k, e, u), self.weight(j, e, v));
+        let start_u = sk.info.time + du;
+        let start_v = sj.info.time + dv;
+        let end_u = sk.info.time + (du + wu).min(sk.reach);
+        let end_v = sj.info.time + (dv + wv).min(sj.reach);
+        let mut marks = [start_u, start_v, end_u, end_v];
+        marks.sort_by(f64::total_cmp);
+        let f = |t: f64| self.ramp(k, e, u, du, t) + self.ramp(j, e, v, dv, t);
+        let lo = start_u.max(start_v);
+        let mut prev = (lo, f(lo));
+        if prev.1 >= 1.0 {
+            return Some((lo, self.ramp(k, e, u, du, lo)));
+        }
+        for &m in marks.iter().filter(|&&m| m > lo) {
+            let fm = f(m);
+            if fm >= 1.0 {
+                let tau = prev.0 + (1.0 - prev.1) * (m - prev.0) / (fm - prev.1);
+                let tau = tau.clamp(prev.0, m);
+                let a = self.ramp(k, e, u, du, tau);
+                return Some((tau, a.min(1.0)));
+            }
+            prev = (m, fm);
+        }
+        None
+    }
+
+    /// Cracks edge `e` at time `tau` and splits its body if the crack closed a loop.
+    fn crack(&mut self, e: u32, tau: f64) {
+        set_bit(&mut self.world.cracked, e);
+        let edge = self.pattern.edges()[e as usize];
+        let [a, b] = edge.nodes;
+        let (pa, pb) = (self.pattern.node(a), self.pattern.node(b));
+        let point = match self.model {
+            Model::Nodes => (pa + pb) * 0.5,
+            Model::BreakPoints => pa + (pb - pa) * self.world.crack_front[e as usize],
+        };
+        self.world.events.push(Event {
+            time: tau,
+            kind: EventKind::EdgeCracked { edge: e, point },
+        });
+        let (ra, rb) = (self.world.find(a), self.world.find(b));
+        if ra != rb {
+            self.world.uf[ra.max(rb) as usize] = ra.min(rb);
+            return;
+        }
+        self.split(edge.cells, tau);
+    }
+
+    /// The crack just made separates cells `c0` and `c1` (planar duality): finds the
+    /// smaller side by two interleaved searches and makes it a body of its own.
+    fn split(&mut self, [c0, c1]: [u32; 2], tau: f64) {
+        let w = &mut self.world;
+        w.stamp_gen = w.stamp_gen.wrapping_add(2);
+        if w.stamp_gen == 0 {
+            w.stamp.iter_mut().for_each(|s| *s = 0);
+            w.stamp_gen = 2;
+        }
+        let g = w.stamp_gen;
+        let mut queues = [vec![c0], vec![c1]];
+        let mut heads = [0usize, 0usize];
+        w.stamp[c0 as usize] = g;
+        w.stamp[c1 as usize] = g + 1;
+        let side = loop {
+            let mut done = None;
+            for s in 0..2 {
+                if heads[s] == queues[s].len() {
+                    done = Some(s);
+                    break;
+                }
+                let c = queues[s][heads[s]];
+                heads[s] += 1;
+                for &e in self.pattern.cell_edges(c) {
+                    if bit(&w.cracked, e) {
+                        continue;
+                    }
+                    let [x, y] = self.pattern.edges()[e as usize].cells;
+                    let n = if x == c { y } else { x };
+                    let st = w.stamp[n as usize];
+                    if st == g + s as u32 {
+                        continue;
+                    }
+                    if st == g + 1 - s as u32 {
+                        return; // still connected: nothing split
+                    }
+                    w.stamp[n as usize] = g + s as u32;
+                    queues[s].push(n);
+                }
+            }
+            if let Some(s) = done {
+                break s;
+            }
+        };
+        let cells = std::mem::take(&mut queues[side]);
+        let parent = w.cell_body[c0 as usize];
+        let new = w.bodies.len() as u32;
+        let area: f64 = cells
+            .iter()
+            .map(|&c| self.pattern.cells()[c as usize].area)
+            .sum();
+        let anchored = cells.iter().filter(|&&c| self.anchored[c as usize]).count() as u32;
+        for &c in &cells {
+            w.cell_body[c as usize] = new;
+        }
+        let pb = &mut w.bodies[parent as usize];
+        let rest_area = pb.area - area;
+        let rest_anchored = pb.anchored - anchored;
+        pb.area = rest_area;
+        pb.anchored = rest_anchored;
+        let was_main = pb.detached == f64::INFINITY;
+        let new_is_main = was_main
+            && if self.anchored_cells > 0 {
+                anchored > 0 && (rest_anchored == 0 || area > rest_area)
+            } else {
+                area > rest_area
+            };
+        w.bodies.push(Body {
+            parent,
+            created: tau,
+            detached: if new_is_main { f64::INFINITY } else { tau },
+            area,
+            anchored,
+        });
+        let detached_body = if new_is_main {
+            w.bodies[parent as usize].detached = tau;
+            parent
+        } else {
+            new
+        };
+        let cells = if detached_body == new {
+            let mut c = cells;
+            c.sort_unstable();
+            c
+        } else {
+            (0..w.cell_body.len() as u32)
+                .filter(|&c| w.cell_body[c as usize] == parent)
+                .collect()
+        };
+        let (area, centroid) = self.area_centroid(&cells);
+        self.world.events.push(Event {
+            time: tau,
+            kind: EventKind::FragmentDetached {
+                body: detached_body,
+                cells,
+                area,
+                centroid,
+            },
+        });
+    }
+
+    fn area_centroid(&self, cells: &[u32]) -> (f64, DVec2) {
+        let mut area = 0.0;
+        let mut moment = DVec2::ZERO;
+        for &c in cells {
+            let cell = &self.pattern.cells()[c as usize];
+            area += cell.area;
+            moment += cell.centroid * cell.area;
+        }
+        (
+            area,
+            if area > 0.0 {
+                moment / area
+            } else {
+                DVec2::ZERO
+            },
+        )
+    }
+
+    // ---- Queries: the state at the current time. ----
+
+    /// How many events have happened by now (a prefix of the log).
+    fn emitted(&self) -> usize {
+        let t = self.time();
+        self.world.events.partition_point(|ev| ev.time < t)
+    }
+
+    /// Every event so far, in time order.
+    pub fn events(&self) -> &[Event] {
+        &self.world.events[..self.emitted()]
+    }
+
+    /// The events since the last call (after seeking back, events replay when time
+    /// passes them again).
+    pub fn drain_events(&mut self) -> &[Event] {
+        let end = self.emitted();
+        let start = self.drained.min(end);
+        self.drained = end;
+        &self.world.events[start..end]
+    }
+
+    /// When node `n` was first reached, if it has been by now.
+    pub fn node_reached_at(&self, n: u32) -> Option<f64> {
+        let t = self.world.node_reached[n as usize];
+        (t < self.time()).then_some(t)
+    }
+
+    /// When edge `e` cracked, if it has by now.
+    pub fn edge_cracked_at(&self, e: u32) -> Option<f64> {
+        let t = self.world.edge_crack[e as usize];
+        (t < self.time() && bit(&self.world.cracked, e)).then_some(t)
+    }
+
+    /// The cracked fraction of edge `e` from each of its ends: `(1, 1)` for a cracked edge
+    /// in the node model, fractions summing to 1 once cracked in the break-point model.
+    pub fn edge_front(&self, e: u32) -> [f64; 2] {
+        if self.edge_cracked_at(e).is_some() {
+            return match self.model {
+                Model::Nodes => [1.0, 1.0],
+                Model::BreakPoints => {
+                    let a = self.world.crack_front[e as usize];
+                    [a, 1.0 - a]
+                }
+            };
+        }
+        match self.model {
+            Model::Nodes => [0.0, 0.0],
+            Model::BreakPoints => {
+                let nodes = self.pattern.edges()[e as usize].nodes;
+                nodes.map(|n| self.front_from(e, n))
+            }
+        }
+    }
+
+    /// The largest front over strikes from node `n` along edge `e`, now.
+    fn front_from(&self, e: u32, n: u32) -> f64 {
+        let t = self.time();
+        let mut best: f64 = 0.0;
+        let mut h = self.world.hit_head[n as usize];
+        while h != NONE {
+            let Hit { strike, dist, next } = self.world.hits[h as usize];
+            h = next;
+            let k = strike as usize;
+            if self.strikes[k].info.time + dist < t && self.traversable(k, e) {
+                best = best.max(self.ramp(k, e, n, dist, t));
+            }
+        }
+        best
+    }
+
+    /// The crack tips now (break-point model only), ordered by edge then node.
+    pub fn tips(&self) -> Vec<Tip> {
+        let mut tips = Vec::new();
+        if self.model == Model::Nodes {
+            return tips;
+        }
+        let t = self.time();
+        for &e in &self.world.touched {
+            if self.edge_cracked_at(e).is_some() {
+                continue;
+            }
+            let edge = self.pattern.edges()[e as usize];
+            for (i, &n) in edge.nodes.iter().enumerate() {
+                let f = self.front_from(e, n);
+                if f > 0.0 && f < 1.0 {
+                    let other = self.pattern.node(edge.nodes[1 - i]);
+                    let p = self.pattern.node(n);
+                    let moving = self.tip_moving(e, n, t);
+                    tips.push(Tip {
+                        edge: e,
+                        from: n,
+                        pos: p + (other - p) * f,
+                        moving,
+                    });
+                }
+            }
+        }
+        tips.sort_by_key(|tip| (tip.edge, tip.from));
+        tips
+    }
+
+    fn tip_moving(&self, e: u32, n: u32, t: f64) -> bool {
+        let mut h = self.world.hit_head[n as usize];
+        while h != NONE {
+            let Hit { strike, next, .. } = self.world.hits[h as usize];
+            h = next;
+            let s = &self.strikes[strike as usize];
+            if t - s.info.time < s.reach && self.traversable(strike as usize, e) {
+                return true;
+            }
+        }
+        false
+    }
+
+    /// The edges cracked by now, in the order they cracked.
+    pub fn cracked_edges(&self) -> Vec<u32> {
+        self.events()
+            .iter()
+            .filter_map(|ev| match ev.kind {
+                EventKind::EdgeCracked { edge, .. } => Some(edge),
+                _ => None,
+            })
+            .collect()
+    }
+
+    /// The edges some crack has started on by now and not finished, with their fronts.
+    pub fn partial_edges(&self) -> Vec<(u32, [f64; 2])> {
+        let mut out: Vec<(u32, [f64; 2])> = self
+            .world
+            .touched
+            .iter()
+            .filter(|&&e| self.edge_cracked_at(e).is_none())
+            .map(|&e| (e, self.edge_front(e)))
+            .filter(|(_, f)| f[0] > 0.0 || f[1] > 0.0)
+            .collect();
+        out.sort_by_key(|x| x.0);
+        out
+    }
+
+    /// The number of bodies that exist now (body ids are `0..body_count()`).
+    pub fn body_count(&self) -> usize {
+        let t = self.time();
+        self.world.bodies.partition_point(|b| b.created < t)
+    }
+
+    /// The body of cell `c` now.
+    pub fn cell_body(&self, c: u32) -> u32 {
+        self.world.body_at(c, self.time())
+    }
+
+    /// The body of every cell now.
+    pub fn cell_bodies(&self) -> Vec<u32> {
+        let t = self.time();
+        (0..self.pattern.cells().len() as u32)
+            .map(|c| self.world.body_at(c, t))
+            .collect()
+    }
+
+    /// Whether body `b` is the main body now.
+    pub fn is_main(&self, b: u32) -> bool {
+        self.world.bodies[b as usize].detached >= self.time()
+    }
+
+    /// Every body now, by id.
+    pub fn bodies(&self) -> Vec<BodyInfo> {
+        let n = self.body_count();
+        let mut cells: Vec<Vec<u32>> = vec![Vec::new(); n];
+        for (c, b) in self.cell_bodies().into_iter().enumerate() {
+            cells[b as usize].push(c as u32);
+        }
+        let t = self.time();
+        cells
+            .into_iter()
+            .enumerate()
+            .map(|(b, cells)| {
+                let (area, centroid) = self.area_centroid(&cells);
+                let detached = self.world.bodies[b].detached;
+                BodyInfo {
+                    cells,
+                    area,
+                    centroid,
+                    main: detached >= t,
+                    detached_at: (detached < t).then_some(detached),
+                }
+            })
+            .collect()
+    }
+
+    /// The strikes recorded (including any later than now, which replay as time passes).
+    pub fn strikes(&self) -> Vec<StrikeInfo> {
+        self.strikes.iter().map(|s| s.info.clone()).collect()
+    }
+
+    /// Heap bytes held by the object, pattern included (for the memory benchmark).
+    pub fn heap_bytes(&self) -> usize {
+        let w = &self.world;
+        let strikes: usize = self
+            .strikes
+            .iter()
+            .map(|s| s.dist.bits.capacity() * 8 + s.settled.capacity() * 8 + s.heap.capacity() * 16)
+            .sum();
+        self.pattern.heap_bytes()
+            + strikes
+            + w.hit_head.capacity() * 4
+            + w.hits.capacity() * std::mem::size_of::<Hit>()
+            + w.node_reached.capacity() * 8
+            + w.edge_crack.capacity() * 8
+            + w.crack_front.capacity() * 8
+            + (w.cracked.capacity() + w.touched_flag.capacity()) * 8
+            + w.queue.capacity() * 16
+            + w.touched.capacity() * 4
+            + w.uf.capacity() * 4
+            + w.bodies.capacity() * std::mem::size_of::<Body>()
+            + (w.cell_body.capacity() + w.stamp.capacity()) * 4
+            + w.events.capacity() * std::mem::size_of::<Event>()
+            + self.anchored.capacity()
+    }
+}

@@ -1,0 +1,39 @@
+//! kiretsu (亀裂, "crack"): progressive 2D fracture.
+//!
+//! An outline becomes a Voronoi fracture [`Pattern`]; a [`Fracture`] object over it takes
+//! strikes, and cracks advance along the pattern's edges over time — steered by the
+//! strike's direction through the material's α, β, γ — until pieces break off.
+//!
+//! ```
+//! use kiretsu::{Fracture, Options, Model};
+//!
+//! let slab = [[0.0, 0.0], [400.0, 0.0], [400.0, 200.0], [0.0, 200.0]];
+//! let mut f = Fracture::new(&slab, &Options { cell_size: 20.0, seed: 7,
+//!     model: Model::BreakPoints, step: 4.0, ..Options::default() })?;
+//! f.strike([200.0, 195.0], [0.0, -1.0], None)?;   // at the top, downward (y up)
+//! for _ in 0..20 {
+//!     f.step();                                   // one frame: advance by Δd
+//!     for event in f.drain_events() { /* play a sound, spawn dust ... */ let _ = event; }
+//! }
+//! assert!(!f.cracked_edges().is_empty());
+//! # Ok::<(), kiretsu::Error>(())
+//! ```
+#![forbid(unsafe_code)]
+#![deny(rustdoc::broken_intra_doc_links)]
+#![warn(missing_docs)]
+
+mod error;
+mod events;
+mod fracture;
+mod outline;
+mod pattern;
+mod rng;
+mod sampling;
+pub mod scenario;
+
+pub use error::Error;
+pub use events::{Event, EventKind};
+pub use fracture::{BodyInfo, Fracture, Material, Model, Options, StrikeInfo, Tip};
+pub use outline::Outline;
+pub use pattern::{Cell, Edge, Pattern, MAX_CELLS};
+pub use rng::Rng;

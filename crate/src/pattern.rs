@@ -1,0 +1,818 @@
+//! The fracture pattern (SPEC §1): Poisson-disk sites, their Voronoi cells clipped to the
+//! outline, and the crack graph of Voronoi vertices and edge pieces.
+//!
+//! Cells are built as the faces of one planar arrangement — the Voronoi edge pieces inside
+//! the object plus the outline split where those pieces meet it — so neighbouring cells
+//! share their boundary points exactly and a clipped cell that falls apart into pieces
+//! becomes one cell per piece.
+
+use glam::DVec2;
+use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation};
+
+use crate::error::Error;
+use crate::outline::{Crossing, Outline};
+use crate::sampling::{poisson_disk, SiteGrid};
+
+/// The most cells a pattern may have. A cell size that would make more is refused with
+/// [`Error::TooManyCells`] before any work is done. At about 300 bytes a cell the largest
+/// pattern needs about 600 MB, within wasm32's 4 GiB address space.
+pub const MAX_CELLS: u64 = 2_000_000;
+
+/// Poisson-disk samples per `r²` of area, as measured for Bridson's `k = 30` (used only
+/// to estimate the cell count before sampling).
+const DENSITY: f64 = 0.70;
+
+const NONE: u32 = u32::MAX;
+
+/// An edge of the crack graph: a piece of a Voronoi edge inside the object.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Edge {
+    /// The two end nodes.
+    pub nodes: [u32; 2],
+    /// The cell on the left of `nodes[0] → nodes[1]`, then the cell on its right.
+    pub cells: [u32; 2],
+    /// Euclidean length (the paper's `W_org`).
+    pub length: f64,
+}
+
+/// A cell of the pattern: one connected piece of a site's clipped Voronoi cell.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Cell {
+    /// The Poisson-disk site whose Voronoi cell this piece belongs to.
+    pub site: u32,
+    /// The area of the piece.
+    pub area: f64,
+    /// The centroid of the piece.
+    pub centroid: DVec2,
+}
+
+/// A fracture pattern: built once per object, immutable afterwards.
+#[derive(Clone, Debug)]
+pub struct Pattern {
+    outline: Outline,
+    cell_size: f64,
+    seed: u64,
+    sites: Vec<DVec2>,
+    site_grid: SiteGrid,
+    site_cell_starts: Vec<u32>,
+    points: Vec<DVec2>,
+    node_count: u32,
+    surface: Vec<bool>,
+    edges: Vec<Edge>,
+    cells: Vec<Cell>,
+    poly_starts: Vec<u32>,
+    poly: Vec<u32>,
+    node_edge_starts: Vec<u32>,
+    node_edges: Vec<u32>,
+    cell_edge_starts: Vec<u32>,
+    cell_edges: Vec<u32>,
+    node_grid: NodeGrid,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct SiteVertex {
+    pos: Point2<f64>,
+    id: u32,
+}
+
+impl HasPosition for SiteVertex {
+    type Scalar = f64;
+    fn position(&self) -> Point2<f64> {
+        self.pos
+    }
+}
+
+/// A uniform grid of nodes for nearest-node queries.
+#[derive(Clone, Debug)]
+struct NodeGrid {
+    origin: DVec2,
+    cell: f64,
+    nx: usize,
+    ny: usize,
+    starts: Vec<u32>,
+    items: Vec<u32>,
+}
+
+impl NodeGrid {
+    fn new(points: &[DVec2], min: DVec2, max: DVec2, cell: f64) -> NodeGrid {
+        let nx = (((max.x - min.x) / cell).ceil() as usize).max(1);
+        let ny = (((max.y - min.y) / cell).ceil() as usize).max(1);
+        let mut g = NodeGrid {
+            origin: min,
+            cell,
+            nx,
+            ny,
+            starts: vec![0; nx * ny + 1],
+            items: vec![0; points.len()],
+        };
+        let slots: Vec<usize> = points.iter().map(|&p| g.slot(p)).collect();
+        for &s in &slots {
+            g.starts[s + 1] += 1;
+        }
+        for i in 0..nx * ny {
+            g.starts[i + 1] += g.starts[i];
+        }
+        let mut fill = g.starts.clone();
+        for (i, &s) in slots.iter().enumerate() {
+            g.items[fill[s] as usize] = i as u32;
+            fill[s] += 1;
+        }
+        g
+    }
+
+    fn cell_xy(&self, p: DVec2) -> (usize, usize) {
+        let g = (p - self.origin) / self.cell;
+        let x = if g.x > 0.0 {
+            (g.x as usize).min(self.nx - 1)
+        } else {
+            0
+        };
+        let y = if g.y > 0.0 {
+            (g.y as usize).min(self.ny - 1)
+        } else {
+            0
+        };
+        (x, y)
+    }
+
+    fn slot(&self, p: DVec2) -> usize {
+        let (x, y) = self.cell_xy(p);
+        y * self.nx + x
+    }
+
+    /// The nearest point to `p` among those `accept` takes (ties: lowest index).
+    fn nearest(&self, points: &[DVec2], p: DVec2, accept: impl Fn(u32) -> bool) -> Option<u32> {
+        let (cx, cy) = self.cell_xy(p);
+        let mut best = None;
+        let mut best_d2 = f64::INFINITY;
+        for ring in 0..=self.nx.max(self.ny) {
+            let reach = (ring as f64 - 1.0).max(0.0) * self.cell;
+            if best.is_some() && reach * reach > best_d2 {
+                break;
+            }
+            let (x0, x1) = (cx as i64 - ring as i64, cx as i64 + ring as i64);
+            let (y0, y1) = (cy as i64 - ring as i64, cy as i64 + ring as i64);
+            for y in y0.max(0)..=y1.min(self.ny as i64 - 1) {
+                let edge_row = y == y0 || y == y1;
+                let mut x = x0;
+                while x <= x1 {
+                    if x >= 0 && x < self.nx as i64 {
+                        let c = y as usize * self.nx + x as usize;
+                        for &i in &self.items[self.starts[c] as usize..self.starts[c + 1] as usize]
+                        {
+                            let d2 = points[i as usize].distance_squared(p);
+                            if (d2 < best_d2 || (d2 == best_d2 && Some(i) < best)) && accept(i) {
+                                best_d2 = d2;
+                                best = Some(i);
+                            }
+                        }
+                    }
+                    x += if edge_row || x == x1 { 1 } else { x1 - x0 };
+                }
+            }
+        }
+        best
+    }
+}
+
+fn find(parent: &mut [u32], mut x: u32) -> u32 {
+    while parent[x as usize] != x {
+        let p = parent[x as usize];
+        parent[x as usize] = parent[p as usize];
+        x = p;
+    }
+    x
+}
+
+/// A pseudo-angle of `d` in `[0, 4)`, increasing counter-clockwise from +x; no trigonometry.
+fn pseudo_angle(d: DVec2) -> f64 {
+    let p = d.y / (d.x.abs() + d.y.abs());
+    if d.x < 0.0 {
+        2.0 - p
+    } else if d.y < 0.0 {
+        4.0 + p
+    } else {
+        p
+    }
+}
+
+/// One end of a Voronoi segment before clipping.
+#[derive(Clone, Copy)]
+enum End {
+    /// The circumcentre of a Delaunay face (a Voronoi vertex), by face index.
+    Vertex(u32),
+    /// A point far outside the object, ending an unbounded Voronoi edge.
+    Far,
+    /// The `i`-th crossing with the outline.
+    Crossing(usize),
+}
+
+impl Pattern {
+    /// Builds the pattern of `outline` with cell size `cell_size` (the Poisson-disk
+    /// minimum distance `r`) from `seed`.
+    pub fn new(outline: Outline, cell_size: f64, seed: u64) -> Result<Pattern, Error> {
+        if !(cell_size.is_finite() && cell_size > 0.0) {
+            return Err(Error::BadCellSize { value: cell_size });
+        }
+        let r = cell_size;
+        let estimated = (outline.area() * DENSITY / (r * r)).ceil();
+        let (min, max) = outline.bounds();
+        let grid_cells = ((max.x - min.x) / r * std::f64::consts::SQRT_2 + 1.0)
+            * ((max.y - min.y) / r * std::f64::consts::SQRT_2 + 1.0);
+        if !(estimated <= MAX_CELLS as f64) || !(grid_cells <= 16.0 * MAX_CELLS as f64) {
+            return Err(Error::TooManyCells {
+                estimated: estimated.max(grid_cells / 3.0).min(u64::MAX as f64) as u64,
+                limit: MAX_CELLS,
+            });
+        }
+        let (sites, site_grid) = poisson_disk(&outline, r, seed);
+        Builder::new(&outline, &sites, r)?.finish(outline, cell_size, seed, sites, site_grid)
+    }
+
+    /// The outline the pattern fills.
+    pub fn outline(&self) -> &Outline {
+        &self.outline
+    }
+    /// The cell size (Poisson-disk minimum distance).
+    pub fn cell_size(&self) -> f64 {
+        self.cell_size
+    }
+    /// The seed the sites were drawn from.
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+    /// The Poisson-disk sites.
+    pub fn sites(&self) -> &[DVec2] {
+        &self.sites
+    }
+    /// The cells, grouped by site (cells of one site are consecutive).
+    pub fn cells(&self) -> &[Cell] {
+        &self.cells
+    }
+    /// The edges of the crack graph.
+    pub fn edges(&self) -> &[Edge] {
+        &self.edges
+    }
+    /// The number of graph nodes.
+    pub fn node_count(&self) -> usize {
+        self.node_count as usize
+    }
+    /// The position of node `n`.
+    pub fn node(&self, n: u32) -> DVec2 {
+        self.points[n as usize]
+    }
+    /// Whether node `n` lies on the outline.
+    pub fn is_surface(&self, n: u32) -> bool {
+        self.surface[n as usize]
+    }
+    /// All polygon points: the nodes (`0..node_count()`), then the outline's corners.
+    pub fn points(&self) -> &[DVec2] {
+        &self.points
+    }
+    /// The polygon of cell `c`, counter-clockwise, as indices into [`points`](Self::points).
+    pub fn polygon(&self, c: u32) -> &[u32] {
+        &self.poly[self.poly_starts[c as usize] as usize..self.poly_starts[c as usize + 1] as usize]
+    }
+    /// All polygons, concatenated, and where each starts (`cells().len() + 1` offsets).
+    pub fn polygons(&self) -> (&[u32], &[u32]) {
+        (&self.poly, &self.poly_starts)
+    }
+    /// The edges incident to node `n`.
+    pub fn node_edges(&self, n: u32) -> &[u32] {
+        &self.node_edges[self.node_edge_starts[n as usize] as usize
+            ..self.node_edge_starts[n as usize + 1] as usize]
+    }
+    /// The edges on the boundary of cell `c`.
+    pub fn cell_edges(&self, c: u32) -> &[u32] {
+        &self.cell_edges[self.cell_edge_starts[c as usize] as usize
+            ..self.cell_edge_starts[c as usize + 1] as usize]
+    }
+    /// The other end of edge `e` seen from node `n`.
+    pub fn other(&self, e: u32, n: u32) -> u32 {
+        let [a, b] = self.edges[e as usize].nodes;
+        if a == n {
+            b
+        } else {
+            a
+        }
+    }
+
+    /// The cell containing `p`, if `p` is inside the object.
+    pub fn cell_at(&self, p: DVec2) -> Option<u32> {
+        if !p.is_finite() || !self.outline.contains(p) {
+            return None;
+        }
+        let site = self.site_grid.nearest(&self.sites, p)?;
+        let range = self.site_cell_starts[site as usize]..self.site_cell_starts[site as usize + 1];
+        let mut fallback = None;
+        for c in range {
+            if polygon_contains(&self.points, self.polygon(c), p) {
+                return Some(c);
+            }
+            fallback.get_or_insert(c);
+        }
+        // On a shared border rounding may miss every piece; the site's cell is right.
+        fallback
+    }
+
+    /// The node nearest to `p` among those `accept` takes.
+    pub fn nearest_node(&self, p: DVec2, accept: impl Fn(u32) -> bool) -> Option<u32> {
+        self.node_grid.nearest(&self.points, p, accept)
+    }
+
+    /// Heap bytes held by the pattern (for the memory benchmark).
+    pub fn heap_bytes(&self) -> usize {
+        use std::mem::size_of;
+        self.sites.capacity() * size_of::<DVec2>()
+            + self.site_grid.slots.capacity() * 4
+            + self.site_cell_starts.capacity() * 4
+            + self.points.capacity() * size_of::<DVec2>()
+            + self.surface.capacity()
+            + self.edges.capacity() * size_of::<Edge>()
+            + self.cells.capacity() * size_of::<Cell>()
+            + (self.poly_starts.capacity() + self.poly.capacity()) * 4
+            + (self.node_edge_starts.capacity() + self.node_edges.capacity()) * 4
+            + (self.cell_edge_starts.capacity() + self.cell_edges.capacity()) * 4
+            + (self.node_grid.starts.capacity() + self.node_grid.items.capacity()) * 4
+            + self.outline.points().len() * size_of::<DVec2>()
+    }
+
+    /// Checks the pattern's invariants; returns what is wrong. For tests and fuzzing.
+    pub fn check_invariants(&self) -> Result<(), String> {
+        let total: f64 = self.cells.iter().map(|c| c.area).sum();
+        let rel = (total - self.outline.area()).abs() / self.outline.area();
+        if rel > 1e-9 {
+            return Err(format!(
+                "cell areas sum to {total}, the outline's area is {} (relative error {rel:e})",
+                self.outline.area()
+            ));
+        }
+        for (i, c) in self.cells.iter().enumerate() {
+            if c.area <= 0.0 {
+                return Err(format!("cell {i} has area {}", c.area));
+            }
+        }
+        for (i, e) in self.edges.iter().enumerate() {
+            if e.cells[0] == e.cells[1] {
+                return Err(format!("edge {i} has cell {} on both sides", e.cells[0]));
+            }
+            if e.nodes[0] == e.nodes[1] {
+                return Err(format!("edge {i} is a loop at node {}", e.nodes[0]));
+            }
+            for (side, &c) in e.cells.iter().enumerate() {
+                // The edge runs along the polygon: forwards for the left cell, backwards
+                // for the right one.
+                let (a, b) = if side == 0 {
+                    (e.nodes[0], e.nodes[1])
+                } else {
+                    (e.nodes[1], e.nodes[0])
+                };
+                let poly = self.polygon(c);
+                let found =
+                    (0..poly.len()).any(|k| poly[k] == a && poly[(k + 1) % poly.len()] == b);
+                if !found {
+                    return Err(format!("edge {i} is not on the boundary of cell {c}"));
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Even-odd containment of `p` in a polygon given by point indices.
+pub(crate) fn polygon_contains(points: &[DVec2], poly: &[u32], p: DVec2) -> bool {
+    let mut inside = false;
+    let n = poly.len();
+    for i in 0..n {
+        let a = points[poly[i] as usize];
+        let b = points[poly[(i + 1) % n] as usize];
+        if (a.y > p.y) != (b.y > p.y) {
+            let x = a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x);
+            if p.x < x {
+                inside = !inside;
+            }
+        }
+    }
+    inside
+}
+
+/// Area and centroid of a polygon given by point indices, relative to its first point.
+pub(crate) fn area_centroid(points: &[DVec2], poly: &[u32]) -> (f64, DVec2) {
+    let o = points[poly[0] as usize];
+    let mut a2 = 0.0;
+    let mut c = DVec2::ZERO;
+    for i in 1..poly.len().saturating_sub(1) {
+        let p = points[poly[i] as usize] - o;
+        let q = points[poly[i + 1] as usize] - o;
+        let cr = p.x * q.y - p.y * q.x;
+        a2 += cr;
+        c += (p + q) * cr;
+    }
+    if a2 == 0.0 {
+        return (0.0, o);
+    }
+    (a2 * 0.5, o + c / (3.0 * a2))
+}
+
+/// The construction's working state.
+struct Builder {
+    points: Vec<DVec2>,
+    surface: Vec<bool>,
+    /// Graph edges and the site on the left of each direction.
+    edges: Vec<(u32, u32)>,
+    edge_sites: Vec<[u32; 2]>,
+    /// Per outline edge: (parameter, node) of the pieces' ends on it.
+    splits: Vec<Vec<(f64, u32)>>,
+}
+
+impl Builder {
+    fn new(outline: &Outline, sites: &[DVec2], r: f64) -> Result<Builder, Error> {
+        let mut b = Builder {
+            points: Vec::new(),
+            surface: Vec::new(),
+            edges: Vec::new(),
+            edge_sites: Vec::new(),
+            splits: vec![Vec::new(); outline.points().len()],
+        };
+        if sites.len() < 2 {
+            return Ok(b);
+        }
+        let verts: Vec<SiteVertex> = sites
+            .iter()
+            .enumerate()
+            .map(|(i, p)| SiteVertex {
+                pos: Point2::new(p.x, p.y),
+                id: i as u32,
+            })
+            .collect();
+        let tri: DelaunayTriangulation<SiteVertex> = DelaunayTriangulation::bulk_load(verts)
+            .map_err(|e| Error::NotFinite {
+                what: format!("an outline coordinate (too large to triangulate: {e:?})"),
+            })?;
+        let nf = tri.num_all_faces();
+        let mut cc = vec![DVec2::ZERO; nf];
+        for f in tri.inner_faces() {
+            let c = f.circumcenter();
+            cc[f.fix().index()] = DVec2::new(c.x, c.y);
+        }
+        let (min, max) = outline.bounds();
+        let centre = (min + max) * 0.5;
+        let far = 2.0 * (max - min).length() + r;
+
+        // Voronoi segments, directed along the left normal of their Delaunay edge a→b, so
+        // site a is on the left. Near-zero ones (cocircular sites) merge their two ends.
+        struct Seg {
+            sites: [u32; 2],
+            p: DVec2,
+            q: DVec2,
+            ends: [End; 2],
+        }
+        let mut parent: Vec<u32> = (0..nf as u32).collect();
+        let mut segs: Vec<Seg> = Vec::with_capacity(tri.num_undirected_edges());
+        for e in tri.undirected_edges() {
+            let d = e.as_directed();
+            let (va, vb) = (d.from(), d.to());
+            let (pa, pb) = (va.position(), vb.position());
+            let (pa, pb) = (DVec2::new(pa.x, pa.y), DVec2::new(pb.x, pb.y));
+            let n = (pb - pa).perp() / (pb - pa).length();
+            let left = d.face().as_inner().map(|f| f.fix().index() as u32);
+            let right = d.rev().face().as_inner().map(|f| f.fix().index() as u32);
+            let start_far = |from: DVec2| from - n * (far + from.distance(centre));
+            let end_far = |from: DVec2| from + n * (far + from.distance(centre));
+            let (p, q, ends) = match (right, left) {
+                (Some(rf), Some(lf)) => {
+                    let (p, q) = (cc[rf as usize], cc[lf as usize]);
+                    if (q - p).dot(n) <= 1e-9 * r {
+                        let (x, y) = (find(&mut parent, rf), find(&mut parent, lf));
+                        parent[x.max(y) as usize] = x.min(y);
+                        continue;
+                    }
+                    (p, q, [End::Vertex(rf), End::Vertex(lf)])
+                }
+                (None, Some(lf)) => {
+                    let q = cc[lf as usize];
+                    (start_far(q), q, [End::Far, End::Vertex(lf)])
+                }
+                (Some(rf), None) => {
+                    let p = cc[rf as usize];
+                    (p, end_far(p), [End::Vertex(rf), End::Far])
+                }
+                (None, None) => {
+                    let m = (pa + pb) * 0.5;
+                    (start_far(m), end_far(m), [End::Far, End::Far])
+                }
+            };
+            segs.push(Seg {
+                sites: [va.data().id, vb.data().id],
+                p,
+                q,
+                ends,
+            });
+        }
+        // Merged Voronoi vertices sit at their representative's circumcentre.
+        for s in &mut segs {
+            for (k, end) in s.ends.iter_mut().enumerate() {
+                if let End::Vertex(f) = end {
+                    let root = find(&mut parent, *f);
+                    *f = root;
+                    if k == 0 {
+                        s.p = cc[root as usize];
+                    } else {
+                        s.q = cc[root as usize];
+                    }
+                }
+            }
+        }
+
+        let mut face_node = vec![NONE; nf];
+        let mut xs: Vec<Crossing> = Vec::new();
+        let mut cross_node: Vec<u32> = Vec::new();
+        let mut stops: Vec<(f64, End)> = Vec::new();
+        for s in &segs {
+            if !outline.near_boundary(s.p, s.q) {
+                if let [End::Vertex(f), End::Vertex(g)] = s.ends {
+                    if outline.contains((s.p + s.q) * 0.5) {
+                        let u = b.vertex_node(&mut face_node, &cc, f);
+                        let v = b.vertex_node(&mut face_node, &cc, g);
+                        b.push_edge(u, v, s.sites);
+                    }
+                }
+                continue;
+            }
+            outline.crossings(s.p, s.q, &mut xs);
+            xs.sort_by(|x, y| x.t.total_cmp(&y.t).then(x.edge.cmp(&y.edge)));
+            cross_node.clear();
+            cross_node.resize(xs.len(), NONE);
+            stops.clear();
+            stops.push((0.0, s.ends[0]));
+            stops.extend(xs.iter().enumerate().map(|(i, x)| (x.t, End::Crossing(i))));
+            stops.push((1.0, s.ends[1]));
+            let at = |end: End, t: f64| match end {
+                End::Crossing(i) => xs[i].point,
+                _ => s.p + (s.q - s.p) * t,
+            };
+            for w in stops.windows(2) {
+                let ((t0, e0), (t1, e1)) = (w[0], w[1]);
+                let (p0, p1) = (at(e0, t0), at(e1, t1));
+                if p0 == p1 || !outline.contains(s.p + (s.q - s.p) * ((t0 + t1) * 0.5)) {
+                    continue;
+                }
+                let mut node = |end: End, b: &mut Builder| -> Option<u32> {
+                    match end {
+                        End::Vertex(f) => Some(b.vertex_node(&mut face_node, &cc, f)),
+                        End::Far => None,
+                        End::Crossing(i) => {
+                            if cross_node[i] == NONE {
+                                let id = b.add_node(xs[i].point, true);
+                                b.splits[xs[i].edge as usize].push((xs[i].s, id));
+                                cross_node[i] = id;
+                            }
+                            Some(cross_node[i])
+                        }
+                    }
+                };
+                if let (Some(u), Some(v)) = (node(e0, &mut b), node(e1, &mut b)) {
+                    b.push_edge(u, v, s.sites);
+                }
+            }
+        }
+        Ok(b)
+    }
+
+    fn add_node(&mut self, p: DVec2, surface: bool) -> u32 {
+        self.points.push(p);
+        self.surface.push(surface);
+        (self.points.len() - 1) as u32
+    }
+
+    fn vertex_node(&mut self, face_node: &mut [u32], cc: &[DVec2], f: u32) -> u32 {
+        if face_node[f as usize] == NONE {
+            face_node[f as usize] = self.add_node(cc[f as usize], false);
+        }
+        face_node[f as usize]
+    }
+
+    fn push_edge(&mut self, u: u32, v: u32, sites: [u32; 2]) {
+        self.edges.push((u, v));
+        self.edge_sites.push(sites);
+    }
+
+    /// Walks the faces of the arrangement and assembles the pattern.
+    fn finish(
+        mut self,
+        outline: Outline,
+        cell_size: f64,
+        seed: u64,
+        sites: Vec<DVec2>,
+        site_grid: SiteGrid,
+    ) -> Result<Pattern, Error> {
+        let node_count = self.points.len() as u32;
+        let corners = outline.points();
+        let nc = corners.len() as u32;
+        self.points.extend_from_slice(corners);
+        let ne = self.edges.len();
+
+        // Half-edges in twin pairs (2k, 2k+1): graph edges first, then outline pieces.
+        let mut origin: Vec<u32> = Vec::with_capacity(2 * ne + 2 * (nc as usize) + 16);
+        let mut left_site: Vec<u32> = Vec::with_capacity(origin.capacity());
+        for (&(u, v), &[a, b]) in self.edges.iter().zip(&self.edge_sites) {
+            origin.extend([u, v]);
+            left_site.extend([a, b]);
+        }
+        for (i, splits) in self.splits.iter_mut().enumerate() {
+            splits.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+            let mut prev = node_count + i as u32;
+            for &(_, n) in splits.iter() {
+                origin.extend([prev, n]);
+                left_site.extend([NONE, NONE]);
+                prev = n;
+            }
+            origin.extend([prev, node_count + (i as u32 + 1) % nc]);
+            left_site.extend([NONE, NONE]);
+        }
+        let nh = origin.len();
+        let np = self.points.len();
+        let pts = &self.points;
+
+        // Outgoing half-edges of each point, counter-clockwise.
+        let mut out_starts = vec![0u32; np + 1];
+        for &o in &origin {
+            out_starts[o as usize + 1] += 1;
+        }
+        for i in 0..np {
+            out_starts[i + 1] += out_starts[i];
+        }
+        let mut out = vec![0u32; nh];
+        let mut fill = out_starts.clone();
+        for (h, &o) in origin.iter().enumerate() {
+            out[fill[o as usize] as usize] = h as u32;
+            fill[o as usize] += 1;
+        }
+        let angle = |h: u32| {
+            let o = pts[origin[h as usize] as usize];
+            let t = pts[origin[h as usize ^ 1] as usize];
+            pseudo_angle(t - o)
+        };
+        let mut pos = vec![0u32; nh];
+        for p in 0..np {
+            let slice = &mut out[out_starts[p] as usize..out_starts[p + 1] as usize];
+            slice.sort_by(|&a, &b| angle(a).total_cmp(&angle(b)).then(a.cmp(&b)));
+            for (k, &h) in slice.iter().enumerate() {
+                pos[h as usize] = k as u32;
+            }
+        }
+        let next = |h: u32| -> u32 {
+            let twin = h ^ 1;
+            let v = origin[twin as usize] as usize;
+            let deg = out_starts[v + 1] - out_starts[v];
+            out[(out_starts[v] + (pos[twin as usize] + deg - 1) % deg) as usize]
+        };
+
+        // Faces: positive area ones are cells; the one outer face runs clockwise.
+        let mut face_of = vec![NONE; nh];
+        let mut faces: Vec<(u32, u32, f64, DVec2)> = Vec::new(); // (site, first he, area, centroid)
+        let mut walk: Vec<u32> = Vec::new();
+        let mut outer = 0;
+        let bad = |what: &str| Error::Pattern {
+            message: format!("{what}; another seed or cell size avoids it"),
+        };
+        for start in 0..nh as u32 {
+            if face_of[start as usize] != NONE {
+                continue;
+            }
+            walk.clear();
+            let mut h = start;
+            let mut site = NONE;
+            loop {
+                if walk.len() > nh || face_of[h as usize] != NONE {
+                    return Err(bad("the Voronoi arrangement is inconsistent"));
+                }
+                face_of[h as usize] = faces.len() as u32;
+                walk.push(origin[h as usize]);
+                if site == NONE {
+                    site = left_site[h as usize];
+                }
+                h = next(h);
+                if h == start {
+                    break;
+                }
+            }
+            let (area, centroid) = area_centroid(pts, &walk);
+            if area <= 0.0 {
+                outer += 1;
+            }
+            faces.push((if site == NONE { 0 } else { site }, start, area, centroid));
+        }
+        if outer != 1 {
+            return Err(bad("the Voronoi arrangement has more than one outer face"));
+        }
+
+        // Cells in site order; the outer face gets no cell.
+        let mut order: Vec<u32> = (0..faces.len() as u32)
+            .filter(|&f| faces[f as usize].2 > 0.0)
+            .collect();
+        order.sort_by_key(|&f| (faces[f as usize].0, f));
+        let mut cell_of_face = vec![NONE; faces.len()];
+        let mut cells = Vec::with_capacity(order.len());
+        let mut poly_starts = Vec::with_capacity(order.len() + 1);
+        let mut poly = Vec::with_capacity(nh / 2 + nc as usize);
+        poly_starts.push(0);
+        for (c, &f) in order.iter().enumerate() {
+            let (site, first, area, centroid) = faces[f as usize];
+            cell_of_face[f as usize] = c as u32;
+            let mut h = first;
+            loop {
+                poly.push(origin[h as usize]);
+                h = next(h);
+                if h == first {
+                    break;
+                }
+            }
+            poly_starts.push(poly.len() as u32);
+            cells.push(Cell {
+                site,
+                area,
+                centroid,
+            });
+        }
+        let mut edges = Vec::with_capacity(ne);
+        for (e, &(u, v)) in self.edges.iter().enumerate() {
+            let cl = cell_of_face[face_of[2 * e] as usize];
+            let cr = cell_of_face[face_of[2 * e + 1] as usize];
+            if cl == NONE || cr == NONE {
+                return Err(bad("a Voronoi edge lies on the outer face"));
+            }
+            edges.push(Edge {
+                nodes: [u, v],
+                cells: [cl, cr],
+                length: pts[u as usize].distance(pts[v as usize]),
+            });
+        }
+        let (node_edge_starts, node_edges) = csr(
+            node_count as usize,
+            edges
+                .iter()
+                .enumerate()
+                .flat_map(|(e, ed)| ed.nodes.map(|n| (n, e as u32))),
+        );
+        let (cell_edge_starts, cell_edges) = csr(
+            cells.len(),
+            edges
+                .iter()
+                .enumerate()
+                .flat_map(|(e, ed)| ed.cells.map(|c| (c, e as u32))),
+        );
+        let mut site_cell_starts = vec![0u32; sites.len() + 1];
+        for c in &cells {
+            site_cell_starts[c.site as usize + 1] += 1;
+        }
+        for i in 0..sites.len() {
+            site_cell_starts[i + 1] += site_cell_starts[i];
+        }
+        let (min, max) = outline.bounds();
+        let node_grid = NodeGrid::new(&self.points[..node_count as usize], min, max, cell_size);
+        let mut surface = self.surface;
+        surface.shrink_to_fit();
+        let mut points = self.points;
+        points.shrink_to_fit();
+        poly.shrink_to_fit();
+        Ok(Pattern {
+            outline,
+            cell_size,
+            seed,
+            sites,
+            site_grid,
+            site_cell_starts,
+            points,
+            node_count,
+            surface,
+            edges,
+            cells,
+            poly_starts,
+            poly,
+            node_edge_starts,
+            node_edges,
+            cell_edge_starts,
+            cell_edges,
+            node_grid,
+        })
+    }
+}
+
+/// Compressed rows from (row, value) pairs, values kept in input order within a row.
+fn csr(rows: usize, pairs: impl Iterator<Item = (u32, u32)> + Clone) -> (Vec<u32>, Vec<u32>) {
+    let mut starts = vec![0u32; rows + 1];
+    for (r, _) in pairs.clone() {
+        starts[r as usize + 1] += 1;
+    }
+    for i in 0..rows {
+        starts[i + 1] += starts[i];
+    }
+    let mut items = vec![0u32; starts[rows] as usize];
+    let mut fill = starts.clone();
+    for (r, v) in pairs {
+        items[fill[r as usize] as usize] = v;
+        fill[r as usize] += 1;
+    }
+    (starts, items)
+}

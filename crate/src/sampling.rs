@@ -1,0 +1,311 @@
+//! Bridson's Poisson-disk sampling inside an outline (SPEC §1).
+
+use glam::DVec2;
+
+use crate::outline::Outline;
+use crate::rng::Rng;
+
+/// Candidates tried around each active sample before it retires (Bridson's `k`).
+pub const CANDIDATES: u32 = 30;
+
+/// The background grid: cells of side `r/√2`, so each holds at most one sample.
+#[derive(Clone, Debug)]
+pub(crate) struct SiteGrid {
+    pub origin: DVec2,
+    pub cell: f64,
+    pub nx: usize,
+    pub ny: usize,
+    /// Sample index per cell, `u32::MAX` where empty.
+    pub slots: Vec<u32>,
+}
+
+const EMPTY: u32 = u32::MAX;
+
+impl SiteGrid {
+    pub fn new(min: DVec2, max: DVec2, r: f64) -> SiteGrid {
+        let cell = r / std::f64::consts::SQRT_2;
+        let nx = (((max.x - min.x) / cell).ceil() as usize).max(1);
+        let ny = (((max.y - min.y) / cell).ceil() as usize).max(1);
+        SiteGrid {
+            origin: min,
+            cell,
+            nx,
+            ny,
+            slots: vec![EMPTY; nx * ny],
+        }
+    }
+
+    pub fn cell_of(&self, p: DVec2) -> (usize, usize) {
+        let g = (p - self.origin) / self.cell;
+        let x = if g.x > 0.0 {
+            (g.x as usize).min(self.nx - 1)
+        } else {
+            0
+        };
+        let y = if g.y > 0.0 {
+            (g.y as usize).min(self.ny - 1)
+        } else {
+            0
+        };
+        (x, y)
+    }
+
+    /// Whether some sample lies closer than `r` to `p` (`r2 = r²`).
+    fn conflicts(&self, sites: &[DVec2], p: DVec2, r2: f64) -> bool {
+        let (cx, cy) = self.cell_of(p);
+        // Nearest cells first: a rejected candidate usually finds its conflict at once.
+        const ORDER: [(i32, i32); 21] = [
+            (0, 0),
+            (-1, 0),
+            (1, 0),
+            (0, -1),
+            (0, 1),
+            (-1, -1),
+            (1, -1),
+            (-1, 1),
+            (1, 1),
+            (-2, 0),
+            (2, 0),
+            (0, -2),
+            (0, 2),
+            (-2, -1),
+            (-2, 1),
+            (2, -1),
+            (2, 1),
+            (-1, -2),
+            (1, -2),
+            (-1, 2),
+            (1, 2),
+        ];
+        for (dx, dy) in ORDER {
+            let x = cx as i32 + dx;
+            let y = cy as i32 + dy;
+            if x < 0 || y < 0 || x >= self.nx as i32 || y >= self.ny as i32 {
+                continue;
+            }
+            let s = self.slots[y as usize * self.nx + x as usize];
+            if s != EMPTY && sites[s as usize].distance_squared(p) < r2 {
+                return true;
+            }
+        }
+        false
+    }
+
+    /// The sample nearest to `p`, if any.
+    pub fn nearest(&self, sites: &[DVec2], p: DVec2) -> Option<u32> {
+        let (cx, cy) = self.cell_of(p);
+        let mut best = None;
+        let mut best_d2 = f64::INFINITY;
+        let max_ring = self.nx.max(self.ny);
+        for ring in 0..=max_ring {
+            // Every cell in this ring is at least (ring - 1) cells away from p.
+            let reach = (ring as f64 - 1.0).max(0.0) * self.cell;
+            if best.is_some() && reach * reach > best_d2 {
+                break;
+            }
+            let (x0, x1) = (cx as i64 - ring as i64, cx as i64 + ring as i64);
+            let (y0, y1) = (cy as i64 - ring as i64, cy as i64 + ring as i64);
+            for y in y0..=y1 {
+                if y < 0 || y >= self.ny as i64 {
+                    continue;
+                }
+                let edge_row = y == y0 || y == y1;
+                let mut x = x0;
+                while x <= x1 {
+                    if x >= 0 && x < self.nx as i64 {
+                        let s = self.slots[y as usize * self.nx + x as usize];
+                        if s != EMPTY {
+                            let d2 = sites[s as usize].distance_squared(p);
+                            if d2 < best_d2 || (d2 == best_d2 && Some(s) < best) {
+                                best_d2 = d2;
+                                best = Some(s);
+                            }
+                        }
+                    }
+                    x += if edge_row || x == x1 { 1 } else { x1 - x0 };
+                }
+            }
+        }
+        best
+    }
+}
+
+/// Poisson-disk samples inside `outline` with minimum distance `r`, reproducible from
+/// `seed`. Returns the samples and the background grid that indexes them.
+///
+/// Bridson's algorithm: `k = 30` candidates uniform in the annulus `[r, 2r]` around each
+/// active sample. Parts of the outline the growth cannot reach (behind a neck narrower
+/// than `r`) are seeded again from the grid, so every part of the object gets sites.
+pub(crate) fn poisson_disk(outline: &Outline, r: f64, seed: u64) -> (Vec<DVec2>, SiteGrid) {
+    let (min, max) = outline.bounds();
+    let mut grid = SiteGrid::new(min, max, r);
+    let mut rng = Rng::new(seed);
+    let mut sites: Vec<DVec2> = Vec::new();
+    let mut active: Vec<u32> = Vec::new();
+    let r2 = r * r;
+    let size = max - min;
+
+    let add = |p: DVec2, sites: &mut Vec<DVec2>, grid: &mut SiteGrid, active: &mut Vec<u32>| {
+        let (x, y) = grid.cell_of(p);
+        let id = sites.len() as u32;
+        sites.push(p);
+        grid.slots[y * grid.nx + x] = id;
+        active.push(id);
+    };
+
+    // First sample: uniform in the bounding box until inside.
+    for _ in 0..64 {
+        let p = min + DVec2::new(rng.next_f64() * size.x, rng.next_f64() * size.y);
+        if outline.contains(p) {
+            add(p, &mut sites, &mut grid, &mut active);
+            break;
+        }
+    }
+
+    let mut scan = 0usize; // next grid cell to try as a seed for an unreached region
+    loop {
+        while let Some(&last) = active.last() {
+            // Bridson picks a random active sample; taking it from a random slot and
+            // swapping keeps the choice uniform and the removal O(1).
+            let slot = (rng.next_u64() % active.len() as u64) as usize;
+            let n = active.len();
+            active.swap(slot, n - 1);
+            let _ = last;
+            let centre = sites[active[n - 1] as usize];
+            let mut placed = false;
+            for _ in 0..CANDIDATES {
+                // Uniform in the annulus by rejection from its bounding square.
+                let c = loop {
+                    let d = DVec2::new(rng.next_f64() * 4.0 - 2.0, rng.next_f64() * 4.0 - 2.0);
+                    let l2 = d.length_squared();
+                    if (1.0..=4.0).contains(&l2) {
+                        break centre + d * r;
+                    }
+                };
+                if c.x < min.x || c.y < min.y || c.x > max.x || c.y > max.y {
+                    continue;
+                }
+                if grid.conflicts(&sites, c, r2) || !outline.contains(c) {
+                    continue;
+                }
+                add(c, &mut sites, &mut grid, &mut active);
+                placed = true;
+                break;
+            }
+            if !placed {
+                active.pop();
+            }
+        }
+        // Seed the next empty, uncovered grid cell inside the outline, if any.
+        let mut seeded = false;
+        while scan < grid.slots.len() {
+            let i = scan;
+            scan += 1;
+            if grid.slots[i] != EMPTY {
+                continue;
+            }
+            let (x, y) = (i % grid.nx, i / grid.nx);
+            let p = min + DVec2::new((x as f64 + 0.5) * grid.cell, (y as f64 + 0.5) * grid.cell);
+            if p.x > max.x || p.y > max.y || grid.conflicts(&sites, p, r2) || !outline.contains(p) {
+                continue;
+            }
+            add(p, &mut sites, &mut grid, &mut active);
+            seeded = true;
+            break;
+        }
+        if !seeded {
+            break;
+        }
+    }
+    if sites.is_empty() {
+        // An outline thinner than any grid cell: one site at an interior point.
+        if let Some(p) = interior_point(outline) {
+            add(p, &mut sites, &mut grid, &mut active);
+        }
+    }
+    (sites, grid)
+}
+
+/// Some point strictly inside the outline: near the midpoint of an edge, stepped inward.
+fn interior_point(outline: &Outline) -> Option<DVec2> {
+    let pts = outline.points();
+    let n = pts.len();
+    for i in 0..n {
+        let (a, b) = (pts[i], pts[(i + 1) % n]);
+        let m = (a + b) * 0.5;
+        let inward = DVec2::new(-(b - a).y, (b - a).x); // left of a→b is inside (CCW)
+        let mut step = 0.25;
+        for _ in 0..60 {
+            let p = m + inward * step;
+            if outline.contains(p) {
+                return Some(p);
+            }
+            step *= 0.5;
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn samples_keep_their_distance_and_stay_inside() {
+        let o = Outline::new(&[[0.0, 0.0], [100.0, 0.0], [100.0, 60.0], [0.0, 60.0]]).unwrap();
+        let (s, _) = poisson_disk(&o, 5.0, 3);
+        assert!(s.len() > 100);
+        for (i, a) in s.iter().enumerate() {
+            assert!(o.contains(*a));
+            for b in &s[i + 1..] {
+                assert!(a.distance(*b) >= 5.0);
+            }
+        }
+        let (again, _) = poisson_disk(&o, 5.0, 3);
+        assert_eq!(s, again);
+        let (other, _) = poisson_disk(&o, 5.0, 4);
+        assert_ne!(s, other);
+    }
+
+    #[test]
+    fn reaches_behind_a_narrow_neck() {
+        // Two 40×40 rooms joined by a corridor 1 unit wide, much narrower than r = 4.
+        let o = Outline::new(&[
+            [0.0, 0.0],
+            [40.0, 0.0],
+            [40.0, 20.0],
+            [60.0, 20.0],
+            [60.0, 0.0],
+            [100.0, 0.0],
+            [100.0, 40.0],
+            [60.0, 40.0],
+            [60.0, 21.0],
+            [40.0, 21.0],
+            [40.0, 40.0],
+            [0.0, 40.0],
+        ])
+        .unwrap();
+        let (s, _) = poisson_disk(&o, 4.0, 1);
+        assert!(s.iter().filter(|p| p.x < 40.0).count() > 30);
+        assert!(s.iter().filter(|p| p.x > 60.0).count() > 30);
+    }
+
+    #[test]
+    fn nearest_matches_brute_force() {
+        let o = Outline::new(&[[0.0, 0.0], [50.0, 0.0], [50.0, 50.0], [0.0, 50.0]]).unwrap();
+        let (s, g) = poisson_disk(&o, 3.0, 9);
+        let mut rng = Rng::new(5);
+        for _ in 0..500 {
+            let p = DVec2::new(rng.next_f64() * 70.0 - 10.0, rng.next_f64() * 70.0 - 10.0);
+            let brute = (0..s.len() as u32)
+                .min_by(|&a, &b| {
+                    s[a as usize]
+                        .distance_squared(p)
+                        .total_cmp(&s[b as usize].distance_squared(p))
+                        .then(a.cmp(&b))
+                })
+                .unwrap();
+            assert_eq!(g.nearest(&s, p), Some(brute));
+        }
+    }
+}
