@@ -4,6 +4,8 @@
 //! `cargo bench -p kiretsu --bench core` (criterion prints the times; the memory figures
 //! are printed first).
 
+#![allow(missing_docs)] // criterion's macros generate undocumented items
+
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use kiretsu::{Fracture, Model, Options, Outline, Pattern};
 

@@ -174,9 +174,14 @@ impl LazyDist {
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, PartialOrd)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 struct Key(f64);
 impl Eq for Key {}
+impl PartialOrd for Key {
+    fn partial_cmp(&self, other: &Key) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
 impl Ord for Key {
     fn cmp(&self, other: &Key) -> std::cmp::Ordering {
         self.0.total_cmp(&other.0)
@@ -187,6 +192,8 @@ impl Ord for Key {
 #[derive(Clone, Debug)]
 struct Strike {
     info: StrikeInfo,
+    /// The direction as given, so a replay normalises exactly the same numbers.
+    given_direction: DVec2,
     material: Material,
     reach: f64,
     dist: LazyDist,
@@ -227,6 +234,10 @@ struct World {
     hit_head: Vec<u32>,
     hits: Vec<Hit>,
     node_reached: Vec<f64>,
+    /// The strike that reached each node first.
+    node_strike: Vec<u32>,
+    /// Nodes first reached during the current advance.
+    fresh: Vec<u32>,
     /// Best known crack time per edge (final once below the horizon).
     edge_crack: Vec<f64>,
     /// Cracked fraction from `nodes[0]` at the moment of cracking.
@@ -263,6 +274,8 @@ impl World {
             hit_head: vec![NONE; nn],
             hits: Vec::new(),
             node_reached: vec![f64::INFINITY; nn],
+            node_strike: vec![NONE; nn],
+            fresh: Vec::new(),
             edge_crack: vec![f64::INFINITY; ne],
             crack_front: vec![0.0; ne],
             cracked: vec![0; ne.div_ceil(64)],
@@ -517,6 +530,7 @@ impl Fracture {
         };
         let id = self.strikes.len() as u32;
         let mut strike = Strike {
+            given_direction: d,
             material: self.material,
             reach: info.reach.unwrap_or(f64::INFINITY),
             info,
@@ -546,22 +560,21 @@ impl Fracture {
     /// Resets the derived world and replays the strikes made at or before `t` up to `t`,
     /// discarding later ones (a new branch of history).
     fn replay_until(&mut self, t: f64) {
-        let kept: Vec<(StrikeInfo, Material)> = self
+        let kept: Vec<(StrikeInfo, DVec2, Material)> = self
             .strikes
             .drain(..)
             .filter(|s| s.info.time <= t)
-            .map(|s| (s.info, s.material))
+            .map(|s| (s.info, s.given_direction, s.material))
             .collect();
         self.world = World::new(&self.pattern, self.anchored_cells);
         self.horizon = 0.0;
         self.drained = 0;
         let (base, steps, step, material) = (self.base, self.steps, self.step, self.material);
-        for (info, m) in kept {
+        for (info, dir, m) in kept {
             self.advance_to(info.time);
             self.base = info.time;
             self.steps = 0;
             self.material = m;
-            let dir = info.direction;
             self.strike(info.point.into(), dir.into(), info.reach)
                 .expect("a recorded strike replays");
         }
@@ -596,6 +609,18 @@ impl Fracture {
         for k in 0..self.strikes.len() {
             self.settle_strike(k, t);
         }
+        let w = &mut self.world;
+        for &n in &w.fresh {
+            w.events.push(Event {
+                time: w.node_reached[n as usize],
+                kind: EventKind::NodeReached {
+                    node: n,
+                    strike: w.node_strike[n as usize],
+                    pos: self.pattern.node(n),
+                },
+            });
+        }
+        w.fresh.clear();
         while let Some(&Reverse((Key(tau), e))) = self.world.queue.peek() {
             if tau >= t {
                 break;
@@ -663,16 +688,12 @@ impl Fracture {
         w.hit_head[n as usize] = (w.hits.len() - 1) as u32;
         if at < w.node_reached[n as usize] {
             if w.node_reached[n as usize] == f64::INFINITY {
-                w.events.push(Event {
-                    time: at,
-                    kind: EventKind::NodeReached {
-                        node: n,
-                        strike: k as u32,
-                        pos: self.pattern.node(n),
-                    },
-                });
+                // Its event is written once every strike has settled this advance, so it
+                // names the earliest strike whatever order the strikes settle in.
+                w.fresh.push(n);
             }
             w.node_reached[n as usize] = at;
+            w.node_strike[n as usize] = k as u32;
         }
     }
 
@@ -709,15 +730,21 @@ impl Fracture {
                     None => continue,
                 },
             };
-            if tau < self.world.edge_crack[e as usize] {
-                let nodes = self.pattern.edges()[e as usize].nodes;
+            let nodes = self.pattern.edges()[e as usize].nodes;
+            let front = if nodes[0] == u {
+                front_u
+            } else {
+                1.0 - front_u
+            };
+            let best = self.world.edge_crack[e as usize];
+            // Equal times: the smaller front wins, so the order candidates arrive in (which
+            // depends on how time was stepped) never matters.
+            if tau < best || (tau == best && front < self.world.crack_front[e as usize]) {
                 self.world.edge_crack[e as usize] = tau;
-                self.world.crack_front[e as usize] = if nodes[0] == u {
-                    front_u
-                } else {
-                    1.0 - front_u
-                };
-                self.world.queue.push(Reverse((Key(tau), e)));
+                self.world.crack_front[e as usize] = front;
+                if tau < best {
+                    self.world.queue.push(Reverse((Key(tau), e)));
+                }
             }
         }
     }
@@ -1110,6 +1137,7 @@ impl Fracture {
             + w.hit_head.capacity() * 4
             + w.hits.capacity() * std::mem::size_of::<Hit>()
             + w.node_reached.capacity() * 8
+            + w.node_strike.capacity() * 4
             + w.edge_crack.capacity() * 8
             + w.crack_front.capacity() * 8
             + (w.cracked.capacity() + w.touched_flag.capacity()) * 8

@@ -77,10 +77,14 @@ impl Outline {
         let (min, max) = bounds(&pts);
         let area = signed_area(&pts);
         let scale = (max - min).length_squared();
-        if area.abs() <= 1e-12 * scale || area.abs() < f64::MIN_POSITIVE {
+        let flat = area.abs() <= 1e-12 * scale || area.abs() < f64::MIN_POSITIVE;
+        if flat && collinear(&pts) {
             return Err(Error::ZeroArea);
         }
         check_simple(&pts)?;
+        if flat {
+            return Err(Error::ZeroArea);
+        }
         if area < 0.0 {
             pts.reverse();
         }
@@ -234,6 +238,19 @@ fn check_repeated(pts: &[DVec2]) -> Result<(), Error> {
     Ok(())
 }
 
+/// Whether all points lie on one line (through the first point and the one farthest from it).
+fn collinear(pts: &[DVec2]) -> bool {
+    let o = pts[0];
+    let far = pts
+        .iter()
+        .copied()
+        .max_by(|a, b| a.distance_squared(o).total_cmp(&b.distance_squared(o)))
+        .unwrap_or(o);
+    let d = far - o;
+    let tol = 1e-12 * d.length_squared();
+    pts.iter().all(|&p| cross(d, p - o).abs() <= tol)
+}
+
 fn orient(a: DVec2, b: DVec2, c: DVec2) -> f64 {
     cross(b - a, c - a)
 }
@@ -358,6 +375,7 @@ impl EdgeGrid {
         let mut fill = grid.starts.clone();
         let mut row_fill = grid.row_starts.clone();
         for (e, &(x0, y0, x1, y1)) in boxes.iter().enumerate() {
+            #[allow(clippy::needless_range_loop)]
             for y in y0..=y1 {
                 grid.row_items[row_fill[y] as usize] = e as u32;
                 row_fill[y] += 1;
@@ -467,7 +485,7 @@ mod tests {
             Outline::new(&[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]]).unwrap_err(),
             Error::ZeroArea
         );
-        let bow = [[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]];
+        let bow = [[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]]; // zero net area too
         assert!(matches!(
             Outline::new(&bow).unwrap_err(),
             Error::SelfIntersecting { .. }

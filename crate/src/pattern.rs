@@ -219,7 +219,8 @@ impl Pattern {
         let (min, max) = outline.bounds();
         let grid_cells = ((max.x - min.x) / r * std::f64::consts::SQRT_2 + 1.0)
             * ((max.y - min.y) / r * std::f64::consts::SQRT_2 + 1.0);
-        if !(estimated <= MAX_CELLS as f64) || !(grid_cells <= 16.0 * MAX_CELLS as f64) {
+        let fits = estimated <= MAX_CELLS as f64 && grid_cells <= 16.0 * MAX_CELLS as f64;
+        if !fits {
             return Err(Error::TooManyCells {
                 estimated: estimated.max(grid_cells / 3.0).min(u64::MAX as f64) as u64,
                 limit: MAX_CELLS,
@@ -334,7 +335,7 @@ impl Pattern {
             + (self.node_edge_starts.capacity() + self.node_edges.capacity()) * 4
             + (self.cell_edge_starts.capacity() + self.cell_edges.capacity()) * 4
             + (self.node_grid.starts.capacity() + self.node_grid.items.capacity()) * 4
-            + self.outline.points().len() * size_of::<DVec2>()
+            + std::mem::size_of_val(self.outline.points())
     }
 
     /// Checks the pattern's invariants; returns what is wrong. For tests and fuzzing.
