@@ -192,6 +192,8 @@ impl Ord for Key {
 #[derive(Clone, Debug)]
 struct Strike {
     info: StrikeInfo,
+    /// How many bodies existed when it landed.
+    bodies_then: u32,
     /// The direction as given, so a replay normalises exactly the same numbers.
     given_direction: DVec2,
     material: Material,
@@ -253,6 +255,8 @@ struct World {
     events: Vec<Event>,
     stamp: Vec<u32>,
     stamp_gen: u32,
+    /// Scratch queues of the split search, kept to avoid allocating per split.
+    queues: [Vec<u32>; 2],
 }
 
 fn bit(v: &[u64], i: u32) -> bool {
@@ -294,6 +298,7 @@ impl World {
             events: Vec::new(),
             stamp: vec![0; p.cells().len()],
             stamp_gen: 0,
+            queues: [Vec::new(), Vec::new()],
         }
     }
 
@@ -530,6 +535,7 @@ impl Fracture {
         };
         let id = self.strikes.len() as u32;
         let mut strike = Strike {
+            bodies_then: self.world.bodies.len() as u32,
             given_direction: d,
             material: self.material,
             reach: info.reach.unwrap_or(f64::INFINITY),
@@ -585,9 +591,21 @@ impl Fracture {
 
     /// Whether edge `e` lies inside the body strike `k` struck (its cracks stay there).
     fn traversable(&self, k: usize, e: u32) -> bool {
-        let s = &self.strikes[k].info;
+        let s = &self.strikes[k];
+        if s.bodies_then == 1 {
+            return true; // struck while the object was whole
+        }
         let [a, b] = self.pattern.edges()[e as usize].cells;
-        self.world.body_at(a, s.time) == s.body && self.world.body_at(b, s.time) == s.body
+        let at = |c: u32| {
+            // Bodies are numbered in creation order: those from `bodies_then` on were
+            // born after the strike, so climb to the one that held the cell then.
+            let mut x = self.world.cell_body[c as usize];
+            while x >= s.bodies_then {
+                x = self.world.bodies[x as usize].parent;
+            }
+            x
+        };
+        at(a) == s.info.body && at(b) == s.info.body
     }
 
     /// The directed weight `W_new(u→v)` for strike `k` (paper eq. 1–2).
@@ -720,21 +738,24 @@ impl Fracture {
             if j != k && !self.traversable(j, e) {
                 continue;
             }
-            let (tau, front_u) = match self.model {
+            let nodes = self.pattern.edges()[e as usize].nodes;
+            // Always measured from nodes[0], so the result does not depend on which end
+            // happened to settle last.
+            let (a, b) = if nodes[0] == u {
+                ((k, u, d), (j, v, dist))
+            } else {
+                ((j, v, dist), (k, u, d))
+            };
+            let (tau, front) = match self.model {
                 Model::Nodes => {
-                    let tau = (self.strikes[k].info.time + d).max(self.strikes[j].info.time + dist);
+                    let tau =
+                        (self.strikes[a.0].info.time + a.2).max(self.strikes[b.0].info.time + b.2);
                     (tau, 1.0)
                 }
-                Model::BreakPoints => match self.meet(k, u, d, j, v, dist, e) {
+                Model::BreakPoints => match self.meet(a.0, a.1, a.2, b.0, b.1, b.2, e) {
                     Some(m) => m,
                     None => continue,
                 },
-            };
-            let nodes = self.pattern.edges()[e as usize].nodes;
-            let front = if nodes[0] == u {
-                front_u
-            } else {
-                1.0 - front_u
             };
             let best = self.world.edge_crack[e as usize];
             // Equal times: the smaller front wins, so the order candidates arrive in (which
@@ -821,7 +842,12 @@ impl Fracture {
             w.stamp_gen = 2;
         }
         let g = w.stamp_gen;
-        let mut queues = [vec![c0], vec![c1]];
+        let mut queues = std::mem::take(&mut w.queues);
+        for q in &mut queues {
+            q.clear();
+        }
+        queues[0].push(c0);
+        queues[1].push(c1);
         let mut heads = [0usize, 0usize];
         w.stamp[c0 as usize] = g;
         w.stamp[c1 as usize] = g + 1;
@@ -845,6 +871,7 @@ impl Fracture {
                         continue;
                     }
                     if st == g + 1 - s as u32 {
+                        w.queues = queues;
                         return; // still connected: nothing split
                     }
                     w.stamp[n as usize] = g + s as u32;
@@ -855,7 +882,8 @@ impl Fracture {
                 break s;
             }
         };
-        let cells = std::mem::take(&mut queues[side]);
+        let cells = queues[side].clone();
+        w.queues = queues;
         let parent = w.cell_body[c0 as usize];
         let new = w.bodies.len() as u32;
         let area: f64 = cells

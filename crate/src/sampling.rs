@@ -50,47 +50,6 @@ impl SiteGrid {
         (x, y)
     }
 
-    /// Whether some sample lies closer than `r` to `p` (`r2 = r²`).
-    fn conflicts(&self, sites: &[DVec2], p: DVec2, r2: f64) -> bool {
-        let (cx, cy) = self.cell_of(p);
-        // Nearest cells first: a rejected candidate usually finds its conflict at once.
-        const ORDER: [(i32, i32); 21] = [
-            (0, 0),
-            (-1, 0),
-            (1, 0),
-            (0, -1),
-            (0, 1),
-            (-1, -1),
-            (1, -1),
-            (-1, 1),
-            (1, 1),
-            (-2, 0),
-            (2, 0),
-            (0, -2),
-            (0, 2),
-            (-2, -1),
-            (-2, 1),
-            (2, -1),
-            (2, 1),
-            (-1, -2),
-            (1, -2),
-            (-1, 2),
-            (1, 2),
-        ];
-        for (dx, dy) in ORDER {
-            let x = cx as i32 + dx;
-            let y = cy as i32 + dy;
-            if x < 0 || y < 0 || x >= self.nx as i32 || y >= self.ny as i32 {
-                continue;
-            }
-            let s = self.slots[y as usize * self.nx + x as usize];
-            if s != EMPTY && sites[s as usize].distance_squared(p) < r2 {
-                return true;
-            }
-        }
-        false
-    }
-
     /// The sample nearest to `p`, if any.
     pub fn nearest(&self, sites: &[DVec2], p: DVec2) -> Option<u32> {
         let (cx, cy) = self.cell_of(p);
@@ -130,65 +89,146 @@ impl SiteGrid {
     }
 }
 
+/// The sampler's working grid: positions stored in place (NaN where empty), with a
+/// border of two empty cells so neighbour scans need no bounds tests.
+struct Dense {
+    origin: DVec2,
+    inv_cell: f64,
+    nx: usize,
+    ny: usize,
+    stride: usize,
+    pos: Vec<DVec2>,
+    offsets: [isize; 21],
+}
+
+const PAD: usize = 2;
+
+impl Dense {
+    fn new(grid: &SiteGrid) -> Dense {
+        let stride = grid.nx + 2 * PAD;
+        let rows = grid.ny + 2 * PAD;
+        // The 5×5 block minus its corners, nearest cells first: a rejected candidate
+        // usually meets its conflict at once.
+        const ORDER: [(isize, isize); 21] = [
+            (0, 0),
+            (-1, 0),
+            (1, 0),
+            (0, -1),
+            (0, 1),
+            (-1, -1),
+            (1, -1),
+            (-1, 1),
+            (1, 1),
+            (-2, 0),
+            (2, 0),
+            (0, -2),
+            (0, 2),
+            (-2, -1),
+            (-2, 1),
+            (2, -1),
+            (2, 1),
+            (-1, -2),
+            (1, -2),
+            (-1, 2),
+            (1, 2),
+        ];
+        let offsets = ORDER.map(|(dx, dy)| dy * stride as isize + dx);
+        Dense {
+            origin: grid.origin,
+            inv_cell: 1.0 / grid.cell,
+            nx: grid.nx,
+            ny: grid.ny,
+            stride,
+            pos: vec![DVec2::NAN; stride * rows],
+            offsets,
+        }
+    }
+
+    /// The padded index of the cell holding `p` (which must be inside the bounds).
+    fn index(&self, p: DVec2) -> usize {
+        let g = (p - self.origin) * self.inv_cell;
+        // Signed casts are one instruction; they saturate, and NaN gives 0.
+        let x = (g.x as i64).clamp(0, self.nx as i64 - 1) as usize;
+        let y = (g.y as i64).clamp(0, self.ny as i64 - 1) as usize;
+        (y + PAD) * self.stride + x + PAD
+    }
+
+    /// Whether some sample lies closer than `√r2` to `p`, whose cell is `i`.
+    fn conflicts(&self, i: usize, p: DVec2, r2: f64) -> bool {
+        // Empty cells hold NaN, whose distance compares false.
+        self.offsets
+            .iter()
+            .any(|&o| self.pos[(i as isize + o) as usize].distance_squared(p) < r2)
+    }
+}
+
 /// Poisson-disk samples inside `outline` with minimum distance `r`, reproducible from
-/// `seed`. Returns the samples and the background grid that indexes them.
+/// `seed`. Returns the samples, numbered in row-major order of the background grid (so
+/// neighbouring sites have nearby numbers), and the grid that indexes them.
 ///
-/// Bridson's algorithm: `k = 30` candidates uniform in the annulus `[r, 2r]` around each
-/// active sample. Parts of the outline the growth cannot reach (behind a neck narrower
-/// than `r`) are seeded again from the grid, so every part of the object gets sites.
+/// Bridson's algorithm: `k = 30` candidates uniform in the annulus `[r, 2r]` around a
+/// random active sample. Parts of the outline the growth cannot reach (behind a neck
+/// narrower than `r`) are seeded again from the grid, so every part of the object gets
+/// sites.
 pub(crate) fn poisson_disk(outline: &Outline, r: f64, seed: u64) -> (Vec<DVec2>, SiteGrid) {
     let (min, max) = outline.bounds();
     let mut grid = SiteGrid::new(min, max, r);
+    let mut dense = Dense::new(&grid);
     let mut rng = Rng::new(seed);
-    let mut sites: Vec<DVec2> = Vec::new();
-    let mut active: Vec<u32> = Vec::new();
+    let mut active: Vec<DVec2> = Vec::new();
+    let mut count = 0usize;
     let r2 = r * r;
     let size = max - min;
+    let inside = |c: DVec2| c.x >= min.x && c.y >= min.y && c.x <= max.x && c.y <= max.y;
 
-    let add = |p: DVec2, sites: &mut Vec<DVec2>, grid: &mut SiteGrid, active: &mut Vec<u32>| {
-        let (x, y) = grid.cell_of(p);
-        let id = sites.len() as u32;
-        sites.push(p);
-        grid.slots[y * grid.nx + x] = id;
-        active.push(id);
-    };
+    let add =
+        |p: DVec2, i: usize, dense: &mut Dense, active: &mut Vec<DVec2>, count: &mut usize| {
+            dense.pos[i] = p;
+            active.push(p);
+            *count += 1;
+        };
 
     // First sample: uniform in the bounding box until inside.
     for _ in 0..64 {
         let p = min + DVec2::new(rng.next_f64() * size.x, rng.next_f64() * size.y);
         if outline.contains(p) {
-            add(p, &mut sites, &mut grid, &mut active);
+            let i = dense.index(p);
+            add(p, i, &mut dense, &mut active, &mut count);
             break;
         }
     }
 
     let mut scan = 0usize; // next grid cell to try as a seed for an unreached region
     loop {
-        while let Some(&last) = active.last() {
-            // Bridson picks a random active sample; taking it from a random slot and
-            // swapping keeps the choice uniform and the removal O(1).
-            let slot = (rng.next_u64() % active.len() as u64) as usize;
+        while !active.is_empty() {
+            // Bridson picks a random active sample; swapping it to the end makes its
+            // removal O(1).
             let n = active.len();
+            let slot = (((rng.next_u64() >> 32) * n as u64) >> 32) as usize;
             active.swap(slot, n - 1);
-            let _ = last;
-            let centre = sites[active[n - 1] as usize];
+            let centre = active[n - 1];
             let mut placed = false;
             for _ in 0..CANDIDATES {
-                // Uniform in the annulus by rejection from its bounding square.
+                // Uniform in the annulus by rejection from its bounding square; one
+                // 64-bit draw gives both coordinates.
                 let c = loop {
-                    let d = DVec2::new(rng.next_f64() * 4.0 - 2.0, rng.next_f64() * 4.0 - 2.0);
-                    let l2 = d.length_squared();
+                    let bits = rng.next_u64();
+                    // (Through i64: exact for 32-bit values, and a single instruction.)
+                    let u = (bits >> 32) as i64 as f64 * (4.0 / 4_294_967_296.0) - 2.0;
+                    let v = (bits & 0xFFFF_FFFF) as i64 as f64 * (4.0 / 4_294_967_296.0) - 2.0;
+                    let l2 = u * u + v * v;
                     if (1.0..=4.0).contains(&l2) {
-                        break centre + d * r;
+                        break centre + DVec2::new(u, v) * r;
                     }
                 };
-                if c.x < min.x || c.y < min.y || c.x > max.x || c.y > max.y {
+                if !inside(c) {
                     continue;
                 }
-                if grid.conflicts(&sites, c, r2) || !outline.contains(c) {
+                let i = dense.index(c);
+                if dense.conflicts(i, c, r2) || !outline.contains(c) {
                     continue;
                 }
-                add(c, &mut sites, &mut grid, &mut active);
+                add(c, i, &mut dense, &mut active, &mut count);
                 placed = true;
                 break;
             }
@@ -198,18 +238,18 @@ pub(crate) fn poisson_disk(outline: &Outline, r: f64, seed: u64) -> (Vec<DVec2>,
         }
         // Seed the next empty, uncovered grid cell inside the outline, if any.
         let mut seeded = false;
-        while scan < grid.slots.len() {
-            let i = scan;
+        while scan < grid.nx * grid.ny {
+            let (x, y) = (scan % grid.nx, scan / grid.nx);
             scan += 1;
-            if grid.slots[i] != EMPTY {
+            let i = (y + PAD) * dense.stride + x + PAD;
+            if !dense.pos[i].x.is_nan() {
                 continue;
             }
-            let (x, y) = (i % grid.nx, i / grid.nx);
             let p = min + DVec2::new((x as f64 + 0.5) * grid.cell, (y as f64 + 0.5) * grid.cell);
-            if p.x > max.x || p.y > max.y || grid.conflicts(&sites, p, r2) || !outline.contains(p) {
+            if !inside(p) || dense.conflicts(i, p, r2) || !outline.contains(p) {
                 continue;
             }
-            add(p, &mut sites, &mut grid, &mut active);
+            add(p, i, &mut dense, &mut active, &mut count);
             seeded = true;
             break;
         }
@@ -217,10 +257,22 @@ pub(crate) fn poisson_disk(outline: &Outline, r: f64, seed: u64) -> (Vec<DVec2>,
             break;
         }
     }
-    if sites.is_empty() {
+    if count == 0 {
         // An outline thinner than any grid cell: one site at an interior point.
         if let Some(p) = interior_point(outline) {
-            add(p, &mut sites, &mut grid, &mut active);
+            let i = dense.index(p);
+            add(p, i, &mut dense, &mut active, &mut count);
+        }
+    }
+    // Number the sites in grid order.
+    let mut sites = Vec::with_capacity(count);
+    for y in 0..grid.ny {
+        for x in 0..grid.nx {
+            let p = dense.pos[(y + PAD) * dense.stride + x + PAD];
+            if !p.x.is_nan() {
+                grid.slots[y * grid.nx + x] = sites.len() as u32;
+                sites.push(p);
+            }
         }
     }
     (sites, grid)
