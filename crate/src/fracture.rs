@@ -188,6 +188,13 @@ impl Ord for Key {
     }
 }
 
+/// The front of strike `s` from a node it reached at distance `d`, along an edge of
+/// weight `w`, at world time `t`, as a fraction of the edge.
+fn ramp(s: &Strike, d: f64, w: f64, t: f64) -> f64 {
+    let x = (t - s.info.time).min(s.reach) - d;
+    (x / w).clamp(0.0, 1.0)
+}
+
 /// One strike with its lazy Dijkstra.
 #[derive(Clone, Debug)]
 struct Strike {
@@ -649,6 +656,8 @@ impl Fracture {
             }
             self.crack(e, tau);
         }
+        // Nearly sorted already (Dijkstra and the crack queue emit in time order), which
+        // the stable sort's run detection makes cheap.
         self.world.events[first_new..].sort_by(|a, b| {
             a.time
                 .total_cmp(&b.time)
@@ -718,9 +727,7 @@ impl Fracture {
     /// The front of strike `k` from node `u` (reached at distance `d`) along edge `e`
     /// at world time `t`, as a fraction of the edge.
     fn ramp(&self, k: usize, e: u32, u: u32, d: f64, t: f64) -> f64 {
-        let s = &self.strikes[k];
-        let x = (t - s.info.time).min(s.reach) - d;
-        (x / self.weight(k, e, u)).clamp(0.0, 1.0)
+        ramp(&self.strikes[k], d, self.weight(k, e, u), t)
     }
 
     /// New crack-time candidates for edge `e` now that strike `k` settled its end `u` at
@@ -791,18 +798,18 @@ impl Fracture {
         let end_v = sj.info.time + (dv + wv).min(sj.reach);
         let mut marks = [start_u, start_v, end_u, end_v];
         marks.sort_by(f64::total_cmp);
-        let f = |t: f64| self.ramp(k, e, u, du, t) + self.ramp(j, e, v, dv, t);
+        let f = |t: f64| ramp(sk, du, wu, t) + ramp(sj, dv, wv, t);
         let lo = start_u.max(start_v);
         let mut prev = (lo, f(lo));
         if prev.1 >= 1.0 {
-            return Some((lo, self.ramp(k, e, u, du, lo)));
+            return Some((lo, ramp(sk, du, wu, lo)));
         }
         for &m in marks.iter().filter(|&&m| m > lo) {
             let fm = f(m);
             if fm >= 1.0 {
                 let tau = prev.0 + (1.0 - prev.1) * (m - prev.0) / (fm - prev.1);
                 let tau = tau.clamp(prev.0, m);
-                let a = self.ramp(k, e, u, du, tau);
+                let a = ramp(sk, du, wu, tau);
                 return Some((tau, a.min(1.0)));
             }
             prev = (m, fm);

@@ -109,9 +109,13 @@ proptest! {
                 landed.retain(|x: &Landed| x.0 <= s.0);
                 landed.push(s);
             }
-            // Both models reach the same nodes at the same times.
-            for n in 0..a.pattern().node_count() as u32 {
-                prop_assert_eq!(a.node_reached_at(n), b.node_reached_at(n));
+            // Both models reach the same nodes at the same times under one strike. (A
+            // later strike cracks only the body it hits, and the two models crack edges
+            // at different times, so their bodies — and later strikes' reach — differ.)
+            if b.strikes().len() <= 1 {
+                for n in 0..a.pattern().node_count() as u32 {
+                    prop_assert_eq!(a.node_reached_at(n), b.node_reached_at(n));
+                }
             }
             // Moving forward, cracks never heal and keep their times.
             if b.time() >= t_before {
