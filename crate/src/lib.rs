@@ -37,3 +37,8 @@ pub use fracture::{BodyInfo, Fracture, Material, Model, Options, StrikeInfo, Tip
 pub use outline::Outline;
 pub use pattern::{Cell, Edge, Pattern, MAX_CELLS};
 pub use rng::Rng;
+
+/// The README's Rust example is compiled and run as a doctest, so it stays true.
+#[cfg(doctest)]
+#[doc = include_str!("../../README.md")]
+struct ReadmeDoctests;
