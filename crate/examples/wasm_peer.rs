@@ -1,0 +1,116 @@
+//! The native side of `npm run bench:wasm` (tests/wasm/bench-run.mjs): the same
+//! measurements as the wasm benchmark, made with the core directly, printed as one JSON
+//! line, so one run shows wasm beside native. `cargo run --release --example wasm_peer`.
+//!
+//! The per-frame queries do what `src/wasm.rs` does for JS: fill reused buffers with the
+//! body of each cell, the main flags, the crack segments and the tips, and drain the events.
+
+use std::time::Instant;
+
+use kiretsu::{Fracture, Model, Options};
+
+const CELL: f64 = 10.0;
+
+fn side(cells: f64) -> f64 {
+    (cells / 0.6495).sqrt() * CELL
+}
+
+fn square(cells: f64) -> Vec<[f64; 2]> {
+    let s = side(cells);
+    vec![[0.0, 0.0], [s, 0.0], [s, s], [0.0, s]]
+}
+
+fn options() -> Options {
+    Options {
+        cell_size: CELL,
+        seed: 1,
+        step: CELL,
+        model: Model::BreakPoints,
+        ..Options::default()
+    }
+}
+
+fn ms(t: Instant) -> f64 {
+    t.elapsed().as_secs_f64() * 1e3
+}
+
+fn stats(xs: &[f64]) -> String {
+    let mut s = xs.to_vec();
+    s.sort_by(f64::total_cmp);
+    let q = |p: f64| s[((p * s.len() as f64) as usize).min(s.len() - 1)];
+    let mean = s.iter().sum::<f64>() / s.len() as f64;
+    format!(
+        r#""n":{},"mean":{mean},"p50":{},"p95":{},"max":{},"min":{}"#,
+        s.len(),
+        q(0.5),
+        q(0.95),
+        s[s.len() - 1],
+        s[0]
+    )
+}
+
+fn main() {
+    let mut builds = Vec::new();
+    let mut cells100k = 0;
+    for _ in 0..5 {
+        let t = Instant::now();
+        let f = Fracture::new(&square(100_000.0), &options()).expect("the square builds");
+        builds.push(ms(t));
+        cells100k = f.pattern().cells().len();
+    }
+
+    let mut f = Fracture::new(&square(10_000.0), &options()).expect("the square builds");
+    let s = side(10_000.0);
+    f.strike([s / 2.0, s - 1.0], [0.0, -1.0], None)
+        .expect("inside");
+    let (mut bodies, mut main, mut segments, mut tips) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let (mut frames, mut queries) = (Vec::new(), Vec::new());
+    let mut events = 0;
+    for _ in 0..10_000 {
+        let t0 = Instant::now();
+        f.step();
+        let t1 = Instant::now();
+        let p = f.pattern();
+        bodies.clear();
+        bodies.extend((0..p.cells().len() as u32).map(|c| f.cell_body(c)));
+        main.clear();
+        main.extend((0..f.body_count() as u32).map(|b| u8::from(f.is_main(b))));
+        segments.clear();
+        for e in f.cracked_edges() {
+            let [a, b] = p.edges()[e as usize].nodes.map(|n| p.node(n));
+            segments.extend([a.x, a.y, b.x, b.y]);
+        }
+        for (e, front) in f.partial_edges() {
+            let nodes = p.edges()[e as usize].nodes;
+            for i in 0..2 {
+                if front[i] > 0.0 {
+                    let a = p.node(nodes[i]);
+                    let b = a + (p.node(nodes[1 - i]) - a) * front[i];
+                    segments.extend([a.x, a.y, b.x, b.y]);
+                }
+            }
+        }
+        tips.clear();
+        for t in f.tips() {
+            tips.extend([t.pos.x, t.pos.y, if t.moving { 1.0 } else { 0.0 }]);
+        }
+        let n = f.drain_events().len();
+        let t2 = Instant::now();
+        frames.push((t2 - t0).as_secs_f64() * 1e3);
+        queries.push((t2 - t1).as_secs_f64() * 1e3);
+        events += n;
+        if tips.is_empty() && f.time() > 2.0 * CELL {
+            break;
+        }
+    }
+    println!(
+        r#"{{"build100k":{{"cells":{cells100k},{}}},"frame10k":{{"cells":{},"crackSegments":{},"events":{events},"bodies":{},{}}},"queries10k":{{{}}}}}"#,
+        stats(&builds),
+        f.pattern().cells().len(),
+        segments.len() / 4,
+        f.body_count(),
+        stats(&frames),
+        stats(&queries),
+    )
+}

@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# `npm run build`: the npm package `kiretsu` in pkg/ — wasm-pack (release, --target web)
+# with wasm-opt from the npm `binaryen` package, then a package.json fit to publish.
+# Quick when nothing changed: skipped if pkg/ is newer than every input.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+
+# npm's binaryen first: Debian's wasm-opt (108) silently breaks release builds.
+export PATH="$root/node_modules/.bin:$HOME/.cargo/bin:$PATH"
+export CARGO_TARGET_DIR="$root/target/wasm"   # don't hold the native build's cargo lock
+
+if [[ ! -x node_modules/.bin/wasm-opt ]]; then
+  npm install --no-audit --no-fund >&2
+fi
+opt_version=$(wasm-opt --version)
+case "$opt_version" in
+  "wasm-opt version 1"[1-9][0-9]*) ;;
+  *) echo "build-wasm: wasm-opt is $(command -v wasm-opt) ($opt_version), want npm binaryen ≥ 110" >&2; exit 1 ;;
+esac
+
+stamp=pkg/.build-stamp
+if [[ "${1:-}" != "--force" && -f $stamp && -f pkg/kiretsu_bg.wasm ]]; then
+  newer=$(find crate/src crate/Cargo.toml Cargo.toml Cargo.lock .cargo scripts/build-wasm.sh \
+    -newer "$stamp" -print -quit)
+  if [[ -z $newer ]]; then
+    echo "build-wasm: pkg/ is up to date"
+    exit 0
+  fi
+fi
+
+# The stamp takes the time the build starts, so a source edited during the build is seen
+# as newer next time.
+mkdir -p pkg
+started=$(mktemp pkg/.build-started.XXXXXX)
+trap 'rm -f "$started"' EXIT
+rm -rf pkg/snippets   # snippet folders are named by hash: drop stale ones
+wasm-pack build crate --release --target web --out-dir ../pkg --out-name kiretsu --no-pack
+
+node - <<'JS'
+const fs = require('fs');
+const crate = fs.readFileSync('crate/Cargo.toml', 'utf8');
+const version = /^version\s*=\s*"([^"]+)"/m.exec(crate)[1];
+const pkg = {
+  name: 'kiretsu',
+  version,
+  description: 'Progressive 2D fracture for web games: Voronoi patterns whose cracks grow frame by frame (Rust + WebAssembly)',
+  license: 'MIT OR Apache-2.0',
+  type: 'module',
+  main: './kiretsu.js',
+  module: './kiretsu.js',
+  types: './kiretsu.d.ts',
+  exports: {
+    '.': { types: './kiretsu.d.ts', default: './kiretsu.js' },
+    './kiretsu_bg.wasm': './kiretsu_bg.wasm',
+    './package.json': './package.json',
+  },
+  files: ["kiretsu_bg.wasm", "kiretsu.js", "kiretsu.d.ts", "kiretsu_bg.wasm.d.ts", "snippets/", "README.md"],
+  sideEffects: false,
+  keywords: ['fracture', 'voronoi', 'crack', 'wasm', 'game', 'physics'],
+};
+fs.writeFileSync('pkg/package.json', JSON.stringify(pkg, null, 2) + '\n');
+if (!fs.existsSync('pkg/README.md')) {
+  fs.writeFileSync('pkg/README.md', '# kiretsu\n\nProgressive 2D fracture (Rust + WebAssembly).\n');
+}
+fs.rmSync('pkg/.gitignore', { force: true });
+// The raw wasm exports in InitOutput pass externrefs, typed `any` by wasm-bindgen; nobody
+// calls them directly, and `unknown` keeps the package free of `any`.
+for (const f of ['pkg/kiretsu.d.ts', 'pkg/kiretsu_bg.wasm.d.ts']) {
+  fs.writeFileSync(f, fs.readFileSync(f, 'utf8').replace(/(:\s*|=>\s*)any\b/g, '$1unknown'));
+}
+JS
+mv "$started" "$stamp"
+raw=$(stat -c %s pkg/kiretsu_bg.wasm)
+gz=$(gzip -9 -c pkg/kiretsu_bg.wasm | wc -c)
+echo "build-wasm: pkg/kiretsu_bg.wasm $raw bytes, $gz gzipped ($opt_version)"

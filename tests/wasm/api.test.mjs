@@ -1,0 +1,205 @@
+// The JS-facing API through the generated glue, in Node (initSync from the .wasm bytes):
+// thrown Errors, objects that survive them, views into wasm memory, Symbol.dispose.
+// The same Rust functions are exercised in Chromium by crate/tests/wasm.rs.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { loadPkg, pkgDir } from './harness.mjs';
+
+const kiretsu = await loadPkg();
+const { Fracture } = kiretsu;
+const SLAB = [[0, 0], [400, 0], [400, 200], [0, 200]];
+const slab = () => new Fracture(SLAB, { cellSize: 20, seed: 7 });
+
+/** The error `fn` throws; fails unless it is an `Error` (not a wasm trap). */
+function thrown(fn) {
+  try {
+    fn();
+  } catch (e) {
+    assert.ok(e instanceof Error, `threw ${e}`);
+    assert.ok(!(e instanceof WebAssembly.RuntimeError), `a wasm trap (panic?): ${e}`);
+    return e;
+  }
+  assert.fail('expected an error');
+}
+
+test('the module exports init, initSync and Fracture', () => {
+  assert.equal(typeof kiretsu.default, 'function');
+  assert.equal(typeof kiretsu.initSync, 'function');
+  assert.equal(typeof Fracture, 'function');
+});
+
+test('builds from [x, y] pairs or a Float64Array, options optional', () => {
+  const a = slab();
+  const b = new Fracture(new Float64Array(SLAB.flat()), { cellSize: 20, seed: 7 });
+  assert.equal(a.stateJson(), b.stateJson());
+  const d = new Fracture(SLAB);
+  assert.equal(d.stepSize, 4);
+  assert.ok(d.cellCount > 50 && d.cellCount < a.cellCount * 2);
+  for (const f of [a, b, d]) f.free();
+});
+
+test('bad inputs throw Errors naming the problem; nothing is half-built', () => {
+  const cases = [
+    [() => new Fracture(), /outline must be/],
+    [() => new Fracture([[0, 0], [1, 1]]), /at least 3 points/],
+    [() => new Fracture([[0, 0], [1, 0], ['a', 1]]), /outline point 2/],
+    [() => new Fracture(SLAB, { cellsize: 10 }), /unknown option "cellsize"/],
+    [() => new Fracture(SLAB, { cellSize: -1 }), /cell size/],
+    [() => new Fracture(SLAB, { cellSize: 1e-3 }), /too small/],
+    [() => new Fracture(SLAB, { seed: 2 ** 60 }), /seed/],
+    [() => new Fracture(SLAB, { model: 'A' }), /model/],
+    [() => new Fracture(SLAB, { beta: 0 }), /beta/],
+    [() => new Fracture(SLAB, { step: -4 }), /step/],
+    [() => new Fracture(SLAB, { anchors: [[999, 999]] }), /anchor 0/],
+    [() => new Fracture(SLAB, 'fast'), /options must be an object/],
+  ];
+  for (const [fn, re] of cases) assert.match(thrown(fn).message, re);
+  assert.ok(slab().cellCount > 0, 'later builds still work');
+});
+
+test('a caught error leaves the object unchanged and working', () => {
+  const f = slab();
+  f.strike(200, 195, 0, -1, 80);
+  for (let i = 0; i < 5; i++) f.step();
+  const before = f.stateJson();
+  const cases = [
+    [() => f.strike(900, 0, 0, -1), /outside/],
+    [() => f.strike(NaN, 10, 0, -1), /strike x/],
+    [() => f.strike(200, 100, 0, 0), /direction/],
+    [() => f.strike(200, 100, 0, -1, -5), /reach/],
+    [() => f.strike('left', 100, 0, -1), /strike x/],
+    [() => f.propagate(-1), /propagation distance/],
+    [() => f.seek(Infinity), /seek time/],
+    [() => f.setMaterial(1, 1, 0), /gamma/],
+    [() => { f.stepSize = 0; }, /step/],
+    [() => f.render(0, 0), /pixels/],
+    [() => f.render(1 << 16, 1 << 16), /pixels/],
+  ];
+  for (const [fn, re] of cases) assert.match(thrown(fn).message, re);
+  assert.equal(f.stateJson(), before);
+  assert.equal(f.stepSize, 4);
+  f.step();
+  assert.equal(f.time, 24);
+  assert.equal(f.strike(100, 150, 1, 0), 1);
+  f.free();
+});
+
+test('no input makes a panic reach JS (seeded fuzz of every method)', () => {
+  let seed = 12345;
+  const rand = () => ((seed = (seed * 1103515245 + 12345) % 2 ** 31) / 2 ** 31);
+  const junk = [NaN, Infinity, -Infinity, -1, 0, 1e308, -1e-308, 2 ** 32, 'x', null, undefined, {}, [], [1], 3.5];
+  const pick = () => (rand() < 0.5 ? junk[Math.floor(rand() * junk.length)] : rand() * 500 - 50);
+  const f = slab();
+  const calls = [
+    () => f.strike(pick(), pick(), pick(), pick(), rand() < 0.5 ? pick() : undefined),
+    () => f.propagate(pick()),
+    () => f.seek(rand() < 0.7 ? rand() * 300 : pick()),
+    () => f.setMaterial(pick(), pick(), pick()),
+    () => { f.stepSize = pick(); },
+    () => f.step(),
+    () => f.render(Math.floor(rand() * 64), Math.floor(rand() * 64)),
+    () => f.crackSegments(), () => f.tips(), () => f.cellBodies(), () => f.bodyMain(),
+    () => f.bodies(), () => f.drainEvents(), () => f.bounds(), () => f.outline(),
+    () => new Fracture(SLAB, { cellSize: pick(), seed: pick(), alpha: pick() }).free(),
+    () => new Fracture([[pick(), pick()], [pick(), pick()], [pick(), pick()], [pick(), pick()]]).free(),
+  ];
+  for (let i = 0; i < 3000; i++) {
+    try {
+      calls[Math.floor(rand() * calls.length)]();
+    } catch (e) {
+      assert.ok(!(e instanceof WebAssembly.RuntimeError), `call ${i}: a wasm trap: ${e}`);
+      assert.ok(e instanceof Error, `call ${i}: ${e}`);
+      assert.doesNotMatch(e.message, /recursive use|unreachable/);
+    }
+  }
+  const t = f.time;
+  f.step();
+  assert.ok(f.time > t, 'still alive');
+  assert.ok(f.stateJson().startsWith('{"time":'));
+});
+
+test('per-frame queries are typed arrays viewing wasm memory', () => {
+  const memory = kiretsu.initSync({ module: readFileSync(join(pkgDir, 'kiretsu_bg.wasm')) }).memory;
+  // initSync on an initialised module returns the same instance.
+  const f = slab();
+  f.strike(200, 195, 0, -1);
+  f.propagate(60);
+  const views = {
+    cellCoords: [f.cellCoords(), Float64Array],
+    cellOffsets: [f.cellOffsets(), Uint32Array],
+    cellBodies: [f.cellBodies(), Uint32Array],
+    bodyMain: [f.bodyMain(), Uint8Array],
+    crackSegments: [f.crackSegments(), Float64Array],
+    tips: [f.tips(), Float64Array],
+  };
+  for (const [name, [v, type]] of Object.entries(views)) {
+    assert.ok(v instanceof type, name);
+    if (v.length > 0) assert.equal(v.buffer, memory.buffer, `${name} is a view`);
+  }
+  assert.equal(f.cellOffsets().length, f.cellCount + 1);
+  assert.equal(f.cellOffsets()[f.cellCount] * 2, f.cellCoords().length);
+  assert.equal(f.cellBodies().length, f.cellCount);
+  assert.equal(f.bodyMain().length, f.bodyCount);
+  assert.equal(f.tips().length, 3 * f.tipCount);
+  assert.equal(f.crackSegments().length % 4, 0);
+  assert.deepEqual([...f.bounds()], [0, 0, 400, 200]);
+  assert.equal(f.outline().length, 8);
+  const px = f.render(64, 32);
+  assert.ok(px instanceof Uint8ClampedArray);
+  assert.equal(px.length, 64 * 32 * 4);
+  // A view is valid until the next call that can allocate: growing the memory detaches it.
+  const old = f.crackSegments();
+  assert.ok(old.length > 0);
+  const big = new Fracture([[0, 0], [3000, 0], [3000, 3000], [0, 3000]], { cellSize: 10 });
+  assert.notEqual(memory.buffer, old.buffer, 'memory grew');
+  assert.equal(old.length, 0, 'the old view is detached, not dangling');
+  assert.ok(f.crackSegments().length > 0, 'fetch it again');
+  big.free();
+  f.free();
+});
+
+test('bodies and events are plain objects of the declared shapes', () => {
+  const f = slab();
+  f.strike(200, 195, 0, -1);
+  f.propagate(400);
+  const bodies = f.bodies();
+  assert.equal(bodies.length, f.bodyCount);
+  assert.ok(bodies.length > 1);
+  assert.equal(bodies.filter((b) => b.main).length, 1);
+  for (const b of bodies) {
+    assert.deepEqual(Object.keys(b).sort(), ['area', 'cells', 'centroid', 'detachedAt', 'main']);
+    assert.ok(b.cells instanceof Uint32Array);
+    assert.equal(b.centroid.length, 2);
+    assert.equal(b.detachedAt === null, b.main);
+  }
+  const events = f.drainEvents();
+  const keys = {
+    node_reached: ['kind', 'node', 'pos', 'strike', 'time'],
+    edge_cracked: ['edge', 'kind', 'point', 'time'],
+    fragment_detached: ['area', 'body', 'cells', 'centroid', 'kind', 'time'],
+  };
+  const seen = new Set();
+  for (const ev of events) {
+    assert.deepEqual(Object.keys(ev).sort(), keys[ev.kind], ev.kind);
+    seen.add(ev.kind);
+  }
+  assert.equal(seen.size, 3);
+  assert.equal(events.filter((e) => e.kind === 'fragment_detached').length, f.bodyCount - 1);
+  assert.equal(f.drainEvents().length, 0);
+  f.seek(0);
+  f.propagate(400);
+  assert.equal(f.drainEvents().length, events.length, 'events replay after seeking back');
+  f.free();
+});
+
+test('Symbol.dispose frees the object like free()', () => {
+  const f = slab();
+  assert.equal(typeof f[Symbol.dispose], 'function');
+  f[Symbol.dispose]();
+  assert.throws(() => f.step(), /null pointer|freed|moved/i);
+  const g = slab();
+  g.free();
+  assert.throws(() => g.time, /null pointer|freed|moved/i);
+});

@@ -1,0 +1,62 @@
+// The wasm benchmark itself, with no Node imports: runs in headless Chromium (bench.mjs) and
+// in Node. Mirrors crate/benches/core.rs: square outlines of ~N cells of size 10, seed 1,
+// Δd = 10, a strike at the top centre pointing down with unlimited reach.
+
+const CELL = 10;
+const side = (cells) => Math.sqrt(cells / 0.6495) * CELL;
+const square = (cells) => { const s = side(cells); return [[0, 0], [s, 0], [s, s], [0, s]]; };
+const options = { cellSize: CELL, seed: 1, step: CELL, model: 'breakpoints' };
+
+const stats = (xs) => {
+  const s = [...xs].sort((a, b) => a - b);
+  const q = (p) => s[Math.min(s.length - 1, Math.floor(p * s.length))];
+  return { n: s.length, mean: s.reduce((a, b) => a + b, 0) / s.length, p50: q(0.5), p95: q(0.95), max: s[s.length - 1], min: s[0] };
+};
+
+/** Runs every measurement with the `kiretsu` module; times in milliseconds. */
+export function run({ Fracture }, { buildRuns = 5, frameCells = 10_000 } = {}) {
+  const now = () => performance.now();
+  // 1. Building a 100k-cell object (sampling, Voronoi, clipping, graph, timeline).
+  const builds = [];
+  let cells100k = 0;
+  for (let i = 0; i < buildRuns; i++) {
+    const t0 = now();
+    const f = new Fracture(square(100_000), options);
+    builds.push(now() - t0);
+    cells100k = f.cellCount;
+    f.free();
+  }
+
+  // 2. Frames at 10k cells: step() + the per-frame queries, from the strike until every
+  //    tip has stopped (the body shattered).
+  const f = new Fracture(square(frameCells), options);
+  const s = side(frameCells);
+  f.cellCoords(); f.cellOffsets(); // static geometry, fetched once by a game
+  f.strike(s / 2, s - 1, 0, -1);
+  const frames = [], queries = [];
+  let events = 0, segments = 0;
+  for (let i = 0; i < 10_000; i++) {
+    const t0 = now();
+    f.step();
+    const t1 = now();
+    const bodies = f.cellBodies();
+    const main = f.bodyMain();
+    const cracks = f.crackSegments();
+    const tips = f.tips();
+    const evs = f.drainEvents();
+    const t2 = now();
+    frames.push(t2 - t0);
+    queries.push(t2 - t1);
+    events += evs.length;
+    segments = cracks.length / 4;
+    if (bodies.length !== f.cellCount || main.length < 1) throw new Error('bad views');
+    if (tips.length === 0 && f.time > 2 * CELL) break;
+  }
+  const result = {
+    build100k: { cells: cells100k, ...stats(builds) },
+    frame10k: { cells: f.cellCount, crackSegments: segments, events, bodies: f.bodyCount, ...stats(frames) },
+    queries10k: stats(queries),
+  };
+  f.free();
+  return result;
+}

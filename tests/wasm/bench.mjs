@@ -1,0 +1,43 @@
+// `npm run bench:wasm`: the wasm core in headless Chromium (and in Node, for reference),
+// beside the same measurements made natively (crate/examples/wasm_peer.rs) in the same run.
+// Prints a JSON line and human lines.
+import { execFileSync } from 'node:child_process';
+import { join } from 'node:path';
+import { loadPkg, openPage, root, serve } from './harness.mjs';
+import { run } from './bench-run.mjs';
+
+const ms = (x) => `${x.toFixed(x < 1 ? 3 : 1)} ms`;
+
+const server = await serve(root, { isolated: true }); // cross-origin isolated: fine timers
+const browser = await openPage(`${server.url}/tests/wasm/blank.html`);
+let chromium;
+try {
+  chromium = await browser.page.evaluate(async () => {
+    const kiretsu = await import('/pkg/kiretsu.js');
+    await kiretsu.default();
+    const { run } = await import('/tests/wasm/bench-run.mjs');
+    return { ...run(kiretsu), agent: navigator.userAgent, isolated: crossOriginIsolated };
+  });
+} finally {
+  await browser.close();
+  await server.close();
+}
+const node = run(await loadPkg(), { buildRuns: 3 });
+
+let native = null;
+if (!process.env.KIRETSU_BENCH_NO_NATIVE) {
+  const env = { ...process.env };
+  const out = execFileSync('cargo', ['run', '--quiet', '--release', '--example', 'wasm_peer'], { cwd: root, env, encoding: 'utf8' });
+  native = JSON.parse(out.trim().split('\n').pop());
+}
+
+const report = { chromium, node, native };
+console.log(JSON.stringify(report));
+const c = chromium;
+console.log(`wasm in ${c.agent.match(/Chrome\/[\d.]+/)?.[0] ?? 'Chromium'} (headless${c.isolated ? ', cross-origin isolated' : ''}):`);
+console.log(`  build ${c.build100k.cells} cells: min ${ms(c.build100k.min)}, median ${ms(c.build100k.p50)} (${c.build100k.n} runs)` +
+  (native ? `; native min ${ms(native.build100k.min)} → wasm/native ${(c.build100k.min / native.build100k.min).toFixed(2)}×` : ''));
+console.log(`  frame at ${c.frame10k.cells} cells (step + cellBodies, bodyMain, crackSegments, tips, drainEvents) over ${c.frame10k.n} frames: ` +
+  `mean ${ms(c.frame10k.mean)}, p95 ${ms(c.frame10k.p95)}, max ${ms(c.frame10k.max)}; queries alone mean ${ms(c.queries10k.mean)}, p95 ${ms(c.queries10k.p95)}` +
+  (native ? `; native frame mean ${ms(native.frame10k.mean)}, p95 ${ms(native.frame10k.p95)}` : ''));
+console.log(`  (Node ${process.version}: build min ${ms(node.build100k.min)}, frame mean ${ms(node.frame10k.mean)}, p95 ${ms(node.frame10k.p95)})`);

@@ -1,0 +1,92 @@
+// A game's use of every exported member of `kiretsu`, type-checked by types.test.mjs with
+// `tsc --noEmit --strict`. The `@ts-expect-error` lines prove the types are precise: each
+// must be rejected (tsc fails if one is accepted, as it would be with `any`).
+import init, { Fracture, initSync } from 'kiretsu';
+import type { BodyInfo, FractureOptions, KiretsuEvent, InitOutput } from 'kiretsu';
+
+declare const canvas: { width: number; height: number };
+declare function draw(image: { data: Uint8ClampedArray; width: number; height: number }): void;
+
+export async function main(bytes: Uint8Array): Promise<void> {
+  await init();
+  await init(new URL('kiretsu_bg.wasm', 'https://example.org/'));
+  const out: InitOutput = initSync({ module: bytes });
+  const memory: WebAssembly.Memory = out.memory;
+
+  const options: FractureOptions = {
+    cellSize: 12, seed: 7, alpha: 2, beta: 0.2, gamma: 1,
+    model: 'breakpoints', step: 4, anchors: [[200, 5]],
+  };
+  const f = new Fracture([[0, 0], [400, 0], [400, 200], [0, 200]], options);
+  const g = new Fracture(new Float64Array([0, 0, 10, 0, 0, 10]));
+  const h = new Fracture(new Float64Array(6), { model: 'nodes', anchors: new Float64Array([1, 1]) });
+
+  const id: number = f.strike(200, 195, 0, -1);
+  f.strike(10, 10, 1, 0, 50);
+  f.strike(10, 10, 1, 0, null);
+  f.step();
+  f.propagate(10);
+  f.seek(5);
+  const t: number = f.time;
+  f.stepSize = 2;
+  const step: number = f.stepSize;
+  f.setMaterial(0.7, 2.5, 1);
+  const counts: number[] = [f.cellCount, f.nodeCount, f.edgeCount, f.bodyCount, f.tipCount, f.activeTipCount];
+  const bounds: Float64Array = f.bounds();
+  const outline: Float64Array = f.outline();
+  const coords: Float64Array = f.cellCoords();
+  const offsets: Uint32Array = f.cellOffsets();
+  const cellBodies: Uint32Array = f.cellBodies();
+  const bodyMain: Uint8Array = f.bodyMain();
+  const segments: Float64Array = f.crackSegments();
+  const tips: Float64Array = f.tips();
+  const bodies: BodyInfo[] = f.bodies();
+  for (const b of bodies) {
+    const cells: Uint32Array = b.cells;
+    const area: number = b.area;
+    const [cx, cy]: [number, number] = b.centroid;
+    const main: boolean = b.main;
+    const at: number | null = b.detachedAt;
+    void [cells, area, cx, cy, main, at];
+  }
+  const events: KiretsuEvent[] = f.drainEvents();
+  for (const ev of events) {
+    switch (ev.kind) {
+      case 'node_reached': { const n: number = ev.node + ev.strike; const p: [number, number] = ev.pos; void [n, p]; break; }
+      case 'edge_cracked': { const e: number = ev.edge; const p: [number, number] = ev.point; void [e, p]; break; }
+      case 'fragment_detached': { const c: Uint32Array = ev.cells; const a: number = ev.area + ev.body; const p: [number, number] = ev.centroid; void [c, a, p]; break; }
+      default: { const never: never = ev; void never; }
+    }
+    const time: number = ev.time;
+    void time;
+  }
+  const json: string = f.stateJson();
+  const pixels: Uint8ClampedArray = f.render(canvas.width, canvas.height);
+  draw({ data: pixels, width: canvas.width, height: canvas.height });
+  {
+    using scoped = new Fracture([[0, 0], [1, 0], [0, 1]]);
+    scoped.step();
+  }
+  f[Symbol.dispose]();
+  g.free();
+  h.free();
+  void [memory, id, t, step, counts, bounds, outline, coords, offsets, cellBodies, bodyMain, segments, tips, json];
+
+  // @ts-expect-error: unknown option
+  new Fracture([[0, 0], [1, 0], [0, 1]], { cellsize: 3 });
+  // @ts-expect-error: the model is one of two names
+  new Fracture([[0, 0], [1, 0], [0, 1]], { model: 'fast' });
+  // @ts-expect-error: an outline is pairs or a Float64Array
+  new Fracture([0, 0, 1, 0, 0, 1]);
+  // @ts-expect-error: time is read-only
+  f.time = 3;
+  // @ts-expect-error: strike needs a direction
+  f.strike(1, 2);
+  // @ts-expect-error: views are typed arrays, not arrays
+  const wrong: number[] = f.tips();
+  // @ts-expect-error: events are a closed union
+  if (events[0]?.kind === 'edge_crack') void wrong;
+  // @ts-expect-error: detachedAt may be null
+  const d: number = bodies[0].detachedAt;
+  void d;
+}

@@ -1,0 +1,60 @@
+// The package's TypeScript declarations: no `any` anywhere, and a consumer that uses every
+// member (consumer.ts) type-checks under --strict while each misuse in it is rejected.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { cpSync, mkdirSync, mkdtempSync, readFileSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { pkgDir, root } from './harness.mjs';
+
+const strip = (ts) => ts.replace(/\/\*[\s\S]*?\*\//g, '').replace(/\/\/.*$/gm, '');
+
+test('the declarations have no `any`', () => {
+  for (const file of ['kiretsu.d.ts', 'kiretsu_bg.wasm.d.ts']) {
+    const code = strip(readFileSync(join(pkgDir, file), 'utf8'));
+    const hits = code.split('\n').filter((l) => /\bany\b/.test(l));
+    assert.deepEqual(hits, [], file);
+  }
+});
+
+test('the declarations name the contract: FractureOptions, KiretsuEvent, BodyInfo, Symbol.dispose', () => {
+  const dts = readFileSync(join(pkgDir, 'kiretsu.d.ts'), 'utf8');
+  for (const want of [
+    'export interface FractureOptions', 'export type KiretsuEvent', 'export interface BodyInfo',
+    'constructor(outline: Float64Array | [number, number][], options?: FractureOptions);',
+    'strike(x: number, y: number, dx: number, dy: number, reach?: number | null): number;',
+    'drainEvents(): KiretsuEvent[];', 'bodies(): BodyInfo[];', '[Symbol.dispose](): void;',
+    'render(width: number, height: number): Uint8ClampedArray;', 'stepSize: number;',
+    'readonly time: number;', 'readonly cellCount: number;',
+    'export function initSync(', 'export default function',
+  ]) {
+    assert.ok(dts.includes(want), `missing: ${want}`);
+  }
+});
+
+test('a strict consumer of every member type-checks with tsc', () => {
+  const dir = mkdtempSync(join(tmpdir(), 'kiretsu-types-'));
+  try {
+    mkdirSync(join(dir, 'node_modules'));
+    symlinkSync(pkgDir, join(dir, 'node_modules/kiretsu'), 'dir');
+    cpSync(join(root, 'tests/wasm/consumer.ts'), join(dir, 'consumer.ts'));
+    writeFileSync(join(dir, 'package.json'), '{"type": "module", "private": true}\n');
+    writeFileSync(join(dir, 'tsconfig.json'), JSON.stringify({
+      compilerOptions: {
+        target: 'es2022', module: 'nodenext', moduleResolution: 'nodenext', strict: true,
+        noEmit: true, lib: ['es2022', 'esnext.disposable', 'dom'], types: [],
+        noUnusedLocals: true, exactOptionalPropertyTypes: true,
+      },
+      files: ['consumer.ts'],
+    }));
+    const tsc = join(root, 'node_modules/typescript/bin/tsc');
+    try {
+      execFileSync(process.execPath, [tsc, '-p', dir], { encoding: 'utf8', stdio: 'pipe' });
+    } catch (e) {
+      assert.fail(`tsc failed:\n${e.stdout}${e.stderr}`);
+    }
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
