@@ -1,9 +1,27 @@
 #!/usr/bin/env bash
-# `npm test`: every test the project has, in order of cost.
+# `npm test`: every test the project has, cheapest first; stops at the first failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-export PATH="$HOME/.cargo/bin:$PATH"
+export PATH="$PWD/node_modules/.bin:$HOME/.cargo/bin:$PATH"
+
+step() { printf '\n== %s\n' "$*"; }
+
+step "rustfmt"
 cargo fmt --all -- --check
+step "clippy (native and wasm32), warnings denied"
 cargo clippy --workspace --all-targets -- -D warnings
+CARGO_TARGET_DIR=target/wasm cargo clippy -p kiretsu --lib --target wasm32-unknown-unknown -- -D warnings
+step "rustdoc, warnings denied"
+RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
+step "no fused multiply-add in the engine (cross-platform determinism)"
+if grep -rn "mul_add" crate/src; then
+  echo "mul_add breaks bit-identical results between native and wasm" >&2
+  exit 1
+fi
+step "cargo test (unit, integration, property, CLI, golden images, doctests)"
 cargo test --workspace
+step "JavaScript peer (web/bench/peer)"
+node --test web/bench/peer/
+step "WebAssembly: package build, browser tests, determinism, package consumption"
+bash scripts/test-wasm.sh
