@@ -21,8 +21,9 @@ esac
 
 stamp=pkg/.build-stamp
 if [[ "${1:-}" != "--force" && -f $stamp && -f pkg/kiretsu_bg.wasm ]]; then
-  newer=$(find crate/src crate/Cargo.toml Cargo.toml Cargo.lock .cargo scripts/build-wasm.sh \
-    -newer "$stamp" -print -quit)
+  inputs=(crate/src crate/Cargo.toml Cargo.toml Cargo.lock .cargo scripts/build-wasm.sh)
+  [[ -f README.md ]] && inputs+=(README.md)
+  newer=$(find "${inputs[@]}" -newer "$stamp" -print -quit)
   if [[ -z $newer ]]; then
     echo "build-wasm: pkg/ is up to date"
     exit 0
@@ -60,7 +61,10 @@ const pkg = {
   keywords: ['fracture', 'voronoi', 'crack', 'wasm', 'game', 'physics'],
 };
 fs.writeFileSync('pkg/package.json', JSON.stringify(pkg, null, 2) + '\n');
-if (!fs.existsSync('pkg/README.md')) {
+// The project's README (what it is, the JS API, figures) is the package's.
+if (fs.existsSync('README.md')) {
+  fs.copyFileSync('README.md', 'pkg/README.md');
+} else {
   fs.writeFileSync('pkg/README.md', '# kiretsu\n\nProgressive 2D fracture (Rust + WebAssembly).\n');
 }
 fs.rmSync('pkg/.gitignore', { force: true });
