@@ -1,0 +1,426 @@
+// End-to-end test of the playground in real headless Chromium: builds the page with
+// Vite, serves it, clicks it and reads its pixels.
+//
+//   node --test tests/e2e/
+//
+// Needs the wasm package in pkg/ (built here with `npm run build` when missing) and
+// Chromium at /usr/bin/chromium (scripts/setup.sh installs it). Screenshots go to
+// docs/screenshots/; the frame-work figures for a 10k-cell object are printed.
+
+import { after, before, describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
+import { readFile, stat } from 'node:fs/promises';
+import http from 'node:http';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const DIST = path.join(ROOT, 'web/dist');
+const SHOTS = path.join(ROOT, 'docs/screenshots');
+const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
+const VIEWPORT = { width: 1280, height: 720 };
+
+let server;
+let base;
+let browser;
+
+function run(cmd, args) {
+  execFileSync(cmd, args, { cwd: ROOT, stdio: ['ignore', 'inherit', 'inherit'] });
+}
+
+/** Builds the package (if missing) and the page. */
+function build() {
+  if (!existsSync(path.join(ROOT, 'pkg/kiretsu.js'))) {
+    const pkg = JSON.parse(execFileSync('node', ['-p', 'JSON.stringify(require("./package.json"))'], { cwd: ROOT }).toString());
+    assert.ok(pkg.scripts?.build, 'pkg/ is missing and package.json has no "build" script to make it');
+    run('npm', ['run', 'build']);
+  }
+  run(path.join(ROOT, 'node_modules/.bin/tsc'), ['-p', 'web/tsconfig.json']);
+  run(path.join(ROOT, 'node_modules/.bin/vite'), ['build', 'web', '--logLevel', 'warn']);
+}
+
+const TYPES = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8',
+  '.wasm': 'application/wasm',
+  '.png': 'image/png',
+  '.svg': 'image/svg+xml',
+  '.json': 'application/json',
+};
+
+/** A tiny static server for web/dist on a free loopback port. */
+function serve(root) {
+  return new Promise((resolve) => {
+    const s = http.createServer(async (req, res) => {
+      try {
+        const url = new URL(req.url ?? '/', 'http://localhost');
+        let file = path.normalize(path.join(root, decodeURIComponent(url.pathname)));
+        if (!file.startsWith(root)) throw new Error('outside');
+        if ((await stat(file)).isDirectory()) file = path.join(file, 'index.html');
+        const body = await readFile(file);
+        res.writeHead(200, { 'content-type': TYPES[path.extname(file)] ?? 'application/octet-stream' });
+        res.end(body);
+      } catch {
+        res.writeHead(404, { 'content-type': 'text/plain' });
+        res.end('not found');
+      }
+    });
+    s.listen(0, '127.0.0.1', () => resolve(s));
+  });
+}
+
+/** In-page pixel helpers, installed before the page's own scripts. */
+function pixelHelpers() {
+  const isDark = (r, g, b) => r < 80 && g < 80 && b < 80;
+  const isYellow = (r, g, b) => r > 200 && g > 160 && b < 130 && r - b > 110;
+  const isBackground = (r, g, b) => Math.abs(r - 246) < 8 && Math.abs(g - 244) < 8 && Math.abs(b - 238) < 8;
+  window.__px = {
+    grab() {
+      const c = document.getElementById('stage');
+      const s = window.__kiretsu.stage();
+      const data = c.getContext('2d').getImageData(s.x, s.y, s.w, s.h).data;
+      return { data, w: s.w, h: s.h };
+    },
+    /** Remembers the picture before a strike: what is dark already, what is the object. */
+    baseline() {
+      const { data, w, h } = this.grab();
+      this.dark = new Uint8Array(w * h);
+      this.inside = new Uint8Array(w * h);
+      let inside = 0;
+      for (let i = 0; i < w * h; i++) {
+        const r = data[4 * i], g = data[4 * i + 1], b = data[4 * i + 2];
+        this.dark[i] = isDark(r, g, b) ? 1 : 0;
+        this.inside[i] = isBackground(r, g, b) ? 0 : 1;
+        inside += this.inside[i];
+      }
+      return inside;
+    },
+    /** Crack pixels (dark now, inside the object, not dark before), their spread, yellow pixels, a hash. */
+    measure() {
+      const { data, w, h } = this.grab();
+      let crack = 0, yellow = 0, sx = 0, sy = 0, sxx = 0, syy = 0;
+      let hash = 0x811c9dc5;
+      const words = new Uint32Array(data.buffer, data.byteOffset, data.byteLength / 4);
+      for (let i = 0; i < words.length; i++) hash = Math.imul(hash ^ words[i], 0x01000193) >>> 0;
+      for (let i = 0; i < w * h; i++) {
+        const r = data[4 * i], g = data[4 * i + 1], b = data[4 * i + 2];
+        if (isYellow(r, g, b)) yellow++;
+        if (this.inside[i] && !this.dark[i] && isDark(r, g, b)) {
+          const x = i % w, y = (i - x) / w;
+          crack++;
+          sx += x; sy += y; sxx += x * x; syy += y * y;
+        }
+      }
+      const mx = crack ? sx / crack : 0, my = crack ? sy / crack : 0;
+      return {
+        crack,
+        yellow,
+        hash: hash.toString(16),
+        spreadX: crack ? Math.sqrt(Math.max(0, sxx / crack - mx * mx)) : 0,
+        spreadY: crack ? Math.sqrt(Math.max(0, syy / crack - my * my)) : 0,
+      };
+    },
+    /** A horizontal strip of the stage, scaled, as PNG data (for the README). */
+    strip(frames) {
+      const s = window.__kiretsu.stage();
+      const scale = 300 / s.w;
+      const fw = Math.round(s.w * scale), fh = Math.round(s.h * scale);
+      const out = document.createElement('canvas');
+      out.width = frames.length * fw + (frames.length - 1) * 6;
+      out.height = fh;
+      const ctx = out.getContext('2d');
+      ctx.fillStyle = '#fff';
+      ctx.fillRect(0, 0, out.width, out.height);
+      frames.forEach((f, i) => ctx.drawImage(f, 0, 0, f.width, f.height, i * (fw + 6), 0, fw, fh));
+      return out.toDataURL('image/png');
+    },
+    /** A copy of the stage now. */
+    snapshot() {
+      const s = window.__kiretsu.stage();
+      const c = document.createElement('canvas');
+      c.width = s.w;
+      c.height = s.h;
+      c.getContext('2d').drawImage(document.getElementById('stage'), s.x, s.y, s.w, s.h, 0, 0, s.w, s.h);
+      return c;
+    },
+  };
+}
+
+/** Opens the playground with a query string; collects console errors and page errors. */
+async function open(query = '', options = {}) {
+  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: options.dpr ?? 1 });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', (m) => {
+    if (m.type() === 'error') errors.push(`console: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => errors.push(`page: ${e.message}`));
+  await page.addInitScript(pixelHelpers);
+  await page.goto(`${base}/${query}`);
+  await page.waitForFunction(() => window.__kiretsu?.ready === true, null, { timeout: 20_000 });
+  return { page, errors, close: () => context.close() };
+}
+
+const hook = (page, fn, ...args) => page.evaluate(fn, ...args);
+const state = (page) => hook(page, () => window.__kiretsu.state());
+const measure = (page) => hook(page, () => window.__px.measure());
+const stepFrame = (page) => hook(page, () => window.__kiretsu.stepFrame());
+
+/** Clicks world point (x, y) (y up) with the real mouse, then moves the mouse away. */
+async function clickWorld(page, x, y) {
+  const [cx, cy] = await hook(page, ([x, y]) => window.__kiretsu.worldToClient(x, y), [x, y]);
+  await page.mouse.click(cx, cy);
+  await page.mouse.move(2, 2);
+}
+
+async function shot(page, name) {
+  mkdirSync(SHOTS, { recursive: true });
+  await page.screenshot({ path: path.join(SHOTS, name) });
+}
+
+before(async () => {
+  build();
+  server = await serve(DIST);
+  base = `http://127.0.0.1:${server.address().port}`;
+  browser = await chromium.launch({
+    executablePath: CHROMIUM,
+    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--no-first-run'],
+  });
+});
+
+after(async () => {
+  await browser?.close();
+  await new Promise((resolve) => (server ? server.close(resolve) : resolve()));
+});
+
+describe('playground', () => {
+  test('loads with no console errors, fills the window, crisp on high-DPI', async () => {
+    for (const dpr of [1, 2]) {
+      const { page, errors, close } = await open('', { dpr });
+      const s = await state(page);
+      assert.ok(s.cells > 100, `cells: ${s.cells}`);
+      const size = await hook(page, () => {
+        const c = document.getElementById('stage');
+        const r = c.getBoundingClientRect();
+        return { w: c.width, h: c.height, cw: r.width, ch: r.height, vw: innerWidth, vh: innerHeight, dpr: devicePixelRatio };
+      });
+      assert.equal(size.cw, size.vw);
+      assert.equal(size.ch, size.vh);
+      assert.equal(size.w, Math.round(size.cw * dpr), 'canvas backing store follows devicePixelRatio');
+      assert.equal(size.h, Math.round(size.ch * dpr));
+      await page.waitForTimeout(300);
+      assert.deepEqual(errors, []);
+      if (dpr === 1) await shot(page, 'playground-start.png');
+      await close();
+    }
+  });
+
+  test('a click starts a crack that grows frame by frame; pause, step and seek', async () => {
+    const { page, errors, close } = await open('?autoplay=0&gravity=0');
+    const inside = await hook(page, () => window.__px.baseline());
+    assert.ok(inside > 10_000, 'the object covers the stage');
+    assert.equal((await state(page)).playing, false);
+
+    await clickWorld(page, 200, 195);
+    assert.equal((await state(page)).strikes, 1, 'the click struck');
+    const counts = [];
+    for (let i = 0; i < 8; i++) {
+      await stepFrame(page);
+      counts.push((await measure(page)).crack);
+    }
+    console.log(`crack pixels over 8 successive frames: ${counts.join(' ')}`);
+    assert.ok(counts[0] > 0, 'the first frame after the click shows a crack');
+    for (let i = 1; i < counts.length; i++) assert.ok(counts[i] > counts[i - 1], `frame ${i}: ${counts[i]} > ${counts[i - 1]}`);
+
+    // Pause freezes the picture (the loop keeps running, nothing changes).
+    const frozen = await measure(page);
+    const t0 = (await state(page)).time;
+    await page.waitForTimeout(400);
+    assert.equal((await measure(page)).hash, frozen.hash, 'paused picture unchanged');
+    assert.equal((await state(page)).time, t0);
+
+    // Space plays, space pauses again: time moved, then stays.
+    await page.keyboard.press(' ');
+    await page.waitForTimeout(300);
+    await page.keyboard.press(' ');
+    const afterPlay = await state(page);
+    assert.equal(afterPlay.playing, false);
+    assert.ok(afterPlay.time > t0, `playing advanced time: ${afterPlay.time} > ${t0}`);
+    const held = await measure(page);
+    await page.waitForTimeout(300);
+    assert.equal((await measure(page)).hash, held.hash);
+
+    // Step advances it exactly once.
+    const before1 = await state(page);
+    await page.click('#step');
+    const after1 = await state(page);
+    assert.equal(after1.time, before1.time + before1.stepSize, 'one step of Δd');
+    const stepped = await measure(page);
+    assert.notEqual(stepped.hash, held.hash, 'the step changed the picture');
+    assert.ok(stepped.crack > held.crack);
+    await page.waitForTimeout(200);
+    assert.equal((await state(page)).time, after1.time, 'and only once');
+
+    // Seeking back with the timeline restores the earlier picture, pixel for pixel.
+    const mark = { time: after1.time, hash: stepped.hash };
+    for (let i = 0; i < 6; i++) await page.keyboard.press('s');
+    const later = await measure(page);
+    assert.notEqual(later.hash, mark.hash);
+    await page.$eval('#timeline', (el, t) => {
+      el.value = String(t);
+      el.dispatchEvent(new Event('input', { bubbles: true }));
+    }, mark.time);
+    await page.waitForTimeout(100);
+    assert.equal((await state(page)).time, mark.time);
+    assert.equal((await measure(page)).hash, mark.hash, 'seeking back restores the picture');
+    // ... and forward again to the later one.
+    await hook(page, (t) => window.__kiretsu.seek(t), mark.time + 6 * after1.stepSize);
+    assert.equal((await measure(page)).hash, later.hash, 'seeking forward restores the later picture');
+    assert.deepEqual(errors, []);
+    await close();
+  });
+
+  test('fragments break off (yellow) and fall away while playing', async () => {
+    const { page, errors, close } = await open('');
+    await hook(page, () => window.__px.baseline());
+    const start = await measure(page);
+    assert.equal(start.yellow, 0);
+    await clickWorld(page, 200, 195);
+    await page.waitForFunction(() => window.__kiretsu.state().fragments > 0, null, { timeout: 15_000 });
+    await page.waitForTimeout(250);
+    const m = await measure(page);
+    const s = await state(page);
+    console.log(`after ${s.time} of time: ${s.fragments} fragments, ${s.flying} in the air, ${m.yellow} yellow pixels`);
+    assert.ok(m.yellow > 200, `yellow fragment pixels: ${m.yellow}`);
+    assert.ok(s.flying > 0, 'fragments are falling');
+    await shot(page, 'playground-falling.png');
+    assert.deepEqual(errors, []);
+    await close();
+  });
+
+  test('the frame strip and both renderers mid-fracture (screenshots)', async () => {
+    for (const renderer of ['2d', 'skia']) {
+      const { page, errors, close } = await open(`?autoplay=0&renderer=${renderer}&reach=inf`);
+      await clickWorld(page, 160, 195);
+      const frames = [];
+      for (let i = 1; i <= 24; i++) {
+        await stepFrame(page);
+        if (renderer === '2d' && i % 6 === 0) frames.push(i);
+        if (renderer === '2d' && i % 6 === 0) await hook(page, () => (window.__frames ??= []).push(window.__px.snapshot()));
+      }
+      if (renderer === '2d') {
+        const url = await hook(page, () => window.__px.strip(window.__frames));
+        writeFileSync(path.join(SHOTS, 'frame-strip.png'), Buffer.from(url.split(',')[1], 'base64'));
+      }
+      await shot(page, `renderer-${renderer}.png`);
+      assert.deepEqual(errors, []);
+      await close();
+    }
+  });
+
+  test('Fig. 2 and Fig. 3 presets crack in visibly different directions', async () => {
+    const spread = {};
+    for (const fig of ['fig2', 'fig3']) {
+      const { page, errors, close } = await open('?autoplay=0&gravity=0');
+      await page.click(`#preset-${fig}`);
+      const s = await state(page);
+      assert.equal(s.model, 'nodes');
+      await hook(page, () => window.__px.baseline());
+      await clickWorld(page, 200, 198);
+      for (let i = 0; i < 14; i++) await stepFrame(page);
+      const m = await measure(page);
+      spread[fig] = m;
+      console.log(`${fig}: ${m.crack} crack pixels, spread x ${m.spreadX.toFixed(1)} px, y ${m.spreadY.toFixed(1)} px (x/y ${(m.spreadX / m.spreadY).toFixed(2)})`);
+      await shot(page, `${fig}.png`);
+      assert.deepEqual(errors, []);
+      await close();
+    }
+    const r2 = spread.fig2.spreadX / spread.fig2.spreadY;
+    const r3 = spread.fig3.spreadX / spread.fig3.spreadY;
+    assert.ok(r2 > 2, `Fig. 2 spreads sideways: x/y ${r2.toFixed(2)}`);
+    assert.ok(r3 < 1.2, `Fig. 3 runs along the force: x/y ${r3.toFixed(2)}`);
+    assert.ok(r2 > 2.5 * r3, `the two differ clearly: ${r2.toFixed(2)} vs ${r3.toFixed(2)}`);
+    assert.ok(spread.fig3.spreadY > 1.5 * spread.fig2.spreadY, 'Fig. 3 goes deeper');
+    assert.ok(spread.fig2.spreadX > 1.5 * spread.fig3.spreadX, 'Fig. 2 goes wider');
+  });
+
+  test('bad input shows the message and the page keeps working', async () => {
+    const { page, errors, close } = await open('?autoplay=0&gravity=0');
+    await page.fill('#alpha', '0');
+    await page.press('#alpha', 'Enter');
+    await page.locator('#message').waitFor({ state: 'visible', timeout: 2000 });
+    const text = await page.textContent('#message');
+    console.log(`α = 0 says: ${text}`);
+    assert.match(text, /alpha must be a positive number, got 0/);
+    assert.equal(await page.getAttribute('#alpha', 'aria-invalid'), 'true');
+    await shot(page, 'bad-input.png');
+
+    await page.fill('#cell', '0');
+    await page.press('#cell', 'Enter');
+    await page.waitForFunction(() => /cell size/.test(document.getElementById('message').textContent ?? ''));
+    assert.match(await page.textContent('#message'), /cell size must be a positive number, got 0/);
+    const cells = (await state(page)).cells;
+    assert.ok(cells > 100, 'the old object is still there');
+
+    // Still works: a strike cracks the object (with the last good material).
+    await hook(page, () => window.__px.baseline());
+    await clickWorld(page, 200, 195);
+    for (let i = 0; i < 5; i++) await stepFrame(page);
+    assert.ok((await measure(page)).crack > 0, 'a strike after bad input still cracks');
+
+    // Fixing the input clears the mark.
+    await page.fill('#alpha', '1.5');
+    await page.press('#alpha', 'Enter');
+    assert.equal(await page.getAttribute('#alpha', 'aria-invalid'), null);
+    assert.equal(await page.isVisible('#message'), false);
+    assert.deepEqual(errors, []);
+    await close();
+  });
+
+  test('frame work with a 10k-cell object, both renderers', async () => {
+    const figures = {};
+    for (const renderer of ['2d', 'skia']) {
+      const { page, errors, close } = await open(`?cell=2.2&renderer=${renderer}&reach=inf`);
+      const cells = (await state(page)).cells;
+      assert.ok(cells >= 10_000 && cells < 13_000, `about 10k cells: ${cells}`);
+      await clickWorld(page, 200, 195);
+      await page.waitForTimeout(200);
+      await hook(page, () => window.__kiretsu.samples());
+      await page.waitForTimeout(3000);
+      const samples = await hook(page, () => window.__kiretsu.samples());
+      const s = await state(page);
+      const moving = samples.filter((x) => x.stepMs > 0);
+      assert.ok(moving.length > 30, `frames while cracks propagate: ${moving.length}`);
+      assert.ok(s.activeTips > 0 || s.fragments > 0, 'cracks were propagating');
+      const work = moving.map((x) => x.stepMs + x.renderMs).sort((a, b) => a - b);
+      const mean = (xs) => xs.reduce((a, b) => a + b, 0) / xs.length;
+      const intervals = moving.map((x) => x.intervalMs).filter((x) => x > 0);
+      figures[renderer] = {
+        cells,
+        frames: moving.length,
+        step: mean(moving.map((x) => x.stepMs)),
+        render: mean(moving.map((x) => x.renderMs)),
+        work: mean(work),
+        p95: work[Math.floor(0.95 * (work.length - 1))],
+        fps: 1000 / mean(intervals),
+        tips: s.activeTips,
+      };
+      assert.deepEqual(errors, []);
+      await close();
+    }
+    console.log('\nframe work, 10k-cell slab, 1280×720 at DPR 1, cracks propagating (headless Chromium, software raster):');
+    for (const [name, f] of Object.entries(figures)) {
+      console.log(
+        `  ${name === '2d' ? 'Canvas 2D' : 'tiny-skia'}: ${f.cells} cells, ${f.frames} frames — step ${f.step.toFixed(2)} ms + draw ${f.render.toFixed(2)} ms = ${f.work.toFixed(2)} ms/frame (p95 ${f.p95.toFixed(2)} ms), ${f.fps.toFixed(1)} fps`,
+      );
+    }
+    const [fast, slow] = figures['2d'].work <= figures.skia.work ? ['Canvas 2D', 'tiny-skia'] : ['tiny-skia', 'Canvas 2D'];
+    const ratio = Math.max(figures['2d'].work, figures.skia.work) / Math.min(figures['2d'].work, figures.skia.work);
+    console.log(`  ${fast} is faster: ${ratio.toFixed(2)}× less frame work than ${slow}\n`);
+    for (const f of Object.values(figures)) assert.ok(f.work <= 16, `frame work ${f.work.toFixed(2)} ms ≤ 16 ms`);
+  });
+});

@@ -1,0 +1,755 @@
+// The two renderers. Canvas 2D draws from the engine's query buffers; tiny-skia is the
+// engine's own picture, `render(w, h)`, put into the canvas as ImageData. Falling
+// fragments are drawn by Canvas 2D on top in both (the engine keeps them in place).
+//
+// What only grows as time runs forward is painted once into a layer: the object, its cell
+// borders and outline, and each fragment (yellow at rest, or the hole it leaves when it
+// falls) in the order the engine reported them. Seeking back repaints the layer from the
+// log in the same order, so a picture is the same however its time was reached.
+
+import type { Fracture } from 'kiretsu';
+import type { Flight } from './physics';
+import type { Rect, Rigid } from './view';
+import { View } from './view';
+
+/** The paper's colours, as the engine's tiny-skia style has them. */
+export const COLORS = {
+  background: 'rgb(246,244,238)',
+  main: 'rgb(92,178,84)',
+  fragment: 'rgb(244,204,52)',
+  border: 'rgba(20,40,20,0.275)',
+  outline: 'rgb(34,52,34)',
+  crack: 'rgb(24,20,18)',
+  tip: 'rgb(214,38,38)',
+  arrow: 'rgb(225,90,20)',
+} as const;
+
+/** A `fragment_detached` event, as the page logs it. */
+export interface FragmentRecord {
+  time: number;
+  body: number;
+  cells: Uint32Array;
+  centroid: [number, number];
+}
+
+/** The static cell geometry, copied out of wasm memory once. */
+export class Geometry {
+  readonly coords: Float64Array;
+  readonly offsets: Uint32Array;
+  readonly cellCount: number;
+  readonly outline: Float64Array;
+  readonly bounds: Float64Array;
+  private borders?: Path2D;
+  private outlinePath?: Path2D;
+  private neighbours?: Int32Array;
+  private grid?: { x0: number; y0: number; size: number; nx: number; ny: number; start: Uint32Array; cells: Uint32Array };
+
+  constructor(f: Fracture) {
+    this.outline = f.outline();
+    this.bounds = f.bounds();
+    this.cellCount = f.cellCount;
+    this.coords = f.cellCoords().slice();
+    this.offsets = f.cellOffsets().slice();
+  }
+
+  get size(): number {
+    const b = this.bounds;
+    return Math.max((b[2] ?? 0) - (b[0] ?? 0), (b[3] ?? 0) - (b[1] ?? 0));
+  }
+
+  /** Adds cell `c`'s polygon to `p`, moved by `r` if given. */
+  addCell(p: Path2D, c: number, r?: Rigid): void {
+    const a = this.offsets[c]!, b = this.offsets[c + 1]!;
+    if (b - a < 3) return;
+    // Closed by a line back to the start: Path2D.closePath costs time that grows with the
+    // path in Chromium, which made big paths quadratic.
+    const xy = this.coords;
+    if (!r) {
+      p.moveTo(xy[2 * a]!, xy[2 * a + 1]!);
+      for (let k = a + 1; k < b; k++) p.lineTo(xy[2 * k]!, xy[2 * k + 1]!);
+      p.lineTo(xy[2 * a]!, xy[2 * a + 1]!);
+    } else {
+      const co = Math.cos(r.angle), si = Math.sin(r.angle);
+      const x0 = xy[2 * a]!, y0 = xy[2 * a + 1]!;
+      const X0 = co * x0 - si * y0 + r.tx, Y0 = si * x0 + co * y0 + r.ty;
+      p.moveTo(X0, Y0);
+      for (let k = a + 1; k < b; k++) {
+        const x = xy[2 * k]!, y = xy[2 * k + 1]!;
+        p.lineTo(co * x - si * y + r.tx, si * x + co * y + r.ty);
+      }
+      p.lineTo(X0, Y0);
+    }
+  }
+
+  cellsPath(cells: ArrayLike<number>): Path2D {
+    const p = new Path2D();
+    for (let i = 0; i < cells.length; i++) this.addCell(p, cells[i]!);
+    return p;
+  }
+
+  /** Every cell's polygon (their borders are the fracture pattern). */
+  bordersPath(): Path2D {
+    if (!this.borders) {
+      const p = new Path2D();
+      for (let c = 0; c < this.cellCount; c++) this.addCell(p, c);
+      this.borders = p;
+    }
+    return this.borders;
+  }
+
+  outlinePath2D(): Path2D {
+    if (!this.outlinePath) {
+      const p = new Path2D();
+      const o = this.outline;
+      for (let i = 0; i + 1 < o.length; i += 2) {
+        if (i === 0) p.moveTo(o[0]!, o[1]!);
+        else p.lineTo(o[i]!, o[i + 1]!);
+      }
+      p.closePath();
+      this.outlinePath = p;
+    }
+    return this.outlinePath;
+  }
+
+  /** The boundary of a set of cells (the sides no two of them share), x0,y0,x1,y1 each. */
+  rim(cells: ArrayLike<number>): Float64Array {
+    const seen = new Map<string, number>();
+    const segs: number[] = [];
+    const xy = this.coords;
+    for (let i = 0; i < cells.length; i++) {
+      const c = cells[i]!;
+      const a = this.offsets[c]!, b = this.offsets[c + 1]!;
+      for (let k = a; k < b; k++) {
+        const n = k + 1 < b ? k + 1 : a;
+        const x0 = xy[2 * k]!, y0 = xy[2 * k + 1]!, x1 = xy[2 * n]!, y1 = xy[2 * n + 1]!;
+        const p = `${x0},${y0}`, q = `${x1},${y1}`;
+        const key = p < q ? `${p};${q}` : `${q};${p}`;
+        const at = seen.get(key);
+        if (at === undefined) {
+          seen.set(key, segs.length);
+          segs.push(x0, y0, x1, y1);
+        } else {
+          segs[at] = NaN; // shared by two of the cells: inside
+        }
+      }
+    }
+    const out: number[] = [];
+    for (let i = 0; i < segs.length; i += 4) if (!Number.isNaN(segs[i]!)) out.push(segs[i]!, segs[i + 1]!, segs[i + 2]!, segs[i + 3]!);
+    return Float64Array.from(out);
+  }
+
+  /**
+   * For every polygon side (indexed like the points: side k runs from point k to the
+   * next point of its cell) the cell on its other side, or −1 on the outline.
+   */
+  sides(): Int32Array {
+    if (this.neighbours) return this.neighbours;
+    const out = new Int32Array(this.coords.length >> 1).fill(-1);
+    const open = new Map<string, number>();
+    const xy = this.coords;
+    for (let c = 0; c < this.cellCount; c++) {
+      const a = this.offsets[c]!, b = this.offsets[c + 1]!;
+      for (let k = a; k < b; k++) {
+        const n = k + 1 < b ? k + 1 : a;
+        const p = `${xy[2 * k]},${xy[2 * k + 1]}`, q = `${xy[2 * n]},${xy[2 * n + 1]}`;
+        const key = p < q ? `${p};${q}` : `${q};${p}`;
+        const other = open.get(key);
+        if (other === undefined) open.set(key, k);
+        else {
+          open.delete(key);
+          out[k] = this.cellOf(other);
+          out[other] = c;
+        }
+      }
+    }
+    this.neighbours = out;
+    return out;
+  }
+
+  /** The cell whose polygon holds point index `k`. */
+  private cellOf(k: number): number {
+    let lo = 0, hi = this.cellCount - 1;
+    while (lo < hi) {
+      const mid = (lo + hi + 1) >> 1;
+      if (this.offsets[mid]! <= k) lo = mid;
+      else hi = mid - 1;
+    }
+    return lo;
+  }
+
+  /** The cell containing world point (x, y), or −1 (a uniform grid of cell boxes). */
+  cellAt(x: number, y: number): number {
+    const g = (this.grid ??= this.buildGrid());
+    const i = Math.floor((x - g.x0) / g.size), j = Math.floor((y - g.y0) / g.size);
+    if (i < 0 || j < 0 || i >= g.nx || j >= g.ny) return -1;
+    const bucket = j * g.nx + i;
+    for (let k = g.start[bucket]!; k < g.start[bucket + 1]!; k++) {
+      const c = g.cells[k]!;
+      if (this.inside(c, x, y)) return c;
+    }
+    return -1;
+  }
+
+  private inside(c: number, x: number, y: number): boolean {
+    const a = this.offsets[c]!, b = this.offsets[c + 1]!, xy = this.coords;
+    let inside = false;
+    for (let i = a, j = b - 1; i < b; j = i++) {
+      const xi = xy[2 * i]!, yi = xy[2 * i + 1]!, xj = xy[2 * j]!, yj = xy[2 * j + 1]!;
+      if (yi > y !== yj > y && x < ((xj - xi) * (y - yi)) / (yj - yi) + xi) inside = !inside;
+    }
+    return inside;
+  }
+
+  private buildGrid(): { x0: number; y0: number; size: number; nx: number; ny: number; start: Uint32Array; cells: Uint32Array } {
+    const b = this.bounds;
+    const x0 = b[0] ?? 0, y0 = b[1] ?? 0, w = Math.max((b[2] ?? 1) - x0, 1e-9), h = Math.max((b[3] ?? 1) - y0, 1e-9);
+    const size = Math.sqrt((w * h) / Math.max(1, this.cellCount)) * 1.5;
+    const nx = Math.max(1, Math.ceil(w / size)), ny = Math.max(1, Math.ceil(h / size));
+    const boxes: number[][] = Array.from({ length: nx * ny }, () => []);
+    const xy = this.coords;
+    for (let c = 0; c < this.cellCount; c++) {
+      let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+      for (let k = this.offsets[c]!; k < this.offsets[c + 1]!; k++) {
+        minX = Math.min(minX, xy[2 * k]!);
+        maxX = Math.max(maxX, xy[2 * k]!);
+        minY = Math.min(minY, xy[2 * k + 1]!);
+        maxY = Math.max(maxY, xy[2 * k + 1]!);
+      }
+      const i0 = Math.max(0, Math.floor((minX - x0) / size)), i1 = Math.min(nx - 1, Math.floor((maxX - x0) / size));
+      const j0 = Math.max(0, Math.floor((minY - y0) / size)), j1 = Math.min(ny - 1, Math.floor((maxY - y0) / size));
+      for (let j = j0; j <= j1; j++) for (let i = i0; i <= i1; i++) boxes[j * nx + i]!.push(c);
+    }
+    const start = new Uint32Array(nx * ny + 1);
+    for (let k = 0; k < boxes.length; k++) start[k + 1] = start[k]! + boxes[k]!.length;
+    const cells = new Uint32Array(start[nx * ny]!);
+    boxes.forEach((list, k) => cells.set(list, start[k]!));
+    return { x0, y0, size, nx, ny, start, cells };
+  }
+
+  radius(cells: ArrayLike<number>, cx: number, cy: number): number {
+    let r = 0;
+    for (let i = 0; i < cells.length; i++) {
+      const c = cells[i]!;
+      for (let k = this.offsets[c]!; k < this.offsets[c + 1]!; k++) {
+        r = Math.max(r, Math.hypot(this.coords[2 * k]! - cx, this.coords[2 * k + 1]! - cy));
+      }
+    }
+    return r;
+  }
+}
+
+/** A fragment in the air this frame. */
+export interface Airborne {
+  flight: Flight;
+  rigid: Rigid;
+}
+
+/** Cracked edges in the order they cracked: their times and segments (x0,y0,x1,y1 each). */
+export interface CrackLog {
+  times: number[];
+  segs: number[];
+}
+
+/** What the marks layer paints, in the order the engine reported it. */
+export interface Mark {
+  kind: 'crack' | 'fragment';
+  time: number;
+  /** Index into the crack log or the fragment log. */
+  index: number;
+}
+
+export interface Frame {
+  ctx: CanvasRenderingContext2D;
+  width: number;
+  height: number;
+  dpr: number;
+  view: View;
+  fracture: Fracture;
+  geometry: Geometry;
+  /** Fragments in the order they broke off (a suffix may be later than `time`). */
+  log: readonly FragmentRecord[];
+  cracks: CrackLog;
+  /** Cracks and fragments interleaved as the engine reported them. */
+  marks: readonly Mark[];
+  /** Changes whenever the logs are cut (a new branch of history) or the object rebuilt. */
+  logEpoch: number;
+  /** The partial cracks now (node to tip, x0,y0,x1,y1 each). */
+  front: Float64Array;
+  /** The body of every cell now (a copy). */
+  owner: Uint32Array;
+  /** Whether fragments fall (then they leave holes), else they rest in place, yellow. */
+  gravity: boolean;
+  flying: readonly Airborne[];
+  time: number;
+  /** Whether a body is a fragment that has fallen away (it is drawn where it flew). */
+  falling: (body: number) => boolean;
+  /** When set, each stage of the drawing is finished (rasterised) and timed into it (ms). */
+  profile?: Record<string, number>;
+}
+
+let markAt = 0;
+/** Ends a stage of the drawing when profiling: waits for its pixels, books its time. */
+function stage(fr: Frame, name: string): void {
+  if (!fr.profile) return;
+  fr.ctx.getImageData(0, 0, 1, 1);
+  const now = performance.now();
+  if (name !== '') fr.profile[name] = (fr.profile[name] ?? 0) + now - markAt;
+  markAt = now;
+}
+
+/** The cells of a flight's body that it still holds now (pieces split off fly on their own). */
+export function ownedCells(owner: Uint32Array, f: Flight): Uint32Array {
+  let n = 0;
+  for (let i = 0; i < f.cells.length; i++) if (owner[f.cells[i]!] === f.body) n++;
+  if (n === f.cells.length) return f.cells;
+  const out = new Uint32Array(n);
+  let k = 0;
+  for (let i = 0; i < f.cells.length; i++) if (owner[f.cells[i]!] === f.body) out[k++] = f.cells[i]!;
+  return out;
+}
+
+/** How many of the logged times are before `t` (the logs are in time order). */
+export function countBefore(times: ArrayLike<number>, t: number): number {
+  let lo = 0, hi = times.length;
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1;
+    if (times[mid]! < t) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
+
+/** A canvas the size of the stage, kept between frames. */
+abstract class Layer {
+  protected readonly canvas = document.createElement('canvas');
+  protected readonly ctx: CanvasRenderingContext2D;
+  private key = '';
+
+  constructor() {
+    const ctx = this.canvas.getContext('2d');
+    if (!ctx) throw new Error('no 2D context for a layer');
+    this.ctx = ctx;
+  }
+
+  invalidate(): void {
+    this.key = '';
+  }
+
+  /** Empties the layer when `extra` or the view changed; says whether it did. */
+  protected fresh(fr: Frame, extra: string): boolean {
+    const v = fr.view, st = v.stage;
+    const key = `${st.w}x${st.h}:${v.scale}:${v.ox}:${v.oy}:${fr.geometry.cellCount}:${extra}`;
+    if (key === this.key) return false;
+    if (this.canvas.width !== st.w || this.canvas.height !== st.h) {
+      this.canvas.width = st.w;
+      this.canvas.height = st.h;
+    }
+    this.ctx.setTransform(1, 0, 0, 1, 0, 0);
+    this.ctx.clearRect(0, 0, st.w, st.h);
+    this.key = key;
+    return true;
+  }
+
+  protected clear(): void {
+    this.ctx.setTransform(1, 0, 0, 1, 0, 0);
+    this.ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
+  }
+
+  protected world(fr: Frame): void {
+    fr.view.apply(this.ctx, undefined, fr.view.stage.x, fr.view.stage.y);
+  }
+
+  draw(fr: Frame): void {
+    fr.ctx.drawImage(this.canvas, fr.view.stage.x, fr.view.stage.y);
+  }
+}
+
+/** The object before any strike: background, green cells with their borders, outline. */
+class BaseLayer extends Layer {
+  update(fr: Frame): this {
+    if (!this.fresh(fr, '')) return this;
+    const ctx = this.ctx;
+    ctx.fillStyle = COLORS.background;
+    ctx.fillRect(0, 0, fr.view.stage.w, fr.view.stage.h);
+    this.world(fr);
+    const s = fr.view.scale;
+    ctx.fillStyle = COLORS.main;
+    ctx.fill(fr.geometry.outlinePath2D());
+    ctx.strokeStyle = COLORS.border;
+    ctx.lineWidth = (0.8 * fr.dpr) / s;
+    ctx.lineJoin = 'round';
+    ctx.stroke(fr.geometry.bordersPath());
+    ctx.strokeStyle = COLORS.outline;
+    ctx.lineWidth = (1.5 * fr.dpr) / s;
+    ctx.stroke(fr.geometry.outlinePath2D());
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    return this;
+  }
+}
+
+/**
+ * Whole cracks and fragments (yellow at rest, or with gravity the holes they leave), on
+ * one transparent layer extended mark by mark in the engine's order, so the picture at
+ * time t is the same whether it grew frame by frame or was repainted after seeking back.
+ * Fragments at rest go under the cracks (destination-over); holes go over everything and
+ * cracks made later go under them.
+ */
+class MarksLayer extends Layer {
+  private painted = new Uint8Array(0);
+  private upTo = 0;
+  /** Only holes (over the engine's own picture), or cracks and fragments. */
+  constructor(private readonly holesOnly: boolean) {
+    super();
+  }
+
+  update(fr: Frame): this {
+    const marks = fr.marks;
+    const back = this.upTo > marks.length || (this.upTo > 0 && marks[this.upTo - 1]!.time >= fr.time);
+    const fresh = this.fresh(fr, `${fr.logEpoch}:${fr.gravity ? 1 : 0}`);
+    if (fresh || back) {
+      if (!fresh) this.clear();
+      this.painted = new Uint8Array(fr.geometry.cellCount);
+      this.upTo = 0;
+    }
+    if (this.upTo < marks.length && marks[this.upTo]!.time < fr.time) {
+      this.world(fr);
+      while (this.upTo < marks.length && marks[this.upTo]!.time < fr.time) this.paint(fr, marks[this.upTo++]!);
+      this.ctx.globalCompositeOperation = 'source-over';
+      this.ctx.setTransform(1, 0, 0, 1, 0, 0);
+    }
+    return this;
+  }
+
+  private paint(fr: Frame, m: Mark): void {
+    const ctx = this.ctx, s = fr.view.scale;
+    if (m.kind === 'crack') {
+      if (this.holesOnly) return;
+      const g = fr.cracks.segs, i = m.index;
+      ctx.globalCompositeOperation = fr.gravity ? 'destination-over' : 'source-over';
+      ctx.strokeStyle = COLORS.crack;
+      ctx.lineWidth = (1.8 * fr.dpr) / s;
+      ctx.lineCap = 'round';
+      ctx.beginPath();
+      ctx.moveTo(g[4 * i]!, g[4 * i + 1]!);
+      ctx.lineTo(g[4 * i + 2]!, g[4 * i + 3]!);
+      ctx.stroke();
+      return;
+    }
+    if (this.holesOnly && !fr.gravity) return;
+    const rec = fr.log[m.index]!;
+    const p = new Path2D();
+    let any = false;
+    for (let k = 0; k < rec.cells.length; k++) {
+      const c = rec.cells[k]!;
+      if (this.painted[c]) continue;
+      this.painted[c] = 1;
+      fr.geometry.addCell(p, c);
+      any = true;
+    }
+    if (!any) return;
+    if (fr.gravity) {
+      // The hole: filled, and its sides on earlier holes and on the outline stroked
+      // wide, so that holes painted apart leave no seam and the outline goes with the
+      // material. Sides on the main body are left alone: their cracks stay in view.
+      // Sides on what remains are drawn as the broken edge, a full crack line (a later
+      // hole next to it wipes it with its seam).
+      const seams = new Path2D(), rim = new Path2D();
+      const sides = fr.geometry.sides(), xy = fr.geometry.coords, off = fr.geometry.offsets;
+      for (let k = 0; k < rec.cells.length; k++) {
+        const c = rec.cells[k]!, a = off[c]!, b = off[c + 1]!;
+        for (let q = a; q < b; q++) {
+          const other = sides[q]!;
+          const n = q + 1 < b ? q + 1 : a;
+          const into = other >= 0 && !this.painted[other] ? rim : seams;
+          into.moveTo(xy[2 * q]!, xy[2 * q + 1]!);
+          into.lineTo(xy[2 * n]!, xy[2 * n + 1]!);
+        }
+      }
+      ctx.globalCompositeOperation = 'source-over';
+      ctx.fillStyle = COLORS.background;
+      ctx.fill(p);
+      ctx.strokeStyle = COLORS.background;
+      ctx.lineWidth = (3.4 * fr.dpr) / s;
+      ctx.lineCap = 'round';
+      ctx.stroke(seams);
+      ctx.strokeStyle = COLORS.crack;
+      ctx.lineWidth = (1.8 * fr.dpr) / s;
+      ctx.stroke(rim);
+      return;
+    }
+    // At rest: yellow under the cracks, with the faint cell borders; stroked in yellow
+    // too, so that neighbours painted apart leave no seam.
+    ctx.globalCompositeOperation = 'destination-over';
+    ctx.strokeStyle = COLORS.border;
+    ctx.lineWidth = (0.8 * fr.dpr) / s;
+    ctx.stroke(p);
+    ctx.fillStyle = COLORS.fragment;
+    ctx.strokeStyle = COLORS.fragment;
+    ctx.lineWidth = fr.dpr / s;
+    ctx.fill(p);
+    ctx.stroke(p);
+  }
+}
+
+/**
+ * The parts that change every frame: partial cracks, node to tip, and the tips (each
+ * partial crack ends at one). With gravity, those in pieces that have fallen away are
+ * left out: they went with the piece.
+ */
+function drawFront(fr: Frame, falling: (body: number) => boolean): void {
+  const { ctx, view, dpr, geometry, owner } = fr;
+  const s = view.scale;
+  const seg = fr.front;
+  if (seg.length === 0) return;
+  const cracks = new Path2D(), tips = new Path2D();
+  const r = (2.4 * dpr) / s;
+  for (let i = 0; i + 3 < seg.length; i += 4) {
+    const x0 = seg[i]!, y0 = seg[i + 1]!, x1 = seg[i + 2]!, y1 = seg[i + 3]!;
+    if (fr.gravity) {
+      // Which body: the cell just beside the crack's middle.
+      const dx = x1 - x0, dy = y1 - y0, len = Math.hypot(dx, dy) || 1, e = 1e-4 * geometry.size;
+      const c = geometry.cellAt((x0 + x1) / 2 - (dy / len) * e, (y0 + y1) / 2 + (dx / len) * e);
+      if (c >= 0 && falling(owner[c]!)) continue;
+    }
+    cracks.moveTo(x0, y0);
+    cracks.lineTo(x1, y1);
+    tips.moveTo(x1 + r, y1);
+    tips.arc(x1, y1, r, 0, 2 * Math.PI);
+  }
+  view.apply(ctx);
+  ctx.strokeStyle = COLORS.crack;
+  ctx.lineWidth = (1.8 * dpr) / s;
+  ctx.lineCap = 'round';
+  ctx.stroke(cracks);
+  ctx.fillStyle = COLORS.tip;
+  ctx.fill(tips);
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+}
+
+/** A piece smaller than this (radius, canvas px) is rasterised by hand; larger ones by the canvas. */
+const SMALL_PIECE = 10;
+
+const YELLOW32 = 0xff34ccf4; // RGBA 244,204,52,255 as little-endian u32
+const DARK32 = 0xff121418; // 24,20,18
+
+/**
+ * Small pieces in the air, rasterised in JS into one ImageData: Chromium's software
+ * canvas spends microseconds on each small path it fills, and a shattered 10k-cell
+ * object has thousands of pieces in the air at once. No anti-aliasing (they are a few
+ * pixels wide and moving); each piece gets a one-pixel dark rim.
+ */
+class SmallPieces extends Layer {
+  private image: ImageData | null = null;
+  private pixels = new Uint32Array(0);
+  private ids = new Int32Array(0);
+  private xs = new Float64Array(64);
+  private boxes: number[] = [];
+
+  drawPieces(fr: Frame, pieces: readonly Airborne[]): void {
+    const st = fr.view.stage;
+    const w = st.w, h = st.h;
+    stage(fr, 'airborne: sort');
+    this.fresh(fr, '');
+    if (!this.image || this.image.width !== w || this.image.height !== h) {
+      this.image = new ImageData(w, h);
+      this.pixels = new Uint32Array(this.image.data.buffer);
+      this.ids = new Int32Array(w * h);
+    } else {
+      this.pixels.fill(0);
+      this.ids.fill(0);
+    }
+    stage(fr, 'small: clear');
+    const px = this.pixels, ids = this.ids, geo = fr.geometry, v = fr.view;
+    const boxes = this.boxes;
+    boxes.length = 0;
+    let id = 0;
+    for (const a of pieces) {
+      id++;
+      const r = a.rigid, co = Math.cos(r.angle), si = Math.sin(r.angle), sc = v.scale;
+      // world → stage pixels: (ox + s·x', oy − s·y') − stage origin
+      const ax = sc * co, bx = -sc * si, cx = sc * r.tx + v.ox - st.x;
+      const ay = -sc * si, by = -sc * co, cy = -sc * r.ty + v.oy - st.y;
+      const cells = ownedCells(fr.owner, a.flight);
+      let x0 = w, y0 = h, x1 = -1, y1 = -1;
+      for (let i = 0; i < cells.length; i++) {
+        const c = cells[i]!;
+        const from = geo.offsets[c]!, to = geo.offsets[c + 1]!, n = to - from;
+        if (n < 3) continue;
+        if (2 * n > this.xs.length) this.xs = new Float64Array(4 * n);
+        const xs = this.xs;
+        let minY = Infinity, maxY = -Infinity;
+        for (let k = 0; k < n; k++) {
+          const x = geo.coords[2 * (from + k)]!, y = geo.coords[2 * (from + k) + 1]!;
+          const Y = ay * x + by * y + cy;
+          xs[2 * k] = ax * x + bx * y + cx;
+          xs[2 * k + 1] = Y;
+          if (Y < minY) minY = Y;
+          if (Y > maxY) maxY = Y;
+        }
+        const rowFrom = Math.max(0, Math.ceil(minY - 0.5)) | 0, rowTo = Math.min(h - 1, Math.ceil(maxY - 0.5) - 1) | 0;
+        for (let row = rowFrom; row <= rowTo; row++) {
+          const yc = row + 0.5;
+          let l = Infinity, rr = -Infinity;
+          for (let k = 0; k < n; k++) {
+            const pxa = xs[2 * k]!, pya = xs[2 * k + 1]!;
+            const kb = k + 1 < n ? k + 1 : 0;
+            const pxb = xs[2 * kb]!, pyb = xs[2 * kb + 1]!;
+            if (pya <= yc !== pyb <= yc) {
+              const x = pxa + ((yc - pya) / (pyb - pya)) * (pxb - pxa);
+              if (x < l) l = x;
+              if (x > rr) rr = x;
+            }
+          }
+          if (!(rr > l)) continue;
+          const colFrom = Math.max(0, Math.ceil(l - 0.5)) | 0, colTo = Math.min(w - 1, Math.ceil(rr - 0.5) - 1) | 0;
+          if (colFrom > colTo) continue;
+          const base = (row * w) | 0;
+          for (let col = colFrom; col <= colTo; col++) {
+            px[base + col] = YELLOW32;
+            ids[base + col] = id;
+          }
+          if (colFrom < x0) x0 = colFrom;
+          if (colTo > x1) x1 = colTo;
+          if (row < y0) y0 = row;
+          if (row > y1) y1 = row;
+        }
+      }
+      if (x1 >= x0) boxes.push(id, x0, y0, x1, y1);
+    }
+    stage(fr, 'small: raster');
+    // Rims: a piece's pixel with a neighbour outside it.
+    for (let b = 0; b < boxes.length; b += 5) {
+      const me = boxes[b]!, bx0 = boxes[b + 1]!, by0 = boxes[b + 2]!, bx1 = boxes[b + 3]!, by1 = boxes[b + 4]!;
+      for (let row = by0; row <= by1; row++) {
+        const base = row * w;
+        for (let col = bx0; col <= bx1; col++) {
+          const i = base + col;
+          if (ids[i] !== me) continue;
+          if (col === 0 || col === w - 1 || row === 0 || row === h - 1 || ids[i - 1] !== me || ids[i + 1] !== me || ids[i - w] !== me || ids[i + w] !== me) px[i] = DARK32;
+        }
+      }
+    }
+    stage(fr, 'small: rims');
+    this.ctx.putImageData(this.image, 0, 0);
+    this.draw(fr);
+    stage(fr, 'small: put+draw');
+  }
+}
+
+/** Pieces in the air: small ones by hand, large ones as canvas paths with borders and rims. */
+class Airborne2D {
+  private readonly small = new SmallPieces();
+
+  invalidate(): void {
+    this.small.invalidate();
+  }
+
+  draw(fr: Frame): void {
+    if (fr.flying.length === 0) return;
+    const { ctx, view, geometry, dpr } = fr;
+    const small: Airborne[] = [];
+    const large: Airborne[] = [];
+    for (const a of fr.flying) (a.flight.radius * view.scale < SMALL_PIECE * dpr ? small : large).push(a);
+    if (small.length > 0) this.small.drawPieces(fr, small);
+    if (large.length === 0) return;
+    const s = view.scale;
+    view.apply(ctx);
+    const rim = new Path2D();
+    for (const a of large) {
+      const f = a.flight;
+      const cells = ownedCells(fr.owner, f);
+      const piece = new Path2D();
+      for (let i = 0; i < cells.length; i++) geometry.addCell(piece, cells[i]!, a.rigid);
+      ctx.fillStyle = COLORS.fragment;
+      ctx.fill(piece);
+      ctx.strokeStyle = COLORS.border;
+      ctx.lineWidth = (0.8 * dpr) / s;
+      ctx.stroke(piece);
+      if (!f.rim || f.rimCells !== cells.length) {
+        f.rim = geometry.rim(cells);
+        f.rimCells = cells.length;
+      }
+      const r = a.rigid, co = Math.cos(r.angle), si = Math.sin(r.angle), seg = f.rim;
+      for (let i = 0; i + 3 < seg.length; i += 4) {
+        const x0 = seg[i]!, y0 = seg[i + 1]!, x1 = seg[i + 2]!, y1 = seg[i + 3]!;
+        rim.moveTo(co * x0 - si * y0 + r.tx, si * x0 + co * y0 + r.ty);
+        rim.lineTo(co * x1 - si * y1 + r.tx, si * x1 + co * y1 + r.ty);
+      }
+    }
+    ctx.strokeStyle = COLORS.crack;
+    ctx.lineWidth = (1.5 * dpr) / s;
+    ctx.lineCap = 'round';
+    ctx.stroke(rim);
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+  }
+}
+
+export interface Renderer {
+  readonly name: string;
+  draw(fr: Frame): void;
+  /** Forget cached pictures (the canvas was resized or the object rebuilt). */
+  invalidate(): void;
+}
+
+export class Canvas2DRenderer implements Renderer {
+  readonly name = 'Canvas 2D';
+  private readonly base = new BaseLayer();
+  private readonly marks = new MarksLayer(false);
+  private readonly airborne = new Airborne2D();
+
+  invalidate(): void {
+    this.base.invalidate();
+    this.marks.invalidate();
+    this.airborne.invalidate();
+  }
+
+  draw(fr: Frame): void {
+    const ctx = fr.ctx;
+    stage(fr, '');
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    if (fr.view.stage.w < fr.width || fr.view.stage.h < fr.height) {
+      ctx.fillStyle = COLORS.background;
+      ctx.fillRect(0, 0, fr.width, fr.height);
+    }
+    this.base.update(fr).draw(fr);
+    this.marks.update(fr).draw(fr);
+    stage(fr, 'layers');
+    drawFront(fr, fr.falling);
+    stage(fr, 'front');
+    this.airborne.draw(fr);
+    stage(fr, 'airborne');
+  }
+}
+
+export class SkiaRenderer implements Renderer {
+  readonly name = 'tiny-skia';
+  private readonly holes = new MarksLayer(true);
+  private readonly airborne = new Airborne2D();
+
+  invalidate(): void {
+    this.holes.invalidate();
+    this.airborne.invalidate();
+  }
+
+  draw(fr: Frame): void {
+    const { ctx, view, fracture } = fr;
+    const st: Rect = view.stage;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    if (st.w < fr.width || st.h < fr.height) {
+      ctx.fillStyle = COLORS.background;
+      ctx.fillRect(0, 0, fr.width, fr.height);
+    }
+    stage(fr, '');
+    const rgba = fracture.render(st.w, st.h);
+    stage(fr, 'render()');
+    const buffer = rgba.buffer;
+    if (!(buffer instanceof ArrayBuffer)) throw new Error('the picture is in shared memory, which ImageData cannot take');
+    const data = new Uint8ClampedArray(buffer, rgba.byteOffset, rgba.length);
+    ctx.putImageData(new ImageData(data, st.w, st.h), st.x, st.y);
+    stage(fr, 'putImageData');
+    if (fr.gravity) this.holes.update(fr).draw(fr);
+    stage(fr, 'holes');
+    this.airborne.draw(fr);
+    stage(fr, 'airborne');
+  }
+}

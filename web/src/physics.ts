@@ -1,0 +1,122 @@
+// Fragments falling away: a rigid body per detached fragment under simple gravity,
+// pushed by the strike that broke it off. Motion is a closed-form function of world time
+// (a ballistic integrator with no drag), so pausing freezes it, stepping advances it and
+// seeking back puts every piece exactly where it was.
+
+import type { Rigid } from './view';
+import type { StrikeRecord } from './settings';
+
+export interface Flight {
+  body: number;
+  /** The cells it broke off with (it may lose some to pieces splitting off later). */
+  cells: Uint32Array;
+  /** Drawing caches: its rim, and the cell count they were made for. */
+  rim?: Float64Array;
+  rimCells?: number;
+  path?: Path2D;
+  pathCells?: number;
+  /** World time at which it broke away. */
+  birth: number;
+  /** Its centre of mass where the engine keeps it (world units). */
+  cx: number;
+  cy: number;
+  /** Centre of mass, velocity (units/s), angle and spin (rad/s) at birth. */
+  px: number;
+  py: number;
+  vx: number;
+  vy: number;
+  angle: number;
+  spin: number;
+  /** Largest distance of its cells from the centre of mass. */
+  radius: number;
+}
+
+function hash01(n: number): number {
+  const x = Math.sin(n * 12.9898 + 78.233) * 43758.5453;
+  return x - Math.floor(x);
+}
+
+export class Gravity {
+  /** Seconds of motion per unit of simulated (weighted) distance. */
+  readonly secondsPerUnit: number;
+  /** Downward acceleration, world units/s². */
+  readonly g: number;
+  private readonly size: number;
+
+  /** `size`: the object's extent; 0.6·size units of simulated time pass per second. */
+  constructor(size: number) {
+    this.size = Math.max(size, 1e-9);
+    this.secondsPerUnit = 1 / (0.6 * this.size);
+    this.g = 1.6 * this.size;
+  }
+
+  private tau(f: Flight, t: number): number {
+    return Math.max(0, t - f.birth) * this.secondsPerUnit;
+  }
+
+  centre(f: Flight, t: number): [number, number] {
+    const tau = this.tau(f, t);
+    return [f.px + f.vx * tau, f.py + f.vy * tau - 0.5 * this.g * tau * tau];
+  }
+
+  velocity(f: Flight, t: number): [number, number] {
+    return [f.vx, f.vy - this.g * this.tau(f, t)];
+  }
+
+  angle(f: Flight, t: number): number {
+    return f.angle + f.spin * this.tau(f, t);
+  }
+
+  /** Where the body is drawn at world time `t`. */
+  rigid(f: Flight, t: number): Rigid {
+    const [x, y] = this.centre(f, t);
+    const angle = this.angle(f, t);
+    const c = Math.cos(angle), s = Math.sin(angle);
+    return { angle, tx: x - (c * f.cx - s * f.cy), ty: y - (s * f.cx + c * f.cy) };
+  }
+
+  /** A fragment breaking off a resting body, kicked by `strike`. */
+  fromRest(body: number, cells: Uint32Array, birth: number, cx: number, cy: number, radius: number, strike: StrikeRecord | null): Flight {
+    let fx = 0, fy = -1, rx = 0, ry = 0;
+    if (strike) {
+      const fl = Math.hypot(strike.dx, strike.dy) || 1;
+      fx = strike.dx / fl;
+      fy = strike.dy / fl;
+      const ddx = cx - strike.x, ddy = cy - strike.y, dl = Math.hypot(ddx, ddy);
+      if (dl > 1e-9) {
+        rx = ddx / dl;
+        ry = ddy / dl;
+      }
+    }
+    const h = hash01(body + 1);
+    const push = 0.3 * this.size, spread = (0.18 + 0.12 * h) * this.size;
+    const turn = rx * fy - ry * fx;
+    return {
+      body, cells, birth, cx, cy, px: cx, py: cy,
+      vx: push * fx + spread * rx,
+      vy: push * fy + spread * ry + 0.15 * this.size,
+      angle: 0,
+      spin: (turn >= 0 ? 1 : -1) * (0.6 + 1.8 * hash01(body + 7)),
+      radius,
+    };
+  }
+
+  /** A piece splitting off a fragment already in flight: it carries on with the parent's motion. */
+  fromParent(parent: Flight, body: number, cells: Uint32Array, birth: number, cx: number, cy: number, radius: number): Flight {
+    const r = this.rigid(parent, birth);
+    const c = Math.cos(r.angle), s = Math.sin(r.angle);
+    const wx = c * cx - s * cy + r.tx, wy = s * cx + c * cy + r.ty;
+    const [pcx, pcy] = this.centre(parent, birth);
+    const [pvx, pvy] = this.velocity(parent, birth);
+    const ox = wx - pcx, oy = wy - pcy, ol = Math.hypot(ox, oy) || 1;
+    const kick = 0.06 * this.size;
+    return {
+      body, cells, birth, cx, cy, px: wx, py: wy,
+      vx: pvx - parent.spin * oy + (kick * ox) / ol,
+      vy: pvy + parent.spin * ox + (kick * oy) / ol,
+      angle: r.angle,
+      spin: parent.spin + (hash01(body + 3) - 0.5) * 1.6,
+      radius,
+    };
+  }
+}
