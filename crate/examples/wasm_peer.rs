@@ -7,7 +7,7 @@
 
 use std::time::Instant;
 
-use kiretsu::{Fracture, Model, Options};
+use kiretsu::{EventKind, Fracture, Model, Options};
 
 const CELL: f64 = 10.0;
 
@@ -59,10 +59,48 @@ fn main() {
         cells100k = f.pattern().cells().len();
     }
 
+    // The same deterministic run five times; the per-frame minimum filters out the noise
+    // of a busy machine (as tests/wasm/bench-run.mjs does).
+    let mut runs: Vec<(Vec<f64>, Vec<f64>)> = Vec::new();
+    let (mut cells, mut segment_count, mut events, mut body_count) = (0, 0, 0, 0);
+    for _ in 0..5 {
+        let (frames, queries, f, n_segments, n_events) = frames();
+        cells = f.pattern().cells().len();
+        body_count = f.body_count();
+        segment_count = n_segments;
+        events = n_events;
+        runs.push((frames, queries));
+    }
+    let min_over = |pick: fn(&(Vec<f64>, Vec<f64>)) -> &Vec<f64>| -> Vec<f64> {
+        (0..pick(&runs[0]).len())
+            .map(|i| {
+                runs.iter()
+                    .map(|r| pick(r)[i])
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .collect()
+    };
+    let frames = min_over(|r| &r.0);
+    let queries = min_over(|r| &r.1);
+    println!(
+        r#"{{"build100k":{{"cells":{cells100k},{}}},"frame10k":{{"cells":{},"crackSegments":{},"events":{events},"bodies":{},"runs":5,{}}},"queries10k":{{{}}}}}"#,
+        stats(&builds),
+        cells,
+        segment_count,
+        body_count,
+        stats(&frames),
+        stats(&queries),
+    )
+}
+
+/// One run of frames at 10k cells: the strike, then step + queries until the tips stop.
+/// Returns the frame and query times, the object, the segments and events counted.
+fn frames() -> (Vec<f64>, Vec<f64>, Fracture, usize, usize) {
     let mut f = Fracture::new(&square(10_000.0), &options()).expect("the square builds");
     let s = side(10_000.0);
     f.strike([s / 2.0, s - 1.0], [0.0, -1.0], None)
         .expect("inside");
+    let (mut whole_len, mut whole_events) = (0, 0);
     let (mut bodies, mut main, mut segments, mut tips) =
         (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let (mut frames, mut queries) = (Vec::new(), Vec::new());
@@ -76,11 +114,16 @@ fn main() {
         bodies.extend((0..p.cells().len() as u32).map(|c| f.cell_body(c)));
         main.clear();
         main.extend((0..f.body_count() as u32).map(|b| u8::from(f.is_main(b))));
-        segments.clear();
-        for e in f.cracked_edges() {
-            let [a, b] = p.edges()[e as usize].nodes.map(|n| p.node(n));
-            segments.extend([a.x, a.y, b.x, b.y]);
+        // Whole cracks accumulate: append those of the new events (as src/wasm.rs does).
+        segments.truncate(whole_len);
+        for ev in &f.events()[whole_events..] {
+            if let EventKind::EdgeCracked { edge, .. } = ev.kind {
+                let [a, b] = p.edges()[edge as usize].nodes.map(|n| p.node(n));
+                segments.extend([a.x, a.y, b.x, b.y]);
+            }
         }
+        whole_events = f.events().len();
+        whole_len = segments.len();
         for (e, front) in f.partial_edges() {
             let nodes = p.edges()[e as usize].nodes;
             for i in 0..2 {
@@ -104,13 +147,6 @@ fn main() {
             break;
         }
     }
-    println!(
-        r#"{{"build100k":{{"cells":{cells100k},{}}},"frame10k":{{"cells":{},"crackSegments":{},"events":{events},"bodies":{},{}}},"queries10k":{{{}}}}}"#,
-        stats(&builds),
-        f.pattern().cells().len(),
-        segments.len() / 4,
-        f.body_count(),
-        stats(&frames),
-        stats(&queries),
-    )
+    let n = segments.len() / 4;
+    (frames, queries, f, n, events)
 }

@@ -18,7 +18,7 @@
 //! assert!(!f.cracked_edges().is_empty());
 //! # Ok::<(), kiretsu::Error>(())
 //! ```
-#![forbid(unsafe_code)]
+#![deny(unsafe_code)]
 #![deny(rustdoc::broken_intra_doc_links)]
 #![warn(missing_docs)]
 
@@ -30,6 +30,8 @@ mod pattern;
 mod rng;
 mod sampling;
 pub mod scenario;
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
 
 pub use error::Error;
 pub use events::{Event, EventKind};

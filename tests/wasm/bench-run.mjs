@@ -14,7 +14,7 @@ const stats = (xs) => {
 };
 
 /** Runs every measurement with the `kiretsu` module; times in milliseconds. */
-export function run({ Fracture }, { buildRuns = 5, frameCells = 10_000 } = {}) {
+export function run({ Fracture }, { buildRuns = 5, frameCells = 10_000, frameRuns = 5 } = {}) {
   const now = () => performance.now();
   // 1. Building a 100k-cell object (sampling, Voronoi, clipping, graph, timeline).
   const builds = [];
@@ -28,35 +28,46 @@ export function run({ Fracture }, { buildRuns = 5, frameCells = 10_000 } = {}) {
   }
 
   // 2. Frames at 10k cells: step() + the per-frame queries, from the strike until every
-  //    tip has stopped (the body shattered).
-  const f = new Fracture(square(frameCells), options);
-  const s = side(frameCells);
-  f.cellCoords(); f.cellOffsets(); // static geometry, fetched once by a game
-  f.strike(s / 2, s - 1, 0, -1);
-  const frames = [], queries = [];
-  let events = 0, segments = 0;
-  for (let i = 0; i < 10_000; i++) {
-    const t0 = now();
-    f.step();
-    const t1 = now();
-    const bodies = f.cellBodies();
-    const main = f.bodyMain();
-    const cracks = f.crackSegments();
-    const tips = f.tips();
-    const evs = f.drainEvents();
-    const t2 = now();
-    frames.push(t2 - t0);
-    queries.push(t2 - t1);
-    events += evs.length;
-    segments = cracks.length / 4;
-    if (bodies.length !== f.cellCount || main.length < 1) throw new Error('bad views');
-    if (tips.length === 0 && f.time > 2 * CELL) break;
+  //    tip has stopped (the body shattered). The same deterministic run is repeated
+  //    `frameRuns` times; the per-frame minimum over the runs filters out the noise of a
+  //    busy machine (raw figures are kept too).
+  const runs = [];
+  let cells10k = 0, segments = 0, events = 0, bodyCount = 0;
+  for (let r = 0; r < frameRuns; r++) {
+    const f = new Fracture(square(frameCells), options);
+    const s = side(frameCells);
+    f.cellCoords(); f.cellOffsets(); // static geometry, fetched once by a game
+    f.strike(s / 2, s - 1, 0, -1);
+    const frames = [], queries = [];
+    events = 0;
+    for (let i = 0; i < 10_000; i++) {
+      const t0 = now();
+      f.step();
+      const t1 = now();
+      const bodies = f.cellBodies();
+      const main = f.bodyMain();
+      const cracks = f.crackSegments();
+      const tips = f.tips();
+      const evs = f.drainEvents();
+      const t2 = now();
+      frames.push(t2 - t0);
+      queries.push(t2 - t1);
+      events += evs.length;
+      segments = cracks.length / 4;
+      if (bodies.length !== f.cellCount || main.length < 1) throw new Error('bad views');
+      if (tips.length === 0 && f.time > 2 * CELL) break;
+    }
+    cells10k = f.cellCount;
+    bodyCount = f.bodyCount;
+    runs.push({ frames, queries });
+    f.free();
   }
+  const minOver = (key) => runs[0][key].map((_, i) => Math.min(...runs.map((r) => r[key][i])));
   const result = {
     build100k: { cells: cells100k, ...stats(builds) },
-    frame10k: { cells: f.cellCount, crackSegments: segments, events, bodies: f.bodyCount, ...stats(frames) },
-    queries10k: stats(queries),
+    frame10k: { cells: cells10k, crackSegments: segments, events, bodies: bodyCount, runs: frameRuns, ...stats(minOver('frames')) },
+    queries10k: stats(minOver('queries')),
+    frame10kRaw: stats(runs.flatMap((r) => r.frames)),
   };
-  f.free();
   return result;
 }

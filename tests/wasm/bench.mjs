@@ -22,7 +22,7 @@ try {
   await browser.close();
   await server.close();
 }
-const node = run(await loadPkg(), { buildRuns: 3 });
+const node = run(await loadPkg(), { buildRuns: 3, frameRuns: 3 });
 
 let native = null;
 if (!process.env.KIRETSU_BENCH_NO_NATIVE) {
@@ -37,7 +37,9 @@ const c = chromium;
 console.log(`wasm in ${c.agent.match(/Chrome\/[\d.]+/)?.[0] ?? 'Chromium'} (headless${c.isolated ? ', cross-origin isolated' : ''}):`);
 console.log(`  build ${c.build100k.cells} cells: min ${ms(c.build100k.min)}, median ${ms(c.build100k.p50)} (${c.build100k.n} runs)` +
   (native ? `; native min ${ms(native.build100k.min)} → wasm/native ${(c.build100k.min / native.build100k.min).toFixed(2)}×` : ''));
-console.log(`  frame at ${c.frame10k.cells} cells (step + cellBodies, bodyMain, crackSegments, tips, drainEvents) over ${c.frame10k.n} frames: ` +
+console.log(`  frame at ${c.frame10k.cells} cells (step + cellBodies, bodyMain, crackSegments, tips, drainEvents), ` +
+  `${c.frame10k.n} frames from the strike to full shattering, per-frame min of ${c.frame10k.runs} runs: ` +
   `mean ${ms(c.frame10k.mean)}, p95 ${ms(c.frame10k.p95)}, max ${ms(c.frame10k.max)}; queries alone mean ${ms(c.queries10k.mean)}, p95 ${ms(c.queries10k.p95)}` +
   (native ? `; native frame mean ${ms(native.frame10k.mean)}, p95 ${ms(native.frame10k.p95)}` : ''));
+console.log(`  (raw, all runs: frame mean ${ms(c.frame10kRaw.mean)}, p95 ${ms(c.frame10kRaw.p95)}, max ${ms(c.frame10kRaw.max)})`);
 console.log(`  (Node ${process.version}: build min ${ms(node.build100k.min)}, frame mean ${ms(node.frame10k.mean)}, p95 ${ms(node.frame10k.p95)})`);
