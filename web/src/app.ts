@@ -3,7 +3,7 @@
 
 import { Fracture } from 'kiretsu';
 import type { FractureOptions } from 'kiretsu';
-import { Canvas2DRenderer, COLORS, Geometry, SkiaRenderer, countBefore, ownedCells } from './draw';
+import { Canvas2DRenderer, COLORS, Geometry, SkiaRenderer, countBefore, ownedCells, widthsFor } from './draw';
 import type { Airborne, CrackLog, FragmentRecord, Frame, Mark, Renderer } from './draw';
 import { Gravity } from './physics';
 import type { Flight } from './physics';
@@ -421,6 +421,7 @@ export class Playground {
     if (this.profile) this.profile['step total'] = (this.profile['step total'] ?? 0) + performance.now() - t0;
     this.lastStepMs = performance.now() - t0;
     this.stepMs = this.stepMs === 0 ? this.lastStepMs : 0.9 * this.stepMs + 0.1 * this.lastStepMs;
+    if (!this.playing) this.scheduleUrl(); // a paused link holds its time
   }
 
   private seek(time: number): void {
@@ -508,6 +509,7 @@ export class Playground {
       gravity: this.settings.gravity,
       flying: this.flying,
       time: f.time,
+      widths: widthsFor((this.settings.cell * view.scale) / this.dpr, this.dpr),
       falling: (body) => {
         const fl = this.flights.get(body);
         return fl !== undefined && fl.birth < f.time;
@@ -582,6 +584,9 @@ export class Playground {
       }
     }
     if (this.drawing) {
+      const st = view.stage;
+      ctx.fillStyle = 'rgba(246,244,238,0.72)';
+      ctx.fillRect(st.x, st.y, st.w, st.h);
       const pts = this.drawing.map(([x, y]) => view.toCanvas(x, y));
       if (this.drawingHover) pts.push(view.toCanvas(this.drawingHover[0], this.drawingHover[1]));
       ctx.strokeStyle = COLORS.arrow;
@@ -591,6 +596,15 @@ export class Playground {
       ctx.beginPath();
       pts.forEach(([x, y], i) => (i === 0 ? ctx.moveTo(x, y) : ctx.lineTo(x, y)));
       ctx.stroke();
+      if (pts.length >= 3) {
+        // how it will close
+        ctx.globalAlpha = 0.35;
+        ctx.beginPath();
+        ctx.moveTo(...pts[pts.length - 1]!);
+        ctx.lineTo(...pts[0]!);
+        ctx.stroke();
+        ctx.globalAlpha = 1;
+      }
       ctx.setLineDash([]);
       for (const [x, y] of pts.slice(0, this.drawing.length)) {
         ctx.beginPath();
@@ -695,8 +709,8 @@ export class Playground {
       }
       this.maxTime = t;
     }
-    const len = Math.hypot(dx, dy) || 1;
-    this.strikes.push({ x, y, dx: dx / len, dy: dy / len, reach, time: t });
+    // As given to the engine, so that a link replays it exactly (the engine normalises).
+    this.strikes.push({ x, y, dx, dy, reach, time: t });
     this.lastActivity = t;
     this.maxFactor = Math.max(this.maxFactor, this.settings.alpha, this.settings.beta, this.settings.gamma);
     this.afterTimeChange();
@@ -772,6 +786,7 @@ export class Playground {
     this.drawingHover = null;
     this.setPlaying(false);
     document.body.classList.add('drawing');
+    this.button('draw').textContent = 'Finish outline';
     this.showMessage('Draw an outline: click to add corners; click the first corner, double-click or press Enter to finish; Esc cancels.', 'info', 0);
     this.dirty = true;
   }
@@ -814,6 +829,7 @@ export class Playground {
     this.drawing = null;
     this.drawingHover = null;
     document.body.classList.remove('drawing');
+    this.button('draw').textContent = 'Draw outline';
     this.hideMessage();
     this.dirty = true;
   }
@@ -1097,7 +1113,6 @@ export class Playground {
       document.body.classList.toggle('panel-closed');
       this.updateView();
     });
-    byId('message', HTMLDivElement).addEventListener('click', () => this.hideMessage());
   }
 
   private applyStep(dd: number, slow: number, el: HTMLElement): boolean {

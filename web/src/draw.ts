@@ -281,17 +281,34 @@ export interface Frame {
   gravity: boolean;
   flying: readonly Airborne[];
   time: number;
+  /** Line widths in canvas pixels. */
+  widths: Widths;
   /** Whether a body is a fragment that has fallen away (it is drawn where it flew). */
   falling: (body: number) => boolean;
   /** When set, each stage of the drawing is finished (rasterised) and timed into it (ms). */
   profile?: Record<string, number>;
 }
 
+export interface Widths {
+  crack: number;
+  tip: number;
+}
+
+/**
+ * Crack lines as the paper draws them, 1.8 px, but no wider than a fifth of a cell on
+ * screen (at least 1 px): small cells stay readable, and thin lines are the cheap ones
+ * for a software rasteriser.
+ */
+export function widthsFor(cellPx: number, dpr: number): Widths {
+  const crack = Math.min(1.8, Math.max(1, 0.18 * cellPx)) * dpr;
+  return { crack, tip: Math.min(2.4, Math.max(1.4, 0.3 * cellPx)) * dpr };
+}
+
 let markAt = 0;
 /** Ends a stage of the drawing when profiling: waits for its pixels, books its time. */
-function stage(fr: Frame, name: string): void {
+function stage(fr: Frame, name: string, ctx: CanvasRenderingContext2D = fr.ctx): void {
   if (!fr.profile) return;
-  fr.ctx.getImageData(0, 0, 1, 1);
+  ctx.getImageData(0, 0, 1, 1);
   const now = performance.now();
   if (name !== '') fr.profile[name] = (fr.profile[name] ?? 0) + now - markAt;
   markAt = now;
@@ -364,14 +381,204 @@ abstract class Layer {
   }
 }
 
-/** The object before any strike: background, green cells with their borders, outline. */
-class BaseLayer extends Layer {
-  update(fr: Frame): this {
-    if (!this.fresh(fr, '')) return this;
-    const ctx = this.ctx;
+/** Marks painted into the layer together: whole buckets of this many, counted in log order. */
+const BUCKET = 24;
+
+/** A batch of marks as paths: cracks, fragment cells (holes: grown a little), the holes' rims. */
+interface Batch {
+  cracks: Path2D | null;
+  cells: Path2D | null;
+  rim: Path2D | null;
+}
+
+/**
+ * Adds cell `c`'s polygon to `p` with each side pushed out by `grow(side)` (world units):
+ * the polygon's corners move to where the pushed sides meet.
+ */
+function addGrown(geo: Geometry, p: Path2D, c: number, grow: (side: number) => number): void {
+  const a = geo.offsets[c]!, b = geo.offsets[c + 1]!, n = b - a, xy = geo.coords;
+  if (n < 3) return;
+  for (let i = 0; i < n; i++) {
+    const k = a + i, kp = a + ((i + n - 1) % n), kn = a + ((i + 1) % n);
+    const x = xy[2 * k]!, y = xy[2 * k + 1]!;
+    // outward normals (cells are counter-clockwise, y up) of the sides before and after
+    let ux = xy[2 * k + 1]! - xy[2 * kp + 1]!, uy = -(xy[2 * k]! - xy[2 * kp]!);
+    let vx = xy[2 * kn + 1]! - y, vy = -(xy[2 * kn]! - x);
+    const ul = Math.hypot(ux, uy) || 1, vl = Math.hypot(vx, vy) || 1;
+    ux /= ul; uy /= ul; vx /= vl; vy /= vl;
+    const du = grow(kp), dv = grow(k);
+    const det = ux * vy - uy * vx;
+    let X: number, Y: number;
+    if (Math.abs(det) > 0.25) {
+      X = x + (du * vy - dv * uy) / det;
+      Y = y + (dv * ux - du * vx) / det;
+    } else {
+      X = x + du * ux + dv * vx;
+      Y = y + du * uy + dv * vy;
+    }
+    if (i === 0) p.moveTo(X, Y);
+    else p.lineTo(X, Y);
+  }
+  p.closePath();
+}
+
+/**
+ * Builds the paths of `marks` (in order); `painted` says which cells are fragments
+ * already and is updated. With gravity a fragment leaves a hole: its cells grown by a
+ * fraction of a pixel on the sides it shares with earlier holes (so holes painted apart
+ * leave no seam) and on the outline (which goes with the material), not on the sides
+ * towards what remains, where its rim — the broken edge — is drawn as a crack.
+ */
+function batch(fr: Frame, marks: readonly Mark[], from: number, to: number, painted: Uint8Array, withCracks: boolean): Batch {
+  const out: Batch = { cracks: null, cells: null, rim: null };
+  const geo = fr.geometry, g = fr.cracks.segs;
+  const fresh: number[] = [];
+  for (let i = from; i < to; i++) {
+    const m = marks[i]!;
+    if (m.kind === 'crack') {
+      if (!withCracks) continue;
+      const k = m.index;
+      out.cracks ??= new Path2D();
+      out.cracks.moveTo(g[4 * k]!, g[4 * k + 1]!);
+      out.cracks.lineTo(g[4 * k + 2]!, g[4 * k + 3]!);
+      continue;
+    }
+    if (!fr.gravity && !withCracks) continue;
+    const rec = fr.log[m.index]!;
+    for (let k = 0; k < rec.cells.length; k++) {
+      const c = rec.cells[k]!;
+      if (painted[c]) continue;
+      painted[c] = 1;
+      fresh.push(c);
+    }
+  }
+  if (fresh.length === 0) return out;
+  out.cells = new Path2D();
+  if (!fr.gravity) {
+    for (const c of fresh) geo.addCell(out.cells, c);
+    return out;
+  }
+  const sides = geo.sides(), xy = geo.coords, off = geo.offsets, px = 1 / fr.view.scale;
+  const seam = 0.7 * fr.dpr * px, edge = (1.4 * fr.dpr * px) + (0.5 * fr.widths.crack * px);
+  const grow = (q: number): number => {
+    const other = sides[q]!;
+    return other < 0 ? edge : painted[other] ? seam : 0;
+  };
+  out.rim = new Path2D();
+  for (const c of fresh) {
+    addGrown(geo, out.cells, c, grow);
+    const a = off[c]!, b = off[c + 1]!;
+    for (let q = a; q < b; q++) {
+      const other = sides[q]!;
+      if (other < 0 || painted[other]) continue;
+      const n = q + 1 < b ? q + 1 : a;
+      out.rim.moveTo(xy[2 * q]!, xy[2 * q + 1]!);
+      out.rim.lineTo(xy[2 * n]!, xy[2 * n + 1]!);
+    }
+  }
+  return out;
+}
+
+function strokeCracks(ctx: CanvasRenderingContext2D, fr: Frame, b: Batch): void {
+  if (!b.cracks) return;
+  ctx.strokeStyle = COLORS.crack;
+  ctx.lineWidth = fr.widths.crack / fr.view.scale;
+  // Square caps close the joints like round ones at a third of the cost (software raster).
+  ctx.lineCap = 'square';
+  ctx.stroke(b.cracks);
+}
+
+/** Fragments at rest: yellow with their faint cell borders (stroked yellow too, against seams). */
+function paintYellow(ctx: CanvasRenderingContext2D, fr: Frame, b: Batch): void {
+  if (!b.cells) return;
+  const s = fr.view.scale;
+  ctx.fillStyle = COLORS.fragment;
+  ctx.strokeStyle = COLORS.fragment;
+  ctx.lineWidth = fr.dpr / s;
+  ctx.fill(b.cells);
+  ctx.stroke(b.cells);
+  ctx.strokeStyle = COLORS.border;
+  ctx.lineWidth = (0.8 * fr.dpr) / s;
+  ctx.stroke(b.cells);
+}
+
+/** Holes: the background over the cells (grown against seams). */
+function paintHoles(ctx: CanvasRenderingContext2D, b: Batch): void {
+  if (!b.cells) return;
+  ctx.fillStyle = COLORS.background;
+  ctx.fill(b.cells);
+}
+
+/** The broken edge of what remains beside new holes: twice a crack's width, half of it under the hole. */
+function strokeRims(ctx: CanvasRenderingContext2D, fr: Frame, b: Batch): void {
+  if (!b.rim) return;
+  ctx.strokeStyle = COLORS.crack;
+  ctx.lineWidth = (2 * fr.widths.crack) / fr.view.scale;
+  ctx.lineCap = 'square';
+  ctx.stroke(b.rim);
+}
+
+/** A canvas the size of the stage. */
+class Sheet {
+  readonly canvas = document.createElement('canvas');
+  readonly ctx: CanvasRenderingContext2D;
+  constructor(opaque: boolean) {
+    const ctx = this.canvas.getContext('2d', { alpha: !opaque });
+    if (!ctx) throw new Error('no 2D context for a layer');
+    this.ctx = ctx;
+  }
+  size(st: Rect): void {
+    if (this.canvas.width !== st.w || this.canvas.height !== st.h) {
+      this.canvas.width = st.w;
+      this.canvas.height = st.h;
+    }
+    this.ctx.setTransform(1, 0, 0, 1, 0, 0);
+    this.ctx.clearRect(0, 0, st.w, st.h);
+  }
+  world(fr: Frame): void {
+    fr.view.apply(this.ctx, undefined, fr.view.stage.x, fr.view.stage.y);
+  }
+  draw(fr: Frame): void {
+    fr.ctx.drawImage(this.canvas, fr.view.stage.x, fr.view.stage.y);
+  }
+}
+
+/**
+ * The object with its whole cracks and fragments (yellow at rest, or with gravity the
+ * holes they leave), on two sheets: under (opaque: the object, then cracks or yellow
+ * fragments) and over (transparent: cracks over the yellow, or holes over the cracks).
+ * Marks are painted into the sheets in whole buckets of the log, and the rest (the last
+ * frame or two) is drawn fresh each frame between and over them: so the picture at time
+ * t is the same whether it grew frame by frame or was repainted after seeking back, and a
+ * frame costs a few batched paths however many marks it adds. Everything is source-over
+ * (other composite modes cost a whole-canvas pass per call in Chromium's software canvas).
+ */
+class Marks {
+  private readonly under = new Sheet(true);
+  private readonly over = new Sheet(false);
+  private key = '';
+  private painted = new Uint8Array(0);
+  private upTo = 0;
+  private overlay: Batch = { cracks: null, cells: null, rim: null };
+
+  /** `holesOnly`: just the holes, to lay over the engine's own picture (tiny-skia). */
+  constructor(private readonly holesOnly: boolean) {}
+
+  invalidate(): void {
+    this.key = '';
+  }
+
+  private reset(fr: Frame): void {
+    const st = fr.view.stage;
+    this.over.size(st);
+    this.painted = new Uint8Array(fr.geometry.cellCount);
+    this.upTo = 0;
+    if (this.holesOnly) return;
+    this.under.size(st);
+    const ctx = this.under.ctx;
     ctx.fillStyle = COLORS.background;
-    ctx.fillRect(0, 0, fr.view.stage.w, fr.view.stage.h);
-    this.world(fr);
+    ctx.fillRect(0, 0, st.w, st.h);
+    this.under.world(fr);
     const s = fr.view.scale;
     ctx.fillStyle = COLORS.main;
     ctx.fill(fr.geometry.outlinePath2D());
@@ -383,111 +590,63 @@ class BaseLayer extends Layer {
     ctx.lineWidth = (1.5 * fr.dpr) / s;
     ctx.stroke(fr.geometry.outlinePath2D());
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    return this;
-  }
-}
-
-/**
- * Whole cracks and fragments (yellow at rest, or with gravity the holes they leave), on
- * one transparent layer extended mark by mark in the engine's order, so the picture at
- * time t is the same whether it grew frame by frame or was repainted after seeking back.
- * Fragments at rest go under the cracks (destination-over); holes go over everything and
- * cracks made later go under them.
- */
-class MarksLayer extends Layer {
-  private painted = new Uint8Array(0);
-  private upTo = 0;
-  /** Only holes (over the engine's own picture), or cracks and fragments. */
-  constructor(private readonly holesOnly: boolean) {
-    super();
   }
 
   update(fr: Frame): this {
     const marks = fr.marks;
-    const back = this.upTo > marks.length || (this.upTo > 0 && marks[this.upTo - 1]!.time >= fr.time);
-    const fresh = this.fresh(fr, `${fr.logEpoch}:${fr.gravity ? 1 : 0}`);
-    if (fresh || back) {
-      if (!fresh) this.clear();
-      this.painted = new Uint8Array(fr.geometry.cellCount);
-      this.upTo = 0;
+    let n = 0;
+    for (let lo = 0, hi = marks.length; lo < hi; ) {
+      const mid = (lo + hi) >> 1;
+      if (marks[mid]!.time < fr.time) lo = n = mid + 1;
+      else hi = mid;
     }
-    if (this.upTo < marks.length && marks[this.upTo]!.time < fr.time) {
-      this.world(fr);
-      while (this.upTo < marks.length && marks[this.upTo]!.time < fr.time) this.paint(fr, marks[this.upTo++]!);
-      this.ctx.globalCompositeOperation = 'source-over';
-      this.ctx.setTransform(1, 0, 0, 1, 0, 0);
+    const v = fr.view, st = v.stage;
+    const key = `${st.w}x${st.h}:${v.scale}:${v.ox}:${v.oy}:${fr.geometry.cellCount}:${fr.logEpoch}:${fr.gravity ? 1 : 0}:${fr.widths.crack}`;
+    if (key !== this.key || this.upTo > n) {
+      this.reset(fr);
+      this.key = key;
     }
+    const withCracks = !this.holesOnly;
+    if (this.upTo + BUCKET <= n) {
+      this.under.world(fr);
+      this.over.world(fr);
+      while (this.upTo + BUCKET <= n) {
+        const b = batch(fr, marks, this.upTo, this.upTo + BUCKET, this.painted, withCracks);
+        this.upTo += BUCKET;
+        if (fr.gravity) {
+          if (withCracks) strokeCracks(this.under.ctx, fr, b);
+          if (withCracks) strokeRims(this.under.ctx, fr, b);
+          paintHoles(this.over.ctx, b);
+        } else {
+          paintYellow(this.under.ctx, fr, b);
+          strokeCracks(this.over.ctx, fr, b);
+        }
+      }
+      this.under.ctx.setTransform(1, 0, 0, 1, 0, 0);
+      this.over.ctx.setTransform(1, 0, 0, 1, 0, 0);
+    }
+    stage(fr, 'marks: buckets', this.over.ctx);
+    if (withCracks) stage(fr, 'marks: buckets', this.under.ctx);
+    this.overlay = batch(fr, marks, this.upTo, n, this.painted.slice(), withCracks);
     return this;
   }
 
-  private paint(fr: Frame, m: Mark): void {
-    const ctx = this.ctx, s = fr.view.scale;
-    if (m.kind === 'crack') {
-      if (this.holesOnly) return;
-      const g = fr.cracks.segs, i = m.index;
-      ctx.globalCompositeOperation = fr.gravity ? 'destination-over' : 'source-over';
-      ctx.strokeStyle = COLORS.crack;
-      ctx.lineWidth = (1.8 * fr.dpr) / s;
-      ctx.lineCap = 'round';
-      ctx.beginPath();
-      ctx.moveTo(g[4 * i]!, g[4 * i + 1]!);
-      ctx.lineTo(g[4 * i + 2]!, g[4 * i + 3]!);
-      ctx.stroke();
-      return;
-    }
-    if (this.holesOnly && !fr.gravity) return;
-    const rec = fr.log[m.index]!;
-    const p = new Path2D();
-    let any = false;
-    for (let k = 0; k < rec.cells.length; k++) {
-      const c = rec.cells[k]!;
-      if (this.painted[c]) continue;
-      this.painted[c] = 1;
-      fr.geometry.addCell(p, c);
-      any = true;
-    }
-    if (!any) return;
+  /** Draws the sheets with the recent marks between and over them. */
+  compose(fr: Frame): void {
+    const ctx = fr.ctx, o = this.overlay;
+    if (!this.holesOnly) this.under.draw(fr);
+    fr.view.apply(ctx);
     if (fr.gravity) {
-      // The hole: filled, and its sides on earlier holes and on the outline stroked
-      // wide, so that holes painted apart leave no seam and the outline goes with the
-      // material. Sides on the main body are left alone: their cracks stay in view.
-      // Sides on what remains are drawn as the broken edge, a full crack line (a later
-      // hole next to it wipes it with its seam).
-      const seams = new Path2D(), rim = new Path2D();
-      const sides = fr.geometry.sides(), xy = fr.geometry.coords, off = fr.geometry.offsets;
-      for (let k = 0; k < rec.cells.length; k++) {
-        const c = rec.cells[k]!, a = off[c]!, b = off[c + 1]!;
-        for (let q = a; q < b; q++) {
-          const other = sides[q]!;
-          const n = q + 1 < b ? q + 1 : a;
-          const into = other >= 0 && !this.painted[other] ? rim : seams;
-          into.moveTo(xy[2 * q]!, xy[2 * q + 1]!);
-          into.lineTo(xy[2 * n]!, xy[2 * n + 1]!);
-        }
-      }
-      ctx.globalCompositeOperation = 'source-over';
-      ctx.fillStyle = COLORS.background;
-      ctx.fill(p);
-      ctx.strokeStyle = COLORS.background;
-      ctx.lineWidth = (3.4 * fr.dpr) / s;
-      ctx.lineCap = 'round';
-      ctx.stroke(seams);
-      ctx.strokeStyle = COLORS.crack;
-      ctx.lineWidth = (1.8 * fr.dpr) / s;
-      ctx.stroke(rim);
-      return;
-    }
-    // At rest: yellow under the cracks, with the faint cell borders; stroked in yellow
-    // too, so that neighbours painted apart leave no seam.
-    ctx.globalCompositeOperation = 'destination-over';
-    ctx.strokeStyle = COLORS.border;
-    ctx.lineWidth = (0.8 * fr.dpr) / s;
-    ctx.stroke(p);
-    ctx.fillStyle = COLORS.fragment;
-    ctx.strokeStyle = COLORS.fragment;
-    ctx.lineWidth = fr.dpr / s;
-    ctx.fill(p);
-    ctx.stroke(p);
+      strokeCracks(ctx, fr, o);
+      if (!this.holesOnly) strokeRims(ctx, fr, o);
+    } else paintYellow(ctx, fr, o);
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    this.over.draw(fr);
+    fr.view.apply(ctx);
+    if (fr.gravity) {
+      paintHoles(ctx, o);
+    } else strokeCracks(ctx, fr, o);
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
   }
 }
 
@@ -502,7 +661,7 @@ function drawFront(fr: Frame, falling: (body: number) => boolean): void {
   const seg = fr.front;
   if (seg.length === 0) return;
   const cracks = new Path2D(), tips = new Path2D();
-  const r = (2.4 * dpr) / s;
+  const r = fr.widths.tip / s;
   for (let i = 0; i + 3 < seg.length; i += 4) {
     const x0 = seg[i]!, y0 = seg[i + 1]!, x1 = seg[i + 2]!, y1 = seg[i + 3]!;
     if (fr.gravity) {
@@ -518,8 +677,8 @@ function drawFront(fr: Frame, falling: (body: number) => boolean): void {
   }
   view.apply(ctx);
   ctx.strokeStyle = COLORS.crack;
-  ctx.lineWidth = (1.8 * dpr) / s;
-  ctx.lineCap = 'round';
+  ctx.lineWidth = fr.widths.crack / s;
+  ctx.lineCap = 'square';
   ctx.stroke(cracks);
   ctx.fillStyle = COLORS.tip;
   ctx.fill(tips);
@@ -544,19 +703,24 @@ class SmallPieces extends Layer {
   private ids = new Int32Array(0);
   private xs = new Float64Array(64);
   private boxes: number[] = [];
+  /** The pixels the last frame wrote: x0, y0, x1, y1 (inclusive), or empty. */
+  private last: [number, number, number, number] | null = null;
 
   drawPieces(fr: Frame, pieces: readonly Airborne[]): void {
     const st = fr.view.stage;
     const w = st.w, h = st.h;
     stage(fr, 'airborne: sort');
-    this.fresh(fr, '');
-    if (!this.image || this.image.width !== w || this.image.height !== h) {
+    if (this.fresh(fr, '') || !this.image || this.image.width !== w || this.image.height !== h) {
       this.image = new ImageData(w, h);
       this.pixels = new Uint32Array(this.image.data.buffer);
       this.ids = new Int32Array(w * h);
-    } else {
-      this.pixels.fill(0);
-      this.ids.fill(0);
+      this.last = null;
+    } else if (this.last) {
+      const [lx0, ly0, lx1, ly1] = this.last;
+      for (let row = ly0; row <= ly1; row++) {
+        this.pixels.fill(0, row * w + lx0, row * w + lx1 + 1);
+        this.ids.fill(0, row * w + lx0, row * w + lx1 + 1);
+      }
     }
     stage(fr, 'small: clear');
     const px = this.pixels, ids = this.ids, geo = fr.geometry, v = fr.view;
@@ -630,8 +794,24 @@ class SmallPieces extends Layer {
       }
     }
     stage(fr, 'small: rims');
-    this.ctx.putImageData(this.image, 0, 0);
-    this.draw(fr);
+    // Only the rectangle this frame or the last one wrote.
+    let ux0 = w, uy0 = h, ux1 = -1, uy1 = -1;
+    for (let b = 0; b < boxes.length; b += 5) {
+      ux0 = Math.min(ux0, boxes[b + 1]!);
+      uy0 = Math.min(uy0, boxes[b + 2]!);
+      ux1 = Math.max(ux1, boxes[b + 3]!);
+      uy1 = Math.max(uy1, boxes[b + 4]!);
+    }
+    const now: [number, number, number, number] | null = ux1 >= ux0 ? [ux0, uy0, ux1, uy1] : null;
+    const l = this.last;
+    const dx0 = Math.min(now?.[0] ?? w, l?.[0] ?? w), dy0 = Math.min(now?.[1] ?? h, l?.[1] ?? h);
+    const dx1 = Math.max(now?.[2] ?? -1, l?.[2] ?? -1), dy1 = Math.max(now?.[3] ?? -1, l?.[3] ?? -1);
+    if (dx1 >= dx0) this.ctx.putImageData(this.image, 0, 0, dx0, dy0, dx1 - dx0 + 1, dy1 - dy0 + 1);
+    this.last = now;
+    if (now) {
+      const [x0, y0, x1, y1] = now;
+      fr.ctx.drawImage(this.canvas, x0, y0, x1 - x0 + 1, y1 - y0 + 1, st.x + x0, st.y + y0, x1 - x0 + 1, y1 - y0 + 1);
+    }
     stage(fr, 'small: put+draw');
   }
 }
@@ -693,12 +873,10 @@ export interface Renderer {
 
 export class Canvas2DRenderer implements Renderer {
   readonly name = 'Canvas 2D';
-  private readonly base = new BaseLayer();
-  private readonly marks = new MarksLayer(false);
+  private readonly marks = new Marks(false);
   private readonly airborne = new Airborne2D();
 
   invalidate(): void {
-    this.base.invalidate();
     this.marks.invalidate();
     this.airborne.invalidate();
   }
@@ -711,9 +889,10 @@ export class Canvas2DRenderer implements Renderer {
       ctx.fillStyle = COLORS.background;
       ctx.fillRect(0, 0, fr.width, fr.height);
     }
-    this.base.update(fr).draw(fr);
-    this.marks.update(fr).draw(fr);
-    stage(fr, 'layers');
+    this.marks.update(fr);
+    stage(fr, 'marks: update');
+    this.marks.compose(fr);
+    stage(fr, 'marks: compose');
     drawFront(fr, fr.falling);
     stage(fr, 'front');
     this.airborne.draw(fr);
@@ -723,7 +902,7 @@ export class Canvas2DRenderer implements Renderer {
 
 export class SkiaRenderer implements Renderer {
   readonly name = 'tiny-skia';
-  private readonly holes = new MarksLayer(true);
+  private readonly holes = new Marks(true);
   private readonly airborne = new Airborne2D();
 
   invalidate(): void {
@@ -747,7 +926,7 @@ export class SkiaRenderer implements Renderer {
     const data = new Uint8ClampedArray(buffer, rgba.byteOffset, rgba.length);
     ctx.putImageData(new ImageData(data, st.w, st.h), st.x, st.y);
     stage(fr, 'putImageData');
-    if (fr.gravity) this.holes.update(fr).draw(fr);
+    if (fr.gravity) this.holes.update(fr).compose(fr);
     stage(fr, 'holes');
     this.airborne.draw(fr);
     stage(fr, 'airborne');

@@ -47,7 +47,7 @@ export class Gravity {
   constructor(size: number) {
     this.size = Math.max(size, 1e-9);
     this.secondsPerUnit = 1 / (0.6 * this.size);
-    this.g = 1.6 * this.size;
+    this.g = 3 * this.size;
   }
 
   private tau(f: Flight, t: number): number {
@@ -89,12 +89,12 @@ export class Gravity {
       }
     }
     const h = hash01(body + 1);
-    const push = 0.3 * this.size, spread = (0.18 + 0.12 * h) * this.size;
+    const push = 0.35 * this.size, spread = (0.2 + 0.15 * h) * this.size;
     const turn = rx * fy - ry * fx;
     return {
       body, cells, birth, cx, cy, px: cx, py: cy,
       vx: push * fx + spread * rx,
-      vy: push * fy + spread * ry + 0.15 * this.size,
+      vy: push * fy + spread * ry + 0.25 * this.size,
       angle: 0,
       spin: (turn >= 0 ? 1 : -1) * (0.6 + 1.8 * hash01(body + 7)),
       radius,

@@ -123,11 +123,12 @@ export function toQuery(s: Readonly<Settings>): string {
     q.set(
       'k',
       s.strikes
-        .map((k) => [k.x, k.y, k.dx, k.dy, k.time].map(num).join(',') + (k.reach === null ? '' : `,${num(k.reach)}`))
+        // exact (shortest round-trip) numbers: a replayed strike must land exactly
+        .map((k) => [k.x, k.y, k.dx, k.dy, k.time].map(String).join(',') + (k.reach === null ? '' : `,${k.reach}`))
         .join(';'),
     );
   }
-  if (s.t !== null) q.set('t', num(s.t));
+  if (s.t !== null) q.set('t', String(s.t));
   const text = q.toString();
   return text.length > 0 ? `?${text.replace(/%2C/g, ',').replace(/%3B/g, ';')}` : '';
 }
