@@ -11,6 +11,9 @@ use kiretsu::{EventKind, Fracture, Model, Options};
 
 const CELL: f64 = 10.0;
 
+/// One run's frame times and query times, in milliseconds.
+type Run = (Vec<f64>, Vec<f64>);
+
 fn side(cells: f64) -> f64 {
     (cells / 0.6495).sqrt() * CELL
 }
@@ -61,7 +64,7 @@ fn main() {
 
     // The same deterministic run five times; the per-frame minimum filters out the noise
     // of a busy machine (as tests/wasm/bench-run.mjs does).
-    let mut runs: Vec<(Vec<f64>, Vec<f64>)> = Vec::new();
+    let mut runs: Vec<Run> = Vec::new();
     let (mut cells, mut segment_count, mut events, mut body_count) = (0, 0, 0, 0);
     for _ in 0..5 {
         let (frames, queries, f, n_segments, n_events) = frames();
@@ -71,7 +74,7 @@ fn main() {
         events = n_events;
         runs.push((frames, queries));
     }
-    let min_over = |pick: fn(&(Vec<f64>, Vec<f64>)) -> &Vec<f64>| -> Vec<f64> {
+    let min_over = |pick: fn(&Run) -> &Vec<f64>| -> Vec<f64> {
         (0..pick(&runs[0]).len())
             .map(|i| {
                 runs.iter()

@@ -450,3 +450,44 @@ fn render_fills_an_rgba_picture() {
     assert_eq!(px, again, "deterministic");
     assert_eq!(f.render(32, 32).unwrap().length(), 32 * 32 * 4, "resizes");
 }
+
+#[wasm_bindgen_test]
+fn crack_segments_kept_between_frames_match_a_fresh_object_through_seeks_and_strikes() {
+    type Act = fn(&mut Fracture);
+    let acts: [Act; 8] = [
+        |f| {
+            f.strike(200.0, 195.0, 0.0, -1.0, None).unwrap();
+        },
+        |f| f.step(),
+        |f| f.propagate(37.5).unwrap(),
+        |f| f.seek(12.0).unwrap(),
+        |f| {
+            f.strike(50.0, 100.0, 1.0, 0.0, Some(90.0)).unwrap();
+        },
+        |f| f.propagate(60.0).unwrap(),
+        |f| f.seek(200.0).unwrap(),
+        |f| f.seek(80.0).unwrap(),
+    ];
+    // `None` is a step; every operation is logged and replayed on a fresh object that is
+    // never queried in between.
+    let mut log: Vec<Option<usize>> = Vec::new();
+    let mut watched = slab();
+    for (i, act) in acts.iter().enumerate() {
+        act(&mut watched);
+        log.push(Some(i));
+        for _ in 0..3 {
+            watched.step();
+            log.push(None);
+            let seen = watched.crack_segments().to_vec();
+            let mut fresh = slab();
+            for op in &log {
+                match op {
+                    Some(k) => acts[*k](&mut fresh),
+                    None => fresh.step(),
+                }
+            }
+            assert_eq!(fresh.time(), watched.time());
+            assert_eq!(fresh.crack_segments().to_vec(), seen, "after action {i}");
+        }
+    }
+}
