@@ -27,6 +27,7 @@ mod events;
 mod fracture;
 mod outline;
 mod pattern;
+pub mod render;
 mod rng;
 mod sampling;
 pub mod scenario;

@@ -1,0 +1,124 @@
+//! Native benchmark of the renderer: 1280×720 frames of a ~10k-cell object in the middle of
+//! its propagation (break-point model: thousands of cracks, partial cracks, tips and
+//! fragments on screen):
+//!
+//! - `cold`: one frame from nothing (`render_into`, a fresh renderer: every border and
+//!   crack rasterised);
+//! - `frames`: a [`Renderer`] drawing successive states one step apart, as a game loop
+//!   does (the borders' coverage kept, the cracks' grown by the new ones);
+//! - `frames_fragments_moving`: the same state each frame with every fragment moved and
+//!   turned a little more each frame, as a physics engine would (moved bodies' lines are
+//!   redrawn every frame).
+//!
+//! `cargo bench -p kiretsu --bench render` (a short run:
+//! `cargo bench -p kiretsu --bench render -- --sample-size 10`).
+#![allow(missing_docs)] // criterion's macros generate undocumented items
+
+use std::time::{Duration, Instant};
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use kiretsu::render::{render_into, BodyTransform, Pixmap, Renderer, Style, View};
+use kiretsu::{Fracture, Model, Options};
+
+const CELL: f64 = 10.0;
+const WIDTH: u32 = 1280;
+const HEIGHT: u32 = 720;
+/// Successive states drawn by the `frames` benchmark.
+const FRAMES: usize = 12;
+
+/// A 16:9 slab of about 10k cells, struck at the top centre and propagated until a third
+/// of its edges have cracked.
+fn mid_propagation() -> Fracture {
+    let area = 10_000.0 / 0.6495 * CELL * CELL;
+    let h = (area * 9.0 / 16.0).sqrt();
+    let w = area / h;
+    let options = Options {
+        cell_size: CELL,
+        seed: 1,
+        model: Model::BreakPoints,
+        step: CELL,
+        ..Options::default()
+    };
+    let mut f = Fracture::new(&[[0.0, 0.0], [w, 0.0], [w, h], [0.0, h]], &options).unwrap();
+    f.strike([w / 2.0, h - 1.0], [0.0, -1.0], None).unwrap();
+    let edges = f.pattern().edges().len();
+    while f.cracked_edges().len() * 3 < edges {
+        f.step();
+    }
+    f
+}
+
+/// Every fragment moved down and turned, more as `frame` grows.
+fn moving(f: &Fracture, frame: u32) -> Vec<BodyTransform> {
+    (0..f.body_count() as u32)
+        .filter(|&b| !f.is_main(b))
+        .map(|b| {
+            let k = f64::from(frame % 30 + b % 3);
+            BodyTransform::new(b, [0.0, -0.5 * k], 0.004 * k)
+        })
+        .collect()
+}
+
+fn bench(c: &mut Criterion) {
+    let f = mid_propagation();
+    let style = Style::default();
+    let view = View::of(&f, WIDTH, HEIGHT);
+    println!(
+        "render: {WIDTH}×{HEIGHT}, {} cells, {} edges, {} cracked, {} partial, {} tips, {} bodies, t = {}",
+        f.pattern().cells().len(),
+        f.pattern().edges().len(),
+        f.cracked_edges().len(),
+        f.partial_edges().len(),
+        f.tips().len(),
+        f.body_count(),
+        f.time(),
+    );
+    let mut states = vec![f.clone()];
+    for _ in 1..FRAMES {
+        let mut next = states.last().unwrap().clone();
+        next.step();
+        states.push(next);
+    }
+    let mut pixmap = Pixmap::new(WIDTH, HEIGHT).unwrap();
+    let mut group = c.benchmark_group("render_1280x720_10k_cells");
+    group.bench_function("cold", |b| {
+        b.iter(|| render_into(&mut pixmap, &f, &style, &view, &[]))
+    });
+    group.bench_function("frames", |b| {
+        b.iter_custom(|iters| {
+            let mut r = Renderer::new();
+            let mut total = Duration::ZERO;
+            let mut k = FRAMES;
+            for _ in 0..iters {
+                if k == FRAMES {
+                    // Start the sequence again from a renderer that drew its first state.
+                    r.render_into(&mut pixmap, &states[0], &style, &view, &[]);
+                    k = 1;
+                }
+                let start = Instant::now();
+                r.render_into(&mut pixmap, &states[k], &style, &view, &[]);
+                total += start.elapsed();
+                k += 1;
+            }
+            total
+        })
+    });
+    group.bench_function("frames_fragments_moving", |b| {
+        b.iter_custom(|iters| {
+            let mut r = Renderer::new();
+            r.render_into(&mut pixmap, &f, &style, &view, &moving(&f, 0));
+            let mut total = Duration::ZERO;
+            for i in 0..iters {
+                let transforms = moving(&f, i as u32 + 1);
+                let start = Instant::now();
+                r.render_into(&mut pixmap, &f, &style, &view, &transforms);
+                total += start.elapsed();
+            }
+            total
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -1,0 +1,980 @@
+//! Drawing a fracture's state with `tiny-skia` (SPEC §6): the main body green and the
+//! fragments yellow (the paper's colours), thin cell borders, the outline, dark cracks —
+//! whole cracked edges and partial ones from a node to its tip — and the tips as dots.
+//!
+//! One renderer serves the CLI (PNG files), the tests (golden images), the README's
+//! figures and the browser (an RGBA buffer in wasm memory shown as `ImageData`).
+//!
+//! ```
+//! use kiretsu::render::{render, Style, View};
+//! use kiretsu::{Fracture, Options};
+//!
+//! let slab = [[0.0, 0.0], [400.0, 0.0], [400.0, 200.0], [0.0, 200.0]];
+//! let mut f = Fracture::new(&slab, &Options::default())?;
+//! f.strike([200.0, 195.0], [0.0, -1.0], None)?;
+//! f.propagate(40.0)?;
+//! let view = View::of(&f, 320, 180);
+//! let pixmap = render(&f, &Style::default(), &view, &[]).expect("a 320×180 pixmap");
+//! assert_eq!(pixmap.data().len(), 320 * 180 * 4); // RGBA, row by row, top row first
+//! # Ok::<(), kiretsu::Error>(())
+//! ```
+//!
+//! **Layers**, bottom to top: background; the fills; the cell borders; the cracks; the
+//! outline; the tips.
+//!
+//! **Cost.** A frame costs the pixels covered plus the cells and edges walked, not a draw
+//! call per cell. The fills are two paths — the green region and the yellow one, each as
+//! the closed loops of its boundary rather than cell by cell — so tiny-skia's scan
+//! converter sees the bodies' outlines, not every cell's. Lines (borders and cracks) are
+//! rasterised by this module straight into a coverage mask and composited with one masked
+//! fill per layer (see `Lines`). Moved fragments ([`BodyTransform`]) add no draw calls:
+//! their points are transformed before they enter the shared paths and masks.
+//!
+//! **Frames.** A [`Renderer`] keeps its masks between frames: the borders' coverage is
+//! reused while the drawn borders are the same, and the cracks' coverage grows by the
+//! edges cracked since the last frame while time only moves forward. Coverage is combined
+//! by maximum, which does not depend on order, so a kept mask holds exactly the bytes a
+//! fresh one would: frames are identical with or without the cache ([`render`] and
+//! [`render_into`] use a fresh renderer).
+//!
+//! **Determinism.** tiny-skia rasterises deterministically (no threads, the same result
+//! on every SIMD level), the world→pixel mapping is plain `f64` multiply and add, the line
+//! coverage plain `f32` arithmetic, and the rotation of a moved fragment uses a portable
+//! sine/cosine of our own, so the same state gives the same pixels natively and in wasm.
+//!
+//! **Pixels.** [`Pixmap::data`] is RGBA, 8 bits a channel, rows top to bottom, with
+//! premultiplied alpha. With an opaque background (the default) every pixel is opaque, so
+//! the bytes are also the straight RGBA that a canvas `ImageData` expects.
+
+use glam::DVec2;
+pub use tiny_skia;
+pub use tiny_skia::Pixmap;
+use tiny_skia::{
+    Color, FillRule, LineCap, LineJoin, Mask, Paint, Path, PathBuilder, Stroke, Transform,
+};
+
+use crate::fracture::Fracture;
+
+/// Colours (RGBA, 8 bits a channel, straight alpha) and line widths (in pixels) of a
+/// picture. A width or radius ≤ 0 leaves that layer out.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Style {
+    /// What is behind the object.
+    pub background: [u8; 4],
+    /// Fill of the main body (the paper's green "original object").
+    pub main_fill: [u8; 4],
+    /// Fill of the fragments (the paper's yellow, fully separated pieces).
+    pub fragment_fill: [u8; 4],
+    /// Colour of the borders between cells (the fracture pattern).
+    pub cell_border: [u8; 4],
+    /// Width of the cell borders (below 1 pixel a line is drawn one pixel wide, fainter).
+    pub cell_border_width: f32,
+    /// Colour of the object's outline.
+    pub outline: [u8; 4],
+    /// Width of the outline.
+    pub outline_width: f32,
+    /// Colour of the cracks.
+    pub crack: [u8; 4],
+    /// Width of the cracks.
+    pub crack_width: f32,
+    /// Colour of the crack tips.
+    pub tip: [u8; 4],
+    /// Radius of the crack tips' dots.
+    pub tip_radius: f32,
+}
+
+impl Default for Style {
+    /// The paper's colours on a light paper-white background: a green main body, yellow
+    /// fragments, faint dark cell borders, near-black cracks and red tips.
+    fn default() -> Style {
+        Style {
+            background: [246, 244, 238, 255],
+            main_fill: [92, 178, 84, 255],
+            fragment_fill: [244, 204, 52, 255],
+            cell_border: [20, 40, 20, 70],
+            cell_border_width: 0.8,
+            outline: [34, 52, 34, 255],
+            outline_width: 1.5,
+            crack: [24, 20, 18, 255],
+            crack_width: 1.8,
+            tip: [214, 38, 38, 255],
+            tip_radius: 2.4,
+        }
+    }
+}
+
+/// The mapping from world coordinates (y up) to pixels (y down) of a `width × height`
+/// picture: `pixel = origin + scale · (x, −y)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct View {
+    /// Width of the picture in pixels.
+    pub width: u32,
+    /// Height of the picture in pixels.
+    pub height: u32,
+    /// Pixels per world unit.
+    pub scale: f64,
+    /// Where the world's origin lands, in pixels.
+    pub origin: DVec2,
+}
+
+impl View {
+    /// The view that fits the box `min..max` (world units) into `width × height` pixels,
+    /// keeping `margin` pixels free on the tighter side and centring the other. A box
+    /// without extent in one direction is fitted by the other (by nothing: scale 1).
+    pub fn fit(
+        min: impl Into<DVec2>,
+        max: impl Into<DVec2>,
+        width: u32,
+        height: u32,
+        margin: f64,
+    ) -> View {
+        let (min, max) = (min.into(), max.into());
+        let size = max - min;
+        let room_x = (width as f64 - 2.0 * margin).max(1.0);
+        let room_y = (height as f64 - 2.0 * margin).max(1.0);
+        let sx = if size.x > 0.0 {
+            room_x / size.x
+        } else {
+            f64::INFINITY
+        };
+        let sy = if size.y > 0.0 {
+            room_y / size.y
+        } else {
+            f64::INFINITY
+        };
+        let mut scale = sx.min(sy);
+        if !scale.is_finite() || scale <= 0.0 {
+            scale = 1.0;
+        }
+        let origin = DVec2::new(
+            (width as f64 - scale * size.x) / 2.0 - scale * min.x,
+            (height as f64 + scale * size.y) / 2.0 + scale * min.y,
+        );
+        View {
+            width,
+            height,
+            scale,
+            origin,
+        }
+    }
+
+    /// The view that fits the fracture object's outline into `width × height` pixels with
+    /// a margin of 4% of the smaller side (at least 2 pixels).
+    pub fn of(fracture: &Fracture, width: u32, height: u32) -> View {
+        let (min, max) = fracture.pattern().outline().bounds();
+        let margin = (0.04 * width.min(height) as f64).max(2.0);
+        View::fit(min, max, width, height, margin)
+    }
+
+    /// The pixel position of world point `p` (pixel `(i, j)` covers `[i, i+1] × [j, j+1]`).
+    pub fn to_pixel(&self, p: impl Into<DVec2>) -> DVec2 {
+        let p = p.into();
+        DVec2::new(
+            self.origin.x + self.scale * p.x,
+            self.origin.y - self.scale * p.y,
+        )
+    }
+
+    /// The world point at pixel position `px` (the inverse of [`to_pixel`](Self::to_pixel);
+    /// turns a click into a strike point).
+    pub fn to_world(&self, px: impl Into<DVec2>) -> DVec2 {
+        let px = px.into();
+        DVec2::new(
+            (px.x - self.origin.x) / self.scale,
+            (self.origin.y - px.y) / self.scale,
+        )
+    }
+}
+
+/// Where to draw one body: turned by `angle` (radians, counter-clockwise in the y-up
+/// world) about its centroid, then moved by `offset` (world units). Cells, borders,
+/// outline, cracks and tips of the body all move together, so an app or a physics engine
+/// can fly fragments around while the crack picture stays right.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BodyTransform {
+    /// The body (an id of [`Fracture::cell_body`]; ids are stable once a body exists).
+    pub body: u32,
+    /// Translation in world units, applied after the rotation.
+    pub offset: [f64; 2],
+    /// Rotation in radians about the body's centroid, counter-clockwise (y up).
+    pub angle: f64,
+}
+
+impl BodyTransform {
+    /// A transform of body `body`.
+    pub fn new(body: u32, offset: [f64; 2], angle: f64) -> BodyTransform {
+        BodyTransform {
+            body,
+            offset,
+            angle,
+        }
+    }
+}
+
+/// Renders the fracture's state at its current time into a new `view.width ×
+/// view.height` pixmap; `transforms` move bodies (a body without one stays in place; of
+/// several for one body the last counts; unknown bodies are ignored). `None` when the
+/// size is zero or too large for a pixmap.
+pub fn render(
+    fracture: &Fracture,
+    style: &Style,
+    view: &View,
+    transforms: &[BodyTransform],
+) -> Option<Pixmap> {
+    let mut pixmap = Pixmap::new(view.width, view.height)?;
+    Renderer::new().render_into(&mut pixmap, fracture, style, view, transforms);
+    Some(pixmap)
+}
+
+/// Renders like [`render`] into an existing pixmap, reusing its memory. The whole pixmap
+/// is redrawn; the view is used as given, whatever the pixmap's size. For a sequence of
+/// frames, [`Renderer::render_into`] also reuses what did not change.
+pub fn render_into(
+    pixmap: &mut Pixmap,
+    fracture: &Fracture,
+    style: &Style,
+    view: &View,
+    transforms: &[BodyTransform],
+) {
+    Renderer::new().render_into(pixmap, fracture, style, view, transforms);
+}
+
+/// A renderer for a sequence of frames: it keeps its coverage masks and what they hold,
+/// so a frame redraws only what changed (see the module's notes). Its pictures are
+/// identical to [`render`]'s. The browser keeps one next to a pixmap in wasm memory and
+/// hands [`Pixmap::data`] to a canvas each frame.
+#[derive(Debug, Default)]
+pub struct Renderer {
+    /// Borders of edges between two cells drawn in place (kept while unchanged).
+    borders: Lines,
+    /// `borders` plus this frame's borders of moved bodies.
+    borders_now: Lines,
+    /// Whole cracks between two cells drawn in place, in the order they cracked (kept and
+    /// grown while time moves forward).
+    cracks: Lines,
+    /// `cracks` plus this frame's cracks of moved bodies and partial cracks.
+    cracks_now: Lines,
+    /// Scratch lists of segments: in place, moved.
+    fixed: Vec<Segment>,
+    moved: Vec<Segment>,
+}
+
+impl Renderer {
+    /// A renderer with nothing kept yet.
+    pub fn new() -> Renderer {
+        Renderer::default()
+    }
+
+    /// Renders the fracture's state at its current time into `pixmap` (the whole pixmap
+    /// is redrawn; the view is used as given). See [`render`] for `transforms`.
+    pub fn render_into(
+        &mut self,
+        pixmap: &mut Pixmap,
+        fracture: &Fracture,
+        style: &Style,
+        view: &View,
+        transforms: &[BodyTransform],
+    ) {
+        pixmap.fill(color(style.background));
+        let (width, height) = (pixmap.width(), pixmap.height());
+        let pattern = fracture.pattern();
+        let points = pattern.points();
+        let edges = pattern.edges();
+        let cell_body = fracture.cell_bodies();
+        let main: Vec<bool> = (0..fracture.body_count() as u32)
+            .map(|b| fracture.is_main(b))
+            .collect();
+        let (maps, map_of_body) = body_maps(fracture, &cell_body, view, transforms);
+        let map_of_cell = |c: u32| map_of_body[cell_body[c as usize] as usize];
+        // Cells drawn alike (same colour, same map) form a group: 2·map, +1 for fragments.
+        let group = |c: u32| 2 * map_of_cell(c) + u32::from(!main[cell_body[c as usize] as usize]);
+        let outline = outline_segments(fracture);
+        // An edge as drawn: once in place, or once per side where a side is moved (both
+        // into `moved`, which is redrawn every frame).
+        let push_edge = |fixed: &mut Vec<Segment>, moved: &mut Vec<Segment>, e: u32| {
+            let edge = &edges[e as usize];
+            let [m0, m1] = edge.cells.map(map_of_cell);
+            let [a, b] = edge.nodes.map(|n| points[n as usize]);
+            if m0 == 0 && m1 == 0 {
+                push_segment(fixed, &maps[0], a, b);
+            } else {
+                push_segment(moved, &maps[m0 as usize], a, b);
+                if m1 != m0 {
+                    push_segment(moved, &maps[m1 as usize], a, b);
+                }
+            }
+        };
+
+        // Fills: each group's region as the closed loops of its boundary, all green loops
+        // in one path and all yellow ones in another.
+        let mut boundary: Vec<(u32, u32, u32)> = Vec::new();
+        for edge in edges {
+            let [left, right] = edge.cells.map(group);
+            if left != right {
+                let [a, b] = edge.nodes;
+                boundary.push((left, a, b));
+                boundary.push((right, b, a));
+            }
+        }
+        boundary.extend(outline.iter().map(|&[c, a, b]| (group(c), a, b)));
+        let mut main_fill = PathBuilder::new();
+        let mut fragment_fill = PathBuilder::new();
+        push_loops(
+            &mut boundary,
+            &maps,
+            points,
+            [&mut main_fill, &mut fragment_fill],
+        );
+        fill(pixmap, main_fill, style.main_fill);
+        fill(pixmap, fragment_fill, style.fragment_fill);
+
+        // Cell borders: every edge (under a crack where it cracked).
+        let (mut fixed, mut moved) = (
+            std::mem::take(&mut self.fixed),
+            std::mem::take(&mut self.moved),
+        );
+        fixed.clear();
+        moved.clear();
+        if style.cell_border_width > 0.0 {
+            for e in 0..edges.len() as u32 {
+                push_edge(&mut fixed, &mut moved, e);
+            }
+            let half = style.cell_border_width / 2.0;
+            self.borders.keep(width, height, half, &fixed);
+            if !moved.is_empty() {
+                self.borders_now.copy_from(&self.borders);
+                self.borders_now.add(&moved);
+            }
+        }
+        let borders = if moved.is_empty() {
+            &self.borders
+        } else {
+            &self.borders_now
+        };
+
+        // Cracks: whole cracked edges in the order they cracked, then this frame's partial
+        // ones from each end node to its front.
+        if style.crack_width > 0.0 {
+            fixed.clear();
+            moved.clear();
+            for e in fracture.cracked_edges() {
+                push_edge(&mut fixed, &mut moved, e);
+            }
+            for (e, front) in fracture.partial_edges() {
+                let edge = &edges[e as usize];
+                let m = &maps[map_of_cell(edge.cells[0]) as usize];
+                let [a, b] = edge.nodes.map(|n| points[n as usize]);
+                if front[0] > 0.0 {
+                    push_segment(&mut moved, m, a, a + (b - a) * front[0]);
+                }
+                if front[1] > 0.0 {
+                    push_segment(&mut moved, m, b, b + (a - b) * front[1]);
+                }
+            }
+            let half = style.crack_width / 2.0;
+            self.cracks.keep(width, height, half, &fixed);
+            self.cracks_now.copy_from(&self.cracks);
+            self.cracks_now.add(&moved);
+        }
+        (self.fixed, self.moved) = (fixed, moved);
+
+        // Borders then cracks, in one pass over the pixels they touch.
+        composite(
+            pixmap,
+            [
+                (style.cell_border_width > 0.0).then_some((borders, style.cell_border)),
+                (style.crack_width > 0.0).then_some((&self.cracks_now, style.crack)),
+            ],
+        );
+
+        // The outline: each cell's runs along the object's outline, so it moves with them.
+        if style.outline_width > 0.0 {
+            let mut path = PathBuilder::new();
+            let mut last: Option<(u32, u32)> = None; // (cell, point) where the run ended
+            let mut run_start = u32::MAX;
+            for &[c, a, b] in &outline {
+                let m = &maps[map_of_cell(c) as usize];
+                if last != Some((c, a)) {
+                    let (x, y) = m.apply(points[a as usize]);
+                    path.move_to(x, y);
+                    run_start = a;
+                }
+                let (x, y) = m.apply(points[b as usize]);
+                path.line_to(x, y);
+                if b == run_start {
+                    path.close(); // the run went all the way round (a one-cell object)
+                }
+                last = Some((c, b));
+            }
+            stroke(pixmap, path, style.outline, style.outline_width);
+        }
+
+        // Tips: one path of circles.
+        if style.tip_radius > 0.0 {
+            let mut tips = PathBuilder::new();
+            for tip in fracture.tips() {
+                let m = &maps[map_of_cell(edges[tip.edge as usize].cells[0]) as usize];
+                let (x, y) = m.apply(tip.pos);
+                tips.push_circle(x, y, style.tip_radius);
+            }
+            fill(pixmap, tips, style.tip);
+        }
+    }
+}
+
+/// A line segment in pixels: `[x0, y0, x1, y1]`.
+type Segment = [f32; 4];
+
+fn push_segment(segments: &mut Vec<Segment>, m: &Affine, a: DVec2, b: DVec2) {
+    let ((x0, y0), (x1, y1)) = (m.apply(a), m.apply(b));
+    let s = [x0, y0, x1, y1];
+    if s.iter().all(|v| v.is_finite()) {
+        segments.push(s);
+    }
+}
+
+/// A layer of anti-aliased lines: an 8-bit coverage mask, the segments it holds and the
+/// box of pixels they touched.
+///
+/// tiny-skia's hairlines and strokes pay its raster pipeline for every tiny span — tens of
+/// thousands of them for a pattern's edges, measured at 30 ms a 1280×720 frame — so lines
+/// are rasterised here: a pixel's coverage is that of a box filter (one pixel wide, at the
+/// pixel's centre) across a capsule of radius `half` around the segment, and segments
+/// combine by maximum, so round ends join cleanly, meeting lines darken no more than one
+/// line, and the result does not depend on the order segments come in. Only the pixels
+/// within reach of each segment are visited, and the mask is composited with one masked
+/// rectangle fill.
+#[derive(Debug, Default)]
+struct Lines {
+    mask: Option<Mask>,
+    half: f32,
+    /// The segments whose coverage the mask holds, in the order they were added.
+    drawn: Vec<Segment>,
+    /// The box of pixels written: `x0..x1 × y0..y1`.
+    dirty: Option<[i32; 4]>,
+}
+
+impl Lines {
+    /// Makes the layer hold exactly `segments` at `half` on a `width × height` mask,
+    /// rasterising only what it does not hold yet: nothing when it holds them all, the
+    /// tail when what it holds is a prefix, everything otherwise.
+    fn keep(&mut self, width: u32, height: u32, half: f32, segments: &[Segment]) {
+        let n = self.drawn.len();
+        let fits = self
+            .mask
+            .as_ref()
+            .is_some_and(|m| (m.width(), m.height()) == (width, height));
+        if !(fits && self.half == half && segments.len() >= n && segments[..n] == self.drawn[..]) {
+            self.reset(width, height, half);
+        }
+        let n = self.drawn.len();
+        self.add(&segments[n..]);
+    }
+
+    /// Empties the layer (keeping the mask's memory when the size fits).
+    fn reset(&mut self, width: u32, height: u32, half: f32) {
+        match self.mask.as_mut() {
+            Some(m) if (m.width(), m.height()) == (width, height) => {
+                if let Some(dirty) = self.dirty {
+                    clear(m, dirty);
+                }
+            }
+            _ => self.mask = Mask::new(width, height),
+        }
+        self.half = half;
+        self.drawn.clear();
+        self.dirty = None;
+    }
+
+    /// Makes this layer a copy of `other`.
+    fn copy_from(&mut self, other: &Lines) {
+        let Some(src) = other.mask.as_ref() else {
+            self.mask = None;
+            return;
+        };
+        self.reset(src.width(), src.height(), other.half);
+        if let (Some(dst), Some([x0, y0, x1, y1])) = (self.mask.as_mut(), other.dirty) {
+            let w = src.width() as usize;
+            for y in y0 as usize..y1 as usize {
+                let row = y * w + x0 as usize..y * w + x1 as usize;
+                dst.data_mut()[row.clone()].copy_from_slice(&src.data()[row]);
+            }
+        }
+        self.drawn.extend_from_slice(&other.drawn);
+        self.dirty = other.dirty;
+    }
+
+    /// Adds segments.
+    fn add(&mut self, segments: &[Segment]) {
+        let Some(mask) = self.mask.as_mut() else {
+            return;
+        };
+        for s in segments {
+            if let Some(b) = rasterise(mask, *s, self.half) {
+                self.dirty = Some(match self.dirty {
+                    None => b,
+                    Some(d) => [
+                        d[0].min(b[0]),
+                        d[1].min(b[1]),
+                        d[2].max(b[2]),
+                        d[3].max(b[3]),
+                    ],
+                });
+            }
+        }
+        self.drawn.extend_from_slice(segments);
+    }
+}
+
+/// Paints each layer's colour through its coverage, the first layer then the second, in
+/// one pass over the pixels they touched: source-over with the colour's alpha times the
+/// coverage, in integers (one rounding per channel), on premultiplied pixels. A layer
+/// that is `None` or whose mask does not fit the pixmap is left out.
+fn composite(pixmap: &mut Pixmap, layers: [Option<(&Lines, [u8; 4])>; 2]) {
+    let (w, h) = (pixmap.width(), pixmap.height());
+    let mut area: Option<[i32; 4]> = None;
+    // Per layer: its coverage (or none), its alpha, its colour opaque in 16-bit lanes.
+    let mut masks: [(Option<&[u8]>, u32, u64); 2] = [(None, 0, 0); 2];
+    for (slot, layer) in masks.iter_mut().zip(layers) {
+        let Some((lines, [r, g, b, a])) = layer else {
+            continue;
+        };
+        if let (Some(m), Some(d)) = (lines.mask.as_ref(), lines.dirty) {
+            if (m.width(), m.height()) == (w, h) {
+                area = Some(area.map_or(d, |e| union(e, d)));
+                *slot = (
+                    Some(m.data()),
+                    a as u32,
+                    spread(u32::from_le_bytes([r, g, b, 255])),
+                );
+            }
+        }
+    }
+    let Some([x0, y0, x1, y1]) = area else {
+        return;
+    };
+    let (w, x0, x1) = (w as usize, x0 as usize, x1 as usize);
+    let zeros = vec![0u8; x1 - x0];
+    let data = pixmap.data_mut();
+    for y in y0 as usize..y1 as usize {
+        let span = y * w + x0..y * w + x1;
+        let [c0, c1] = masks.map(|(m, _, _)| m.map_or(&zeros[..], |m| &m[span.clone()]));
+        let [(_, a0, k0), (_, a1, k1)] = masks;
+        let row = &mut data[4 * span.start..4 * span.end];
+        let n = span.len();
+        let mut i = 0;
+        while i < n {
+            // Skip eight uncovered pixels at a time.
+            if i + 8 <= n {
+                let word = |c: &[u8]| u64::from_le_bytes(c[i..i + 8].try_into().unwrap());
+                if word(c0) | word(c1) == 0 {
+                    i += 8;
+                    continue;
+                }
+            }
+            if c0[i] | c1[i] != 0 {
+                let px = &mut row[4 * i..4 * i + 4];
+                let mut p = spread(u32::from_le_bytes([px[0], px[1], px[2], px[3]]));
+                for (c, alpha, colour) in [(c0[i], a0, k0), (c1[i], a1, k1)] {
+                    if c != 0 {
+                        let s = div255(alpha * c as u32) as u64;
+                        p = div255_lanes(colour * s + p * (255 - s));
+                    }
+                }
+                px.copy_from_slice(&gather(p).to_le_bytes());
+            }
+            i += 1;
+        }
+    }
+}
+
+/// The four bytes of `p` in the low bytes of four 16-bit lanes.
+fn spread(p: u32) -> u64 {
+    let p = p as u64;
+    (p & 0xFF) | (p & 0xFF00) << 8 | (p & 0xFF_0000) << 16 | (p & 0xFF00_0000) << 24
+}
+
+/// The inverse of [`spread`].
+fn gather(p: u64) -> u32 {
+    ((p & 0xFF) | (p >> 8 & 0xFF00) | (p >> 16 & 0xFF_0000) | (p >> 24 & 0xFF00_0000)) as u32
+}
+
+/// [`div255`] in each 16-bit lane (each lane at most 255 · 255).
+fn div255_lanes(x: u64) -> u64 {
+    const LANES: u64 = 0x00FF_00FF_00FF_00FF;
+    let x = x + 0x0080_0080_0080_0080;
+    ((x + (x >> 8 & LANES)) >> 8) & LANES
+}
+
+fn union(a: [i32; 4], b: [i32; 4]) -> [i32; 4] {
+    [
+        a[0].min(b[0]),
+        a[1].min(b[1]),
+        a[2].max(b[2]),
+        a[3].max(b[3]),
+    ]
+}
+
+/// `x / 255` rounded to nearest, exactly, for `x ≤ 255 · 255`.
+fn div255(x: u32) -> u32 {
+    let x = x + 128;
+    (x + (x >> 8)) >> 8
+}
+
+/// Zeroes the box `x0..x1 × y0..y1` of a mask.
+fn clear(mask: &mut Mask, [x0, y0, x1, y1]: [i32; 4]) {
+    let w = mask.width() as usize;
+    let data = mask.data_mut();
+    for y in y0 as usize..y1 as usize {
+        data[y * w + x0 as usize..y * w + x1 as usize].fill(0);
+    }
+}
+
+/// Adds the coverage of segment `[x0, y0, x1, y1]` of half-width `half` to the mask
+/// (by maximum) and returns the box of pixels it visited.
+fn rasterise(mask: &mut Mask, [ax, ay, bx, by]: Segment, half: f32) -> Option<[i32; 4]> {
+    let (w, h) = (mask.width() as i32, mask.height() as i32);
+    let reach = half + 0.5;
+    let full = (2.0 * half).min(1.0);
+    // Walk along the major axis u and across the minor axis v.
+    let x_major = (bx - ax).abs() >= (by - ay).abs();
+    let (au, av, bu, bv, nu, nv) = if x_major {
+        (ax, ay, bx, by, w, h)
+    } else {
+        (ay, ax, by, bx, h, w)
+    };
+    let (du, dv) = (bu - au, bv - av);
+    let len2 = du * du + dv * dv;
+    let inv_len2 = if len2 > 0.0 { 1.0 / len2 } else { 0.0 };
+    // At column u the pixels within reach of the line lie within `extent` of it.
+    let (slope, extent) = if du != 0.0 {
+        (dv / du, reach * (len2.sqrt() / du.abs()))
+    } else {
+        (0.0, reach)
+    };
+    let (v_min, v_max) = (av.min(bv) - reach, av.max(bv) + reach);
+    let u0 = floor(au.min(bu) - reach).max(0);
+    let u1 = ceil(au.max(bu) + reach).min(nu);
+    let data = mask.data_mut();
+    let mut visited: Option<[i32; 4]> = None;
+    for u in u0..u1 {
+        let pu = u as f32 + 0.5 - au;
+        let line_v = av + pu * slope;
+        let v0 = ceil((line_v - extent).max(v_min) - 0.5).max(0);
+        let v1 = floor((line_v + extent).min(v_max) - 0.5).min(nv - 1);
+        if v0 > v1 {
+            continue;
+        }
+        // Pixel (u, v) is data[base + v · stride].
+        let (base, stride) = if x_major { (u, w) } else { (u * w, 1) };
+        for v in v0..=v1 {
+            let pv = v as f32 + 0.5 - av;
+            // The nearest point of the segment; a comparison rather than `min` below, as no
+            // NaN can arise here and it compiles to a plain instruction.
+            let t = ((pu * du + pv * dv) * inv_len2).clamp(0.0, 1.0);
+            let (eu, ev) = (pu - t * du, pv - t * dv);
+            let coverage = reach - (eu * eu + ev * ev).sqrt();
+            let coverage = if coverage > full { full } else { coverage };
+            // Out of reach the coverage is negative and the cast saturates to 0.
+            let c = (coverage * 255.0 + 0.5) as u8;
+            let px = &mut data[(base + v * stride) as usize];
+            if c > *px {
+                *px = c;
+            }
+        }
+        let [x0, y0, x1, y1] = if x_major {
+            [u, v0, u + 1, v1 + 1]
+        } else {
+            [v0, u, v1 + 1, u + 1]
+        };
+        visited = Some(match visited {
+            None => [x0, y0, x1, y1],
+            Some(d) => [d[0].min(x0), d[1].min(y0), d[2].max(x1), d[3].max(y1)],
+        });
+    }
+    visited
+}
+
+/// An affine map of world points to pixels: `(xx·x + xy·y + tx, yx·x + yy·y + ty)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Affine {
+    xx: f64,
+    xy: f64,
+    yx: f64,
+    yy: f64,
+    tx: f64,
+    ty: f64,
+}
+
+impl Affine {
+    fn view(view: &View) -> Affine {
+        Affine {
+            xx: view.scale,
+            xy: 0.0,
+            yx: 0.0,
+            yy: -view.scale,
+            tx: view.origin.x,
+            ty: view.origin.y,
+        }
+    }
+
+    /// The view after turning by `angle` about `centre` and moving by `offset`.
+    fn body(view: &View, centre: DVec2, offset: DVec2, angle: f64) -> Affine {
+        let (sin, cos) = sin_cos(angle);
+        // World: q = R (p − c) + c + o = R p + t.
+        let t = DVec2::new(
+            centre.x - (cos * centre.x - sin * centre.y) + offset.x,
+            centre.y - (sin * centre.x + cos * centre.y) + offset.y,
+        );
+        let s = view.scale;
+        Affine {
+            xx: s * cos,
+            xy: -(s * sin),
+            yx: -(s * sin),
+            yy: -(s * cos),
+            tx: view.origin.x + s * t.x,
+            ty: view.origin.y - s * t.y,
+        }
+    }
+
+    fn apply(&self, p: DVec2) -> (f32, f32) {
+        (
+            (self.xx * p.x + self.xy * p.y + self.tx) as f32,
+            (self.yx * p.x + self.yy * p.y + self.ty) as f32,
+        )
+    }
+}
+
+/// The maps to draw with (the plain view first) and, for each body, which one is its.
+fn body_maps(
+    fracture: &Fracture,
+    cell_body: &[u32],
+    view: &View,
+    transforms: &[BodyTransform],
+) -> (Vec<Affine>, Vec<u32>) {
+    let body_count = fracture.body_count();
+    let mut maps = vec![Affine::view(view)];
+    let mut map_of_body = vec![0u32; body_count];
+    if transforms.is_empty() {
+        return (maps, map_of_body);
+    }
+    // Which transform each body has (the last one given).
+    let mut chosen = vec![u32::MAX; body_count];
+    for (i, t) in transforms.iter().enumerate() {
+        if (t.body as usize) < body_count {
+            chosen[t.body as usize] = i as u32;
+        }
+    }
+    // Centroids of the transformed bodies only.
+    let mut moments = vec![(0.0f64, DVec2::ZERO); body_count];
+    for (cell, &b) in fracture.pattern().cells().iter().zip(cell_body) {
+        if chosen[b as usize] != u32::MAX {
+            let m = &mut moments[b as usize];
+            m.0 += cell.area;
+            m.1 += cell.centroid * cell.area;
+        }
+    }
+    for b in 0..body_count {
+        let i = chosen[b];
+        if i == u32::MAX {
+            continue;
+        }
+        let t = &transforms[i as usize];
+        let (area, moment) = moments[b];
+        let centre = if area > 0.0 {
+            moment / area
+        } else {
+            DVec2::ZERO
+        };
+        map_of_body[b] = maps.len() as u32;
+        maps.push(Affine::body(view, centre, DVec2::from(t.offset), t.angle));
+    }
+    (maps, map_of_body)
+}
+
+/// The pieces of the object's outline as `[cell, from, to]` (indices into the pattern's
+/// points), each cell's runs along the outline in its polygon's order.
+fn outline_segments(fracture: &Fracture) -> Vec<[u32; 3]> {
+    let pattern = fracture.pattern();
+    let nodes = pattern.node_count() as u32;
+    let mut out = Vec::new();
+    for c in 0..pattern.cells().len() as u32 {
+        let polygon = pattern.polygon(c);
+        let n = polygon.len();
+        // Segment i runs from polygon[i] to polygon[i + 1]: on the outline unless it is an
+        // edge of the graph. Only a segment between two surface nodes needs a look-up.
+        let on_outline = |i: usize| {
+            let (a, b) = (polygon[i], polygon[(i + 1) % n]);
+            if a >= nodes || b >= nodes {
+                return true;
+            }
+            if !(pattern.is_surface(a) && pattern.is_surface(b)) {
+                return false;
+            }
+            !pattern.cell_edges(c).iter().any(|&e| {
+                let [u, v] = pattern.edges()[e as usize].nodes;
+                (u == a && v == b) || (u == b && v == a)
+            })
+        };
+        if n < 2 || !polygon.iter().any(|&p| p >= nodes || pattern.is_surface(p)) {
+            continue; // an inner cell
+        }
+        // Start just after a segment that is not on the outline, so no run is split.
+        let start = (0..n).find(|&i| !on_outline(i)).map_or(0, |i| (i + 1) % n);
+        for k in 0..n {
+            let i = (start + k) % n;
+            if on_outline(i) {
+                out.push([c, polygon[i], polygon[(i + 1) % n]]);
+            }
+        }
+    }
+    out
+}
+
+/// Chains directed boundary segments `(group, from, to)` into closed loops and pushes each
+/// into `paths[group % 2]`, mapped by `maps[group / 2]`. The segments of one group bound a
+/// union of cells, so at every point as many leave as arrive and every walk closes.
+fn push_loops(
+    segments: &mut [(u32, u32, u32)],
+    maps: &[Affine],
+    points: &[DVec2],
+    paths: [&mut PathBuilder; 2],
+) {
+    segments.sort_unstable();
+    let n = segments.len();
+    let mut used = vec![false; n];
+    for i in 0..n {
+        if used[i] {
+            continue;
+        }
+        let (g, from, _) = segments[i];
+        let m = &maps[(g / 2) as usize];
+        let pb = &mut *paths[(g % 2) as usize];
+        let (x, y) = m.apply(points[from as usize]);
+        pb.move_to(x, y);
+        let mut cur = i;
+        loop {
+            used[cur] = true;
+            let to = segments[cur].2;
+            let (x, y) = m.apply(points[to as usize]);
+            pb.line_to(x, y);
+            let first = segments.partition_point(|s| (s.0, s.1) < (g, to));
+            let next = (first..n)
+                .take_while(|&j| segments[j].0 == g && segments[j].1 == to)
+                .find(|&j| !used[j]);
+            match next {
+                Some(j) => cur = j,
+                None => break,
+            }
+        }
+        pb.close();
+    }
+}
+
+/// `⌊x⌋` as an integer (saturating), without a call into the platform's libm.
+fn floor(x: f32) -> i32 {
+    let i = x as i32;
+    if (i as f32) > x {
+        i - 1
+    } else {
+        i
+    }
+}
+
+/// `⌈x⌉` as an integer (saturating).
+fn ceil(x: f32) -> i32 {
+    let i = x as i32;
+    if (i as f32) < x {
+        i + 1
+    } else {
+        i
+    }
+}
+
+fn color([r, g, b, a]: [u8; 4]) -> Color {
+    Color::from_rgba8(r, g, b, a)
+}
+
+fn paint(rgba: [u8; 4]) -> Paint<'static> {
+    let mut paint = Paint::default();
+    paint.set_color(color(rgba));
+    paint.anti_alias = true;
+    paint
+}
+
+fn fill(pixmap: &mut Pixmap, pb: PathBuilder, rgba: [u8; 4]) {
+    if let Some(path) = finish(pb) {
+        pixmap.fill_path(
+            &path,
+            &paint(rgba),
+            FillRule::Winding,
+            Transform::identity(),
+            None,
+        );
+    }
+}
+
+fn stroke(pixmap: &mut Pixmap, pb: PathBuilder, rgba: [u8; 4], width: f32) {
+    if let Some(path) = finish(pb) {
+        let stroke = Stroke {
+            width,
+            line_cap: LineCap::Round,
+            line_join: LineJoin::Round,
+            ..Stroke::default()
+        };
+        pixmap.stroke_path(&path, &paint(rgba), &stroke, Transform::identity(), None);
+    }
+}
+
+fn finish(pb: PathBuilder) -> Option<Path> {
+    if pb.is_empty() {
+        None
+    } else {
+        pb.finish()
+    }
+}
+
+/// `(sin x, cos x)` computed the same way on every platform (the platform's `sin` and
+/// `cos` may differ in the last bit between native and wasm): reduction by π/2 in two
+/// parts, then Taylor polynomials on `[−π/4, π/4]` (error below 1e-16 there).
+fn sin_cos(x: f64) -> (f64, f64) {
+    if !x.is_finite() {
+        return (f64::NAN, f64::NAN);
+    }
+    const PIO2_HI: f64 = std::f64::consts::FRAC_PI_2;
+    const PIO2_LO: f64 = 6.123_233_995_736_766e-17;
+    let k = (x / PIO2_HI).round();
+    let r = (x - k * PIO2_HI) - k * PIO2_LO;
+    let r2 = r * r;
+    // sin r = r − r³/3! + …, cos r = 1 − r²/2! + …, Horner from the highest term.
+    let mut s = 0.0;
+    let mut c = 0.0;
+    for i in (1..=9).rev() {
+        let i = i as f64;
+        s = 1.0 - s * r2 / ((2.0 * i) * (2.0 * i + 1.0));
+        c = 1.0 - c * r2 / ((2.0 * i - 1.0) * (2.0 * i));
+    }
+    let s = r * s;
+    match (k.rem_euclid(4.0)) as u8 {
+        0 => (s, c),
+        1 => (c, -s),
+        2 => (-s, -c),
+        _ => (-c, s),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sin_cos_matches_the_platform_closely() {
+        for i in -400..=400 {
+            let x = i as f64 * 0.0173;
+            let (s, c) = sin_cos(x);
+            assert!((s - x.sin()).abs() < 1e-15, "sin {x}: {s} vs {}", x.sin());
+            assert!((c - x.cos()).abs() < 1e-15, "cos {x}: {c} vs {}", x.cos());
+        }
+        assert_eq!(sin_cos(0.0), (0.0, 1.0));
+    }
+}
