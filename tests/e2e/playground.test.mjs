@@ -173,6 +173,8 @@ const hook = (page, fn, ...args) => page.evaluate(fn, ...args);
 const state = (page) => hook(page, () => window.__kiretsu.state());
 const measure = (page) => hook(page, () => window.__px.measure());
 const stepFrame = (page) => hook(page, () => window.__kiretsu.stepFrame());
+/** Waits until the page has drawn what the last UI action changed (two animation frames). */
+const painted = (page) => hook(page, () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
 
 /** Clicks world point (x, y) (y up) with the real mouse, then moves the mouse away. */
 async function clickWorld(page, x, y) {
@@ -251,6 +253,7 @@ describe('playground', () => {
     await page.keyboard.press(' ');
     await page.waitForTimeout(300);
     await page.keyboard.press(' ');
+    await painted(page);
     const afterPlay = await state(page);
     assert.equal(afterPlay.playing, false);
     assert.ok(afterPlay.time > t0, `playing advanced time: ${afterPlay.time} > ${t0}`);
@@ -261,6 +264,7 @@ describe('playground', () => {
     // Step advances it exactly once.
     const before1 = await state(page);
     await page.click('#step');
+    await painted(page);
     const after1 = await state(page);
     assert.equal(after1.time, before1.time + before1.stepSize, 'one step of Δd');
     const stepped = await measure(page);
@@ -272,13 +276,14 @@ describe('playground', () => {
     // Seeking back with the timeline restores the earlier picture, pixel for pixel.
     const mark = { time: after1.time, hash: stepped.hash };
     for (let i = 0; i < 6; i++) await page.keyboard.press('s');
+    await painted(page);
     const later = await measure(page);
     assert.notEqual(later.hash, mark.hash);
     await page.$eval('#timeline', (el, t) => {
       el.value = String(t);
       el.dispatchEvent(new Event('input', { bubbles: true }));
     }, mark.time);
-    await page.waitForTimeout(100);
+    await painted(page);
     assert.equal((await state(page)).time, mark.time);
     assert.equal((await measure(page)).hash, mark.hash, 'seeking back restores the picture');
     // ... and forward again to the later one.
@@ -335,7 +340,7 @@ describe('playground', () => {
       assert.equal(s.model, 'nodes');
       await hook(page, () => window.__px.baseline());
       await clickWorld(page, 200, 198);
-      for (let i = 0; i < 14; i++) await stepFrame(page);
+      for (let i = 0; i < 40; i++) await stepFrame(page);
       const m = await measure(page);
       spread[fig] = m;
       console.log(`${fig}: ${m.crack} crack pixels, spread x ${m.spreadX.toFixed(1)} px, y ${m.spreadY.toFixed(1)} px (x/y ${(m.spreadX / m.spreadY).toFixed(2)})`);
@@ -437,6 +442,8 @@ describe('playground', () => {
     for (let i = 0; i < 10; i++) await stepFrame(page);
     assert.equal((await state(page)).strikes, 1);
     await shot(page, 'custom-outline.png');
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#png')]);
+    assert.match(download.suggestedFilename(), /^kiretsu-custom-t\d+\.png$/);
     assert.deepEqual(errors, []);
     await close();
   });

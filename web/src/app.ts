@@ -841,6 +841,9 @@ export class Playground {
       const target = e.target;
       if (target instanceof HTMLElement && target.closest('input[type=text], input[type=number], textarea, select')) return;
       if (e.ctrlKey || e.metaKey || e.altKey) return;
+      // The timeline keeps its arrow keys; a focused button or box does not get space.
+      if (target instanceof HTMLInputElement && target.type === 'range' && e.key.startsWith('Arrow')) return;
+      if (e.key === ' ' && target instanceof HTMLElement && target.closest('button, input')) e.preventDefault();
       if (this.drawing) {
         if (e.key === 'Enter') this.finishDrawing();
         else if (e.key === 'Escape') this.stopDrawing();
@@ -1213,12 +1216,14 @@ export class Playground {
       ['render', `${fmt(this.renderMs, 2)} ms`],
       ['fps', fmt(this.fps, 0)],
     ];
+    if (!this.playing) rows.push(['', 'paused (space plays)']);
+    else if (!this.isActive() && this.strikes.length === 0) rows.push(['', 'click the object to strike']);
     const el = byId('readout', HTMLElement);
     el.replaceChildren(
       ...rows.map(([k, v]) => {
         const row = document.createElement('span');
         const a = document.createElement('span');
-        a.textContent = `${k} `;
+        a.textContent = k === '' ? '' : `${k} `;
         const b = document.createElement('b');
         b.textContent = v;
         row.append(a, b);
@@ -1326,11 +1331,13 @@ export class Playground {
       stepFrame: () => {
         this.stepOnce();
         this.draw();
+        this.updateReadout();
         return this.state();
       },
       seek: (t) => {
         this.seek(t);
         this.draw();
+        this.updateReadout();
         return this.state();
       },
       state: () => this.state(),

@@ -700,7 +700,9 @@ const DARK32 = 0xff121418; // 24,20,18
 class SmallPieces extends Layer {
   private image: ImageData | null = null;
   private pixels = new Uint32Array(0);
+  /** Which piece wrote each pixel, numbered on from frame to frame (so never cleared). */
   private ids = new Int32Array(0);
+  private nextId = 1;
   private xs = new Float64Array(64);
   private boxes: number[] = [];
   /** The pixels the last frame wrote: x0, y0, x1, y1 (inclusive), or empty. */
@@ -714,19 +716,21 @@ class SmallPieces extends Layer {
       this.image = new ImageData(w, h);
       this.pixels = new Uint32Array(this.image.data.buffer);
       this.ids = new Int32Array(w * h);
+      this.nextId = 1;
       this.last = null;
     } else if (this.last) {
       const [lx0, ly0, lx1, ly1] = this.last;
-      for (let row = ly0; row <= ly1; row++) {
-        this.pixels.fill(0, row * w + lx0, row * w + lx1 + 1);
-        this.ids.fill(0, row * w + lx0, row * w + lx1 + 1);
-      }
+      for (let row = ly0; row <= ly1; row++) this.pixels.fill(0, row * w + lx0, row * w + lx1 + 1);
+    }
+    if (this.nextId > 0x3fffffff - pieces.length) {
+      this.ids.fill(0);
+      this.nextId = 1;
     }
     stage(fr, 'small: clear');
     const px = this.pixels, ids = this.ids, geo = fr.geometry, v = fr.view;
     const boxes = this.boxes;
     boxes.length = 0;
-    let id = 0;
+    let id = this.nextId - 1;
     for (const a of pieces) {
       id++;
       const r = a.rigid, co = Math.cos(r.angle), si = Math.sin(r.angle), sc = v.scale;
@@ -793,6 +797,7 @@ class SmallPieces extends Layer {
         }
       }
     }
+    this.nextId = id + 1;
     stage(fr, 'small: rims');
     // Only the rectangle this frame or the last one wrote.
     let ux0 = w, uy0 = h, ux1 = -1, uy1 = -1;
@@ -857,8 +862,8 @@ class Airborne2D {
       }
     }
     ctx.strokeStyle = COLORS.crack;
-    ctx.lineWidth = (1.5 * dpr) / s;
-    ctx.lineCap = 'round';
+    ctx.lineWidth = Math.min(1.5 * dpr, fr.widths.crack) / s;
+    ctx.lineCap = 'square';
     ctx.stroke(rim);
     ctx.setTransform(1, 0, 0, 1, 0, 0);
   }
