@@ -25,3 +25,5 @@ step "JavaScript peer (web/bench/peer)"
 node --test web/bench/peer/
 step "WebAssembly: package build, browser tests, determinism, package consumption"
 bash scripts/test-wasm.sh
+step "Playground end to end in headless Chromium"
+node --test --test-concurrency=1 tests/e2e/
