@@ -20,7 +20,7 @@ use wasm_bindgen::JsCast;
 use crate::error::Error;
 use crate::events::EventKind;
 use crate::fracture::{self, Material, Model, Options};
-use crate::render::{self, Pixmap, Style, View};
+use crate::render::{Pixmap, Renderer, Style, View};
 
 #[wasm_bindgen(typescript_custom_section)]
 const TYPES: &'static str = r#"
@@ -132,7 +132,10 @@ pub struct Fracture {
     /// Scratch for events and bodies handed to JS as flat numbers.
     items: Vec<f64>,
     item_cells: Vec<u32>,
+    /// The picture `render` draws into, and the renderer that keeps its masks between
+    /// frames (both made anew when the size changes).
     pixmap: Option<Pixmap>,
+    renderer: Renderer,
 }
 
 fn js_error(e: Error) -> JsError {
@@ -373,6 +376,7 @@ impl Fracture {
             items: Vec::new(),
             item_cells: Vec::new(),
             pixmap: None,
+            renderer: Renderer::new(),
         })
     }
 
@@ -666,12 +670,14 @@ impl Fracture {
         if !reuse {
             self.pixmap = None; // free the old picture before making the new one
             self.pixmap = Pixmap::new(width, height);
+            self.renderer = Renderer::new();
         }
         let Some(pixmap) = self.pixmap.as_mut() else {
             return Err(bad(format!("cannot make a {width}×{height} picture")));
         };
         let view = View::of(&self.inner, width, height);
-        render::render_into(pixmap, &self.inner, &Style::default(), &view, &[]);
+        self.renderer
+            .render_into(pixmap, &self.inner, &Style::default(), &view, &[]);
         Ok(view_clamped(pixmap.data()))
     }
 }

@@ -491,3 +491,35 @@ fn crack_segments_kept_between_frames_match_a_fresh_object_through_seeks_and_str
         }
     }
 }
+
+#[wasm_bindgen_test]
+fn frames_rendered_in_a_sequence_equal_a_fresh_render() {
+    let mut f = slab();
+    f.strike(200.0, 195.0, 0.0, -1.0, None).unwrap();
+    let times = [10.0, 30.0, 60.0, 20.0, 90.0, 200.0];
+    for (i, &t) in times.iter().enumerate() {
+        if i == 3 {
+            f.strike(60.0, 100.0, 1.0, 0.0, Some(50.0)).unwrap();
+        }
+        f.seek(t).unwrap();
+        let kept = f.render(200, 100).unwrap().to_vec();
+        let mut fresh = slab();
+        fresh.strike(200.0, 195.0, 0.0, -1.0, None).unwrap();
+        for &u in &times[..i.min(3)] {
+            fresh.seek(u).unwrap();
+        }
+        if i >= 3 {
+            fresh.strike(60.0, 100.0, 1.0, 0.0, Some(50.0)).unwrap();
+        }
+        fresh.seek(t).unwrap();
+        assert_eq!(
+            fresh.state_json(),
+            f.state_json(),
+            "same state at frame {i}"
+        );
+        assert!(
+            fresh.render(200, 100).unwrap().to_vec() == kept,
+            "frame {i}"
+        );
+    }
+}
