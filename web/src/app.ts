@@ -3,7 +3,7 @@
 
 import { Fracture } from 'kiretsu';
 import type { FractureOptions } from 'kiretsu';
-import { Canvas2DRenderer, COLORS, Geometry, SkiaRenderer, countBefore, ownedCells, widthsFor } from './draw';
+import { BodyIndex, Canvas2DRenderer, COLORS, Geometry, SkiaRenderer, countBefore, widthsFor } from './draw';
 import type { Airborne, CrackLog, FragmentRecord, Frame, Mark, Renderer } from './draw';
 import { Gravity } from './physics';
 import type { Flight } from './physics';
@@ -128,6 +128,7 @@ export class Playground {
   private logEpoch = 0;
   /** The body of every cell now. */
   private owner = new Uint32Array(0);
+  private bodyIndex: BodyIndex | null = null;
   private readonly flights = new Map<number, Flight>();
   private flying: Airborne[] = [];
   private rasterFlush = false;
@@ -348,6 +349,7 @@ export class Playground {
     }
     const p1 = this.profile ? performance.now() : 0;
     this.owner = f.cellBodies().slice();
+    this.bodyIndex = null;
     if (this.profile) this.profile['cellBodies()'] = (this.profile['cellBodies()'] ?? 0) + performance.now() - p1;
     // crackSegments(): the k-th whole segment is the k-th cracked edge (copy new ones for
     // the marks layer); after the whole ones come the partial ones, drawn every frame.
@@ -384,6 +386,7 @@ export class Playground {
     const t = f.time;
     for (const flight of this.flights.values()) {
       if (!(flight.birth < t) || this.owner.length === 0) continue;
+      if (this.cellsOf(flight.body).length === 0) continue; // all split off into pieces of its own
       const [x, y] = this.gravityModel.centre(flight, t);
       const [px, py] = view.toCanvas(x, y);
       const r = flight.radius * view.scale + 4;
@@ -506,6 +509,7 @@ export class Playground {
       front: this.front,
       logEpoch: this.logEpoch,
       owner: this.owner,
+      cellsOf: (b) => this.cellsOf(b),
       gravity: this.settings.gravity,
       flying: this.flying,
       time: f.time,
@@ -718,9 +722,15 @@ export class Playground {
     this.scheduleUrl();
   }
 
+  /** The cells of body `b` now. */
+  private cellsOf(b: number): Uint32Array {
+    this.bodyIndex ??= new BodyIndex(this.owner, this.fracture?.bodyCount ?? 1);
+    return this.bodyIndex.cells(b);
+  }
+
   /** A flight's body as a path in the engine's frame (for hit tests). */
   private flightPath(f: Flight): Path2D {
-    const cells = ownedCells(this.owner, f);
+    const cells = this.cellsOf(f.body);
     if (!f.path || f.pathCells !== cells.length) {
       f.path = this.geometry?.cellsPath(cells) ?? new Path2D();
       f.pathCells = cells.length;

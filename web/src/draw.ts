@@ -113,46 +113,66 @@ export class Geometry {
 
   /** The boundary of a set of cells (the sides no two of them share), x0,y0,x1,y1 each. */
   rim(cells: ArrayLike<number>): Float64Array {
-    const seen = new Map<string, number>();
-    const segs: number[] = [];
-    const xy = this.coords;
+    const sides = this.sides(), xy = this.coords;
+    const mine = new Set<number>();
+    for (let i = 0; i < cells.length; i++) mine.add(cells[i]!);
+    const out: number[] = [];
     for (let i = 0; i < cells.length; i++) {
       const c = cells[i]!;
       const a = this.offsets[c]!, b = this.offsets[c + 1]!;
       for (let k = a; k < b; k++) {
+        const other = sides[k]!;
+        if (other >= 0 && mine.has(other)) continue; // shared by two of the cells: inside
         const n = k + 1 < b ? k + 1 : a;
-        const x0 = xy[2 * k]!, y0 = xy[2 * k + 1]!, x1 = xy[2 * n]!, y1 = xy[2 * n + 1]!;
-        const p = `${x0},${y0}`, q = `${x1},${y1}`;
-        const key = p < q ? `${p};${q}` : `${q};${p}`;
-        const at = seen.get(key);
-        if (at === undefined) {
-          seen.set(key, segs.length);
-          segs.push(x0, y0, x1, y1);
-        } else {
-          segs[at] = NaN; // shared by two of the cells: inside
-        }
+        out.push(xy[2 * k]!, xy[2 * k + 1]!, xy[2 * n]!, xy[2 * n + 1]!);
       }
     }
-    const out: number[] = [];
-    for (let i = 0; i < segs.length; i += 4) if (!Number.isNaN(segs[i]!)) out.push(segs[i]!, segs[i + 1]!, segs[i + 2]!, segs[i + 3]!);
     return Float64Array.from(out);
   }
 
   /**
    * For every polygon side (indexed like the points: side k runs from point k to the
-   * next point of its cell) the cell on its other side, or −1 on the outline.
+   * next point of its cell) the cell on its other side, or −1 on the outline. Neighbouring
+   * cells share their corner points exactly; corners are matched by a hash of their bits.
    */
   sides(): Int32Array {
     if (this.neighbours) return this.neighbours;
-    const out = new Int32Array(this.coords.length >> 1).fill(-1);
-    const open = new Map<string, number>();
-    const xy = this.coords;
+    const xy = this.coords, count = xy.length >> 1;
+    // 1. number the distinct corner points
+    const bits = new Uint32Array(xy.buffer, xy.byteOffset, xy.length * 2);
+    const size = 1 << Math.ceil(Math.log2(Math.max(16, 2 * count)));
+    const table = new Int32Array(size).fill(-1); // open addressing: a point index per slot
+    const vertex = new Int32Array(count);
+    let vertices = 0;
+    const vid = new Int32Array(count); // vertex number of each slot's point
+    for (let k = 0; k < count; k++) {
+      let h = Math.imul(bits[4 * k]! ^ 0x9e3779b9, 0x85ebca6b) ^ Math.imul(bits[4 * k + 1]!, 0xc2b2ae35);
+      h ^= Math.imul(bits[4 * k + 2]! ^ 0x27d4eb2f, 0x165667b1) ^ Math.imul(bits[4 * k + 3]!, 0xd3a2646c);
+      h = (h ^ (h >>> 15)) & (size - 1);
+      for (;;) {
+        const at = table[h]!;
+        if (at < 0) {
+          table[h] = k;
+          vid[k] = vertices;
+          vertex[k] = vertices++;
+          break;
+        }
+        if (xy[2 * at] === xy[2 * k] && xy[2 * at + 1] === xy[2 * k + 1]) {
+          vertex[k] = vid[at]!;
+          break;
+        }
+        h = (h + 1) & (size - 1);
+      }
+    }
+    // 2. match sides by their two corner numbers
+    const out = new Int32Array(count).fill(-1);
+    const open = new Map<number, number>();
     for (let c = 0; c < this.cellCount; c++) {
       const a = this.offsets[c]!, b = this.offsets[c + 1]!;
       for (let k = a; k < b; k++) {
         const n = k + 1 < b ? k + 1 : a;
-        const p = `${xy[2 * k]},${xy[2 * k + 1]}`, q = `${xy[2 * n]},${xy[2 * n + 1]}`;
-        const key = p < q ? `${p};${q}` : `${q};${p}`;
+        const u = vertex[k]!, v = vertex[n]!;
+        const key = u < v ? u * vertices + v : v * vertices + u;
         const other = open.get(key);
         if (other === undefined) open.set(key, k);
         else {
@@ -277,6 +297,8 @@ export interface Frame {
   front: Float64Array;
   /** The body of every cell now (a copy). */
   owner: Uint32Array;
+  /** The cells of body `b` now. */
+  cellsOf: (b: number) => Uint32Array;
   /** Whether fragments fall (then they leave holes), else they rest in place, yellow. */
   gravity: boolean;
   flying: readonly Airborne[];
@@ -314,15 +336,26 @@ function stage(fr: Frame, name: string, ctx: CanvasRenderingContext2D = fr.ctx):
   markAt = now;
 }
 
-/** The cells of a flight's body that it still holds now (pieces split off fly on their own). */
-export function ownedCells(owner: Uint32Array, f: Flight): Uint32Array {
-  let n = 0;
-  for (let i = 0; i < f.cells.length; i++) if (owner[f.cells[i]!] === f.body) n++;
-  if (n === f.cells.length) return f.cells;
-  const out = new Uint32Array(n);
-  let k = 0;
-  for (let i = 0; i < f.cells.length; i++) if (owner[f.cells[i]!] === f.body) out[k++] = f.cells[i]!;
-  return out;
+/** Cells grouped by body (a counting sort of `owner`): `cells(b)` are body b's cells. */
+export class BodyIndex {
+  private readonly start: Uint32Array;
+  private readonly list: Uint32Array;
+
+  constructor(owner: Uint32Array, bodies: number) {
+    const start = new Uint32Array(bodies + 2);
+    for (let c = 0; c < owner.length; c++) start[owner[c]! + 1]!++;
+    for (let b = 0; b <= bodies; b++) start[b + 1]! += start[b]!;
+    const at = start.slice(0, bodies + 1);
+    const list = new Uint32Array(owner.length);
+    for (let c = 0; c < owner.length; c++) list[at[owner[c]!]!++] = c;
+    this.start = start;
+    this.list = list;
+  }
+
+  cells(b: number): Uint32Array {
+    if (b + 1 >= this.start.length) return new Uint32Array(0);
+    return this.list.subarray(this.start[b]!, this.start[b + 1]!);
+  }
 }
 
 /** How many of the logged times are before `t` (the logs are in time order). */
@@ -685,8 +718,10 @@ function drawFront(fr: Frame, falling: (body: number) => boolean): void {
   ctx.setTransform(1, 0, 0, 1, 0, 0);
 }
 
-/** A piece smaller than this (radius, canvas px) is rasterised by hand; larger ones by the canvas. */
-const SMALL_PIECE = 10;
+/** With many pieces in the air, one smaller than this (radius, CSS px) is rasterised by hand. */
+const SMALL_PIECE = 30;
+/** Beyond this many pieces in the air, the small ones are rasterised by hand. */
+const MANY_PIECES = 300;
 
 const YELLOW32 = 0xff34ccf4; // RGBA 244,204,52,255 as little-endian u32
 const DARK32 = 0xff121418; // 24,20,18
@@ -731,13 +766,16 @@ class SmallPieces extends Layer {
     const boxes = this.boxes;
     boxes.length = 0;
     let id = this.nextId - 1;
+    let ux0 = w, uy0 = h, ux1 = -1, uy1 = -1;
     for (const a of pieces) {
       id++;
       const r = a.rigid, co = Math.cos(r.angle), si = Math.sin(r.angle), sc = v.scale;
       // world → stage pixels: (ox + s·x', oy − s·y') − stage origin
       const ax = sc * co, bx = -sc * si, cx = sc * r.tx + v.ox - st.x;
       const ay = -sc * si, by = -sc * co, cy = -sc * r.ty + v.oy - st.y;
-      const cells = ownedCells(fr.owner, a.flight);
+      const cells = fr.cellsOf(a.flight.body);
+      // A piece a few pixels wide is a yellow speck; larger ones get a dark rim.
+      const rimmed = a.flight.radius * sc >= 5 * fr.dpr;
       let x0 = w, y0 = h, x1 = -1, y1 = -1;
       for (let i = 0; i < cells.length; i++) {
         const c = cells[i]!;
@@ -772,17 +810,21 @@ class SmallPieces extends Layer {
           const colFrom = Math.max(0, Math.ceil(l - 0.5)) | 0, colTo = Math.min(w - 1, Math.ceil(rr - 0.5) - 1) | 0;
           if (colFrom > colTo) continue;
           const base = (row * w) | 0;
-          for (let col = colFrom; col <= colTo; col++) {
-            px[base + col] = YELLOW32;
-            ids[base + col] = id;
-          }
+          px.fill(YELLOW32, base + colFrom, base + colTo + 1);
+          if (rimmed) ids.fill(id, base + colFrom, base + colTo + 1);
           if (colFrom < x0) x0 = colFrom;
           if (colTo > x1) x1 = colTo;
           if (row < y0) y0 = row;
           if (row > y1) y1 = row;
         }
       }
-      if (x1 >= x0) boxes.push(id, x0, y0, x1, y1);
+      if (x1 >= x0) {
+        if (rimmed) boxes.push(id, x0, y0, x1, y1);
+        if (x0 < ux0) ux0 = x0;
+        if (y0 < uy0) uy0 = y0;
+        if (x1 > ux1) ux1 = x1;
+        if (y1 > uy1) uy1 = y1;
+      }
     }
     stage(fr, 'small: raster');
     // Rims: a piece's pixel with a neighbour outside it.
@@ -800,13 +842,6 @@ class SmallPieces extends Layer {
     this.nextId = id + 1;
     stage(fr, 'small: rims');
     // Only the rectangle this frame or the last one wrote.
-    let ux0 = w, uy0 = h, ux1 = -1, uy1 = -1;
-    for (let b = 0; b < boxes.length; b += 5) {
-      ux0 = Math.min(ux0, boxes[b + 1]!);
-      uy0 = Math.min(uy0, boxes[b + 2]!);
-      ux1 = Math.max(ux1, boxes[b + 3]!);
-      uy1 = Math.max(uy1, boxes[b + 4]!);
-    }
     const now: [number, number, number, number] | null = ux1 >= ux0 ? [ux0, uy0, ux1, uy1] : null;
     const l = this.last;
     const dx0 = Math.min(now?.[0] ?? w, l?.[0] ?? w), dy0 = Math.min(now?.[1] ?? h, l?.[1] ?? h);
@@ -834,7 +869,9 @@ class Airborne2D {
     const { ctx, view, geometry, dpr } = fr;
     const small: Airborne[] = [];
     const large: Airborne[] = [];
-    for (const a of fr.flying) (a.flight.radius * view.scale < SMALL_PIECE * dpr ? small : large).push(a);
+    // A few pieces: all as anti-aliased paths. Many: the small ones by hand.
+    const limit = fr.flying.length > MANY_PIECES ? SMALL_PIECE * dpr : 0;
+    for (const a of fr.flying) (a.flight.radius * view.scale < limit ? small : large).push(a);
     if (small.length > 0) this.small.drawPieces(fr, small);
     if (large.length === 0) return;
     const s = view.scale;
@@ -842,7 +879,7 @@ class Airborne2D {
     const rim = new Path2D();
     for (const a of large) {
       const f = a.flight;
-      const cells = ownedCells(fr.owner, f);
+      const cells = fr.cellsOf(f.body);
       const piece = new Path2D();
       for (let i = 0; i < cells.length; i++) geometry.addCell(piece, cells[i]!, a.rigid);
       ctx.fillStyle = COLORS.fragment;
