@@ -62,12 +62,29 @@ export function run({ Fracture }, { buildRuns = 5, frameCells = 10_000, frameRun
     runs.push({ frames, queries });
     f.free();
   }
+  // 3. render(960, 540) each frame of one more run (tiny-skia into the kept pixmap).
+  const renders = [];
+  {
+    const f = new Fracture(square(frameCells), options);
+    const s = side(frameCells);
+    f.strike(s / 2, s - 1, 0, -1);
+    for (let i = 0; i < 10_000; i++) {
+      f.step();
+      const t0 = now();
+      const px = f.render(960, 540);
+      renders.push(now() - t0);
+      if (px.length !== 960 * 540 * 4) throw new Error('bad picture');
+      if (f.tipCount === 0 && f.time > 2 * CELL) break;
+    }
+    f.free();
+  }
   const minOver = (key) => runs[0][key].map((_, i) => Math.min(...runs.map((r) => r[key][i])));
   const result = {
     build100k: { cells: cells100k, ...stats(builds) },
     frame10k: { cells: cells10k, crackSegments: segments, events, bodies: bodyCount, runs: frameRuns, ...stats(minOver('frames')) },
     queries10k: stats(minOver('queries')),
     frame10kRaw: stats(runs.flatMap((r) => r.frames)),
+    render10k: { width: 960, height: 540, ...stats(renders) },
   };
   return result;
 }

@@ -41,5 +41,6 @@ console.log(`  frame at ${c.frame10k.cells} cells (step + cellBodies, bodyMain, 
   `${c.frame10k.n} frames from the strike to full shattering, per-frame min of ${c.frame10k.runs} runs: ` +
   `mean ${ms(c.frame10k.mean)}, p95 ${ms(c.frame10k.p95)}, max ${ms(c.frame10k.max)}; queries alone mean ${ms(c.queries10k.mean)}, p95 ${ms(c.queries10k.p95)}` +
   (native ? `; native frame mean ${ms(native.frame10k.mean)}, p95 ${ms(native.frame10k.p95)}` : ''));
+console.log(`  render(960, 540) at ${c.frame10k.cells} cells, each frame of a run: mean ${ms(c.render10k.mean)}, p95 ${ms(c.render10k.p95)}`);
 console.log(`  (raw, all runs: frame mean ${ms(c.frame10kRaw.mean)}, p95 ${ms(c.frame10kRaw.p95)}, max ${ms(c.frame10kRaw.max)})`);
 console.log(`  (Node ${process.version}: build min ${ms(node.build100k.min)}, frame mean ${ms(node.frame10k.mean)}, p95 ${ms(node.frame10k.p95)})`);
