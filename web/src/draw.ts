@@ -547,7 +547,7 @@ function strokeRims(ctx: CanvasRenderingContext2D, fr: Frame, b: Batch): void {
   if (!b.rim) return;
   ctx.strokeStyle = COLORS.crack;
   ctx.lineWidth = (2 * fr.widths.crack) / fr.view.scale;
-  ctx.lineCap = 'square';
+  ctx.lineCap = 'round'; // (square caps would poke out past the outline)
   ctx.stroke(b.rim);
 }
 
@@ -874,34 +874,36 @@ class Airborne2D {
     for (const a of fr.flying) (a.flight.radius * view.scale < limit ? small : large).push(a);
     if (small.length > 0) this.small.drawPieces(fr, small);
     if (large.length === 0) return;
+    // Each piece's paths are kept in the engine's frame and drawn moved: rebuilt only when
+    // the piece loses cells.
     const s = view.scale;
-    view.apply(ctx);
-    const rim = new Path2D();
     for (const a of large) {
       const f = a.flight;
       const cells = fr.cellsOf(f.body);
-      const piece = new Path2D();
-      for (let i = 0; i < cells.length; i++) geometry.addCell(piece, cells[i]!, a.rigid);
-      ctx.fillStyle = COLORS.fragment;
-      ctx.fill(piece);
-      ctx.strokeStyle = COLORS.border;
-      ctx.lineWidth = (0.8 * dpr) / s;
-      ctx.stroke(piece);
-      if (!f.rim || f.rimCells !== cells.length) {
-        f.rim = geometry.rim(cells);
+      if (!f.path || f.pathCells !== cells.length) {
+        f.path = geometry.cellsPath(cells);
+        f.pathCells = cells.length;
+      }
+      if (!f.rimPath || f.rimCells !== cells.length) {
+        const seg = geometry.rim(cells), rim = new Path2D();
+        for (let i = 0; i + 3 < seg.length; i += 4) {
+          rim.moveTo(seg[i]!, seg[i + 1]!);
+          rim.lineTo(seg[i + 2]!, seg[i + 3]!);
+        }
+        f.rimPath = rim;
         f.rimCells = cells.length;
       }
-      const r = a.rigid, co = Math.cos(r.angle), si = Math.sin(r.angle), seg = f.rim;
-      for (let i = 0; i + 3 < seg.length; i += 4) {
-        const x0 = seg[i]!, y0 = seg[i + 1]!, x1 = seg[i + 2]!, y1 = seg[i + 3]!;
-        rim.moveTo(co * x0 - si * y0 + r.tx, si * x0 + co * y0 + r.ty);
-        rim.lineTo(co * x1 - si * y1 + r.tx, si * x1 + co * y1 + r.ty);
-      }
+      view.apply(ctx, a.rigid);
+      ctx.fillStyle = COLORS.fragment;
+      ctx.fill(f.path);
+      ctx.strokeStyle = COLORS.border;
+      ctx.lineWidth = (0.8 * dpr) / s;
+      ctx.stroke(f.path);
+      ctx.strokeStyle = COLORS.crack;
+      ctx.lineWidth = Math.min(1.5 * dpr, fr.widths.crack) / s;
+      ctx.lineCap = 'square';
+      ctx.stroke(f.rimPath);
     }
-    ctx.strokeStyle = COLORS.crack;
-    ctx.lineWidth = Math.min(1.5 * dpr, fr.widths.crack) / s;
-    ctx.lineCap = 'square';
-    ctx.stroke(rim);
     ctx.setTransform(1, 0, 0, 1, 0, 0);
   }
 }

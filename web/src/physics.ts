@@ -10,8 +10,8 @@ export interface Flight {
   body: number;
   /** The cells it broke off with (it may lose some to pieces splitting off later). */
   cells: Uint32Array;
-  /** Drawing caches: its rim, and the cell count they were made for. */
-  rim?: Float64Array;
+  /** Drawing caches (in the engine's frame), and the cell counts they were made for. */
+  rimPath?: Path2D;
   rimCells?: number;
   path?: Path2D;
   pathCells?: number;
