@@ -8,6 +8,15 @@ import { run } from './bench-run.mjs';
 
 const ms = (x) => `${x.toFixed(x < 1 ? 3 : 1)} ms`;
 
+// The native peer runs before and after the browser and the better of each figure is
+// kept, so a busy moment on this (shared, 2-core) machine hurts neither side alone.
+const nativeRun = () => {
+  if (process.env.KIRETSU_BENCH_NO_NATIVE) return null;
+  const out = execFileSync('cargo', ['run', '--quiet', '--release', '--example', 'wasm_peer'], { cwd: root, encoding: 'utf8' });
+  return JSON.parse(out.trim().split('\n').pop());
+};
+const nativeBefore = nativeRun();
+
 const server = await serve(root, { isolated: true }); // cross-origin isolated: fine timers
 const browser = await openPage(`${server.url}/tests/wasm/blank.html`);
 let chromium;
@@ -24,11 +33,11 @@ try {
 }
 const node = run(await loadPkg(), { buildRuns: 3, frameRuns: 3 });
 
+const nativeAfter = nativeRun();
 let native = null;
-if (!process.env.KIRETSU_BENCH_NO_NATIVE) {
-  const env = { ...process.env };
-  const out = execFileSync('cargo', ['run', '--quiet', '--release', '--example', 'wasm_peer'], { cwd: root, env, encoding: 'utf8' });
-  native = JSON.parse(out.trim().split('\n').pop());
+if (nativeBefore && nativeAfter) {
+  const better = (key, by) => (nativeBefore[key][by] <= nativeAfter[key][by] ? nativeBefore : nativeAfter)[key];
+  native = { build100k: better('build100k', 'min'), frame10k: better('frame10k', 'mean'), queries10k: better('queries10k', 'mean') };
 }
 
 const report = { chromium, node, native };
