@@ -492,7 +492,7 @@ function batch(fr: Frame, marks: readonly Mark[], from: number, to: number, pain
     return out;
   }
   const sides = geo.sides(), xy = geo.coords, off = geo.offsets, px = 1 / fr.view.scale;
-  const seam = 0.7 * fr.dpr * px, edge = (1.4 * fr.dpr * px) + (0.5 * fr.widths.crack * px);
+  const seam = 1.0 * fr.dpr * px, edge = (1.4 * fr.dpr * px) + (0.5 * fr.widths.crack * px);
   const grow = (q: number): number => {
     const other = sides[q]!;
     return other < 0 ? edge : painted[other] ? seam : 0;
@@ -547,7 +547,7 @@ function strokeRims(ctx: CanvasRenderingContext2D, fr: Frame, b: Batch): void {
   if (!b.rim) return;
   ctx.strokeStyle = COLORS.crack;
   ctx.lineWidth = (2 * fr.widths.crack) / fr.view.scale;
-  ctx.lineCap = 'round'; // (square caps would poke out past the outline)
+  ctx.lineCap = 'butt'; // (square or round caps would poke out past the outline)
   ctx.stroke(b.rim);
 }
 
@@ -721,7 +721,7 @@ function drawFront(fr: Frame, falling: (body: number) => boolean): void {
 /** With many pieces in the air, one smaller than this (radius, CSS px) is rasterised by hand. */
 const SMALL_PIECE = 30;
 /** Beyond this many pieces in the air, the small ones are rasterised by hand. */
-const MANY_PIECES = 300;
+const MANY_PIECES = 80;
 
 const YELLOW32 = 0xff34ccf4; // RGBA 244,204,52,255 as little-endian u32
 const DARK32 = 0xff121418; // 24,20,18
@@ -896,9 +896,11 @@ class Airborne2D {
       view.apply(ctx, a.rigid);
       ctx.fillStyle = COLORS.fragment;
       ctx.fill(f.path);
-      ctx.strokeStyle = COLORS.border;
-      ctx.lineWidth = (0.8 * dpr) / s;
-      ctx.stroke(f.path);
+      if (cells.length > 1) {
+        ctx.strokeStyle = COLORS.border;
+        ctx.lineWidth = (0.8 * dpr) / s;
+        ctx.stroke(f.path);
+      }
       ctx.strokeStyle = COLORS.crack;
       ctx.lineWidth = Math.min(1.5 * dpr, fr.widths.crack) / s;
       ctx.lineCap = 'square';
