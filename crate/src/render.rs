@@ -385,6 +385,7 @@ impl Renderer {
                 (style.cell_border_width > 0.0).then_some((borders, style.cell_border)),
                 (style.crack_width > 0.0).then_some((&self.cracks_now, style.crack)),
             ],
+            [style.main_fill, style.fragment_fill],
         );
 
         // The outline: each cell's runs along the object's outline, so it moves with them.
@@ -530,7 +531,10 @@ impl Lines {
 /// one pass over the pixels they touched: source-over with the colour's alpha times the
 /// coverage, in integers (one rounding per channel), on premultiplied pixels. A layer
 /// that is `None` or whose mask does not fit the pixmap is left out.
-fn composite(pixmap: &mut Pixmap, layers: [Option<(&Lines, [u8; 4])>; 2]) {
+///
+/// `flat` are pixel values common under the first layer (the opaque fills): for those the
+/// first layer's result is looked up in a table made by the same arithmetic.
+fn composite(pixmap: &mut Pixmap, layers: [Option<(&Lines, [u8; 4])>; 2], flat: [[u8; 4]; 2]) {
     let (w, h) = (pixmap.width(), pixmap.height());
     let mut area: Option<[i32; 4]> = None;
     // Per layer: its coverage (or none), its alpha, its colour opaque in 16-bit lanes.
@@ -553,13 +557,18 @@ fn composite(pixmap: &mut Pixmap, layers: [Option<(&Lines, [u8; 4])>; 2]) {
     let Some([x0, y0, x1, y1]) = area else {
         return;
     };
+    let [(_, a0, k0), (_, a1, k1)] = masks;
+    let flat = flat.map(|[r, g, b, a]| {
+        let pixel = u32::from_le_bytes([r, g, b, a]);
+        let table: Vec<u32> = (0..=255u8).map(|c| blend(pixel, c, a0, k0)).collect();
+        (a == 255).then_some((pixel, table))
+    });
     let (w, x0, x1) = (w as usize, x0 as usize, x1 as usize);
     let zeros = vec![0u8; x1 - x0];
     let data = pixmap.data_mut();
     for y in y0 as usize..y1 as usize {
         let span = y * w + x0..y * w + x1;
         let [c0, c1] = masks.map(|(m, _, _)| m.map_or(&zeros[..], |m| &m[span.clone()]));
-        let [(_, a0, k0), (_, a1, k1)] = masks;
         let row = &mut data[4 * span.start..4 * span.end];
         let n = span.len();
         let mut i = 0;
@@ -572,20 +581,33 @@ fn composite(pixmap: &mut Pixmap, layers: [Option<(&Lines, [u8; 4])>; 2]) {
                     continue;
                 }
             }
-            if c0[i] | c1[i] != 0 {
+            let (b0, b1) = (c0[i], c1[i]);
+            if b0 | b1 != 0 {
                 let px = &mut row[4 * i..4 * i + 4];
-                let mut p = spread(u32::from_le_bytes([px[0], px[1], px[2], px[3]]));
-                for (c, alpha, colour) in [(c0[i], a0, k0), (c1[i], a1, k1)] {
-                    if c != 0 {
-                        let s = div255(alpha * c as u32) as u64;
-                        p = div255_lanes(colour * s + p * (255 - s));
-                    }
+                let mut p = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
+                if b0 != 0 {
+                    p = match &flat {
+                        [Some((f, table)), _] | [_, Some((f, table))] if *f == p => {
+                            table[b0 as usize]
+                        }
+                        _ => blend(p, b0, a0, k0),
+                    };
                 }
-                px.copy_from_slice(&gather(p).to_le_bytes());
+                if b1 != 0 {
+                    p = blend(p, b1, a1, k1);
+                }
+                px.copy_from_slice(&p.to_le_bytes());
             }
             i += 1;
         }
     }
+}
+
+/// Source-over of `colour` (opaque, in 16-bit lanes) at alpha `alpha · coverage / 255`
+/// on the premultiplied pixel `p`.
+fn blend(p: u32, coverage: u8, alpha: u32, colour: u64) -> u32 {
+    let s = div255(alpha * coverage as u32) as u64;
+    gather(div255_lanes(colour * s + spread(p) * (255 - s)))
 }
 
 /// The four bytes of `p` in the low bytes of four 16-bit lanes.
