@@ -13,6 +13,7 @@ import { execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { readFile, stat } from 'node:fs/promises';
 import http from 'node:http';
+import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
@@ -489,7 +490,8 @@ describe('playground', () => {
       }
     }
     const label = (f) => `${f.renderer === '2d' ? 'Canvas 2D' : 'tiny-skia'}${f.gravity ? ', fragments falling' : ', fragments at rest'}`;
-    console.log(`\nframe work, ${figures[0].cells}-cell slab struck once (reach ∞), 1280×720 at DPR 1, headless Chromium (software raster):`);
+    const load = os.loadavg()[0].toFixed(1);
+    console.log(`\nframe work, ${figures[0].cells}-cell slab struck once (reach ∞), 1280×720 at DPR 1, headless Chromium (software raster), ${os.cpus().length} cores, load average ${load} (other work on the machine inflates these):`);
     for (const f of figures) {
       console.log(
         `  ${label(f).padEnd(32)} step ${f.step.toFixed(2).padStart(6)} ms + draw ${f.render.toFixed(2).padStart(6)} ms = ${f.work.toFixed(2).padStart(6)} ms/frame (p95 ${f.p95.toFixed(1)}), ${f.fps.toFixed(1)} fps over ${f.frames} frames${f.work <= 16 ? '' : '  — over the 16 ms budget'}`,

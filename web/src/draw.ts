@@ -723,6 +723,8 @@ const SMALL_PIECE = 30;
 /** Beyond this many pieces in the air, the small ones are rasterised by hand. */
 const MANY_PIECES = 80;
 
+/** Tiles of the hand-rasterised layer that are cleared and uploaded as a unit (px). */
+const TILE = 32;
 const YELLOW32 = 0xff34ccf4; // RGBA 244,204,52,255 as little-endian u32
 const DARK32 = 0xff121418; // 24,20,18
 
@@ -740,29 +742,42 @@ class SmallPieces extends Layer {
   private nextId = 1;
   private xs = new Float64Array(64);
   private boxes: number[] = [];
-  /** The pixels the last frame wrote: x0, y0, x1, y1 (inclusive), or empty. */
-  private last: [number, number, number, number] | null = null;
+  /** Tiles (TILE px square) written this frame and the last one. */
+  private tilesNow = new Uint8Array(0);
+  private tilesLast = new Uint8Array(0);
 
   drawPieces(fr: Frame, pieces: readonly Airborne[]): void {
     const st = fr.view.stage;
     const w = st.w, h = st.h;
     stage(fr, 'airborne: sort');
+    const tw = Math.ceil(w / TILE), th = Math.ceil(h / TILE);
     if (this.fresh(fr, '') || !this.image || this.image.width !== w || this.image.height !== h) {
       this.image = new ImageData(w, h);
       this.pixels = new Uint32Array(this.image.data.buffer);
       this.ids = new Int32Array(w * h);
       this.nextId = 1;
-      this.last = null;
-    } else if (this.last) {
-      const [lx0, ly0, lx1, ly1] = this.last;
-      for (let row = ly0; row <= ly1; row++) this.pixels.fill(0, row * w + lx0, row * w + lx1 + 1);
+      this.tilesNow = new Uint8Array(tw * th);
+      this.tilesLast = new Uint8Array(tw * th);
+    } else {
+      // clear what the last frame wrote
+      const last = this.tilesNow;
+      for (let t = 0; t < last.length; t++) {
+        if (!last[t]) continue;
+        const x0 = (t % tw) * TILE, y0 = ((t / tw) | 0) * TILE, x1 = Math.min(w, x0 + TILE), y1 = Math.min(h, y0 + TILE);
+        for (let row = y0; row < y1; row++) this.pixels.fill(0, row * w + x0, row * w + x1);
+      }
+      this.tilesNow = this.tilesLast;
+      this.tilesLast = last;
+      this.tilesNow.fill(0);
     }
+    const tiles = this.tilesNow;
     if (this.nextId > 0x3fffffff - pieces.length) {
       this.ids.fill(0);
       this.nextId = 1;
     }
     stage(fr, 'small: clear');
-    const px = this.pixels, ids = this.ids, geo = fr.geometry, v = fr.view;
+    const px = this.pixels, ids = this.ids, v = fr.view;
+    const coords = fr.geometry.coords, offsets = fr.geometry.offsets;
     const boxes = this.boxes;
     boxes.length = 0;
     let id = this.nextId - 1;
@@ -779,13 +794,13 @@ class SmallPieces extends Layer {
       let x0 = w, y0 = h, x1 = -1, y1 = -1;
       for (let i = 0; i < cells.length; i++) {
         const c = cells[i]!;
-        const from = geo.offsets[c]!, to = geo.offsets[c + 1]!, n = to - from;
+        const from = offsets[c]!, to = offsets[c + 1]!, n = to - from;
         if (n < 3) continue;
         if (2 * n > this.xs.length) this.xs = new Float64Array(4 * n);
         const xs = this.xs;
         let minY = Infinity, maxY = -Infinity;
         for (let k = 0; k < n; k++) {
-          const x = geo.coords[2 * (from + k)]!, y = geo.coords[2 * (from + k) + 1]!;
+          const x = coords[2 * (from + k)]!, y = coords[2 * (from + k) + 1]!;
           const Y = ay * x + by * y + cy;
           xs[2 * k] = ax * x + bx * y + cx;
           xs[2 * k + 1] = Y;
@@ -810,8 +825,8 @@ class SmallPieces extends Layer {
           const colFrom = Math.max(0, Math.ceil(l - 0.5)) | 0, colTo = Math.min(w - 1, Math.ceil(rr - 0.5) - 1) | 0;
           if (colFrom > colTo) continue;
           const base = (row * w) | 0;
-          px.fill(YELLOW32, base + colFrom, base + colTo + 1);
-          if (rimmed) ids.fill(id, base + colFrom, base + colTo + 1);
+          if (rimmed) for (let col = base + colFrom, end = base + colTo; col <= end; col++) { px[col] = YELLOW32; ids[col] = id; }
+          else for (let col = base + colFrom, end = base + colTo; col <= end; col++) px[col] = YELLOW32;
           if (colFrom < x0) x0 = colFrom;
           if (colTo > x1) x1 = colTo;
           if (row < y0) y0 = row;
@@ -824,6 +839,8 @@ class SmallPieces extends Layer {
         if (y0 < uy0) uy0 = y0;
         if (x1 > ux1) ux1 = x1;
         if (y1 > uy1) uy1 = y1;
+        for (let ty = (y0 / TILE) | 0, ty1 = (y1 / TILE) | 0; ty <= ty1; ty++)
+          for (let tx = (x0 / TILE) | 0, tx1 = (x1 / TILE) | 0; tx <= tx1; tx++) tiles[ty * tw + tx] = 1;
       }
     }
     stage(fr, 'small: raster');
@@ -841,16 +858,25 @@ class SmallPieces extends Layer {
     }
     this.nextId = id + 1;
     stage(fr, 'small: rims');
-    // Only the rectangle this frame or the last one wrote.
-    const now: [number, number, number, number] | null = ux1 >= ux0 ? [ux0, uy0, ux1, uy1] : null;
-    const l = this.last;
-    const dx0 = Math.min(now?.[0] ?? w, l?.[0] ?? w), dy0 = Math.min(now?.[1] ?? h, l?.[1] ?? h);
-    const dx1 = Math.max(now?.[2] ?? -1, l?.[2] ?? -1), dy1 = Math.max(now?.[3] ?? -1, l?.[3] ?? -1);
-    if (dx1 >= dx0) this.ctx.putImageData(this.image, 0, 0, dx0, dy0, dx1 - dx0 + 1, dy1 - dy0 + 1);
-    this.last = now;
-    if (now) {
-      const [x0, y0, x1, y1] = now;
-      fr.ctx.drawImage(this.canvas, x0, y0, x1 - x0 + 1, y1 - y0 + 1, st.x + x0, st.y + y0, x1 - x0 + 1, y1 - y0 + 1);
+    // Only the tiles this frame or the last one wrote, in runs along each row of tiles.
+    const last = this.tilesLast;
+    for (let ty = 0; ty < th; ty++) {
+      for (let tx = 0; tx < tw; ) {
+        const t = ty * tw + tx;
+        if (!tiles[t] && !last[t]) {
+          tx++;
+          continue;
+        }
+        let end = tx + 1;
+        while (end < tw && (tiles[ty * tw + end] || last[ty * tw + end])) end++;
+        const x0 = tx * TILE, y0 = ty * TILE;
+        this.ctx.putImageData(this.image, 0, 0, x0, y0, Math.min(w, end * TILE) - x0, Math.min(h, y0 + TILE) - y0);
+        tx = end;
+      }
+    }
+    if (ux1 >= ux0) {
+      const cw = ux1 - ux0 + 1, ch = uy1 - uy0 + 1;
+      fr.ctx.drawImage(this.canvas, ux0, uy0, cw, ch, st.x + ux0, st.y + uy0, cw, ch);
     }
     stage(fr, 'small: put+draw');
   }
