@@ -289,6 +289,7 @@ impl Renderer {
         // Cells drawn alike (same colour, same map) form a group: 2·map, +1 for fragments.
         let group = |c: u32| 2 * map_of_cell(c) + u32::from(!main[cell_body[c as usize] as usize]);
         let outline = outline_segments(fracture);
+        let clip = Clip::new(width, height);
         // An edge as drawn: once in place, or once per side where a side is moved (both
         // into `moved`, which is redrawn every frame).
         let push_edge = |fixed: &mut Vec<Segment>, moved: &mut Vec<Segment>, e: u32| {
@@ -296,11 +297,11 @@ impl Renderer {
             let [m0, m1] = edge.cells.map(map_of_cell);
             let [a, b] = edge.nodes.map(|n| points[n as usize]);
             if m0 == 0 && m1 == 0 {
-                push_segment(fixed, &maps[0], a, b);
+                push_segment(fixed, &clip, &maps[0], a, b);
             } else {
-                push_segment(moved, &maps[m0 as usize], a, b);
+                push_segment(moved, &clip, &maps[m0 as usize], a, b);
                 if m1 != m0 {
-                    push_segment(moved, &maps[m1 as usize], a, b);
+                    push_segment(moved, &clip, &maps[m1 as usize], a, b);
                 }
             }
         };
@@ -323,6 +324,7 @@ impl Renderer {
             &mut boundary,
             &maps,
             points,
+            &clip,
             [&mut main_fill, &mut fragment_fill],
         );
         fill(pixmap, main_fill, style.main_fill);
@@ -365,10 +367,10 @@ impl Renderer {
                 let m = &maps[map_of_cell(edge.cells[0]) as usize];
                 let [a, b] = edge.nodes.map(|n| points[n as usize]);
                 if front[0] > 0.0 {
-                    push_segment(&mut moved, m, a, a + (b - a) * front[0]);
+                    push_segment(&mut moved, &clip, m, a, a + (b - a) * front[0]);
                 }
                 if front[1] > 0.0 {
-                    push_segment(&mut moved, m, b, b + (a - b) * front[1]);
+                    push_segment(&mut moved, &clip, m, b, b + (a - b) * front[1]);
                 }
             }
             let half = style.crack_width / 2.0;
@@ -395,13 +397,22 @@ impl Renderer {
             let mut run_start = u32::MAX;
             for &[c, a, b] in &outline {
                 let m = &maps[map_of_cell(c) as usize];
+                let (pa, pb) = (m.map(points[a as usize]), m.map(points[b as usize]));
+                if !(clip.contains(pa) && clip.contains(pb)) {
+                    // Reaching out of the picture: the part inside, on its own.
+                    if let Some((pa, pb)) = clip.segment(pa, pb) {
+                        path.move_to(pa.x as f32, pa.y as f32);
+                        path.line_to(pb.x as f32, pb.y as f32);
+                    }
+                    last = None;
+                    run_start = u32::MAX;
+                    continue;
+                }
                 if last != Some((c, a)) {
-                    let (x, y) = m.apply(points[a as usize]);
-                    path.move_to(x, y);
+                    path.move_to(pa.x as f32, pa.y as f32);
                     run_start = a;
                 }
-                let (x, y) = m.apply(points[b as usize]);
-                path.line_to(x, y);
+                path.line_to(pb.x as f32, pb.y as f32);
                 if b == run_start {
                     path.close(); // the run went all the way round (a one-cell object)
                 }
@@ -415,8 +426,10 @@ impl Renderer {
             let mut tips = PathBuilder::new();
             for tip in fracture.tips() {
                 let m = &maps[map_of_cell(edges[tip.edge as usize].cells[0]) as usize];
-                let (x, y) = m.apply(tip.pos);
-                tips.push_circle(x, y, style.tip_radius);
+                let p = m.map(tip.pos);
+                if clip.contains(p) {
+                    tips.push_circle(p.x as f32, p.y as f32, style.tip_radius);
+                }
             }
             fill(pixmap, tips, style.tip);
         }
@@ -426,11 +439,12 @@ impl Renderer {
 /// A line segment in pixels: `[x0, y0, x1, y1]`.
 type Segment = [f32; 4];
 
-fn push_segment(segments: &mut Vec<Segment>, m: &Affine, a: DVec2, b: DVec2) {
-    let ((x0, y0), (x1, y1)) = (m.apply(a), m.apply(b));
-    let s = [x0, y0, x1, y1];
-    if s.iter().all(|v| v.is_finite()) {
-        segments.push(s);
+fn push_segment(segments: &mut Vec<Segment>, clip: &Clip, m: &Affine, a: DVec2, b: DVec2) {
+    if let Some((a, b)) = clip.segment(m.map(a), m.map(b)) {
+        let s = [a.x as f32, a.y as f32, b.x as f32, b.y as f32];
+        if s.iter().all(|v| v.is_finite()) {
+            segments.push(s);
+        }
     }
 }
 
@@ -759,11 +773,102 @@ impl Affine {
         }
     }
 
-    fn apply(&self, p: DVec2) -> (f32, f32) {
-        (
-            (self.xx * p.x + self.xy * p.y + self.tx) as f32,
-            (self.yx * p.x + self.yy * p.y + self.ty) as f32,
+    fn map(&self, p: DVec2) -> DVec2 {
+        DVec2::new(
+            self.xx * p.x + self.xy * p.y + self.tx,
+            self.yx * p.x + self.yy * p.y + self.ty,
         )
+    }
+}
+
+/// The picture's area widened by a margin (pixels): geometry reaching beyond it is clipped
+/// to it before rasterising, so a view zoomed far in neither loses precision in `f32` nor
+/// hands tiny-skia coordinates beyond its anti-aliasing range. What lies inside it —
+/// everything, in an ordinary view — is drawn exactly as given.
+#[derive(Clone, Copy, Debug)]
+struct Clip {
+    min: DVec2,
+    max: DVec2,
+}
+
+impl Clip {
+    /// Far wider than any line or tip is drawn.
+    const MARGIN: f64 = 64.0;
+
+    fn new(width: u32, height: u32) -> Clip {
+        Clip {
+            min: DVec2::splat(-Clip::MARGIN),
+            max: DVec2::new(width as f64, height as f64) + Clip::MARGIN,
+        }
+    }
+
+    fn contains(&self, p: DVec2) -> bool {
+        p.x >= self.min.x && p.x <= self.max.x && p.y >= self.min.y && p.y <= self.max.y
+    }
+
+    /// The part of segment `a → b` inside (Liang–Barsky), if any.
+    fn segment(&self, a: DVec2, b: DVec2) -> Option<(DVec2, DVec2)> {
+        if self.contains(a) && self.contains(b) {
+            return Some((a, b));
+        }
+        let d = b - a;
+        let (mut t0, mut t1) = (0.0f64, 1.0f64);
+        for (p, q) in [
+            (-d.x, a.x - self.min.x),
+            (d.x, self.max.x - a.x),
+            (-d.y, a.y - self.min.y),
+            (d.y, self.max.y - a.y),
+        ] {
+            if p == 0.0 {
+                if q < 0.0 {
+                    return None;
+                }
+            } else {
+                let r = q / p;
+                if p < 0.0 {
+                    t0 = t0.max(r);
+                } else {
+                    t1 = t1.min(r);
+                }
+            }
+        }
+        (t0 <= t1).then(|| (a + d * t0, a + d * t1))
+    }
+
+    /// Clips a closed polygon to the area (Sutherland–Hodgman, one side at a time).
+    fn polygon(&self, polygon: &mut Vec<DVec2>) {
+        let mut out = Vec::with_capacity(polygon.len() + 4);
+        for side in 0..4 {
+            let inside = |p: DVec2| match side {
+                0 => p.x >= self.min.x,
+                1 => p.x <= self.max.x,
+                2 => p.y >= self.min.y,
+                _ => p.y <= self.max.y,
+            };
+            let cross = |a: DVec2, b: DVec2| {
+                let t = match side {
+                    0 => (self.min.x - a.x) / (b.x - a.x),
+                    1 => (self.max.x - a.x) / (b.x - a.x),
+                    2 => (self.min.y - a.y) / (b.y - a.y),
+                    _ => (self.max.y - a.y) / (b.y - a.y),
+                };
+                a + (b - a) * t
+            };
+            out.clear();
+            for (i, &b) in polygon.iter().enumerate() {
+                let a = polygon[(i + polygon.len() - 1) % polygon.len()];
+                match (inside(a), inside(b)) {
+                    (true, true) => out.push(b),
+                    (true, false) => out.push(cross(a, b)),
+                    (false, true) => {
+                        out.push(cross(a, b));
+                        out.push(b);
+                    }
+                    (false, false) => {}
+                }
+            }
+            std::mem::swap(polygon, &mut out);
+        }
     }
 }
 
@@ -860,26 +965,26 @@ fn push_loops(
     segments: &mut [(u32, u32, u32)],
     maps: &[Affine],
     points: &[DVec2],
+    clip: &Clip,
     paths: [&mut PathBuilder; 2],
 ) {
     segments.sort_unstable();
     let n = segments.len();
     let mut used = vec![false; n];
+    let mut ring: Vec<DVec2> = Vec::new();
     for i in 0..n {
         if used[i] {
             continue;
         }
         let (g, from, _) = segments[i];
         let m = &maps[(g / 2) as usize];
-        let pb = &mut *paths[(g % 2) as usize];
-        let (x, y) = m.apply(points[from as usize]);
-        pb.move_to(x, y);
+        ring.clear();
+        ring.push(m.map(points[from as usize]));
         let mut cur = i;
         loop {
             used[cur] = true;
             let to = segments[cur].2;
-            let (x, y) = m.apply(points[to as usize]);
-            pb.line_to(x, y);
+            ring.push(m.map(points[to as usize]));
             let first = segments.partition_point(|s| (s.0, s.1) < (g, to));
             let next = (first..n)
                 .take_while(|&j| segments[j].0 == g && segments[j].1 == to)
@@ -889,7 +994,21 @@ fn push_loops(
                 None => break,
             }
         }
-        pb.close();
+        if !ring.iter().all(|&p| clip.contains(p)) {
+            clip.polygon(&mut ring);
+        }
+        let pb = &mut *paths[(g % 2) as usize];
+        for (k, p) in ring.iter().enumerate() {
+            let (x, y) = (p.x as f32, p.y as f32);
+            if k == 0 {
+                pb.move_to(x, y);
+            } else {
+                pb.line_to(x, y);
+            }
+        }
+        if !ring.is_empty() {
+            pb.close();
+        }
     }
 }
 
@@ -897,7 +1016,7 @@ fn push_loops(
 fn floor(x: f32) -> i32 {
     let i = x as i32;
     if (i as f32) > x {
-        i - 1
+        i.saturating_sub(1)
     } else {
         i
     }
@@ -907,7 +1026,7 @@ fn floor(x: f32) -> i32 {
 fn ceil(x: f32) -> i32 {
     let i = x as i32;
     if (i as f32) < x {
-        i + 1
+        i.saturating_add(1)
     } else {
         i
     }

@@ -397,3 +397,41 @@ fn a_kept_renderer_draws_what_a_fresh_one_draws() {
     let fresh = render(&f, &thick, &big, &[]).unwrap();
     assert_eq!(differing_pixels(&pixmap, &fresh), 0, "another style");
 }
+
+#[test]
+fn views_that_cut_the_object_or_miss_it_draw_without_trouble() {
+    let (f, _) = scene_fracture("fig4");
+    let style = Style::default();
+    // Zoomed in on the crack front (much of the object off the picture), far away, and
+    // huge: pictures come out, and the far one is background only.
+    let zoom = View::fit([170.0, 150.0], [230.0, 200.0], 300, 250, 0.0);
+    let p = render(&f, &style, &zoom, &[]).unwrap();
+    assert!(p
+        .pixels()
+        .iter()
+        .any(|c| is_colour(*c, style.fragment_fill)));
+    let away = View::fit([5000.0, 5000.0], [5100.0, 5100.0], 64, 64, 0.0);
+    let p = render(&f, &style, &away, &[]).unwrap();
+    assert!(p.pixels().iter().all(|c| is_colour(*c, style.background)));
+    // Zoomed in a millionfold on the strike (coordinates far beyond f32's and tiny-skia's
+    // comfort, clipped first), and a huge scale about the origin.
+    for scale in [1e3, 1e6, 1e9] {
+        let v = View::fit([199.0, 199.0], [201.0, 201.0], 64, 64, 0.0);
+        let centre = v.to_pixel([200.0, 200.0]);
+        let v = View {
+            scale,
+            origin: centre - DVec2::new(200.0, -200.0) * scale,
+            ..v
+        };
+        assert!((v.to_pixel([200.0, 200.0]) - centre).length() < 1e-3 * scale);
+        render(&f, &style, &v, &[]).unwrap();
+        let far = View {
+            scale,
+            ..View::of(&f, 64, 64)
+        };
+        render(&f, &style, &far, &[]).unwrap();
+    }
+    // A pixmap of another size than the view's: drawn as far as it goes.
+    let mut small = Pixmap::new(50, 30).unwrap();
+    render_into(&mut small, &f, &style, &View::of(&f, 480, 260), &[]);
+}
