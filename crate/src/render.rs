@@ -667,7 +667,7 @@ fn clear(mask: &mut Mask, [x0, y0, x1, y1]: [i32; 4]) {
 }
 
 /// Adds the coverage of segment `[x0, y0, x1, y1]` of half-width `half` to the mask
-/// (by maximum) and returns the box of pixels it visited.
+/// (by maximum) and returns a box holding every pixel it may have written.
 fn rasterise(mask: &mut Mask, [ax, ay, bx, by]: Segment, half: f32) -> Option<[i32; 4]> {
     let (w, h) = (mask.width() as i32, mask.height() as i32);
     let reach = half + 0.5;
@@ -688,22 +688,30 @@ fn rasterise(mask: &mut Mask, [ax, ay, bx, by]: Segment, half: f32) -> Option<[i
     } else {
         (0.0, reach)
     };
-    let (v_min, v_max) = (av.min(bv) - reach, av.max(bv) + reach);
-    let u0 = floor(au.min(bu) - reach).max(0);
-    let u1 = ceil(au.max(bu) + reach).min(nu);
+    // The capsule's box: what the walk may touch (and the box returned).
+    let (v_min, v_max) = if av < bv {
+        (av - reach, bv + reach)
+    } else {
+        (bv - reach, av + reach)
+    };
+    let (u_lo, u_hi) = if au < bu { (au, bu) } else { (bu, au) };
+    let u0 = floor(u_lo - reach).max(0);
+    let u1 = ceil(u_hi + reach).min(nu);
+    let vb0 = ceil(v_min - 0.5).max(0);
+    let vb1 = floor(v_max - 0.5).min(nv - 1);
+    if u0 >= u1 || vb0 > vb1 {
+        return None;
+    }
     let data = mask.data_mut();
-    let mut visited: Option<[i32; 4]> = None;
     for u in u0..u1 {
         let pu = u as f32 + 0.5 - au;
         let line_v = av + pu * slope;
-        let v0 = ceil((line_v - extent).max(v_min) - 0.5).max(0);
-        let v1 = floor((line_v + extent).min(v_max) - 0.5).min(nv - 1);
-        if v0 > v1 {
-            continue;
-        }
+        let v0 = ceil(line_v - extent - 0.5).max(vb0);
+        let v1 = floor(line_v + extent - 0.5).min(vb1);
         // Pixel (u, v) is data[base + v · stride].
         let (base, stride) = if x_major { (u, w) } else { (u * w, 1) };
-        for v in v0..=v1 {
+        let mut v = v0;
+        while v <= v1 {
             let pv = v as f32 + 0.5 - av;
             // The nearest point of the segment; a comparison rather than `min` below, as no
             // NaN can arise here and it compiles to a plain instruction.
@@ -717,18 +725,14 @@ fn rasterise(mask: &mut Mask, [ax, ay, bx, by]: Segment, half: f32) -> Option<[i
             if c > *px {
                 *px = c;
             }
+            v += 1;
         }
-        let [x0, y0, x1, y1] = if x_major {
-            [u, v0, u + 1, v1 + 1]
-        } else {
-            [v0, u, v1 + 1, u + 1]
-        };
-        visited = Some(match visited {
-            None => [x0, y0, x1, y1],
-            Some(d) => [d[0].min(x0), d[1].min(y0), d[2].max(x1), d[3].max(y1)],
-        });
     }
-    visited
+    Some(if x_major {
+        [u0, vb0, u1, vb1 + 1]
+    } else {
+        [vb0, u0, vb1 + 1, u1]
+    })
 }
 
 /// An affine map of world points to pixels: `(xx·x + xy·y + tx, yx·x + yy·y + ty)`.
