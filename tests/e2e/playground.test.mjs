@@ -482,6 +482,7 @@ describe('playground', () => {
           step: mean(moving.map((x) => x.stepMs)),
           render: mean(moving.map((x) => x.renderMs)),
           work: mean(work),
+          median: work[Math.floor(0.5 * (work.length - 1))],
           p95: work[Math.floor(0.95 * (work.length - 1))],
           fps: 1000 / mean(intervals),
         });
@@ -494,7 +495,7 @@ describe('playground', () => {
     console.log(`\nframe work, ${figures[0].cells}-cell slab struck once (reach ∞), 1280×720 at DPR 1, headless Chromium (software raster), ${os.cpus().length} cores, load average ${load} (other work on the machine inflates these):`);
     for (const f of figures) {
       console.log(
-        `  ${label(f).padEnd(32)} step ${f.step.toFixed(2).padStart(6)} ms + draw ${f.render.toFixed(2).padStart(6)} ms = ${f.work.toFixed(2).padStart(6)} ms/frame (p95 ${f.p95.toFixed(1)}), ${f.fps.toFixed(1)} fps over ${f.frames} frames${f.work <= 16 ? '' : '  — over the 16 ms budget'}`,
+        `  ${label(f).padEnd(32)} step ${f.step.toFixed(2).padStart(6)} ms + draw ${f.render.toFixed(2).padStart(6)} ms = ${f.work.toFixed(2).padStart(6)} ms/frame (median ${f.median.toFixed(1)}, p95 ${f.p95.toFixed(1)}), ${f.fps.toFixed(1)} fps over ${f.frames} frames${f.work <= 16 ? '' : '  — over the 16 ms budget'}`,
       );
     }
     for (const gravity of [0, 1]) {

@@ -495,6 +495,8 @@ export class Playground {
     if (!f || !geo || !view) return;
     const t0 = performance.now();
     this.flying = this.airborne();
+    // Every frame from the same drawing state: what a frame shows depends on its time only.
+    this.ctx.reset();
     const fr: Frame = {
       ctx: this.ctx,
       width: this.width,

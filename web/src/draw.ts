@@ -42,6 +42,8 @@ export class Geometry {
   private borders?: Path2D;
   private outlinePath?: Path2D;
   private neighbours?: Int32Array;
+  private vertexTable?: { table: Int32Array; vertex: Int32Array; count: number };
+  private sideByKey?: Map<number, number>;
   private grid?: { x0: number; y0: number; size: number; nx: number; ny: number; start: Uint32Array; cells: Uint32Array };
 
   constructor(f: Fracture) {
@@ -138,52 +140,68 @@ export class Geometry {
   sides(): Int32Array {
     if (this.neighbours) return this.neighbours;
     const xy = this.coords, count = xy.length >> 1;
-    // 1. number the distinct corner points
-    const bits = new Uint32Array(xy.buffer, xy.byteOffset, xy.length * 2);
+    // 1. number the distinct corner points (open addressing on a hash of their bits)
     const size = 1 << Math.ceil(Math.log2(Math.max(16, 2 * count)));
-    const table = new Int32Array(size).fill(-1); // open addressing: a point index per slot
+    const table = new Int32Array(size).fill(-1); // a point index per slot
     const vertex = new Int32Array(count);
     let vertices = 0;
-    const vid = new Int32Array(count); // vertex number of each slot's point
     for (let k = 0; k < count; k++) {
-      let h = Math.imul(bits[4 * k]! ^ 0x9e3779b9, 0x85ebca6b) ^ Math.imul(bits[4 * k + 1]!, 0xc2b2ae35);
-      h ^= Math.imul(bits[4 * k + 2]! ^ 0x27d4eb2f, 0x165667b1) ^ Math.imul(bits[4 * k + 3]!, 0xd3a2646c);
-      h = (h ^ (h >>> 15)) & (size - 1);
-      for (;;) {
-        const at = table[h]!;
-        if (at < 0) {
-          table[h] = k;
-          vid[k] = vertices;
-          vertex[k] = vertices++;
-          break;
-        }
-        if (xy[2 * at] === xy[2 * k] && xy[2 * at + 1] === xy[2 * k + 1]) {
-          vertex[k] = vid[at]!;
-          break;
-        }
-        h = (h + 1) & (size - 1);
-      }
+      const found = this.probe(table, xy[2 * k]!, xy[2 * k + 1]!);
+      if (found.at < 0) {
+        table[found.slot] = k;
+        vertex[k] = vertices++;
+      } else vertex[k] = vertex[found.at]!;
     }
+    this.vertexTable = { table, vertex, count: vertices };
     // 2. match sides by their two corner numbers
     const out = new Int32Array(count).fill(-1);
-    const open = new Map<number, number>();
+    const byKey = new Map<number, number>();
     for (let c = 0; c < this.cellCount; c++) {
       const a = this.offsets[c]!, b = this.offsets[c + 1]!;
       for (let k = a; k < b; k++) {
         const n = k + 1 < b ? k + 1 : a;
         const u = vertex[k]!, v = vertex[n]!;
         const key = u < v ? u * vertices + v : v * vertices + u;
-        const other = open.get(key);
-        if (other === undefined) open.set(key, k);
+        const other = byKey.get(key);
+        if (other === undefined) byKey.set(key, k);
         else {
-          open.delete(key);
           out[k] = this.cellOf(other);
           out[other] = c;
         }
       }
     }
     this.neighbours = out;
+    this.sideByKey = byKey;
     return out;
+  }
+
+  private static readonly bits = new Float64Array(2);
+  private static readonly words = new Uint32Array(Geometry.bits.buffer);
+
+  /** Where point (x, y) is or would go in the vertex table. */
+  private probe(table: Int32Array, x: number, y: number): { slot: number; at: number } {
+    const b = Geometry.bits, u = Geometry.words, xy = this.coords, mask = table.length - 1;
+    b[0] = x;
+    b[1] = y;
+    let h = Math.imul(u[0]! ^ 0x9e3779b9, 0x85ebca6b) ^ Math.imul(u[1]!, 0xc2b2ae35);
+    h ^= Math.imul(u[2]! ^ 0x27d4eb2f, 0x165667b1) ^ Math.imul(u[3]!, 0xd3a2646c);
+    h = (h ^ (h >>> 15)) & mask;
+    for (;;) {
+      const at = table[h]!;
+      if (at < 0 || (xy[2 * at] === x && xy[2 * at + 1] === y)) return { slot: h, at };
+      h = (h + 1) & mask;
+    }
+  }
+
+  /** The two cells on either side of the pattern edge from (x0, y0) to (x1, y1) (−1 for the outside), or null. */
+  cellsBeside(x0: number, y0: number, x1: number, y1: number): [number, number] | null {
+    const sides = this.sides(), vt = this.vertexTable!, byKey = this.sideByKey!;
+    const p = this.probe(vt.table, x0, y0).at, q = this.probe(vt.table, x1, y1).at;
+    if (p < 0 || q < 0) return null;
+    const u = vt.vertex[p]!, v = vt.vertex[q]!;
+    const k = byKey.get(u < v ? u * vt.count + v : v * vt.count + u);
+    if (k === undefined) return null;
+    return [this.cellOf(k), sides[k]!];
   }
 
   /** The cell whose polygon holds point index `k`. */
@@ -417,12 +435,14 @@ abstract class Layer {
 /** Marks painted into the layer together: whole buckets of this many, counted in log order. */
 const BUCKET = 24;
 
-/** A batch of marks as paths: cracks, fragment cells (holes: grown a little), the holes' rims. */
+/** A batch of marks as paths: cracks, fragment cells (holes: grown a little), their rims. */
 interface Batch {
   cracks: Path2D | null;
   cells: Path2D | null;
   rim: Path2D | null;
 }
+
+const EMPTY: Batch = { cracks: null, cells: null, rim: null };
 
 /**
  * Adds cell `c`'s polygon to `p` with each side pushed out by `grow(side)` (world units):
@@ -456,99 +476,108 @@ function addGrown(geo: Geometry, p: Path2D, c: number, grow: (side: number) => n
 }
 
 /**
- * Builds the paths of `marks` (in order); `painted` says which cells are fragments
- * already and is updated. With gravity a fragment leaves a hole: its cells grown by a
- * fraction of a pixel on the sides it shares with earlier holes (so holes painted apart
- * leave no seam) and on the outline (which goes with the material), not on the sides
- * towards what remains, where its rim — the broken edge — is drawn as a crack.
+ * Builds the paths of marks `from..to` (in log order); `painted` says which cells are
+ * fragments already and is updated. Painted in order — cells, rims, cracks — over what
+ * is there:
+ * - at rest, fragments are yellow and their rims (every side towards another cell:
+ *   all cracked) are drawn as cracks, so that cracks a fill covered come back;
+ * - with gravity, a fragment leaves a hole: its cells grown by a pixel on the sides it
+ *   shares with earlier holes (so holes painted apart leave no seam, and earlier rims go)
+ *   and on the outline (which goes with the material), not towards what remains, where
+ *   its rim — the broken edge — is drawn as a crack. Cracks with holes on both sides
+ *   went with the pieces: left out.
  */
-function batch(fr: Frame, marks: readonly Mark[], from: number, to: number, painted: Uint8Array, withCracks: boolean): Batch {
-  const out: Batch = { cracks: null, cells: null, rim: null };
+function batch(fr: Frame, marks: readonly Mark[], from: number, to: number, painted: Uint8Array, holesOnly: boolean): Batch {
   const geo = fr.geometry, g = fr.cracks.segs;
   const fresh: number[] = [];
+  const recordOf = new Map<number, number>(); // fresh cell → its fragment record
+  const cracks: number[] = [];
   for (let i = from; i < to; i++) {
     const m = marks[i]!;
     if (m.kind === 'crack') {
-      if (!withCracks) continue;
-      const k = m.index;
-      out.cracks ??= new Path2D();
-      out.cracks.moveTo(g[4 * k]!, g[4 * k + 1]!);
-      out.cracks.lineTo(g[4 * k + 2]!, g[4 * k + 3]!);
+      if (!holesOnly) cracks.push(m.index);
       continue;
     }
-    if (!fr.gravity && !withCracks) continue;
+    if (holesOnly && !fr.gravity) continue;
     const rec = fr.log[m.index]!;
     for (let k = 0; k < rec.cells.length; k++) {
       const c = rec.cells[k]!;
       if (painted[c]) continue;
       painted[c] = 1;
       fresh.push(c);
+      recordOf.set(c, m.index);
     }
   }
-  if (fresh.length === 0) return out;
-  out.cells = new Path2D();
-  if (!fr.gravity) {
-    for (const c of fresh) geo.addCell(out.cells, c);
-    return out;
-  }
-  const sides = geo.sides(), xy = geo.coords, off = geo.offsets, px = 1 / fr.view.scale;
-  const seam = 1.0 * fr.dpr * px, edge = (1.4 * fr.dpr * px) + (0.5 * fr.widths.crack * px);
-  const grow = (q: number): number => {
-    const other = sides[q]!;
-    return other < 0 ? edge : painted[other] ? seam : 0;
-  };
-  out.rim = new Path2D();
-  for (const c of fresh) {
-    addGrown(geo, out.cells, c, grow);
-    const a = off[c]!, b = off[c + 1]!;
-    for (let q = a; q < b; q++) {
-      const other = sides[q]!;
-      if (other < 0 || painted[other]) continue;
-      const n = q + 1 < b ? q + 1 : a;
-      out.rim.moveTo(xy[2 * q]!, xy[2 * q + 1]!);
-      out.rim.lineTo(xy[2 * n]!, xy[2 * n + 1]!);
+  const out: Batch = { cracks: null, cells: null, rim: null };
+  if (fresh.length > 0) {
+    const sides = geo.sides(), xy = geo.coords, off = geo.offsets;
+    out.cells = new Path2D();
+    if (!holesOnly) out.rim = new Path2D();
+    if (fr.gravity) {
+      const px = 1 / fr.view.scale;
+      const seam = 1.0 * fr.dpr * px + 0.5 * fr.widths.crack * px, edge = 1.4 * fr.dpr * px + 0.5 * fr.widths.crack * px;
+      const grow = (q: number): number => {
+        const other = sides[q]!;
+        return other < 0 ? edge : painted[other] ? seam : 0;
+      };
+      for (const c of fresh) addGrown(geo, out.cells, c, grow);
+    } else {
+      for (const c of fresh) geo.addCell(out.cells, c);
     }
+    if (out.rim) {
+      for (const c of fresh) {
+        const a = off[c]!, b = off[c + 1]!;
+        for (let q = a; q < b; q++) {
+          const other = sides[q]!;
+          // with gravity: sides on what remains; at rest: sides on any other body
+          if (other < 0 || (fr.gravity ? painted[other] : recordOf.get(other) === recordOf.get(c))) continue;
+          const n = q + 1 < b ? q + 1 : a;
+          out.rim.moveTo(xy[2 * q]!, xy[2 * q + 1]!);
+          out.rim.lineTo(xy[2 * n]!, xy[2 * n + 1]!);
+        }
+      }
+    }
+  }
+  for (const k of cracks) {
+    const x0 = g[4 * k]!, y0 = g[4 * k + 1]!, x1 = g[4 * k + 2]!, y1 = g[4 * k + 3]!;
+    if (fr.gravity) {
+      const beside = geo.cellsBeside(x0, y0, x1, y1);
+      if (beside && beside[0] >= 0 && beside[1] >= 0 && painted[beside[0]] && painted[beside[1]]) continue;
+    }
+    out.cracks ??= new Path2D();
+    out.cracks.moveTo(x0, y0);
+    out.cracks.lineTo(x1, y1);
   }
   return out;
 }
 
-function strokeCracks(ctx: CanvasRenderingContext2D, fr: Frame, b: Batch): void {
-  if (!b.cracks) return;
-  ctx.strokeStyle = COLORS.crack;
-  ctx.lineWidth = fr.widths.crack / fr.view.scale;
-  // Square caps close the joints like round ones at a third of the cost (software raster).
-  ctx.lineCap = 'square';
-  ctx.stroke(b.cracks);
-}
-
-/** Fragments at rest: yellow with their faint cell borders (stroked yellow too, against seams). */
-function paintYellow(ctx: CanvasRenderingContext2D, fr: Frame, b: Batch): void {
-  if (!b.cells) return;
+/** Paints a batch: fragment cells (yellow with borders, or holes), rims, cracks. */
+function paintBatch(ctx: CanvasRenderingContext2D, fr: Frame, b: Batch): void {
   const s = fr.view.scale;
-  ctx.fillStyle = COLORS.fragment;
-  ctx.strokeStyle = COLORS.fragment;
-  ctx.lineWidth = fr.dpr / s;
-  ctx.fill(b.cells);
-  ctx.stroke(b.cells);
-  ctx.strokeStyle = COLORS.border;
-  ctx.lineWidth = (0.8 * fr.dpr) / s;
-  ctx.stroke(b.cells);
-}
-
-/** Holes: the background over the cells (grown against seams). */
-function paintHoles(ctx: CanvasRenderingContext2D, b: Batch): void {
-  if (!b.cells) return;
-  ctx.fillStyle = COLORS.background;
-  ctx.fill(b.cells);
-}
-
-/** The broken edge of what remains beside new holes: twice a crack's width, half of it under the hole. */
-function strokeRims(ctx: CanvasRenderingContext2D, fr: Frame, b: Batch): void {
-  if (!b.rim) return;
+  if (b.cells) {
+    if (fr.gravity) {
+      ctx.fillStyle = COLORS.background;
+      ctx.fill(b.cells);
+    } else {
+      ctx.fillStyle = COLORS.fragment;
+      ctx.fill(b.cells);
+      ctx.strokeStyle = COLORS.border;
+      ctx.lineWidth = (0.8 * fr.dpr) / s;
+      ctx.lineJoin = 'round';
+      ctx.stroke(b.cells);
+    }
+  }
   ctx.strokeStyle = COLORS.crack;
-  ctx.lineWidth = (2 * fr.widths.crack) / fr.view.scale;
-  ctx.lineCap = 'butt'; // (square or round caps would poke out past the outline)
-  ctx.stroke(b.rim);
+  ctx.lineWidth = fr.widths.crack / s;
+  if (b.rim) {
+    ctx.lineCap = 'butt'; // (square or round caps would poke out past the outline)
+    ctx.stroke(b.rim);
+  }
+  if (b.cracks) {
+    // Square caps close the joints like round ones at a third of the cost (software raster).
+    ctx.lineCap = 'square';
+    ctx.stroke(b.cracks);
+  }
 }
 
 /** A canvas the size of the stage. */
@@ -560,13 +589,13 @@ class Sheet {
     if (!ctx) throw new Error('no 2D context for a layer');
     this.ctx = ctx;
   }
+  /** Sizes, clears and resets the drawing state (so that repainting gives the same pixels). */
   size(st: Rect): void {
     if (this.canvas.width !== st.w || this.canvas.height !== st.h) {
       this.canvas.width = st.w;
       this.canvas.height = st.h;
     }
-    this.ctx.setTransform(1, 0, 0, 1, 0, 0);
-    this.ctx.clearRect(0, 0, st.w, st.h);
+    this.ctx.reset();
   }
   world(fr: Frame): void {
     fr.view.apply(this.ctx, undefined, fr.view.stage.x, fr.view.stage.y);
@@ -578,24 +607,22 @@ class Sheet {
 
 /**
  * The object with its whole cracks and fragments (yellow at rest, or with gravity the
- * holes they leave), on two sheets: under (opaque: the object, then cracks or yellow
- * fragments) and over (transparent: cracks over the yellow, or holes over the cracks).
- * Marks are painted into the sheets in whole buckets of the log, and the rest (the last
- * frame or two) is drawn fresh each frame between and over them: so the picture at time
- * t is the same whether it grew frame by frame or was repainted after seeking back, and a
- * frame costs a few batched paths however many marks it adds. Everything is source-over
- * (other composite modes cost a whole-canvas pass per call in Chromium's software canvas).
+ * holes they leave) on one sheet. Marks are painted into it in whole buckets of the log,
+ * and the rest (the last frame or two) is drawn over it fresh each frame: so the picture
+ * at time t is the same whether it grew frame by frame or was repainted after seeking
+ * back, and a frame costs a few batched paths however many marks it adds.
  */
 class Marks {
-  private readonly under = new Sheet(true);
-  private readonly over = new Sheet(false);
+  private readonly sheet: Sheet;
   private key = '';
   private painted = new Uint8Array(0);
   private upTo = 0;
-  private overlay: Batch = { cracks: null, cells: null, rim: null };
+  private overlay: Batch = EMPTY;
 
-  /** `holesOnly`: just the holes, to lay over the engine's own picture (tiny-skia). */
-  constructor(private readonly holesOnly: boolean) {}
+  /** `holesOnly`: just the holes, on a transparent sheet over the engine's own picture (tiny-skia). */
+  constructor(private readonly holesOnly: boolean) {
+    this.sheet = new Sheet(!holesOnly);
+  }
 
   invalidate(): void {
     this.key = '';
@@ -603,15 +630,14 @@ class Marks {
 
   private reset(fr: Frame): void {
     const st = fr.view.stage;
-    this.over.size(st);
+    this.sheet.size(st);
     this.painted = new Uint8Array(fr.geometry.cellCount);
     this.upTo = 0;
     if (this.holesOnly) return;
-    this.under.size(st);
-    const ctx = this.under.ctx;
+    const ctx = this.sheet.ctx;
     ctx.fillStyle = COLORS.background;
     ctx.fillRect(0, 0, st.w, st.h);
-    this.under.world(fr);
+    this.sheet.world(fr);
     const s = fr.view.scale;
     ctx.fillStyle = COLORS.main;
     ctx.fill(fr.geometry.outlinePath2D());
@@ -639,47 +665,27 @@ class Marks {
       this.reset(fr);
       this.key = key;
     }
-    const withCracks = !this.holesOnly;
     if (this.upTo + BUCKET <= n) {
-      this.under.world(fr);
-      this.over.world(fr);
+      const ctx = this.sheet.ctx;
+      this.sheet.world(fr);
       while (this.upTo + BUCKET <= n) {
-        const b = batch(fr, marks, this.upTo, this.upTo + BUCKET, this.painted, withCracks);
+        paintBatch(ctx, fr, batch(fr, marks, this.upTo, this.upTo + BUCKET, this.painted, this.holesOnly));
         this.upTo += BUCKET;
-        if (fr.gravity) {
-          if (withCracks) strokeCracks(this.under.ctx, fr, b);
-          if (withCracks) strokeRims(this.under.ctx, fr, b);
-          paintHoles(this.over.ctx, b);
-        } else {
-          paintYellow(this.under.ctx, fr, b);
-          strokeCracks(this.over.ctx, fr, b);
-        }
       }
-      this.under.ctx.setTransform(1, 0, 0, 1, 0, 0);
-      this.over.ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
     }
-    stage(fr, 'marks: buckets', this.over.ctx);
-    if (withCracks) stage(fr, 'marks: buckets', this.under.ctx);
-    this.overlay = batch(fr, marks, this.upTo, n, this.painted.slice(), withCracks);
+    stage(fr, 'marks: buckets', this.sheet.ctx);
+    this.overlay = this.upTo < n ? batch(fr, marks, this.upTo, n, this.painted.slice(), this.holesOnly) : EMPTY;
     return this;
   }
 
-  /** Draws the sheets with the recent marks between and over them. */
+  /** Draws the sheet, then the recent marks over it. */
   compose(fr: Frame): void {
-    const ctx = fr.ctx, o = this.overlay;
-    if (!this.holesOnly) this.under.draw(fr);
-    fr.view.apply(ctx);
-    if (fr.gravity) {
-      strokeCracks(ctx, fr, o);
-      if (!this.holesOnly) strokeRims(ctx, fr, o);
-    } else paintYellow(ctx, fr, o);
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    this.over.draw(fr);
-    fr.view.apply(ctx);
-    if (fr.gravity) {
-      paintHoles(ctx, o);
-    } else strokeCracks(ctx, fr, o);
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    this.sheet.draw(fr);
+    if (this.overlay === EMPTY) return;
+    fr.view.apply(fr.ctx);
+    paintBatch(fr.ctx, fr, this.overlay);
+    fr.ctx.setTransform(1, 0, 0, 1, 0, 0);
   }
 }
 
