@@ -301,7 +301,7 @@ describe('playground', () => {
     assert.equal(start.yellow, 0);
     await clickWorld(page, 200, 195);
     await page.waitForFunction(() => window.__kiretsu.state().fragments > 0, null, { timeout: 15_000 });
-    await page.waitForTimeout(250);
+    await page.waitForFunction(() => window.__kiretsu.state().time >= 150, null, { timeout: 15_000 });
     const m = await measure(page);
     const s = await state(page);
     console.log(`after ${s.time} of time: ${s.fragments} fragments, ${s.flying} in the air, ${m.yellow} yellow pixels`);
