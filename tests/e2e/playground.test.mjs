@@ -332,18 +332,24 @@ describe('playground', () => {
     }
   });
 
-  test('Fig. 2 and Fig. 3 presets crack in visibly different directions', async () => {
+  test('Fig. 2 and Fig. 3 presets crack in visibly different directions; Fig. 4 stops at its reach', async () => {
     const spread = {};
-    for (const fig of ['fig2', 'fig3']) {
+    for (const fig of ['fig2', 'fig3', 'fig4']) {
       const { page, errors, close } = await open('?autoplay=0&gravity=0');
       await page.click(`#preset-${fig}`);
       const s = await state(page);
-      assert.equal(s.model, 'nodes');
+      assert.equal(s.model, fig === 'fig4' ? 'breakpoints' : 'nodes');
       await hook(page, () => window.__px.baseline());
       await clickWorld(page, 200, 198);
       for (let i = 0; i < 40; i++) await stepFrame(page);
       const m = await measure(page);
       spread[fig] = m;
+      if (fig === 'fig4') {
+        // break points with reach 100: the tips have stopped, partial cracks stay
+        const end = await state(page);
+        assert.equal(end.activeTips, 0, 'Fig. 4: every tip stopped at the reach');
+        assert.ok(end.tips > 0 && end.fragments > 0, `Fig. 4: partial cracks and fragments (${end.tips} tips, ${end.fragments} fragments)`);
+      }
       console.log(`${fig}: ${m.crack} crack pixels, spread x ${m.spreadX.toFixed(1)} px, y ${m.spreadY.toFixed(1)} px (x/y ${(m.spreadX / m.spreadY).toFixed(2)})`);
       await shot(page, `${fig}.png`);
       assert.deepEqual(errors, []);
