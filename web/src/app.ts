@@ -286,6 +286,7 @@ export class Playground {
     for (const k of list) {
       this.fastForward(k.time);
       try {
+        f.setMaterial(k.alpha, k.beta, k.gamma);
         f.strike(k.x, k.y, k.dx, k.dy, k.reach);
         this.strikes.push({ ...k, time: f.time });
         this.lastActivity = f.time;
@@ -295,6 +296,12 @@ export class Playground {
     }
     this.fastForward(t ?? list[list.length - 1]!.time);
     this.afterTimeChange();
+    try {
+      f.setMaterial(this.settings.alpha, this.settings.beta, this.settings.gamma);
+    } catch (e) {
+      problems.push(errorText(e));
+    }
+    for (const k of this.strikes) this.maxFactor = Math.max(this.maxFactor, k.alpha, k.beta, k.gamma);
   }
 
   private fastForward(target: number): void {
@@ -716,7 +723,8 @@ export class Playground {
       this.maxTime = t;
     }
     // As given to the engine, so that a link replays it exactly (the engine normalises).
-    this.strikes.push({ x, y, dx, dy, reach, time: t });
+    const { alpha, beta, gamma } = this.settings;
+    this.strikes.push({ x, y, dx, dy, reach, time: t, alpha, beta, gamma });
     this.lastActivity = t;
     this.maxFactor = Math.max(this.maxFactor, this.settings.alpha, this.settings.beta, this.settings.gamma);
     this.afterTimeChange();

@@ -15,6 +15,10 @@ export interface StrikeRecord {
   dy: number;
   reach: number | null;
   time: number;
+  /** The material it was made with (later strikes may have another). */
+  alpha: number;
+  beta: number;
+  gamma: number;
 }
 
 export interface Settings {
@@ -123,8 +127,16 @@ export function toQuery(s: Readonly<Settings>): string {
     q.set(
       'k',
       s.strikes
-        // exact (shortest round-trip) numbers: a replayed strike must land exactly
-        .map((k) => [k.x, k.y, k.dx, k.dy, k.time].map(String).join(',') + (k.reach === null ? '' : `,${k.reach}`))
+        // exact (shortest round-trip) numbers: a replayed strike must land exactly;
+        // the material only where it is not the scene's
+        .map((k) => {
+          const own = k.alpha !== s.alpha || k.beta !== s.beta || k.gamma !== s.gamma;
+          const reach = k.reach === null ? (own ? 'inf' : '') : String(k.reach);
+          const fields = [k.x, k.y, k.dx, k.dy, k.time].map(String);
+          if (reach !== '') fields.push(reach);
+          if (own) fields.push(String(k.alpha), String(k.beta), String(k.gamma));
+          return fields.join(',');
+        })
         .join(';'),
     );
   }
@@ -203,14 +215,24 @@ export function fromQuery(search: string): Parsed {
   flag('autoplay', (v) => (s.autoplay = v));
   const k = q.get('k');
   if (k !== null && k !== '') {
+    const material: [number, number, number][] = [];
     for (const item of k.split(';')) {
-      const v = item.split(',').map(Number);
-      if ((v.length === 5 || v.length === 6) && v.every(Number.isFinite)) {
-        s.strikes.push({ x: v[0]!, y: v[1]!, dx: v[2]!, dy: v[3]!, time: v[4]!, reach: v.length === 6 ? v[5]! : null });
-      } else problems.push(`URL strike "${item}" is not x,y,dx,dy,time[,reach]`);
+      const raw = item.split(',');
+      const v = raw.map((x) => (x === 'inf' ? Infinity : Number(x)));
+      const finite = (i: number): boolean => Number.isFinite(v[i]);
+      if ((v.length === 5 || v.length === 6 || v.length === 9) && [0, 1, 2, 3, 4, 6, 7, 8].every((i) => i >= v.length || finite(i))) {
+        const reach = v.length >= 6 && Number.isFinite(v[5]) ? v[5]! : null;
+        s.strikes.push({ x: v[0]!, y: v[1]!, dx: v[2]!, dy: v[3]!, time: v[4]!, reach, alpha: NaN, beta: NaN, gamma: NaN });
+        material.push(v.length === 9 ? [v[6]!, v[7]!, v[8]!] : [NaN, NaN, NaN]);
+      } else problems.push(`URL strike "${item}" is not x,y,dx,dy,time[,reach[,α,β,γ]]`);
     }
+    // strikes without their own material have the scene's (read below)
+    s.strikes.forEach((st, i) => ([st.alpha, st.beta, st.gamma] = material[i]!));
     s.strikes.sort((a, b) => a.time - b.time);
   }
   number('t', (v) => (s.t = v));
+  for (const st of s.strikes) {
+    if (Number.isNaN(st.alpha)) [st.alpha, st.beta, st.gamma] = [s.alpha, s.beta, s.gamma];
+  }
   return { settings: s, problems };
 }
