@@ -129,27 +129,25 @@ function pixelHelpers() {
         spreadY: crack ? Math.sqrt(Math.max(0, syy / crack - my * my)) : 0,
       };
     },
-    /** A horizontal strip of the stage, scaled, as PNG data (for the README). */
+    /** Frames side by side, as PNG data (for the README). */
     strip(frames) {
-      const s = window.__kiretsu.stage();
-      const scale = 300 / s.w;
-      const fw = Math.round(s.w * scale), fh = Math.round(s.h * scale);
+      const fw = frames[0].width, fh = frames[0].height;
       const out = document.createElement('canvas');
       out.width = frames.length * fw + (frames.length - 1) * 6;
       out.height = fh;
       const ctx = out.getContext('2d');
       ctx.fillStyle = '#fff';
       ctx.fillRect(0, 0, out.width, out.height);
-      frames.forEach((f, i) => ctx.drawImage(f, 0, 0, f.width, f.height, i * (fw + 6), 0, fw, fh));
+      frames.forEach((f, i) => ctx.drawImage(f, i * (fw + 6), 0));
       return out.toDataURL('image/png');
     },
-    /** A copy of the stage now. */
-    snapshot() {
-      const s = window.__kiretsu.stage();
-      const c = document.createElement('canvas');
-      c.width = s.w;
-      c.height = s.h;
-      c.getContext('2d').drawImage(document.getElementById('stage'), s.x, s.y, s.w, s.h, 0, 0, s.w, s.h);
+    /** A copy of the world box [x0, y0]–[x1, y1] (y up) as drawn now. */
+    snapshot(x0, y0, x1, y1) {
+      const [l, t] = window.__kiretsu.worldToClient(x0, y1), [r, b] = window.__kiretsu.worldToClient(x1, y0);
+      const d = devicePixelRatio, c = document.createElement('canvas');
+      c.width = Math.round((r - l) * d);
+      c.height = Math.round((b - t) * d);
+      c.getContext('2d').drawImage(document.getElementById('stage'), l * d, t * d, c.width, c.height, 0, 0, c.width, c.height);
       return c;
     },
   };
@@ -313,19 +311,23 @@ describe('playground', () => {
   });
 
   test('the frame strip and both renderers mid-fracture (screenshots)', async () => {
+    // The strip: four moments of one strike, close up, at rest (the paper's look).
+    {
+      const { page, errors, close } = await open('?autoplay=0&gravity=0&reach=inf');
+      await clickWorld(page, 200, 197);
+      for (let i = 1; i <= 32; i++) {
+        await stepFrame(page);
+        if ([3, 10, 20, 32].includes(i)) await hook(page, () => (window.__frames ??= []).push(window.__px.snapshot(70, 70, 330, 206)));
+      }
+      const url = await hook(page, () => window.__px.strip(window.__frames));
+      writeFileSync(path.join(SHOTS, 'frame-strip.png'), Buffer.from(url.split(',')[1], 'base64'));
+      assert.deepEqual(errors, []);
+      await close();
+    }
     for (const renderer of ['2d', 'skia']) {
       const { page, errors, close } = await open(`?autoplay=0&renderer=${renderer}&reach=inf`);
       await clickWorld(page, 160, 195);
-      const frames = [];
-      for (let i = 1; i <= 24; i++) {
-        await stepFrame(page);
-        if (renderer === '2d' && i % 6 === 0) frames.push(i);
-        if (renderer === '2d' && i % 6 === 0) await hook(page, () => (window.__frames ??= []).push(window.__px.snapshot()));
-      }
-      if (renderer === '2d') {
-        const url = await hook(page, () => window.__px.strip(window.__frames));
-        writeFileSync(path.join(SHOTS, 'frame-strip.png'), Buffer.from(url.split(',')[1], 'base64'));
-      }
+      for (let i = 1; i <= 24; i++) await stepFrame(page);
       await shot(page, `renderer-${renderer}.png`);
       assert.deepEqual(errors, []);
       await close();
