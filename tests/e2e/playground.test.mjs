@@ -5,7 +5,9 @@
 //
 // Needs the wasm package in pkg/ (built here with `npm run build` when missing) and
 // Chromium at /usr/bin/chromium (scripts/setup.sh installs it). Screenshots go to
-// docs/screenshots/; the frame-work figures for a 10k-cell object are printed.
+// tests/out/screenshots/ (not tracked), or wherever KIRETSU_SCREENSHOTS says —
+// `KIRETSU_SCREENSHOTS=docs/screenshots node --test tests/e2e/` refreshes the README's.
+// The frame-work figures for a 10k-cell object are printed.
 
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -20,7 +22,7 @@ import { chromium } from 'playwright-core';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const DIST = path.join(ROOT, 'web/dist');
-const SHOTS = path.join(ROOT, 'docs/screenshots');
+const SHOTS = path.resolve(ROOT, process.env.KIRETSU_SCREENSHOTS ?? 'tests/out/screenshots');
 const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
 const VIEWPORT = { width: 1280, height: 720 };
 
@@ -320,6 +322,7 @@ describe('playground', () => {
         if ([3, 10, 20, 32].includes(i)) await hook(page, () => (window.__frames ??= []).push(window.__px.snapshot(70, 70, 330, 206)));
       }
       const url = await hook(page, () => window.__px.strip(window.__frames));
+      mkdirSync(SHOTS, { recursive: true });
       writeFileSync(path.join(SHOTS, 'frame-strip.png'), Buffer.from(url.split(',')[1], 'base64'));
       assert.deepEqual(errors, []);
       await close();
