@@ -23,19 +23,24 @@
 //! outline; the tips.
 //!
 //! **Cost.** A frame costs the pixels covered plus the cells and edges walked, not a draw
-//! call per cell. The fills are two paths — the green region and the yellow one, each as
-//! the closed loops of its boundary rather than cell by cell — so tiny-skia's scan
-//! converter sees the bodies' outlines, not every cell's. Lines (borders and cracks) are
-//! rasterised by this module straight into a coverage mask and composited with one masked
-//! fill per layer (see `Lines`). Moved fragments ([`BodyTransform`]) add no draw calls:
-//! their points are transformed before they enter the shared paths and masks.
+//! call per cell. The fills are two tiny-skia paths — the green region and the yellow one,
+//! each as the closed loops of its boundary rather than cell by cell — so its scan
+//! converter sees the bodies' outlines, not every cell's. Everything else — borders,
+//! cracks, the outline, the tips (dots are segments of no length) — is a layer of
+//! anti-aliased lines that this module rasterises straight into an 8-bit coverage mask
+//! (see `Lines`; tiny-skia's own strokes pay its pipeline per tiny span, tens of
+//! milliseconds for a pattern's edges), and the layers are painted two at a time in one
+//! integer pass over the pixels they touch. Moved fragments ([`BodyTransform`]) add no
+//! draw calls: their points are transformed before they enter the shared paths and masks.
 //!
-//! **Frames.** A [`Renderer`] keeps its masks between frames: the borders' coverage is
-//! reused while the drawn borders are the same, and the cracks' coverage grows by the
-//! edges cracked since the last frame while time only moves forward. Coverage is combined
-//! by maximum, which does not depend on order, so a kept mask holds exactly the bytes a
-//! fresh one would: frames are identical with or without the cache ([`render`] and
-//! [`render_into`] use a fresh renderer).
+//! **Frames.** A [`Renderer`] keeps its masks between frames: the borders' and the
+//! outline's coverage is reused while they are drawn the same, the cracks' grows by the
+//! edges cracked since the last frame while time only moves forward, and only the partial
+//! cracks and what belongs to moved bodies are drawn anew. Coverage is combined by
+//! maximum, which does not depend on order, so a kept mask holds exactly the bytes a fresh
+//! one would: frames are identical with or without the cache ([`render`] and
+//! [`render_into`] use a fresh renderer). A renderer holds four to seven masks of the
+//! picture's size (a byte a pixel each).
 //!
 //! **Determinism.** tiny-skia rasterises deterministically (no threads, the same result
 //! on every SIMD level), the world→pixel mapping is plain `f64` multiply and add, the line
@@ -49,9 +54,7 @@
 use glam::DVec2;
 pub use tiny_skia;
 pub use tiny_skia::Pixmap;
-use tiny_skia::{
-    Color, FillRule, LineCap, LineJoin, Mask, Paint, Path, PathBuilder, Stroke, Transform,
-};
+use tiny_skia::{Color, FillRule, Mask, Paint, Path, PathBuilder, Transform};
 
 use crate::fracture::Fracture;
 
@@ -254,6 +257,11 @@ pub struct Renderer {
     cracks: Lines,
     /// `cracks` plus this frame's cracks of moved bodies and partial cracks.
     cracks_now: Lines,
+    /// The outline's pieces in place (kept), and with this frame's moved ones.
+    outline: Lines,
+    outline_now: Lines,
+    /// The tips' dots (kept while the tips stand still).
+    tips: Lines,
     /// Scratch lists of segments: in place, moved.
     fixed: Vec<Segment>,
     moved: Vec<Segment>,
@@ -378,7 +386,6 @@ impl Renderer {
             self.cracks_now.copy_from(&self.cracks);
             self.cracks_now.add(&moved);
         }
-        (self.fixed, self.moved) = (fixed, moved);
 
         // Borders then cracks, in one pass over the pixels they touch.
         composite(
@@ -390,49 +397,46 @@ impl Renderer {
             [style.main_fill, style.fragment_fill],
         );
 
-        // The outline: each cell's runs along the object's outline, so it moves with them.
+        // The outline: each cell's pieces of the object's outline, so they move with it;
+        // then the tips, as dots (segments of no length).
+        fixed.clear();
+        moved.clear();
         if style.outline_width > 0.0 {
-            let mut path = PathBuilder::new();
-            let mut last: Option<(u32, u32)> = None; // (cell, point) where the run ended
-            let mut run_start = u32::MAX;
             for &[c, a, b] in &outline {
-                let m = &maps[map_of_cell(c) as usize];
-                let (pa, pb) = (m.map(points[a as usize]), m.map(points[b as usize]));
-                if !(clip.contains(pa) && clip.contains(pb)) {
-                    // Reaching out of the picture: the part inside, on its own.
-                    if let Some((pa, pb)) = clip.segment(pa, pb) {
-                        path.move_to(pa.x as f32, pa.y as f32);
-                        path.line_to(pb.x as f32, pb.y as f32);
-                    }
-                    last = None;
-                    run_start = u32::MAX;
-                    continue;
-                }
-                if last != Some((c, a)) {
-                    path.move_to(pa.x as f32, pa.y as f32);
-                    run_start = a;
-                }
-                path.line_to(pb.x as f32, pb.y as f32);
-                if b == run_start {
-                    path.close(); // the run went all the way round (a one-cell object)
-                }
-                last = Some((c, b));
+                let m = map_of_cell(c);
+                let target = if m == 0 { &mut fixed } else { &mut moved };
+                let [a, b] = [a, b].map(|n| points[n as usize]);
+                push_segment(target, &clip, &maps[m as usize], a, b);
             }
-            stroke(pixmap, path, style.outline, style.outline_width);
+            self.outline
+                .keep(width, height, style.outline_width / 2.0, &fixed);
+            if !moved.is_empty() {
+                self.outline_now.copy_from(&self.outline);
+                self.outline_now.add(&moved);
+            }
         }
-
-        // Tips: one path of circles.
+        let outline_layer = if moved.is_empty() {
+            &self.outline
+        } else {
+            &self.outline_now
+        };
+        fixed.clear();
         if style.tip_radius > 0.0 {
-            let mut tips = PathBuilder::new();
             for tip in fracture.tips() {
                 let m = &maps[map_of_cell(edges[tip.edge as usize].cells[0]) as usize];
-                let p = m.map(tip.pos);
-                if clip.contains(p) {
-                    tips.push_circle(p.x as f32, p.y as f32, style.tip_radius);
-                }
+                push_segment(&mut fixed, &clip, m, tip.pos, tip.pos);
             }
-            fill(pixmap, tips, style.tip);
+            self.tips.keep(width, height, style.tip_radius, &fixed);
         }
+        (self.fixed, self.moved) = (fixed, moved);
+        composite(
+            pixmap,
+            [
+                (style.outline_width > 0.0).then_some((outline_layer, style.outline)),
+                (style.tip_radius > 0.0).then_some((&self.tips, style.tip)),
+            ],
+            [style.main_fill, style.background],
+        );
     }
 }
 
@@ -457,8 +461,7 @@ fn push_segment(segments: &mut Vec<Segment>, clip: &Clip, m: &Affine, a: DVec2, 
 /// pixel's centre) across a capsule of radius `half` around the segment, and segments
 /// combine by maximum, so round ends join cleanly, meeting lines darken no more than one
 /// line, and the result does not depend on the order segments come in. Only the pixels
-/// within reach of each segment are visited, and the mask is composited with one masked
-/// rectangle fill.
+/// within reach of each segment are visited.
 #[derive(Debug, Default)]
 struct Lines {
     mask: Option<Mask>,
@@ -1056,18 +1059,6 @@ fn fill(pixmap: &mut Pixmap, pb: PathBuilder, rgba: [u8; 4]) {
             Transform::identity(),
             None,
         );
-    }
-}
-
-fn stroke(pixmap: &mut Pixmap, pb: PathBuilder, rgba: [u8; 4], width: f32) {
-    if let Some(path) = finish(pb) {
-        let stroke = Stroke {
-            width,
-            line_cap: LineCap::Round,
-            line_join: LineJoin::Round,
-            ..Stroke::default()
-        };
-        pixmap.stroke_path(&path, &paint(rgba), &stroke, Transform::identity(), None);
     }
 }
 
