@@ -598,6 +598,74 @@ impl Builder {
         self.edge_sites.push(sites);
     }
 
+    /// Renumbers the nodes tile by tile over a grid of cell-size squares, and the edges in
+    /// the order of their first node, so that what is near in the plane is near in memory:
+    /// a crack front then walks through memory instead of jumping across it.
+    fn renumber_nodes(&mut self, outline: &Outline, cell: f64) {
+        let n = self.points.len();
+        let (min, max) = outline.bounds();
+        let nx = (((max.x - min.x) / cell).ceil() as usize).max(1);
+        let ny = (((max.y - min.y) / cell).ceil() as usize).max(1);
+        let slot_of = |p: DVec2| {
+            let x = (((p.x - min.x) / cell) as i64).clamp(0, nx as i64 - 1) as usize;
+            let y = (((p.y - min.y) / cell) as i64).clamp(0, ny as i64 - 1) as usize;
+            y * nx + x
+        };
+        // Rank of each grid cell in tile order, then a counting sort of the nodes by it.
+        let mut rank = vec![0u32; nx * ny];
+        let mut next = 0u32;
+        crate::sampling::for_each_tiled(nx, ny, |x, y| {
+            rank[y * nx + x] = next;
+            next += 1;
+        });
+        let mut starts = vec![0u32; nx * ny + 1];
+        let keys: Vec<u32> = self.points.iter().map(|&p| rank[slot_of(p)]).collect();
+        for &k in &keys {
+            starts[k as usize + 1] += 1;
+        }
+        for i in 0..nx * ny {
+            starts[i + 1] += starts[i];
+        }
+        let mut new_id = vec![0u32; n];
+        for (old, &k) in keys.iter().enumerate() {
+            new_id[old] = starts[k as usize];
+            starts[k as usize] += 1;
+        }
+        let mut points = vec![DVec2::ZERO; n];
+        let mut surface = vec![false; n];
+        for old in 0..n {
+            points[new_id[old] as usize] = self.points[old];
+            surface[new_id[old] as usize] = self.surface[old];
+        }
+        self.points = points;
+        self.surface = surface;
+        for splits in &mut self.splits {
+            for s in splits.iter_mut() {
+                s.1 = new_id[s.1 as usize];
+            }
+        }
+        // Edges by their first node (a stable counting sort keeps the rest in order).
+        let edges: Vec<(u32, u32)> = self
+            .edges
+            .iter()
+            .map(|&(u, v)| (new_id[u as usize], new_id[v as usize]))
+            .collect();
+        let mut starts = vec![0u32; n + 1];
+        for &(u, _) in &edges {
+            starts[u as usize + 1] += 1;
+        }
+        for i in 0..n {
+            starts[i + 1] += starts[i];
+        }
+        let mut order = vec![0u32; edges.len()];
+        for (e, &(u, _)) in edges.iter().enumerate() {
+            order[starts[u as usize] as usize] = e as u32;
+            starts[u as usize] += 1;
+        }
+        self.edges = order.iter().map(|&e| edges[e as usize]).collect();
+        self.edge_sites = order.iter().map(|&e| self.edge_sites[e as usize]).collect();
+    }
+
     /// Walks the faces of the arrangement and assembles the pattern.
     fn finish(
         mut self,
@@ -607,6 +675,7 @@ impl Builder {
         sites: Vec<DVec2>,
         site_grid: SiteGrid,
     ) -> Result<Pattern, Error> {
+        self.renumber_nodes(&outline, cell_size);
         let node_count = self.points.len() as u32;
         let corners = outline.points();
         let nc = corners.len() as u32;

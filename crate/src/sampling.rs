@@ -264,18 +264,34 @@ pub(crate) fn poisson_disk(outline: &Outline, r: f64, seed: u64) -> (Vec<DVec2>,
             add(p, i, &mut dense, &mut active, &mut count);
         }
     }
-    // Number the sites in grid order.
+    // Number the sites tile by tile (tiles of TILE×TILE grid cells), so that sites near
+    // each other in the plane are near each other in memory too.
     let mut sites = Vec::with_capacity(count);
-    for y in 0..grid.ny {
-        for x in 0..grid.nx {
-            let p = dense.pos[(y + PAD) * dense.stride + x + PAD];
-            if !p.x.is_nan() {
-                grid.slots[y * grid.nx + x] = sites.len() as u32;
-                sites.push(p);
+    for_each_tiled(grid.nx, grid.ny, |x, y| {
+        let p = dense.pos[(y + PAD) * dense.stride + x + PAD];
+        if !p.x.is_nan() {
+            grid.slots[y * grid.nx + x] = sites.len() as u32;
+            sites.push(p);
+        }
+    });
+    (sites, grid)
+}
+
+/// Side of the square tiles that [`for_each_tiled`] walks.
+pub(crate) const TILE: usize = 8;
+
+/// Calls `f(x, y)` for every cell of an `nx`×`ny` grid, tile by tile (tiles row by row,
+/// cells row by row inside a tile): a cheap locality-preserving order.
+pub(crate) fn for_each_tiled(nx: usize, ny: usize, mut f: impl FnMut(usize, usize)) {
+    for ty in (0..ny).step_by(TILE) {
+        for tx in (0..nx).step_by(TILE) {
+            for y in ty..(ty + TILE).min(ny) {
+                for x in tx..(tx + TILE).min(nx) {
+                    f(x, y);
+                }
             }
         }
     }
-    (sites, grid)
 }
 
 /// Some point strictly inside the outline: near the midpoint of an edge, stepped inward.
