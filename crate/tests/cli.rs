@@ -1,5 +1,8 @@
 //! The `kiretsu` command line: scenarios in, state out; bad input exits non-zero with a
 //! message that names the problem.
+// Native only: `wasm-pack test` builds every test target for wasm32, where the
+// browser tests live in tests/wasm.rs.
+#![cfg(not(target_arch = "wasm32"))]
 
 use std::process::Command;
 

@@ -1,4 +1,7 @@
 //! The pattern partitions the object (SPEC §1).
+// Native only: `wasm-pack test` builds every test target for wasm32, where the
+// browser tests live in tests/wasm.rs.
+#![cfg(not(target_arch = "wasm32"))]
 mod common;
 
 use common::*;

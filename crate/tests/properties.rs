@@ -1,5 +1,8 @@
 //! Property tests over random outlines, seeds and action sequences: the invariants of
 //! the pattern and the timeline hold for all of them.
+// Native only: `wasm-pack test` builds every test target for wasm32, where the
+// browser tests live in tests/wasm.rs.
+#![cfg(not(target_arch = "wasm32"))]
 
 use kiretsu::scenario::state_json;
 use kiretsu::{Fracture, Material, Model, Options};

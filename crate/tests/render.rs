@@ -8,6 +8,9 @@
 //! The comparison is exact: tiny-skia rasterises deterministically and our mapping is
 //! plain `f64` arithmetic, so any changed pixel is a changed picture. On a mismatch the
 //! frame drawn is written next to the target folder (`target/render-diff/`) for a look.
+// Native only: `wasm-pack test` builds every test target for wasm32, where the
+// browser tests live in tests/wasm.rs.
+#![cfg(not(target_arch = "wasm32"))]
 
 mod scenes;
 

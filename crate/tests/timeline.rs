@@ -1,5 +1,8 @@
 //! Propagation over time (SPEC §2–5): the oracle, the two models, exactness, monotonicity,
 //! determinism and the paper's Fig. 2 / Fig. 3 behaviour.
+// Native only: `wasm-pack test` builds every test target for wasm32, where the
+// browser tests live in tests/wasm.rs.
+#![cfg(not(target_arch = "wasm32"))]
 mod common;
 
 use std::collections::BinaryHeap;
