@@ -1,0 +1,989 @@
+//! Hostile input (issue 7): every bad input to the Rust API and the CLI is refused with an
+//! error that names the problem, and a refused call leaves the object exactly as it was
+//! and usable.
+//!
+//! Data-driven, in the style of rust-analyzer: every test is one [`check`] (Rust API) or
+//! [`check_cli`] (the `kiretsu` binary) of an input against the exact expected outcome.
+//! `docs/hostile-input.md` is the table of these cases; keep the two in step.
+//!
+//! What [`check`] proves for a call on an existing object: the call returns exactly the
+//! expected error; `state_json` is byte-identical before and after (strikes recorded for
+//! later times included — a refused strike while looking at the past must not branch
+//! history); and the object then behaves exactly like a twin that never saw the call
+//! (the same strike and steps give the same `state_json`).
+// Native only: `wasm-pack test` builds every test target for wasm32, where the
+// browser tests live in tests/wasm.rs.
+#![cfg(not(target_arch = "wasm32"))]
+
+mod common;
+
+use kiretsu::scenario::state_json;
+use kiretsu::{Fracture, Material, Model, Options};
+
+/// One call into the API, with its arguments.
+#[derive(Clone, Debug)]
+enum Call {
+    /// `Fracture::new(outline, options)`.
+    New(Vec<[f64; 2]>, Options),
+    /// `strike(point, direction, reach)` on [`object`].
+    Strike([f64; 2], [f64; 2], Option<f64>),
+    /// `propagate(distance)` on [`object`].
+    Propagate(f64),
+    /// `seek(time)` on [`object`].
+    Seek(f64),
+    /// `set_step(Δd)` on [`object`].
+    SetStep(f64),
+    /// `set_material(material)` on [`object`].
+    SetMaterial(Material),
+}
+
+/// The expected outcome: the exact error text, or [`VALID`].
+type Expect = &'static str;
+
+/// The call succeeds (for `New`: a pattern that keeps its invariants and takes strikes).
+const VALID: Expect = "valid";
+
+fn options(cell_size: f64) -> Options {
+    Options {
+        cell_size,
+        seed: 7,
+        material: Material {
+            alpha: 2.0,
+            beta: 0.2,
+            gamma: 1.0,
+        },
+        model: Model::BreakPoints,
+        step: 4.0,
+        anchors: vec![[5.0, 5.0]],
+    }
+}
+
+fn slab() -> Vec<[f64; 2]> {
+    common::rect(200.0, 100.0)
+}
+
+/// The object every method call is tried on: two strikes, the second at t = 40, and the
+/// view sought back to t = 20 — so a refused call that wrongly branched history (dropping
+/// the later strike) or moved time would show in the state.
+fn object() -> Fracture {
+    let mut f = Fracture::new(&slab(), &options(12.0)).unwrap();
+    f.strike([100.0, 99.0], [0.0, -1.0], None).unwrap();
+    for _ in 0..10 {
+        f.step();
+    }
+    f.strike([30.0, 10.0], [1.0, 0.3], Some(60.0)).unwrap();
+    f.propagate(25.0).unwrap();
+    f.seek(20.0).unwrap();
+    f
+}
+
+/// What a caller does next with an object after a call: strike, step, seek.
+fn use_it(f: &mut Fracture) -> String {
+    f.strike([150.0, 50.0], [-1.0, 0.0], None)
+        .expect("the object takes a normal strike");
+    for _ in 0..8 {
+        f.step();
+    }
+    f.seek(f.time() + 30.0).unwrap();
+    state_json(f)
+}
+
+fn apply(f: &mut Fracture, call: &Call) -> Result<(), kiretsu::Error> {
+    match *call {
+        Call::New(..) => unreachable!("not a method call"),
+        Call::Strike(p, d, r) => f.strike(p, d, r).map(|_| ()),
+        Call::Propagate(d) => f.propagate(d),
+        Call::Seek(t) => f.seek(t),
+        Call::SetStep(s) => f.set_step(s),
+        Call::SetMaterial(m) => f.set_material(m),
+    }
+}
+
+/// Checks one call against its expected outcome (see the module docs).
+fn check(call: Call, expect: Expect) {
+    if let Call::New(outline, options) = &call {
+        let result = Fracture::new(outline, options);
+        match (result, expect) {
+            (Ok(mut f), VALID) => {
+                f.pattern()
+                    .check_invariants()
+                    .unwrap_or_else(|e| panic!("{call:?}: broken pattern: {e}"));
+                // It takes a strike at a cell's centroid and steps without trouble.
+                let c = f.pattern().cells()[0].centroid;
+                f.strike(c.into(), [0.3, -1.0], None).unwrap();
+                for _ in 0..5 {
+                    f.step();
+                }
+                f.propagate(f64::MAX).unwrap();
+                assert!(state_json(&f).starts_with("{\"time\":"));
+            }
+            (Ok(_), _) => panic!("{call:?}: built, expected the error {expect:?}"),
+            (Err(e), _) => assert_eq!(e.to_string(), expect, "{call:?}"),
+        }
+        return;
+    }
+    let mut f = object();
+    let before = state_json(&f);
+    let result = apply(&mut f, &call);
+    if expect == VALID {
+        result.unwrap_or_else(|e| panic!("{call:?}: expected success, got {e}"));
+        use_it(&mut f);
+        return;
+    }
+    let error = result.expect_err(expect);
+    assert_eq!(error.to_string(), expect, "{call:?}");
+    assert!(
+        state_json(&f) == before,
+        "{call:?}: a refused call changed the state"
+    );
+    assert_eq!(
+        use_it(&mut f),
+        use_it(&mut object()),
+        "{call:?}: not usable"
+    );
+}
+
+fn new(outline: Vec<[f64; 2]>) -> Call {
+    Call::New(outline, options(12.0))
+}
+
+fn with(f: impl FnOnce(&mut Options)) -> Call {
+    let mut o = options(12.0);
+    f(&mut o);
+    Call::New(slab(), o)
+}
+
+fn square(side: f64) -> Vec<[f64; 2]> {
+    common::rect(side, side)
+}
+
+fn material(alpha: f64, beta: f64, gamma: f64) -> Material {
+    Material { alpha, beta, gamma }
+}
+
+const NAN: f64 = f64::NAN;
+const INF: f64 = f64::INFINITY;
+
+// ---- Outlines ----
+
+#[test]
+fn outline_nan_coordinate() {
+    check(
+        new(vec![[0.0, 0.0], [10.0, 0.0], [NAN, 10.0]]),
+        "outline point 2 x is not a finite number",
+    );
+}
+
+#[test]
+fn outline_infinite_coordinate() {
+    check(
+        new(vec![[0.0, 0.0], [10.0, -INF], [0.0, 10.0]]),
+        "outline point 1 y is not a finite number",
+    );
+}
+
+#[test]
+fn outline_empty() {
+    check(new(vec![]), "the outline needs at least 3 points, it has 0");
+}
+
+#[test]
+fn outline_two_points() {
+    check(
+        new(vec![[0.0, 0.0], [10.0, 0.0]]),
+        "the outline needs at least 3 points, it has 2",
+    );
+}
+
+#[test]
+fn outline_collinear_has_zero_area() {
+    check(
+        new(vec![[0.0, 0.0], [10.0, 0.0], [20.0, 0.0], [5.0, 0.0]]),
+        "the outline encloses no area",
+    );
+}
+
+#[test]
+fn outline_bow_tie_is_self_intersecting() {
+    check(
+        new(vec![[0.0, 0.0], [100.0, 100.0], [100.0, 0.0], [0.0, 100.0]]),
+        "the outline intersects itself: edge 0 crosses edge 2",
+    );
+}
+
+#[test]
+fn outline_touching_itself_is_self_intersecting() {
+    // A vertex lying on another edge (a "pinched" outline).
+    check(
+        new(vec![
+            [0.0, 0.0],
+            [100.0, 0.0],
+            [100.0, 100.0],
+            [50.0, 0.0],
+            [0.0, 100.0],
+        ]),
+        "the outline intersects itself: edge 0 crosses edge 3",
+    );
+}
+
+#[test]
+fn outline_folding_back_is_self_intersecting() {
+    // A spike that returns along itself: edges 1 and 2 overlap.
+    check(
+        new(vec![
+            [0.0, 0.0],
+            [100.0, 0.0],
+            [100.0, 100.0],
+            [100.0, 50.0],
+            [0.0, 100.0],
+        ]),
+        "the outline intersects itself: edge 1 crosses edge 2",
+    );
+}
+
+#[test]
+fn outline_repeated_point() {
+    check(
+        new(vec![
+            [0.0, 0.0],
+            [100.0, 0.0],
+            [100.0, 100.0],
+            [100.0, 0.0],
+            [0.0, 100.0],
+        ]),
+        "outline points 1 and 3 are the same point",
+    );
+}
+
+#[test]
+fn outline_repeated_consecutive_point() {
+    check(
+        new(vec![[0.0, 0.0], [100.0, 0.0], [100.0, 0.0], [0.0, 100.0]]),
+        "outline points 1 and 2 are the same point",
+    );
+}
+
+#[test]
+fn outline_closed_explicitly_repeats_the_first_point() {
+    // Writing the first point again at the end (as some formats do) is a repeated point.
+    check(
+        new(vec![[0.0, 0.0], [100.0, 0.0], [0.0, 100.0], [0.0, 0.0]]),
+        "outline points 0 and 3 are the same point",
+    );
+}
+
+#[test]
+fn outline_clockwise_is_accepted() {
+    check(
+        new(vec![[0.0, 0.0], [0.0, 100.0], [200.0, 100.0], [200.0, 0.0]]),
+        VALID,
+    );
+}
+
+// ---- Huge and tiny outlines: an error or a valid pattern, never a panic or a hang ----
+
+#[test]
+fn outline_huge_1e300_overflows_the_area() {
+    // The area (1e600) overflows to ∞; the outline is refused.
+    let mut o = options(1e299);
+    o.anchors.clear();
+    check(Call::New(square(1e300), o), "the outline encloses no area");
+}
+
+#[test]
+fn outline_huge_1e100_is_too_large_to_triangulate() {
+    // Beyond spade's coordinate range (2^201 ≈ 3.2e60).
+    let mut o = options(1e99);
+    o.anchors.clear();
+    check(
+        Call::New(square(1e100), o),
+        "an outline coordinate (too large to triangulate: TooLarge) is not a finite number",
+    );
+}
+
+#[test]
+fn outline_large_1e50_builds() {
+    let mut o = options(1e49);
+    o.anchors.clear();
+    check(Call::New(square(1e50), o), VALID);
+}
+
+#[test]
+fn outline_far_from_the_origin_loses_precision() {
+    // A 1000-unit triangle at 1e17, where adjacent f64s are 16 apart: the Voronoi
+    // arrangement is built from badly rounded points, and is either consistent or refused.
+    let o = 1e17;
+    let triangle = vec![[o, o], [o + 1000.0, o], [o, o + 1000.0]];
+    let mut opts = options(100.0);
+    opts.anchors.clear();
+    check(Call::New(triangle.clone(), opts.clone()), VALID);
+    opts.seed = 0;
+    check(
+        Call::New(triangle, opts),
+        "could not build the pattern: a Voronoi edge lies on the outer face; \
+         another seed or cell size avoids it",
+    );
+}
+
+#[test]
+fn outline_tiny_1e_300_underflows_the_area() {
+    let mut o = options(1e-301);
+    o.anchors.clear();
+    check(Call::New(square(1e-300), o), "the outline encloses no area");
+}
+
+#[test]
+fn outline_tiny_1e_100_is_too_small_to_triangulate() {
+    // Below spade's coordinate range (2^-142 ≈ 1.8e-43).
+    let mut o = options(1e-101);
+    o.anchors.clear();
+    check(
+        Call::New(square(1e-100), o),
+        "an outline coordinate (too large to triangulate: TooSmall) is not a finite number",
+    );
+}
+
+#[test]
+fn outline_small_1e_20_builds() {
+    let mut o = options(1e-21);
+    o.anchors.clear();
+    check(Call::New(square(1e-20), o), VALID);
+}
+
+#[test]
+fn outline_of_extreme_values_is_refused() {
+    let m = f64::MAX;
+    let mut o = options(m);
+    o.anchors.clear();
+    check(
+        Call::New(vec![[-m, -m], [m, -m], [0.0, m]], o),
+        "the outline encloses no area",
+    );
+}
+
+// ---- Pattern options ----
+
+#[test]
+fn cell_size_zero() {
+    check(
+        with(|o| o.cell_size = 0.0),
+        "the cell size must be a positive number, got 0",
+    );
+}
+
+#[test]
+fn cell_size_negative() {
+    check(
+        with(|o| o.cell_size = -5.0),
+        "the cell size must be a positive number, got -5",
+    );
+}
+
+#[test]
+fn cell_size_nan() {
+    check(
+        with(|o| o.cell_size = NAN),
+        "the cell size must be a positive number, got NaN",
+    );
+}
+
+#[test]
+fn cell_size_infinite() {
+    check(
+        with(|o| o.cell_size = INF),
+        "the cell size must be a positive number, got inf",
+    );
+}
+
+#[test]
+fn cell_size_larger_than_the_object_makes_one_cell() {
+    let mut f = Fracture::new(&slab(), &options(1e300)).unwrap();
+    assert_eq!(f.pattern().cells().len(), 1);
+    f.pattern().check_invariants().unwrap();
+    check(with(|o| o.cell_size = 1e300), VALID);
+    // One cell has no inner edge: a strike lands, with no root, and cracks nothing.
+    assert_eq!(f.strike([100.0, 50.0], [0.0, -1.0], None), Ok(0));
+    assert_eq!(f.strikes()[0].root, None);
+    f.propagate(1000.0).unwrap();
+    assert!(f.cracked_edges().is_empty());
+}
+
+#[test]
+fn cell_size_too_small_says_how_many_cells() {
+    check(
+        with(|o| o.cell_size = 0.05),
+        "the cell size is too small: the pattern would have about 5600000 cells, \
+         more than the limit of 2000000",
+    );
+}
+
+#[test]
+fn cell_size_denormal_saturates_the_estimate() {
+    check(
+        with(|o| o.cell_size = 5e-324),
+        "the cell size is too small: the pattern would have about 18446744073709551615 cells, \
+         more than the limit of 2000000",
+    );
+}
+
+// ---- Material and step ----
+
+#[test]
+fn alpha_zero() {
+    check(
+        with(|o| o.material.alpha = 0.0),
+        "alpha must be a positive number, got 0",
+    );
+}
+
+#[test]
+fn beta_negative() {
+    check(
+        with(|o| o.material.beta = -1.0),
+        "beta must be a positive number, got -1",
+    );
+}
+
+#[test]
+fn gamma_nan() {
+    check(
+        with(|o| o.material.gamma = NAN),
+        "gamma must be a positive number, got NaN",
+    );
+}
+
+#[test]
+fn alpha_infinite() {
+    check(
+        with(|o| o.material.alpha = INF),
+        "alpha must be a positive number, got inf",
+    );
+}
+
+#[test]
+fn step_zero() {
+    check(
+        with(|o| o.step = 0.0),
+        "the step Δd must be a positive number, got 0",
+    );
+}
+
+#[test]
+fn step_negative() {
+    check(
+        with(|o| o.step = -4.0),
+        "the step Δd must be a positive number, got -4",
+    );
+}
+
+#[test]
+fn step_nan() {
+    check(
+        with(|o| o.step = NAN),
+        "the step Δd must be a positive number, got NaN",
+    );
+}
+
+#[test]
+fn anchor_nan() {
+    check(
+        with(|o| o.anchors = vec![[5.0, 5.0], [NAN, 1.0]]),
+        "anchor 1 x is not a finite number",
+    );
+}
+
+#[test]
+fn anchor_outside() {
+    check(
+        with(|o| o.anchors = vec![[500.0, 5.0]]),
+        "the anchor 0 point (500, 5) is outside the object",
+    );
+}
+
+#[test]
+fn set_material_alpha_zero() {
+    check(
+        Call::SetMaterial(material(0.0, 1.0, 1.0)),
+        "alpha must be a positive number, got 0",
+    );
+}
+
+#[test]
+fn set_material_beta_nan() {
+    check(
+        Call::SetMaterial(material(1.0, NAN, 1.0)),
+        "beta must be a positive number, got NaN",
+    );
+}
+
+#[test]
+fn set_material_gamma_negative_infinite() {
+    check(
+        Call::SetMaterial(material(1.0, 1.0, -INF)),
+        "gamma must be a positive number, got -inf",
+    );
+}
+
+#[test]
+fn set_step_zero() {
+    check(
+        Call::SetStep(0.0),
+        "the step Δd must be a positive number, got 0",
+    );
+}
+
+#[test]
+fn set_step_negative() {
+    check(
+        Call::SetStep(-0.5),
+        "the step Δd must be a positive number, got -0.5",
+    );
+}
+
+#[test]
+fn set_step_nan() {
+    check(
+        Call::SetStep(NAN),
+        "the step Δd must be a positive number, got NaN",
+    );
+}
+
+#[test]
+fn set_step_infinite() {
+    check(
+        Call::SetStep(INF),
+        "the step Δd must be a positive number, got inf",
+    );
+}
+
+// ---- Strikes ----
+
+#[test]
+fn strike_nan_point() {
+    check(
+        Call::Strike([NAN, 50.0], [0.0, -1.0], None),
+        "strike x is not a finite number",
+    );
+}
+
+#[test]
+fn strike_infinite_point() {
+    check(
+        Call::Strike([50.0, INF], [0.0, -1.0], None),
+        "strike y is not a finite number",
+    );
+}
+
+#[test]
+fn strike_zero_direction() {
+    check(
+        Call::Strike([50.0, 50.0], [0.0, 0.0], None),
+        "the strike direction must be a non-zero, finite vector",
+    );
+}
+
+#[test]
+fn strike_nan_direction() {
+    check(
+        Call::Strike([50.0, 50.0], [NAN, 1.0], None),
+        "the strike direction must be a non-zero, finite vector",
+    );
+}
+
+#[test]
+fn strike_infinite_direction() {
+    check(
+        Call::Strike([50.0, 50.0], [INF, 0.0], None),
+        "the strike direction must be a non-zero, finite vector",
+    );
+}
+
+#[test]
+fn strike_nan_reach() {
+    check(
+        Call::Strike([50.0, 50.0], [0.0, -1.0], Some(NAN)),
+        "the reach must be a positive number (or none), got NaN",
+    );
+}
+
+#[test]
+fn strike_zero_reach() {
+    check(
+        Call::Strike([50.0, 50.0], [0.0, -1.0], Some(0.0)),
+        "the reach must be a positive number (or none), got 0",
+    );
+}
+
+#[test]
+fn strike_negative_reach() {
+    check(
+        Call::Strike([50.0, 50.0], [0.0, -1.0], Some(-10.0)),
+        "the reach must be a positive number (or none), got -10",
+    );
+}
+
+#[test]
+fn strike_infinite_reach_means_unlimited() {
+    check(Call::Strike([50.0, 50.0], [0.0, -1.0], Some(INF)), VALID);
+    let mut f = object();
+    f.strike([50.0, 50.0], [0.0, -1.0], Some(INF)).unwrap();
+    assert_eq!(f.strikes().last().unwrap().reach, None);
+}
+
+#[test]
+fn strike_outside_the_object() {
+    check(
+        Call::Strike([-1.0, 50.0], [0.0, -1.0], None),
+        "the strike point (-1, 50) is outside the object",
+    );
+}
+
+#[test]
+fn strike_far_outside_the_object() {
+    // The coordinates are written out in full (Rust's `Display` for f64 has no exponent).
+    let text = format!(
+        "the strike point ({}, {}) is outside the object",
+        1e300, -1e300
+    );
+    check(
+        Call::Strike([1e300, -1e300], [0.0, -1.0], None),
+        Box::leak(text.into_boxed_str()),
+    );
+}
+
+#[test]
+fn strike_on_the_outline_corner() {
+    // Exactly on the boundary: either a strike or "outside", never a panic.
+    let mut f = object();
+    let before = state_json(&f);
+    match f.strike([0.0, 0.0], [1.0, 1.0], None) {
+        Ok(_) => {
+            use_it(&mut f);
+        }
+        Err(e) => {
+            assert_eq!(
+                e.to_string(),
+                "the strike point (0, 0) is outside the object"
+            );
+            assert!(state_json(&f) == before);
+        }
+    }
+}
+
+#[test]
+fn strike_huge_direction_overflows_its_length() {
+    // Finite and non-zero, but |d|² overflows: refused as if it were zero.
+    check(
+        Call::Strike([50.0, 50.0], [1e300, 1e300], None),
+        "the strike direction must be a non-zero, finite vector",
+    );
+}
+
+#[test]
+fn strike_tiny_direction_underflows_its_length() {
+    // Finite and non-zero, but |d|² underflows to 0: refused as if it were zero.
+    check(
+        Call::Strike([50.0, 50.0], [1e-200, -1e-200], None),
+        "the strike direction must be a non-zero, finite vector",
+    );
+}
+
+#[test]
+fn strike_denormal_reach_is_accepted() {
+    check(Call::Strike([50.0, 50.0], [0.0, -1.0], Some(5e-324)), VALID);
+}
+
+// ---- Time ----
+
+#[test]
+fn seek_negative() {
+    check(
+        Call::Seek(-1.0),
+        "the seek time must be a finite number ≥ 0, got -1",
+    );
+}
+
+#[test]
+fn seek_nan() {
+    check(
+        Call::Seek(NAN),
+        "the seek time must be a finite number ≥ 0, got NaN",
+    );
+}
+
+#[test]
+fn seek_infinite() {
+    check(
+        Call::Seek(INF),
+        "the seek time must be a finite number ≥ 0, got inf",
+    );
+}
+
+#[test]
+fn seek_negative_zero_is_time_zero() {
+    check(Call::Seek(-0.0), VALID);
+}
+
+#[test]
+fn seek_to_the_largest_time_settles_everything() {
+    check(Call::Seek(f64::MAX), VALID);
+}
+
+#[test]
+fn propagate_negative() {
+    check(
+        Call::Propagate(-3.0),
+        "the propagation distance must be a finite number ≥ 0, got -3",
+    );
+}
+
+#[test]
+fn propagate_nan() {
+    check(
+        Call::Propagate(NAN),
+        "the propagation distance must be a finite number ≥ 0, got NaN",
+    );
+}
+
+#[test]
+fn propagate_infinite() {
+    check(
+        Call::Propagate(INF),
+        "the propagation distance must be a finite number ≥ 0, got inf",
+    );
+}
+
+#[test]
+fn propagate_past_the_largest_time() {
+    // Finite, but time + distance overflows: refused, and named as a seek time.
+    let mut f = object();
+    f.seek(f64::MAX).unwrap();
+    let before = state_json(&f);
+    let e = f.propagate(f64::MAX).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "the seek time must be a finite number ≥ 0, got inf"
+    );
+    assert!(state_json(&f) == before);
+}
+
+// ---- Many bad calls in a row change nothing ----
+
+#[test]
+fn a_barrage_of_bad_calls_changes_nothing() {
+    let bad = [
+        Call::Strike([NAN, NAN], [NAN, NAN], Some(NAN)),
+        Call::Strike([-5.0, -5.0], [0.0, 1.0], None),
+        Call::Strike([50.0, 50.0], [0.0, 0.0], None),
+        Call::Seek(-INF),
+        Call::Propagate(NAN),
+        Call::SetStep(-0.0),
+        Call::SetMaterial(material(NAN, NAN, NAN)),
+    ];
+    let mut f = object();
+    let before = state_json(&f);
+    for _ in 0..50 {
+        for call in &bad {
+            assert!(apply(&mut f, call).is_err(), "{call:?}");
+        }
+    }
+    assert!(state_json(&f) == before);
+    assert_eq!(use_it(&mut f), use_it(&mut object()));
+}
+
+// ---- The CLI ----
+
+fn kiretsu(args: &[&str]) -> (i32, String, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_kiretsu"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// A scenario over the slab with the given extra fields (`"key": value, ...`).
+fn scenario(fields: &str) -> String {
+    let mut s = String::from(r#"{"outline": [[0,0],[200,0],[200,100],[0,100]], "cell_size": 12"#);
+    if !fields.is_empty() {
+        s.push_str(", ");
+        s.push_str(fields);
+    }
+    s.push('}');
+    s
+}
+
+/// Runs `kiretsu simulate` on `text`; with `expect == VALID` it must succeed and write a
+/// state, otherwise exit 1 with exactly `kiretsu: error: FILE: EXPECT` on stderr. Returns
+/// what went wrong, if anything.
+fn check_cli(name: &str, text: &str, expect: Expect) -> Result<(), String> {
+    let dir = std::env::temp_dir().join(format!("kiretsu-hostile-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(format!("{name}.json"));
+    std::fs::write(&path, text).unwrap();
+    let path = path.to_string_lossy().into_owned();
+    let (code, stdout, stderr) = kiretsu(&["simulate", &path]);
+    let stderr = stderr.trim_end().replace(&path, "FILE");
+    if expect == VALID {
+        if code != 0 || !stdout.starts_with("{\"time\":") {
+            return Err(format!("{name}: exit {code}, {stderr}"));
+        }
+        return Ok(());
+    }
+    let want = format!("kiretsu: error: FILE: {expect}");
+    if code != 1 || !stdout.is_empty() || stderr != want {
+        return Err(format!(
+            "{name}: exit {code}, stdout {} bytes\n   got: {stderr}\n  want: {want}",
+            stdout.len()
+        ));
+    }
+    Ok(())
+}
+
+/// An action error as the CLI words it.
+macro_rules! action {
+    ($i:literal, $text:literal) => {
+        concat!("bad scenario: action ", $i, ": ", $text)
+    };
+}
+
+#[test]
+fn cli_cases() {
+    let strike = |fields: &str| {
+        scenario(&format!(
+            r#""actions": [{{"steps": 3}}, {{"strike": {{{fields}}}}}]"#
+        ))
+    };
+    let cases: &[(&str, String, Expect)] = &[
+        ("valid", scenario(r#""actions": [{"strike": {"point": [100,99], "direction": [0,-1]}}, {"steps": 20}]"#), VALID),
+        ("empty_file", String::new(), "bad scenario: EOF while parsing a value at line 1 column 0"),
+        ("not_json", "kiretsu".into(), "bad scenario: expected value at line 1 column 1"),
+        // JSON has no NaN or ∞: they can only be written as out-of-range numbers or bare words.
+        ("nan_literal", r#"{"outline": [[0,0],[10,0],[NaN,10]], "cell_size": 1}"#.into(),
+            "bad scenario: expected value at line 1 column 28"),
+        ("number_out_of_range", r#"{"outline": [[0,0],[1e999,0],[0,10]], "cell_size": 1}"#.into(),
+            "bad scenario: number out of range at line 1 column 25"),
+        ("null_coordinate", r#"{"outline": [[0,0],[10,0],[null,10]], "cell_size": 1}"#.into(),
+            "bad scenario: invalid type: null, expected f64 at line 1 column 31"),
+        ("three_coordinates", r#"{"outline": [[0,0,0],[10,0],[0,10]], "cell_size": 1}"#.into(),
+            "bad scenario: trailing characters at line 1 column 19"),
+        ("missing_cell_size", r#"{"outline": [[0,0],[10,0],[0,10]]}"#.into(),
+            "bad scenario: missing field `cell_size` at line 1 column 34"),
+        ("unknown_field", scenario(r#""colour": 3"#),
+            "bad scenario: unknown field `colour`, expected one of `outline`, `cell_size`, `seed`, `material`, `model`, `step`, `anchors`, `actions` at line 1 column 72"),
+        ("unknown_model", scenario(r#""model": "springs""#),
+            "bad scenario: unknown variant `springs`, expected `nodes` or `breakpoints` at line 1 column 82"),
+        ("negative_seed", scenario(r#""seed": -1"#),
+            "bad scenario: invalid value: integer `-1`, expected u64 at line 1 column 74"),
+        ("negative_steps", scenario(r#""actions": [{"steps": -1}]"#),
+            "bad scenario: invalid value: integer `-1`, expected u64 at line 1 column 88"),
+        ("two_points", r#"{"outline": [[0,0],[10,0]], "cell_size": 1}"#.into(),
+            "the outline needs at least 3 points, it has 2"),
+        ("zero_area", r#"{"outline": [[0,0],[10,0],[20,0]], "cell_size": 1}"#.into(),
+            "the outline encloses no area"),
+        ("self_intersecting", r#"{"outline": [[0,0],[100,100],[100,0],[0,100]], "cell_size": 10}"#.into(),
+            "the outline intersects itself: edge 0 crosses edge 2"),
+        ("repeated_point", r#"{"outline": [[0,0],[100,0],[100,0],[0,100]], "cell_size": 10}"#.into(),
+            "outline points 1 and 2 are the same point"),
+        ("huge_outline", r#"{"outline": [[0,0],[1e300,0],[1e300,1e300],[0,1e300]], "cell_size": 1e299}"#.into(),
+            "the outline encloses no area"),
+        ("tiny_outline", r#"{"outline": [[0,0],[1e-100,0],[1e-100,1e-100],[0,1e-100]], "cell_size": 1e-101}"#.into(),
+            "an outline coordinate (too large to triangulate: TooSmall) is not a finite number"),
+        ("cell_size_zero", scenario("").replace("12", "0"),
+            "the cell size must be a positive number, got 0"),
+        ("too_many_cells", scenario("").replace("12", "0.05"),
+            "the cell size is too small: the pattern would have about 5600000 cells, more than the limit of 2000000"),
+        ("alpha_zero", scenario(r#""material": {"alpha": 0, "beta": 1, "gamma": 1}"#),
+            "alpha must be a positive number, got 0"),
+        ("gamma_negative", scenario(r#""material": {"alpha": 1, "beta": 1, "gamma": -2}"#),
+            "gamma must be a positive number, got -2"),
+        ("material_incomplete", scenario(r#""material": {"alpha": 1}"#),
+            "bad scenario: missing field `beta` at line 1 column 88"),
+        ("step_zero", scenario(r#""step": 0"#), "the step Δd must be a positive number, got 0"),
+        ("step_negative", scenario(r#""step": -4"#), "the step Δd must be a positive number, got -4"),
+        ("anchor_outside", scenario(r#""anchors": [[500, 5]]"#),
+            "the anchor 0 point (500, 5) is outside the object"),
+        ("strike_zero_direction", strike(r#""point": [50,50], "direction": [0,0]"#),
+            action!("1", "the strike direction must be a non-zero, finite vector")),
+        ("strike_zero_reach", strike(r#""point": [50,50], "direction": [0,1], "reach": 0"#),
+            action!("1", "the reach must be a positive number (or none), got 0")),
+        ("strike_negative_reach", strike(r#""point": [50,50], "direction": [0,1], "reach": -1"#),
+            action!("1", "the reach must be a positive number (or none), got -1")),
+        ("strike_null_reach_is_unlimited", strike(r#""point": [50,50], "direction": [0,1], "reach": null"#), VALID),
+        ("strike_outside", strike(r#""point": [-1,50], "direction": [0,1]"#),
+            action!("1", "the strike point (-1, 50) is outside the object")),
+        ("strike_missing_direction", strike(r#""point": [50,50]"#),
+            "bad scenario: missing field `direction` at line 1 column 119"),
+        ("seek_negative", scenario(r#""actions": [{"seek": -2}]"#),
+            action!("0", "the seek time must be a finite number ≥ 0, got -2")),
+        ("propagate_negative", scenario(r#""actions": [{"steps": 1}, {"propagate": -0.5}]"#),
+            action!("1", "the propagation distance must be a finite number ≥ 0, got -0.5")),
+        ("propagate_overflowing_time", scenario(r#""actions": [{"propagate": 1e308}, {"propagate": 1e308}]"#),
+            action!("1", "the seek time must be a finite number ≥ 0, got inf")),
+        ("unknown_action", scenario(r#""actions": [{"explode": 1}]"#),
+            "bad scenario: unknown variant `explode`, expected one of `strike`, `steps`, `propagate`, `seek` at line 1 column 86"),
+    ];
+    let failures: Vec<String> = cases
+        .iter()
+        .filter_map(|(name, text, expect)| check_cli(name, text, expect).err())
+        .collect();
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn cli_usage_errors() {
+    let (code, stdout, stderr) = kiretsu(&[]);
+    assert_eq!((code, stdout.as_str()), (2, ""));
+    assert!(
+        stderr.starts_with("kiretsu: missing command\nusage:"),
+        "{stderr}"
+    );
+    let (code, _, stderr) = kiretsu(&["simulate"]);
+    assert_eq!(code, 2);
+    assert!(
+        stderr.starts_with("kiretsu: missing SCENARIO.json\n"),
+        "{stderr}"
+    );
+    let (code, _, stderr) = kiretsu(&["simulate", "a.json", "--out"]);
+    assert_eq!(code, 2);
+    assert!(
+        stderr.starts_with("kiretsu: --out needs a value\n"),
+        "{stderr}"
+    );
+    let (code, _, stderr) = kiretsu(&["simulate", "a.json", "--frames", "3"]);
+    assert_eq!(code, 2);
+    assert!(
+        stderr.starts_with("kiretsu: unknown option --frames\n"),
+        "{stderr}"
+    );
+    let (code, _, stderr) = kiretsu(&["simulate", "/nonexistent/kiretsu.json"]);
+    assert_eq!(code, 1);
+    assert!(
+        stderr.starts_with("kiretsu: error: cannot read /nonexistent/kiretsu.json: "),
+        "{stderr}"
+    );
+    let dir = std::env::temp_dir();
+    let (code, _, stderr) = kiretsu(&["simulate", dir.to_str().unwrap()]);
+    assert_eq!(code, 1, "a directory is not a scenario");
+    assert!(
+        stderr.starts_with("kiretsu: error: cannot read "),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn outline_thin_sliver_is_refused_by_its_bounding_box() {
+    // A needle across a 1e6 × 1e6 box: area 500, about 350 cells at this size, but the
+    // sampler's background grid would cover the whole bounding box, so it is refused,
+    // with the grid's size (not the cell count) as the estimate.
+    let mut o = options(1.0);
+    o.anchors.clear();
+    check(
+        Call::New(vec![[0.0, 0.0], [1e6, 1e6], [1e6, 1e6 + 1e-3]], o),
+        "the cell size is too small: the pattern would have about 666667610142 cells, \
+         more than the limit of 2000000",
+    );
+}
