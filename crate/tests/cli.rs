@@ -116,3 +116,74 @@ fn bad_input_names_the_problem() {
     assert_eq!(code, 2);
     assert!(stderr.contains("unknown command"));
 }
+
+#[test]
+fn render_draws_the_final_state_as_a_png_of_the_asked_size() {
+    let input = scenario_file("render.json", GOOD);
+    let out = scenario_file("render.png", "");
+    let (code, _, stderr) = kiretsu(&["render", &input, "--out", &out, "--size", "320x180"]);
+    assert_eq!(code, 0, "{stderr}");
+    let png = kiretsu::render::Pixmap::load_png(&out).unwrap();
+    assert_eq!((png.width(), png.height()), (320, 180));
+    // The paper's green is there, and the picture is not one flat colour.
+    let px: Vec<&[u8]> = png.data().chunks(4).collect();
+    assert!(px.iter().any(|p| p[1] > 150 && p[0] < 120));
+    assert!(px.iter().any(|p| p != &px[0]));
+    for (args, needle) in [
+        (vec!["render", &input], "needs --out"),
+        (
+            vec!["render", &input, "--out", &out, "--size", "0x5"],
+            "--size",
+        ),
+        (
+            vec!["render", &input, "--out", &out, "--size", "big"],
+            "--size",
+        ),
+    ] {
+        let (code, _, stderr) = kiretsu(&args);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(stderr.contains(needle), "{stderr}");
+    }
+}
+
+#[test]
+fn simulate_frames_writes_a_png_sequence() {
+    let text = r#"{"outline": [[0,0],[200,0],[200,100],[0,100]], "cell_size": 20, "seed": 7,
+      "actions": [{"strike": {"point": [100,99], "direction": [0,-1]}},
+                  {"steps": 10}, {"seek": 5.0}, {"steps": 3}]}"#;
+    let input = scenario_file("frames.json", text);
+    let dir = std::env::temp_dir().join(format!("kiretsu-frames-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let dir_s = dir.to_string_lossy().into_owned();
+    let out = scenario_file("frames-state.json", "");
+    let args = [
+        "simulate", &input, "--out", &out, "--frames", &dir_s, "--every", "5", "--size", "100x50",
+    ];
+    let (code, _, stderr) = kiretsu(&args);
+    assert_eq!(code, 0, "{stderr}");
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    // The start, steps 5 and 10, the seek, and nothing for 3 steps with --every 5.
+    assert_eq!(
+        names,
+        [
+            "frame_00000.png",
+            "frame_00001.png",
+            "frame_00002.png",
+            "frame_00003.png"
+        ]
+    );
+    let first = std::fs::read(dir.join("frame_00000.png")).unwrap();
+    let second = std::fs::read(dir.join("frame_00002.png")).unwrap();
+    assert_ne!(first, second, "the cracks should have moved");
+    // The state is the same as without frames.
+    let (_, plain, _) = kiretsu(&["simulate", &input]);
+    let written = std::fs::read_to_string(&out).unwrap();
+    assert_eq!(written.trim(), plain.trim());
+    let (code, _, stderr) = kiretsu(&["simulate", &input, "--every", "2"]);
+    assert_eq!(code, 2);
+    assert!(stderr.contains("--frames"), "{stderr}");
+}

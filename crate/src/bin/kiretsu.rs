@@ -2,17 +2,23 @@
 //! crack animations.
 //!
 //! ```text
-//! kiretsu simulate SCENARIO.json [--out STATE.json]
+//! kiretsu simulate SCENARIO.json [--out STATE.json] [--frames DIR --every N] [--size WxH]
+//! kiretsu render SCENARIO.json --out FILE.png [--size WxH]
 //! ```
 
 use std::process::ExitCode;
 
-use kiretsu::scenario::{state_json, Scenario};
+use kiretsu::render::{render, Style, View};
+use kiretsu::scenario::{state_json, Action, Scenario};
+use kiretsu::Fracture;
 
 const USAGE: &str = "usage:
-  kiretsu simulate SCENARIO.json [--out STATE.json]
-      run the scenario's actions and write the final state as JSON
-      (to standard output without --out)";
+  kiretsu simulate SCENARIO.json [--out STATE.json] [--frames DIR [--every N] [--size WxH]]
+      run the scenario's actions and write the final state as JSON (to standard output
+      without --out); with --frames, also write DIR/frame_00000.png, ... : one picture
+      every N steps (default 1) and one after each propagate or seek
+  kiretsu render SCENARIO.json --out FILE.png [--size WxH]
+      run the scenario's actions and draw the final state as a PNG (default 1280x720)";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -77,6 +83,78 @@ impl Args {
     }
 }
 
+impl Args {
+    /// `--size WxH`, 1280×720 by default.
+    fn size(&self) -> Result<(u32, u32), Failure> {
+        let Some(v) = self.flag("size") else {
+            return Ok((1280, 720));
+        };
+        let parsed = v.split_once(['x', 'X']).and_then(|(w, h)| {
+            let (w, h) = (w.parse::<u32>().ok()?, h.parse::<u32>().ok()?);
+            (w > 0 && h > 0 && w <= 16384 && h <= 16384).then_some((w, h))
+        });
+        parsed.ok_or_else(|| {
+            Failure::Usage(format!(
+                "--size needs WIDTHxHEIGHT, each 1 to 16384, got {v}"
+            ))
+        })
+    }
+}
+
+/// Draws `f` with the default style and writes it as a PNG.
+fn save_png(f: &Fracture, (w, h): (u32, u32), view: &View, path: &str) -> Result<(), Failure> {
+    let pixmap = render(f, &Style::default(), view, &[])
+        .ok_or_else(|| Failure::Input(format!("cannot make a {w}x{h} picture")))?;
+    pixmap
+        .save_png(path)
+        .map_err(|e| Failure::Input(format!("cannot write {path}: {e}")))
+}
+
+/// Runs the scenario, writing a picture every `every` steps and after each propagate or
+/// seek, into `dir` (created if missing). The view stays fixed on the whole object.
+fn run_with_frames(
+    scenario: &Scenario,
+    input: &str,
+    dir: &str,
+    every: u64,
+    (w, h): (u32, u32),
+) -> Result<Fracture, Failure> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| Failure::Input(format!("cannot create {dir}: {e}")))?;
+    let mut f = scenario
+        .build()
+        .map_err(|e| Failure::Input(format!("{input}: {e}")))?;
+    let view = View::of(&f, w, h);
+    let mut frame = 0u32;
+    let mut shoot = |f: &Fracture| {
+        let path = format!("{dir}/frame_{frame:05}.png");
+        frame += 1;
+        save_png(f, (w, h), &view, &path)
+    };
+    shoot(&f)?;
+    for (i, action) in scenario.actions.iter().enumerate() {
+        match action {
+            Action::Steps(n) => {
+                for k in 1..=*n {
+                    f.step();
+                    if k % every == 0 {
+                        shoot(&f)?;
+                    }
+                }
+            }
+            _ => {
+                scenario
+                    .apply(&mut f, i)
+                    .map_err(|e| Failure::Input(format!("{input}: {e}")))?;
+                if !matches!(action, Action::Strike(_)) {
+                    shoot(&f)?;
+                }
+            }
+        }
+    }
+    Ok(f)
+}
+
 fn write_out(path: Option<&str>, text: &str) -> Result<(), Failure> {
     match path {
         Some(p) => {
@@ -95,12 +173,41 @@ fn run(args: &[String]) -> Result<(), Failure> {
         .ok_or_else(|| Failure::Usage("missing command".into()))?;
     match cmd.as_str() {
         "simulate" => {
-            let a = Args::parse(rest, &["out"])?;
+            let a = Args::parse(rest, &["out", "frames", "every", "size"])?;
+            let scenario = a.scenario()?;
+            let f = match a.flag("frames") {
+                None => {
+                    if a.flag("every").is_some() || a.flag("size").is_some() {
+                        return Err(Failure::Usage("--every and --size go with --frames".into()));
+                    }
+                    scenario
+                        .run()
+                        .map_err(|e| Failure::Input(format!("{}: {e}", a.input)))?
+                }
+                Some(dir) => {
+                    let every: u64 = match a.flag("every") {
+                        None => 1,
+                        Some(v) => v.parse().ok().filter(|&n| n > 0).ok_or_else(|| {
+                            Failure::Usage(format!("--every needs a whole number ≥ 1, got {v}"))
+                        })?,
+                    };
+                    let size = a.size()?;
+                    run_with_frames(&scenario, &a.input, dir, every, size)?
+                }
+            };
+            write_out(a.flag("out"), &state_json(&f))
+        }
+        "render" => {
+            let a = Args::parse(rest, &["out", "size"])?;
+            let out = a
+                .flag("out")
+                .ok_or_else(|| Failure::Usage("render needs --out FILE.png".into()))?;
+            let (w, h) = a.size()?;
             let scenario = a.scenario()?;
             let f = scenario
                 .run()
                 .map_err(|e| Failure::Input(format!("{}: {e}", a.input)))?;
-            write_out(a.flag("out"), &state_json(&f))
+            save_png(&f, (w, h), &View::of(&f, w, h), out)
         }
         "help" | "--help" | "-h" => {
             println!("{USAGE}");
