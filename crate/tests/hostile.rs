@@ -953,10 +953,10 @@ fn cli_usage_errors() {
         stderr.starts_with("kiretsu: --out needs a value\n"),
         "{stderr}"
     );
-    let (code, _, stderr) = kiretsu(&["simulate", "a.json", "--frames", "3"]);
+    let (code, _, stderr) = kiretsu(&["simulate", "a.json", "--colour", "3"]);
     assert_eq!(code, 2);
     assert!(
-        stderr.starts_with("kiretsu: unknown option --frames\n"),
+        stderr.starts_with("kiretsu: unknown option --colour\n"),
         "{stderr}"
     );
     let (code, _, stderr) = kiretsu(&["simulate", "/nonexistent/kiretsu.json"]);
