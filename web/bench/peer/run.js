@@ -25,7 +25,7 @@ export function sideFor(cells, r = CELL_SIZE) {
 }
 
 function parseArgs(argv) {
-  const opt = { cells: [1000, 4000, 16000, 64000, 256000], repeat: 7, warmup: 1, seed: 1 };
+  const opt = { cells: [1000, 4000, 16000, 64000, 256000], repeat: 7, warmup: 1, seed: 1, gc: false };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i];
     const next = () => {
@@ -37,8 +37,9 @@ function parseArgs(argv) {
     else if (a === '--repeat') opt.repeat = Number(next());
     else if (a === '--warmup') opt.warmup = Number(next());
     else if (a === '--seed') opt.seed = Number(next());
+    else if (a === '--gc') opt.gc = true;
     else if (a === '--help' || a === '-h') {
-      process.stderr.write('usage: node run.js [--cells 1000,4000] [--repeat 7] [--warmup 1] [--seed 1]\n');
+      process.stderr.write('usage: node run.js [--cells 1000,4000] [--repeat 7] [--warmup 1] [--seed 1] [--gc]\n');
       process.exit(0);
     } else throw new Error(`unknown argument ${a}`);
   }
@@ -47,11 +48,16 @@ function parseArgs(argv) {
   return opt;
 }
 
-// Collect garbage between timings when we can, so one stage does not pay for
-// the previous one's garbage.
-v8.setFlagsFromString('--expose-gc');
-const gc = /** @type {(() => void) | undefined} */ (vm.runInNewContext('typeof gc === "function" ? gc : undefined'));
-const collect = () => { if (gc) gc(); };
+// `--gc` forces a full collection before each timing. It is off by default: a forced
+// full GC leaves V8's heap shrunk, and the allocation-heavy stages that follow
+// (the sampler's point arrays, d3's cell polygons) then run 3–10× slower while the
+// heap grows back — a cost no application pays.
+let collect = () => {};
+function enableGc() {
+  v8.setFlagsFromString('--expose-gc');
+  const gc = /** @type {(() => void) | undefined} */ (vm.runInNewContext('typeof gc === "function" ? gc : undefined'));
+  collect = () => { if (gc) gc(); };
+}
 
 /** @param {() => any} fn */
 function time(fn) {
@@ -93,6 +99,7 @@ function stats(xs) {
 
 function main() {
   const opt = parseArgs(process.argv.slice(2));
+  if (opt.gc) enableGc();
   const cpus = os.cpus();
   const machine = {
     cpu: cpus[0]?.model ?? 'unknown',
@@ -147,7 +154,7 @@ function main() {
     contender: 'js-peer',
     machine,
     config: {
-      cell_size: CELL_SIZE, repeat: opt.repeat, warmup: opt.warmup, seed: opt.seed,
+      cell_size: CELL_SIZE, repeat: opt.repeat, warmup: opt.warmup, seed: opt.seed, forced_gc: opt.gc,
       strike: { point: 'top centre (side/2, 0)', dir: [0, 1], alpha: 1, beta: 1, gamma: 1, reach: null, step: CELL_SIZE },
       libraries: libraryVersions(),
     },
