@@ -361,6 +361,20 @@ fn outline_of_extreme_values_is_refused() {
     );
 }
 
+#[test]
+fn outline_thin_sliver_is_refused_by_its_bounding_box() {
+    // A needle across a 1e6 × 1e6 box: area 500, about 350 cells at this size, but the
+    // sampler's background grid would cover the whole bounding box, so it is refused,
+    // with the grid's size (not the cell count) as the estimate.
+    let mut o = options(1.0);
+    o.anchors.clear();
+    check(
+        Call::New(vec![[0.0, 0.0], [1e6, 1e6], [1e6, 1e6 + 1e-3]], o),
+        "the cell size is too small: the pattern would have about 666667610142 cells, \
+         more than the limit of 2000000",
+    );
+}
+
 // ---- Pattern options ----
 
 #[test]
@@ -820,11 +834,7 @@ fn scenario(fields: &str) -> String {
 /// state, otherwise exit 1 with exactly `kiretsu: error: FILE: EXPECT` on stderr. Returns
 /// what went wrong, if anything.
 fn check_cli(name: &str, text: &str, expect: Expect) -> Result<(), String> {
-    let dir = std::env::temp_dir().join(format!("kiretsu-hostile-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(format!("{name}.json"));
-    std::fs::write(&path, text).unwrap();
-    let path = path.to_string_lossy().into_owned();
+    let path = scratch(&format!("{name}.json"), text);
     let (code, stdout, stderr) = kiretsu(&["simulate", &path]);
     let stderr = stderr.trim_end().replace(&path, "FILE");
     if expect == VALID {
@@ -933,57 +943,162 @@ fn cli_cases() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
-#[test]
-fn cli_usage_errors() {
-    let (code, stdout, stderr) = kiretsu(&[]);
-    assert_eq!((code, stdout.as_str()), (2, ""));
-    assert!(
-        stderr.starts_with("kiretsu: missing command\nusage:"),
-        "{stderr}"
-    );
-    let (code, _, stderr) = kiretsu(&["simulate"]);
-    assert_eq!(code, 2);
-    assert!(
-        stderr.starts_with("kiretsu: missing SCENARIO.json\n"),
-        "{stderr}"
-    );
-    let (code, _, stderr) = kiretsu(&["simulate", "a.json", "--out"]);
-    assert_eq!(code, 2);
-    assert!(
-        stderr.starts_with("kiretsu: --out needs a value\n"),
-        "{stderr}"
-    );
-    let (code, _, stderr) = kiretsu(&["simulate", "a.json", "--colour", "3"]);
-    assert_eq!(code, 2);
-    assert!(
-        stderr.starts_with("kiretsu: unknown option --colour\n"),
-        "{stderr}"
-    );
-    let (code, _, stderr) = kiretsu(&["simulate", "/nonexistent/kiretsu.json"]);
-    assert_eq!(code, 1);
-    assert!(
-        stderr.starts_with("kiretsu: error: cannot read /nonexistent/kiretsu.json: "),
-        "{stderr}"
-    );
-    let dir = std::env::temp_dir();
-    let (code, _, stderr) = kiretsu(&["simulate", dir.to_str().unwrap()]);
-    assert_eq!(code, 1, "a directory is not a scenario");
-    assert!(
-        stderr.starts_with("kiretsu: error: cannot read "),
-        "{stderr}"
-    );
+/// A scratch file for the CLI tests.
+fn scratch(name: &str, text: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("kiretsu-hostile-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path.to_string_lossy().into_owned()
 }
 
 #[test]
-fn outline_thin_sliver_is_refused_by_its_bounding_box() {
-    // A needle across a 1e6 × 1e6 box: area 500, about 350 cells at this size, but the
-    // sampler's background grid would cover the whole bounding box, so it is refused,
-    // with the grid's size (not the cell count) as the estimate.
-    let mut o = options(1.0);
-    o.anchors.clear();
-    check(
-        Call::New(vec![[0.0, 0.0], [1e6, 1e6], [1e6, 1e6 + 1e-3]], o),
-        "the cell size is too small: the pattern would have about 666667610142 cells, \
-         more than the limit of 2000000",
-    );
+fn cli_usage_errors() {
+    let good = scratch("usage.json", &scenario(""));
+    let scratch_dir = std::env::temp_dir().to_string_lossy().into_owned();
+    let png = format!("{scratch_dir}/kiretsu-hostile-{}.png", std::process::id());
+    // (arguments, exit code, what stderr starts with)
+    let cases: &[(&[&str], i32, &str)] = &[
+        (&[], 2, "kiretsu: missing command\nusage:"),
+        (&["explode"], 2, "kiretsu: unknown command explode\n"),
+        (&["simulate"], 2, "kiretsu: missing SCENARIO.json\n"),
+        (
+            &["simulate", &good, "--out"],
+            2,
+            "kiretsu: --out needs a value\n",
+        ),
+        (
+            &["simulate", &good, "--colour", "3"],
+            2,
+            "kiretsu: unknown option --colour\n",
+        ),
+        (
+            &["simulate", &good, "extra.json"],
+            2,
+            "kiretsu: unexpected argument extra.json\n",
+        ),
+        (
+            &["simulate", &good, "--every", "2"],
+            2,
+            "kiretsu: --every and --size go with --frames\n",
+        ),
+        (
+            &["simulate", &good, "--frames", &scratch_dir, "--every", "0"],
+            2,
+            "kiretsu: --every needs a whole number ≥ 1, got 0\n",
+        ),
+        (
+            &["simulate", &good, "--frames", &scratch_dir, "--every", "-3"],
+            2,
+            "kiretsu: --every needs a whole number ≥ 1, got -3\n",
+        ),
+        (
+            &["render", &good],
+            2,
+            "kiretsu: render needs --out FILE.png\n",
+        ),
+        (
+            &["render", &good, "--out", &png, "--size", "0x10"],
+            2,
+            "kiretsu: --size needs WIDTHxHEIGHT, each 1 to 16384, got 0x10\n",
+        ),
+        (
+            &["render", &good, "--out", &png, "--size", "16385x1"],
+            2,
+            "kiretsu: --size needs WIDTHxHEIGHT, each 1 to 16384, got 16385x1\n",
+        ),
+        (
+            &["render", &good, "--out", &png, "--size", "wide"],
+            2,
+            "kiretsu: --size needs WIDTHxHEIGHT, each 1 to 16384, got wide\n",
+        ),
+        (
+            &["simulate", "/nonexistent/kiretsu.json"],
+            1,
+            "kiretsu: error: cannot read /nonexistent/kiretsu.json: ",
+        ),
+        // A directory is not a scenario.
+        (
+            &["simulate", &scratch_dir],
+            1,
+            "kiretsu: error: cannot read ",
+        ),
+        (
+            &["simulate", &good, "--out", "/nonexistent/state.json"],
+            1,
+            "kiretsu: error: cannot write /nonexistent/state.json: ",
+        ),
+        (
+            &["render", &good, "--out", "/nonexistent/x.png"],
+            1,
+            "kiretsu: error: cannot write /nonexistent/x.png: ",
+        ),
+        (
+            &["simulate", &good, "--frames", "/proc/kiretsu"],
+            1,
+            "kiretsu: error: cannot create /proc/kiretsu: ",
+        ),
+    ];
+    let failures: Vec<String> = cases
+        .iter()
+        .filter_map(|&(args, want_code, want)| {
+            let (code, _, stderr) = kiretsu(args);
+            (code != want_code || !stderr.starts_with(want)).then(|| {
+                format!("{args:?}: exit {code}, {stderr:?}\n  want: exit {want_code}, {want:?}")
+            })
+        })
+        .collect();
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn cli_render_and_frames_take_extreme_objects() {
+    // Objects at the edges of what builds (tiny, huge, far from the origin, one cell),
+    // shattered, drawn and filmed: pictures, never a panic.
+    let scenes = [
+        (
+            "tiny",
+            r#"[[0,0],[1e-20,0],[1e-20,1e-20],[0,1e-20]]"#,
+            "1e-21",
+            "[5e-21,5e-21]",
+        ),
+        (
+            "huge",
+            r#"[[0,0],[1e50,0],[1e50,1e50],[0,1e50]]"#,
+            "1e49",
+            "[5e49,5e49]",
+        ),
+        (
+            "far",
+            r#"[[1e17,1e17],[1.00000000000001e17,1e17],[1e17,1.00000000000001e17]]"#,
+            "100",
+            "[1.0000000000000002e17,1.0000000000000002e17]",
+        ),
+        (
+            "one_cell",
+            r#"[[0,0],[100,0],[100,100],[0,100]]"#,
+            "1e300",
+            "[50,50]",
+        ),
+    ];
+    for (name, outline, cell_size, point) in scenes {
+        let text = format!(
+            r#"{{"outline": {outline}, "cell_size": {cell_size}, "seed": 7, "actions": [
+                {{"strike": {{"point": {point}, "direction": [0,-1]}}}},
+                {{"steps": 3}}, {{"propagate": 1e300}}]}}"#
+        );
+        let input = scratch(&format!("extreme_{name}.json"), &text);
+        let png = input.replace(".json", ".png");
+        let (code, _, stderr) = kiretsu(&["render", &input, "--out", &png, "--size", "48x32"]);
+        assert_eq!(code, 0, "{name}: {stderr}");
+        let bytes = std::fs::read(&png).unwrap();
+        assert!(bytes.starts_with(b"\x89PNG"), "{name}: not a PNG");
+        let frames = input.replace(".json", "_frames");
+        let (code, _, stderr) = kiretsu(&[
+            "simulate", &input, "--frames", &frames, "--size", "16x16", "--out", &png,
+        ]);
+        assert_eq!(code, 0, "{name}: {stderr}");
+        // The first frame, one per step, one after the propagate.
+        assert_eq!(std::fs::read_dir(&frames).unwrap().count(), 5, "{name}");
+    }
 }
