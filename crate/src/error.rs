@@ -25,6 +25,22 @@ pub enum Error {
     },
     /// The outline encloses no area (collinear or degenerate points).
     ZeroArea,
+    /// An outline coordinate is beyond what the triangulation's exact predicates take
+    /// ([`spade::MAX_ALLOWED_VALUE`], 2²⁰¹ ≈ 3.2e60).
+    CoordinateTooLarge {
+        /// The coordinate ("outline point 2 x").
+        what: String,
+        /// Its value.
+        value: f64,
+    },
+    /// The outline is too small for the triangulation's exact predicates: its sites'
+    /// coordinates would fall below [`spade::MIN_ALLOWED_VALUE`] (2⁻¹⁴² ≈ 1.8e-43).
+    OutlineTooSmall {
+        /// Its larger side (of the bounding box).
+        extent: f64,
+        /// The smallest extent taken.
+        min: f64,
+    },
     /// Two outline edges cross or overlap.
     SelfIntersecting {
         /// The first edge (from point `first` to `first + 1`).
@@ -62,6 +78,13 @@ pub enum Error {
     BadReach {
         /// The value given.
         value: f64,
+    },
+    /// Propagating by `distance` from `time` would pass the largest finite time.
+    TimeOverflow {
+        /// The time now.
+        time: f64,
+        /// The distance asked for.
+        distance: f64,
     },
     /// A propagation distance or seek time that is negative or NaN.
     BadTime {
@@ -102,23 +125,49 @@ impl fmt::Display for Error {
                 write!(f, "outline points {first} and {second} are the same point")
             }
             Error::ZeroArea => write!(f, "the outline encloses no area"),
+            Error::CoordinateTooLarge { what, value } => write!(
+                f,
+                "{what} is {}, beyond ±3.2e60 (2^201), the largest the triangulation can take",
+                Num(*value)
+            ),
+            Error::OutlineTooSmall { extent, min } => write!(
+                f,
+                "the outline is too small to triangulate: it spans {}, at least {} is needed",
+                Num(*extent),
+                Num(*min)
+            ),
             Error::SelfIntersecting { first, second } => write!(
                 f,
                 "the outline intersects itself: edge {first} crosses edge {second}"
             ),
             Error::BadCellSize { value } => {
-                write!(f, "the cell size must be a positive number, got {value}")
+                write!(
+                    f,
+                    "the cell size must be a positive number, got {}",
+                    Num(*value)
+                )
             }
-            Error::TooManyCells { estimated, limit } => write!(
-                f,
-                "the cell size is too small: the pattern would have about {estimated} cells, \
-                 more than the limit of {limit}"
-            ),
+            Error::TooManyCells { estimated, limit } => {
+                let about = if *estimated == u64::MAX {
+                    "more than 1.8e19".to_string() // the estimate saturated
+                } else {
+                    format!("about {estimated}")
+                };
+                write!(
+                    f,
+                    "the cell size is too small: the pattern would have {about} cells, \
+                     more than the limit of {limit}"
+                )
+            }
             Error::BadMaterial { name, value } => {
-                write!(f, "{name} must be a positive number, got {value}")
+                write!(f, "{name} must be a positive number, got {}", Num(*value))
             }
             Error::BadStep { value } => {
-                write!(f, "the step Δd must be a positive number, got {value}")
+                write!(
+                    f,
+                    "the step Δd must be a positive number, got {}",
+                    Num(*value)
+                )
             }
             Error::ZeroDirection => {
                 write!(f, "the strike direction must be a non-zero, finite vector")
@@ -126,15 +175,30 @@ impl fmt::Display for Error {
             Error::BadReach { value } => {
                 write!(
                     f,
-                    "the reach must be a positive number (or none), got {value}"
+                    "the reach must be a positive number (or none), got {}",
+                    Num(*value)
                 )
             }
+            Error::TimeOverflow { time, distance } => write!(
+                f,
+                "propagating {} from time {} would pass the largest time, {}",
+                Num(*distance),
+                Num(*time),
+                Num(f64::MAX)
+            ),
             Error::BadTime { what, value } => {
-                write!(f, "the {what} must be a finite number ≥ 0, got {value}")
+                write!(
+                    f,
+                    "the {what} must be a finite number ≥ 0, got {}",
+                    Num(*value)
+                )
             }
-            Error::Outside { what, x, y } => {
-                write!(f, "the {what} point ({x}, {y}) is outside the object")
-            }
+            Error::Outside { what, x, y } => write!(
+                f,
+                "the {what} point ({}, {}) is outside the object",
+                Num(*x),
+                Num(*y)
+            ),
             Error::Pattern { message } => write!(f, "could not build the pattern: {message}"),
             Error::Scenario { message } => write!(f, "bad scenario: {message}"),
         }
@@ -142,6 +206,21 @@ impl fmt::Display for Error {
 }
 
 impl std::error::Error for Error {}
+
+/// A number as a message shows it: plain when of everyday size, in exponent form when huge
+/// or tiny (`1e300`, not 301 digits).
+struct Num(f64);
+
+impl fmt::Display for Num {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let a = self.0.abs();
+        if a.is_finite() && a != 0.0 && !(1e-6..1e16).contains(&a) {
+            write!(f, "{:e}", self.0)
+        } else {
+            write!(f, "{}", self.0)
+        }
+    }
+}
 
 /// Checks that `value` is finite, naming it in the error.
 pub(crate) fn finite(value: f64, what: impl FnOnce() -> String) -> Result<f64, Error> {

@@ -153,39 +153,153 @@ pub struct Tip {
     pub moving: bool,
 }
 
-/// Distances of one strike, allocated zeroed (cheap even for huge graphs): 0 means unset.
-#[derive(Clone, Debug)]
-struct LazyDist {
-    bits: Vec<u64>,
+/// The tentative distances of one strike's Dijkstra, and which nodes it has settled
+/// (a settled node reads as −∞, so no relaxation can beat it; its distance lives in the
+/// world's hits). Memory follows the strike's size: a small hash table while it has
+/// touched few nodes, a dense array once it has touched many, nothing once it is done —
+/// so thousands of strikes cost what they touched, not thousands of whole-graph arrays.
+#[derive(Clone, Debug, Default)]
+struct Marks {
+    /// Sparse form: open addressing with linear probing, `EMPTY` keys free; a power of
+    /// two long (or empty).
+    keys: Vec<u32>,
+    vals: Vec<f64>,
+    len: usize,
+    /// Dense form (non-empty once switched): `!bits` of each distance, 0 when unset.
+    dense: Vec<u64>,
 }
 
-impl LazyDist {
-    fn new(n: usize) -> LazyDist {
-        LazyDist { bits: vec![0; n] }
+const EMPTY: u32 = u32::MAX;
+
+impl Marks {
+    fn slot(&self, n: u32) -> usize {
+        // Fibonacci hashing; the table is small, so locality matters less than spread.
+        let mask = self.keys.len() - 1;
+        (n.wrapping_mul(0x9E37_79B9) as usize >> 7) & mask
     }
+
     fn get(&self, n: u32) -> f64 {
-        match self.bits[n as usize] {
-            0 => f64::INFINITY,
-            b => f64::from_bits(!b),
+        if !self.dense.is_empty() {
+            return match self.dense[n as usize] {
+                0 => f64::INFINITY,
+                b => f64::from_bits(!b),
+            };
+        }
+        if self.keys.is_empty() {
+            return f64::INFINITY;
+        }
+        let mask = self.keys.len() - 1;
+        let mut i = self.slot(n);
+        loop {
+            match self.keys[i] {
+                k if k == n => return self.vals[i],
+                EMPTY => return f64::INFINITY,
+                _ => i = (i + 1) & mask,
+            }
         }
     }
-    fn set(&mut self, n: u32, d: f64) {
-        self.bits[n as usize] = !d.to_bits();
+
+    /// Sets the distance of `n`; `node_count` sizes the dense form when the table grows
+    /// past an eighth of the graph.
+    fn set(&mut self, n: u32, d: f64, node_count: usize) {
+        if !self.dense.is_empty() {
+            self.dense[n as usize] = !d.to_bits();
+            return;
+        }
+        if 2 * (self.len + 1) > self.keys.len() {
+            if 8 * (self.len + 1) > node_count {
+                let mut dense = vec![0u64; node_count];
+                for (&k, &v) in self.keys.iter().zip(&self.vals) {
+                    if k != EMPTY {
+                        dense[k as usize] = !v.to_bits();
+                    }
+                }
+                (self.keys, self.vals, self.len) = (Vec::new(), Vec::new(), 0);
+                self.dense = dense;
+                self.dense[n as usize] = !d.to_bits();
+                return;
+            }
+            self.grow();
+        }
+        let mask = self.keys.len() - 1;
+        let mut i = self.slot(n);
+        loop {
+            match self.keys[i] {
+                k if k == n => break,
+                EMPTY => {
+                    self.keys[i] = n;
+                    self.len += 1;
+                    break;
+                }
+                _ => i = (i + 1) & mask,
+            }
+        }
+        self.vals[i] = d;
+    }
+
+    fn grow(&mut self) {
+        let cap = (self.keys.len() * 2).max(16);
+        let keys = std::mem::replace(&mut self.keys, vec![EMPTY; cap]);
+        let vals = std::mem::replace(&mut self.vals, vec![0.0; cap]);
+        self.len = 0;
+        let mask = cap - 1;
+        for (k, v) in keys.into_iter().zip(vals) {
+            if k != EMPTY {
+                let mut i = self.slot(k);
+                while self.keys[i] != EMPTY {
+                    i = (i + 1) & mask;
+                }
+                self.keys[i] = k;
+                self.vals[i] = v;
+                self.len += 1;
+            }
+        }
+    }
+
+    /// Dense from the start, for a strike that will touch much of the graph anyway.
+    fn dense(node_count: usize) -> Marks {
+        Marks {
+            dense: vec![0; node_count],
+            ..Marks::default()
+        }
+    }
+
+    fn heap_bytes(&self) -> usize {
+        self.keys.capacity() * 4 + self.vals.capacity() * 8 + self.dense.capacity() * 8
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Key(f64);
-impl Eq for Key {}
-impl PartialOrd for Key {
-    fn partial_cmp(&self, other: &Key) -> Option<std::cmp::Ordering> {
-        Some(self.cmp(other))
+/// A distance or time (never negative) as a heap key: the bits of a non-negative `f64`
+/// order like the number, so keys compare as plain integers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+struct Key(u64);
+
+impl Key {
+    fn new(x: f64) -> Key {
+        debug_assert!(x >= 0.0, "a heap key is never negative: {x}");
+        Key((x + 0.0).to_bits()) // + 0.0 turns −0 into +0
+    }
+    fn get(self) -> f64 {
+        f64::from_bits(self.0)
     }
 }
-impl Ord for Key {
-    fn cmp(&self, other: &Key) -> std::cmp::Ordering {
-        self.0.total_cmp(&other.0)
+
+/// `d` normalised, also when its length over- or underflows (`[1e300, 1e300]`,
+/// `[1e-200, 0]`); `None` for a zero or non-finite vector.
+fn unit(d: DVec2) -> Option<DVec2> {
+    if !d.is_finite() {
+        return None;
     }
+    let len = d.length();
+    if (1e-150..=1e150).contains(&len) {
+        return Some(d / len); // the usual case, unchanged
+    }
+    let m = d.abs().max_element();
+    if m == 0.0 {
+        return None;
+    }
+    let d = d / m; // largest component ±1
+    Some(d / d.length())
 }
 
 /// The front of strike `s` from a node it reached at distance `d`, along an edge of
@@ -205,18 +319,9 @@ struct Strike {
     given_direction: DVec2,
     material: Material,
     reach: f64,
-    dist: LazyDist,
-    settled: Vec<u64>,
+    /// Empty (and freed) once the strike has nothing left to settle.
+    marks: Marks,
     heap: BinaryHeap<Reverse<(Key, u32)>>,
-}
-
-impl Strike {
-    fn is_settled(&self, n: u32) -> bool {
-        self.settled[n as usize / 64] >> (n % 64) & 1 == 1
-    }
-    fn settle(&mut self, n: u32) {
-        self.settled[n as usize / 64] |= 1 << (n % 64);
-    }
 }
 
 /// A node reached by a strike at a distance (a linked list per node).
@@ -264,6 +369,8 @@ struct World {
     stamp_gen: u32,
     /// Scratch queues of the split search, kept to avoid allocating per split.
     queues: [Vec<u32>; 2],
+    /// Strikes with nodes left to settle, in strike order.
+    active: Vec<u32>,
 }
 
 fn bit(v: &[u64], i: u32) -> bool {
@@ -306,6 +413,7 @@ impl World {
             stamp: vec![0; p.cells().len()],
             stamp_gen: 0,
             queues: [Vec::new(), Vec::new()],
+            active: Vec::new(),
         }
     }
 
@@ -436,9 +544,15 @@ impl Fracture {
         self.anchored[c as usize]
     }
 
-    /// The world time shown.
+    /// The world time shown. It never passes `f64::MAX`: steps beyond it change nothing.
     pub fn time(&self) -> f64 {
-        self.base + self.steps as f64 * self.step
+        self.time_at(self.steps)
+    }
+
+    /// The time after `steps` steps from the base: exact multiples of Δd, so n steps land
+    /// on n·Δd whatever else happened; clamped to the largest finite number.
+    fn time_at(&self, steps: u64) -> f64 {
+        (self.base + steps as f64 * self.step).min(f64::MAX)
     }
 
     /// Sets Δd for later steps.
@@ -461,9 +575,16 @@ impl Fracture {
 
     /// Advances one step of Δd.
     pub fn step(&mut self) {
-        let target = self.base + (self.steps + 1) as f64 * self.step;
-        self.advance_to(target);
-        self.steps += 1;
+        self.steps(1);
+    }
+
+    /// Advances `n` steps of Δd in one go: the same state as `n` calls of
+    /// [`step`](Self::step), for the work of one (however large `n` is, the work is
+    /// bounded by what there is to crack).
+    pub fn steps(&mut self, n: u64) {
+        let steps = self.steps.saturating_add(n);
+        self.advance_to(self.time_at(steps));
+        self.steps = steps;
     }
 
     /// Advances by `distance` (weighted distance, ≥ 0).
@@ -474,7 +595,11 @@ impl Fracture {
                 value: distance,
             });
         }
-        self.seek(self.time() + distance)
+        let time = self.time();
+        if !(time + distance).is_finite() {
+            return Err(Error::TimeOverflow { time, distance });
+        }
+        self.seek(time + distance)
     }
 
     /// Moves world time to `time` (≥ 0), forwards or backwards. Looking back is a view:
@@ -513,10 +638,7 @@ impl Fracture {
             finite(point[1], || "strike y".into())?,
         );
         let d = DVec2::from(direction);
-        let len = d.length();
-        if !(len.is_finite() && len > 0.0) {
-            return Err(Error::ZeroDirection);
-        }
+        let unit = unit(d).ok_or(Error::ZeroDirection)?;
         if let Some(r) = reach {
             if r.is_nan() || r <= 0.0 {
                 return Err(Error::BadReach { value: r });
@@ -528,13 +650,14 @@ impl Fracture {
             y: p.y,
         })?;
         let now = self.time();
-        if self.strikes.iter().any(|s| s.info.time > now) || self.horizon > now {
+        // Strikes are recorded in time order, so the last is the latest.
+        if self.strikes.last().is_some_and(|s| s.info.time > now) || self.horizon > now {
             self.replay_until(now);
         }
         let body = self.world.body_at(cell, now);
         let info = StrikeInfo {
             point: p,
-            direction: d / len,
+            direction: unit,
             reach: reach.filter(|r| r.is_finite()),
             root: None,
             time: now,
@@ -547,8 +670,7 @@ impl Fracture {
             material: self.material,
             reach: info.reach.unwrap_or(f64::INFINITY),
             info,
-            dist: LazyDist::new(self.pattern.node_count()),
-            settled: vec![0; self.pattern.node_count().div_ceil(64)],
+            marks: Marks::default(),
             heap: BinaryHeap::new(),
         };
         let root = {
@@ -563,8 +685,16 @@ impl Fracture {
         };
         strike.info.root = root;
         if let Some(r) = root {
-            strike.dist.set(r, 0.0);
-            strike.heap.push(Reverse((Key(0.0), r)));
+            // Unlimited reach on a body of an eighth of the object or more: it will touch
+            // too many nodes for the sparse table to pay.
+            let whole = self.pattern.outline().area();
+            if strike.reach == f64::INFINITY && 8.0 * self.world.bodies[body as usize].area >= whole
+            {
+                strike.marks = Marks::dense(self.pattern.node_count());
+            }
+            strike.marks.set(r, 0.0, self.pattern.node_count());
+            strike.heap.push(Reverse((Key::new(0.0), r)));
+            self.world.active.push(id);
         }
         self.strikes.push(strike);
         Ok(id)
@@ -631,9 +761,11 @@ impl Fracture {
             return;
         }
         let first_new = self.world.events.len();
-        for k in 0..self.strikes.len() {
-            self.settle_strike(k, t);
-        }
+        // Only strikes with something left to settle (in strike order, so a node reached
+        // by two at once is credited the same way however time was stepped).
+        let mut active = std::mem::take(&mut self.world.active);
+        active.retain(|&k| self.settle_strike(k as usize, t));
+        self.world.active = active;
         let w = &mut self.world;
         for &n in &w.fresh {
             w.events.push(Event {
@@ -646,7 +778,8 @@ impl Fracture {
             });
         }
         w.fresh.clear();
-        while let Some(&Reverse((Key(tau), e))) = self.world.queue.peek() {
+        while let Some(&Reverse((key, e))) = self.world.queue.peek() {
+            let tau = key.get();
             if tau >= t {
                 break;
             }
@@ -666,22 +799,27 @@ impl Fracture {
         self.horizon = t;
     }
 
-    /// Settles the nodes strike `k` reaches before world time `t`.
-    fn settle_strike(&mut self, k: usize, t: f64) {
+    /// Settles the nodes strike `k` reaches before world time `t`; false once it has
+    /// nothing left to settle ever (its Dijkstra state is freed then).
+    fn settle_strike(&mut self, k: usize, t: f64) -> bool {
+        let nodes = self.pattern.node_count();
         loop {
             let s = &mut self.strikes[k];
-            let Some(&Reverse((Key(d), n))) = s.heap.peek() else {
-                return;
+            let Some(&Reverse((key, n))) = s.heap.peek() else {
+                s.marks = Marks::default();
+                s.heap = BinaryHeap::new();
+                return false;
             };
+            let d = key.get();
             let at = s.info.time + d;
             if !(at < t && d < s.reach) {
-                return;
+                return true;
             }
             s.heap.pop();
-            if s.is_settled(n) {
-                continue;
+            if s.marks.get(n) == f64::NEG_INFINITY {
+                continue; // settled already
             }
-            s.settle(n);
+            s.marks.set(n, f64::NEG_INFINITY, nodes);
             let reach = s.reach;
             self.record_hit(k, n, d, at);
             for i in 0..self.pattern.node_edges(n).len() {
@@ -696,9 +834,9 @@ impl Fracture {
                 }
                 let nd = d + self.weight(k, e, n);
                 let s = &mut self.strikes[k];
-                if !s.is_settled(v) && nd < s.dist.get(v) && nd < reach {
-                    s.dist.set(v, nd);
-                    s.heap.push(Reverse((Key(nd), v)));
+                if nd < s.marks.get(v) && nd < reach {
+                    s.marks.set(v, nd, nodes);
+                    s.heap.push(Reverse((Key::new(nd), v)));
                 }
                 self.crack_candidates(k, e, n, d);
             }
@@ -771,7 +909,7 @@ impl Fracture {
                 self.world.edge_crack[e as usize] = tau;
                 self.world.crack_front[e as usize] = front;
                 if tau < best {
-                    self.world.queue.push(Reverse((Key(tau), e)));
+                    self.world.queue.push(Reverse((Key::new(tau), e)));
                 }
             }
         }
@@ -1165,8 +1303,10 @@ impl Fracture {
         let strikes: usize = self
             .strikes
             .iter()
-            .map(|s| s.dist.bits.capacity() * 8 + s.settled.capacity() * 8 + s.heap.capacity() * 16)
-            .sum();
+            .map(|s| s.marks.heap_bytes() + s.heap.capacity() * 16)
+            .sum::<usize>()
+            + self.strikes.capacity() * std::mem::size_of::<Strike>()
+            + self.world.active.capacity() * 4;
         self.pattern.heap_bytes()
             + strikes
             + w.hit_head.capacity() * 4
@@ -1183,5 +1323,55 @@ impl Fracture {
             + (w.cell_body.capacity() + w.stamp.capacity()) * 4
             + w.events.capacity() * std::mem::size_of::<Event>()
             + self.anchored.capacity()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rng::Rng;
+    use std::collections::HashMap;
+
+    #[test]
+    fn marks_agree_with_a_map_through_the_switch_to_dense() {
+        for nodes in [1, 7, 100, 5000] {
+            let mut marks = Marks::default();
+            let mut model: HashMap<u32, f64> = HashMap::new();
+            let mut rng = Rng::new(nodes as u64);
+            for i in 0..3 * nodes {
+                let n = (rng.next_f64() * nodes as f64) as u32;
+                let d = if i % 5 == 0 {
+                    f64::NEG_INFINITY
+                } else {
+                    (rng.next_f64() * 100.0).floor() // 0 included
+                };
+                marks.set(n, d, nodes);
+                model.insert(n, d);
+                let probe = (rng.next_f64() * nodes as f64) as u32;
+                let want = model.get(&probe).copied().unwrap_or(f64::INFINITY);
+                assert_eq!(
+                    marks.get(probe),
+                    want,
+                    "{nodes} nodes, op {i}, node {probe}"
+                );
+            }
+            for n in 0..nodes as u32 {
+                let want = model.get(&n).copied().unwrap_or(f64::INFINITY);
+                assert_eq!(marks.get(n), want, "{nodes} nodes, node {n}");
+            }
+            let dense = !marks.dense.is_empty();
+            assert_eq!(
+                dense,
+                8 * model.len() > nodes,
+                "{nodes} nodes, {} set",
+                model.len()
+            );
+            if !dense {
+                assert!(
+                    marks.keys.len() <= 4 * model.len().max(8),
+                    "sparse table too big"
+                );
+            }
+        }
     }
 }

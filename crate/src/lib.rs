@@ -37,7 +37,7 @@ pub mod wasm;
 pub use error::Error;
 pub use events::{Event, EventKind};
 pub use fracture::{BodyInfo, Fracture, Material, Model, Options, StrikeInfo, Tip};
-pub use outline::Outline;
+pub use outline::{Outline, MIN_EXTENT};
 pub use pattern::{Cell, Edge, Pattern, MAX_CELLS};
 pub use rng::Rng;
 

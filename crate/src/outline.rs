@@ -46,6 +46,11 @@ struct EdgeGrid {
     row_items: Vec<u32>,
 }
 
+/// The smallest outline (the larger side of its bounding box) taken: far enough above
+/// the triangulation's smallest coordinate ([`spade::MIN_ALLOWED_VALUE`], ≈ 1.8e-43) that
+/// no site falls below it, and cell areas stay normal numbers.
+pub const MIN_EXTENT: f64 = 1e-30;
+
 const OUTSIDE: u8 = 0;
 const INSIDE: u8 = 1;
 const BOUNDARY: u8 = 2;
@@ -69,12 +74,27 @@ impl Outline {
         }
         let mut pts = Vec::with_capacity(points.len());
         for (i, p) in points.iter().enumerate() {
-            finite(p[0], || format!("outline point {i} x"))?;
-            finite(p[1], || format!("outline point {i} y"))?;
+            for (axis, v) in [("x", p[0]), ("y", p[1])] {
+                let what = || format!("outline point {i} {axis}");
+                finite(v, what)?;
+                if v.abs() > spade::MAX_ALLOWED_VALUE {
+                    return Err(Error::CoordinateTooLarge {
+                        what: what(),
+                        value: v,
+                    });
+                }
+            }
             pts.push(DVec2::new(p[0], p[1]));
         }
         check_repeated(&pts)?;
         let (min, max) = bounds(&pts);
+        let extent = (max - min).max_element();
+        if extent < MIN_EXTENT {
+            return Err(Error::OutlineTooSmall {
+                extent,
+                min: MIN_EXTENT,
+            });
+        }
         let area = signed_area(&pts);
         let scale = (max - min).length_squared();
         let flat = area.abs() <= 1e-12 * scale || area.abs() < f64::MIN_POSITIVE;

@@ -149,9 +149,7 @@ impl Scenario {
         let result = match &self.actions[i] {
             Action::Strike(s) => f.strike(s.point, s.direction, s.reach).map(|_| ()),
             Action::Steps(n) => {
-                for _ in 0..*n {
-                    f.step();
-                }
+                f.steps(*n);
                 Ok(())
             }
             Action::Propagate(d) => f.propagate(*d),

@@ -283,11 +283,15 @@ fn outline_clockwise_is_accepted() {
 // ---- Huge and tiny outlines: an error or a valid pattern, never a panic or a hang ----
 
 #[test]
-fn outline_huge_1e300_overflows_the_area() {
-    // The area (1e600) overflows to ∞; the outline is refused.
+fn outline_huge_1e300_is_too_large_to_triangulate() {
+    // Its area (1e600) would overflow too; the coordinate is named first.
     let mut o = options(1e299);
     o.anchors.clear();
-    check(Call::New(square(1e300), o), "the outline encloses no area");
+    check(
+        Call::New(square(1e300), o),
+        "outline point 1 x is 1e300, beyond ±3.2e60 (2^201), the largest the triangulation \
+         can take",
+    );
 }
 
 #[test]
@@ -297,7 +301,8 @@ fn outline_huge_1e100_is_too_large_to_triangulate() {
     o.anchors.clear();
     check(
         Call::New(square(1e100), o),
-        "an outline coordinate (too large to triangulate: TooLarge) is not a finite number",
+        "outline point 1 x is 1e100, beyond ±3.2e60 (2^201), the largest the triangulation \
+         can take",
     );
 }
 
@@ -326,10 +331,14 @@ fn outline_far_from_the_origin_loses_precision() {
 }
 
 #[test]
-fn outline_tiny_1e_300_underflows_the_area() {
+fn outline_tiny_1e_300_is_too_small() {
+    // Its area would underflow to 0 too; the size is named.
     let mut o = options(1e-301);
     o.anchors.clear();
-    check(Call::New(square(1e-300), o), "the outline encloses no area");
+    check(
+        Call::New(square(1e-300), o),
+        "the outline is too small to triangulate: it spans 1e-300, at least 1e-30 is needed",
+    );
 }
 
 #[test]
@@ -339,8 +348,15 @@ fn outline_tiny_1e_100_is_too_small_to_triangulate() {
     o.anchors.clear();
     check(
         Call::New(square(1e-100), o),
-        "an outline coordinate (too large to triangulate: TooSmall) is not a finite number",
+        "the outline is too small to triangulate: it spans 1e-100, at least 1e-30 is needed",
     );
+}
+
+#[test]
+fn outline_at_the_smallest_extent_builds() {
+    let mut o = options(kiretsu::MIN_EXTENT / 10.0);
+    o.anchors.clear();
+    check(Call::New(square(kiretsu::MIN_EXTENT), o), VALID);
 }
 
 #[test]
@@ -357,7 +373,8 @@ fn outline_of_extreme_values_is_refused() {
     o.anchors.clear();
     check(
         Call::New(vec![[-m, -m], [m, -m], [0.0, m]], o),
-        "the outline encloses no area",
+        "outline point 0 x is -1.7976931348623157e308, beyond ±3.2e60 (2^201), the largest \
+         the triangulation can take",
     );
 }
 
@@ -435,7 +452,7 @@ fn cell_size_too_small_says_how_many_cells() {
 fn cell_size_denormal_saturates_the_estimate() {
     check(
         with(|o| o.cell_size = 5e-324),
-        "the cell size is too small: the pattern would have about 18446744073709551615 cells, \
+        "the cell size is too small: the pattern would have more than 1.8e19 cells, \
          more than the limit of 2000000",
     );
 }
@@ -654,14 +671,14 @@ fn strike_outside_the_object() {
 
 #[test]
 fn strike_far_outside_the_object() {
-    // The coordinates are written out in full (Rust's `Display` for f64 has no exponent).
-    let text = format!(
-        "the strike point ({}, {}) is outside the object",
-        1e300, -1e300
-    );
+    // Huge and tiny numbers are written with an exponent, not in 301 digits.
     check(
         Call::Strike([1e300, -1e300], [0.0, -1.0], None),
-        Box::leak(text.into_boxed_str()),
+        "the strike point (1e300, -1e300) is outside the object",
+    );
+    check(
+        Call::Strike([-5e-324, 1e20], [0.0, -1.0], None),
+        "the strike point (-5e-324, 1e20) is outside the object",
     );
 }
 
@@ -684,22 +701,31 @@ fn strike_on_the_outline_corner() {
     }
 }
 
-#[test]
-fn strike_huge_direction_overflows_its_length() {
-    // Finite and non-zero, but |d|² overflows: refused as if it were zero.
-    check(
-        Call::Strike([50.0, 50.0], [1e300, 1e300], None),
-        "the strike direction must be a non-zero, finite vector",
-    );
+/// Strikes `object()` with `direction` and with `same`, which points the same way.
+fn same_direction(direction: [f64; 2], same: [f64; 2]) {
+    check(Call::Strike([50.0, 50.0], direction, None), VALID);
+    let (mut a, mut b) = (object(), object());
+    a.strike([50.0, 50.0], direction, None).unwrap();
+    b.strike([50.0, 50.0], same, None).unwrap();
+    let last = |f: &Fracture| f.strikes().last().unwrap().direction;
+    assert_eq!(last(&a), last(&b));
+    a.propagate(40.0).unwrap();
+    b.propagate(40.0).unwrap();
+    assert!(state_json(&a) == state_json(&b), "{direction:?} ≠ {same:?}");
 }
 
 #[test]
-fn strike_tiny_direction_underflows_its_length() {
-    // Finite and non-zero, but |d|² underflows to 0: refused as if it were zero.
-    check(
-        Call::Strike([50.0, 50.0], [1e-200, -1e-200], None),
-        "the strike direction must be a non-zero, finite vector",
-    );
+fn strike_huge_direction_is_normalised() {
+    // Finite and non-zero, but |d|² overflows: normalised without squaring.
+    same_direction([1e300, 1e300], [1.0, 1.0]);
+    same_direction([f64::MAX, -f64::MAX], [1.0, -1.0]);
+}
+
+#[test]
+fn strike_tiny_direction_is_normalised() {
+    // Finite and non-zero, but |d|² underflows to 0.
+    same_direction([1e-200, -1e-200], [1.0, -1.0]);
+    same_direction([0.0, 5e-324], [0.0, 1.0]);
 }
 
 #[test]
@@ -769,16 +795,60 @@ fn propagate_infinite() {
 
 #[test]
 fn propagate_past_the_largest_time() {
-    // Finite, but time + distance overflows: refused, and named as a seek time.
+    // Finite, but time + distance overflows: refused, saying so.
     let mut f = object();
     f.seek(f64::MAX).unwrap();
     let before = state_json(&f);
     let e = f.propagate(f64::MAX).unwrap_err();
     assert_eq!(
         e.to_string(),
-        "the seek time must be a finite number ≥ 0, got inf"
+        "propagating 1.7976931348623157e308 from time 1.7976931348623157e308 would pass the \
+         largest time, 1.7976931348623157e308"
     );
     assert!(state_json(&f) == before);
+    let mut f = object();
+    check(Call::Propagate(1e308), VALID);
+    f.propagate(1e308).unwrap();
+    let e = f.propagate(1e308).unwrap_err().to_string();
+    assert!(
+        e.starts_with("propagating 1e308 from time 1e308 would pass"),
+        "{e}"
+    );
+}
+
+#[test]
+fn steps_stop_at_the_largest_time() {
+    // Huge steps: time saturates at f64::MAX instead of overflowing to ∞ (the state's
+    // "time" would not be a number), and further steps change nothing.
+    let mut f = object();
+    f.set_step(1e308).unwrap();
+    f.step();
+    f.step();
+    assert_eq!(f.time(), f64::MAX);
+    let at_max = state_json(&f);
+    assert!(
+        at_max.starts_with("{\"time\":1.7976931348623157e+308,"),
+        "{}",
+        &at_max[..40]
+    );
+    f.steps(u64::MAX);
+    f.step();
+    assert!(state_json(&f) == at_max);
+    let mut g = object();
+    g.seek(f64::MAX).unwrap();
+    assert!(state_json(&g) == at_max, "the same as seeking there");
+}
+
+#[test]
+fn many_steps_at_once_equal_single_steps() {
+    let (mut a, mut b) = (object(), object());
+    for _ in 0..37 {
+        a.step();
+    }
+    b.steps(37);
+    assert!(state_json(&a) == state_json(&b));
+    b.steps(0);
+    assert!(state_json(&a) == state_json(&b));
 }
 
 // ---- Many bad calls in a row change nothing ----
@@ -899,9 +969,9 @@ fn cli_cases() {
         ("repeated_point", r#"{"outline": [[0,0],[100,0],[100,0],[0,100]], "cell_size": 10}"#.into(),
             "outline points 1 and 2 are the same point"),
         ("huge_outline", r#"{"outline": [[0,0],[1e300,0],[1e300,1e300],[0,1e300]], "cell_size": 1e299}"#.into(),
-            "the outline encloses no area"),
+            "outline point 1 x is 1e300, beyond ±3.2e60 (2^201), the largest the triangulation can take"),
         ("tiny_outline", r#"{"outline": [[0,0],[1e-100,0],[1e-100,1e-100],[0,1e-100]], "cell_size": 1e-101}"#.into(),
-            "an outline coordinate (too large to triangulate: TooSmall) is not a finite number"),
+            "the outline is too small to triangulate: it spans 1e-100, at least 1e-30 is needed"),
         ("cell_size_zero", scenario("").replace("12", "0"),
             "the cell size must be a positive number, got 0"),
         ("too_many_cells", scenario("").replace("12", "0.05"),
@@ -932,7 +1002,9 @@ fn cli_cases() {
         ("propagate_negative", scenario(r#""actions": [{"steps": 1}, {"propagate": -0.5}]"#),
             action!("1", "the propagation distance must be a finite number ≥ 0, got -0.5")),
         ("propagate_overflowing_time", scenario(r#""actions": [{"propagate": 1e308}, {"propagate": 1e308}]"#),
-            action!("1", "the seek time must be a finite number ≥ 0, got inf")),
+            action!("1", "propagating 1e308 from time 1e308 would pass the largest time, 1.7976931348623157e308")),
+        // 2^64 − 1 steps take one advance, and time stops at the largest finite number.
+        ("huge_steps", scenario(r#""actions": [{"strike": {"point": [100,99], "direction": [0,-1]}}, {"steps": 18446744073709551615}]"#), VALID),
         ("unknown_action", scenario(r#""actions": [{"explode": 1}]"#),
             "bad scenario: unknown variant `explode`, expected one of `strike`, `steps`, `propagate`, `seek` at line 1 column 86"),
     ];

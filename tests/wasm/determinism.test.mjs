@@ -8,7 +8,8 @@ import { mkdtempSync, readFileSync, readdirSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { loadPkg, openPage, root, serve } from './harness.mjs';
-import { runScenario, sha256 } from './scenario.mjs';
+import { randomScenario, runScenario, sha256 } from './scenario.mjs';
+import { writeFileSync } from 'node:fs';
 
 const dir = join(root, 'tests/determinism');
 const files = readdirSync(dir).filter((f) => f.endsWith('.json')).sort();
@@ -87,5 +88,47 @@ for (const file of files) {
     }
     assert.equal(chromium[file].hash, native[file], 'Chromium vs native');
     console.log(`# ${file}: ${native[file].slice(0, 16)}… ${nativeJson.length} bytes, same in Node and Chromium`);
+  });
+}
+
+// Determinism under stress: long random action sequences (strikes anywhere, on fragments
+// too, steps, propagations, seeks back and forth, branches of history), generated from a
+// seed, native CLI vs wasm in Node and in Chromium, byte for byte.
+for (const seed of [1, 2, 3]) {
+  test(`random scenario ${seed} (1500 actions): native CLI, wasm in Node and in Chromium agree`, async () => {
+    const scenario = randomScenario(seed);
+    const file = join(scratch, `random-${seed}.json`);
+    writeFileSync(file, JSON.stringify(scenario));
+    execFileSync(cli, ['simulate', file, '--out', `${file}.state`]);
+    const nativeJson = readFileSync(`${file}.state`, 'utf8');
+    const { Fracture } = await loadPkg();
+    const f = runScenario(Fracture, scenario);
+    const nodeJson = f.stateJson();
+    f.free();
+    // The scenario itself is handed over: Chromium's Math.cos and Math.sin may differ from
+    // Node's in the last bit, which would make a different scenario, not a different engine.
+    const inBrowser = await browser.page.evaluate(async (scenario) => {
+      const kiretsu = await import('/pkg/kiretsu.js');
+      await kiretsu.default();
+      const { runScenario, sha256 } = await import('/tests/wasm/scenario.mjs');
+      const f = runScenario(kiretsu.Fracture, scenario);
+      const json = f.stateJson();
+      f.free();
+      return await sha256(json);
+    }, scenario);
+    assert.deepEqual(browser.errors, []);
+    const state = JSON.parse(nativeJson);
+    // The sequence did what it is for: many strikes kept, pieces broken off.
+    assert.ok(state.strikes.length >= 20, `${state.strikes.length} strikes kept`);
+    assert.ok(state.bodies.length >= 10, `${state.bodies.length} bodies`);
+    if (nodeJson !== nativeJson) {
+      let i = 0;
+      while (nodeJson[i] === nativeJson[i]) i++;
+      assert.fail(`wasm (Node) differs from native at byte ${i}: ` +
+        `${JSON.stringify(nodeJson.slice(i - 40, i + 40))} vs ${JSON.stringify(nativeJson.slice(i - 40, i + 40))}`);
+    }
+    assert.equal(inBrowser, await sha256(nativeJson), 'Chromium vs native');
+    console.log(`# random ${seed}: ${state.strikes.length} strikes kept, ${state.bodies.length} bodies, ` +
+      `${state.events.length} events, ${nativeJson.length} bytes, the same in Node and Chromium`);
   });
 }
