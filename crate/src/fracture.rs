@@ -324,6 +324,15 @@ struct Strike {
     heap: BinaryHeap<Reverse<(Key, u32)>>,
 }
 
+/// A strike's front leaving one end of an edge: reached there at `dist`, with the edge's
+/// weight for that strike in that direction.
+#[derive(Clone, Copy, Debug)]
+struct Front {
+    strike: usize,
+    dist: f64,
+    weight: f64,
+}
+
 /// A node reached by a strike at a distance (a linked list per node).
 #[derive(Clone, Copy, Debug)]
 struct Hit {
@@ -357,7 +366,12 @@ struct World {
     /// Cracked fraction from `nodes[0]` at the moment of cracking.
     crack_front: Vec<f64>,
     cracked: Vec<u64>,
-    queue: BinaryHeap<Reverse<(Key, u32)>>,
+    /// Crack-time candidates not yet due (the crack front's width, give or take).
+    pending: Vec<(Key, u32)>,
+    /// Scratch: the candidates due in the current advance.
+    due: Vec<(Key, u32)>,
+    /// Fragments detached at the time of the latest crack, not yet logged.
+    detached: Vec<Event>,
     touched: Vec<u32>,
     touched_flag: Vec<u64>,
     /// Union-find over nodes plus one "outside" vertex that all surface nodes start in.
@@ -397,7 +411,9 @@ impl World {
             edge_crack: vec![f64::INFINITY; ne],
             crack_front: vec![0.0; ne],
             cracked: vec![0; ne.div_ceil(64)],
-            queue: BinaryHeap::new(),
+            pending: Vec::new(),
+            due: Vec::new(),
+            detached: Vec::new(),
             touched: Vec::new(),
             touched_flag: vec![0; ne.div_ceil(64)],
             uf,
@@ -766,37 +782,79 @@ impl Fracture {
         let mut active = std::mem::take(&mut self.world.active);
         active.retain(|&k| self.settle_strike(k as usize, t));
         self.world.active = active;
+        // The log stays in (time, kind, id) order without sorting it: the nodes reached
+        // (sorted by time and id) are merged with the cracks (due in time and edge order);
+        // the fragments a crack detaches wait until no more edges crack at that time.
         let w = &mut self.world;
-        for &n in &w.fresh {
+        let reached = &w.node_reached;
+        w.fresh.sort_unstable_by(|&a, &b| {
+            reached[a as usize]
+                .total_cmp(&reached[b as usize])
+                .then(a.cmp(&b))
+        });
+        let mut next_node = 0;
+        // Candidates come only from settling, so those due before `t` are all known now:
+        // crack them in (time, edge) order; drop superseded ones on the way.
+        let mut due = std::mem::take(&mut w.due);
+        w.pending.retain(|&(key, e)| {
+            if key.get() != w.edge_crack[e as usize] || bit(&w.cracked, e) {
+                false // a better candidate for the edge exists, or it cracked
+            } else if key.get() < t {
+                due.push((key, e));
+                false
+            } else {
+                true
+            }
+        });
+        due.sort_unstable();
+        for &(key, e) in &due {
+            let tau = key.get();
+            if bit(&self.world.cracked, e) {
+                continue;
+            }
+            self.flush_detached(tau);
+            next_node = self.emit_reached(next_node, tau);
+            self.crack(e, tau);
+        }
+        due.clear();
+        self.world.due = due;
+        self.flush_detached(f64::INFINITY);
+        self.emit_reached(next_node, f64::INFINITY);
+        self.world.fresh.clear();
+        debug_assert!(self.world.events[first_new..]
+            .is_sorted_by(|a, b| { (a.time, a.kind.order_key()) < (b.time, b.kind.order_key()) }));
+        self.horizon = t;
+    }
+
+    /// Logs the fresh nodes from `from` on that were reached at or before `tau`; returns
+    /// where it stopped.
+    fn emit_reached(&mut self, from: usize, tau: f64) -> usize {
+        let w = &mut self.world;
+        let mut i = from;
+        while let Some(&n) = w.fresh.get(i) {
+            let time = w.node_reached[n as usize];
+            if time > tau {
+                break;
+            }
             w.events.push(Event {
-                time: w.node_reached[n as usize],
+                time,
                 kind: EventKind::NodeReached {
                     node: n,
                     strike: w.node_strike[n as usize],
                     pos: self.pattern.node(n),
                 },
             });
+            i += 1;
         }
-        w.fresh.clear();
-        while let Some(&Reverse((key, e))) = self.world.queue.peek() {
-            let tau = key.get();
-            if tau >= t {
-                break;
-            }
-            self.world.queue.pop();
-            if tau != self.world.edge_crack[e as usize] || bit(&self.world.cracked, e) {
-                continue;
-            }
-            self.crack(e, tau);
+        i
+    }
+
+    /// Logs the fragments detached before `tau` (they follow every crack at their time).
+    fn flush_detached(&mut self, tau: f64) {
+        let w = &mut self.world;
+        if w.detached.first().is_some_and(|ev| ev.time < tau) {
+            w.events.append(&mut w.detached);
         }
-        // Nearly sorted already (Dijkstra and the crack queue emit in time order), which
-        // the stable sort's run detection makes cheap.
-        self.world.events[first_new..].sort_by(|a, b| {
-            a.time
-                .total_cmp(&b.time)
-                .then(a.kind.order_key().cmp(&b.kind.order_key()))
-        });
-        self.horizon = t;
     }
 
     /// Settles the nodes strike `k` reaches before world time `t`; false once it has
@@ -832,13 +890,14 @@ impl Fracture {
                     set_bit(&mut self.world.touched_flag, e);
                     self.world.touched.push(e);
                 }
-                let nd = d + self.weight(k, e, n);
+                let w = self.weight(k, e, n);
+                let nd = d + w;
                 let s = &mut self.strikes[k];
                 if nd < s.marks.get(v) && nd < reach {
                     s.marks.set(v, nd, nodes);
                     s.heap.push(Reverse((Key::new(nd), v)));
                 }
-                self.crack_candidates(k, e, n, d);
+                self.crack_candidates(k, e, n, d, w);
             }
         }
     }
@@ -869,8 +928,9 @@ impl Fracture {
     }
 
     /// New crack-time candidates for edge `e` now that strike `k` settled its end `u` at
-    /// distance `d`: one for each strike that already reached the other end.
-    fn crack_candidates(&mut self, k: usize, e: u32, u: u32, d: f64) {
+    /// distance `d` (`w` is its weight along `e` from `u`): one for each strike that
+    /// already reached the other end.
+    fn crack_candidates(&mut self, k: usize, e: u32, u: u32, d: f64, w: f64) {
         if bit(&self.world.cracked, e) {
             return;
         }
@@ -886,21 +946,32 @@ impl Fracture {
             let nodes = self.pattern.edges()[e as usize].nodes;
             // Always measured from nodes[0], so the result does not depend on which end
             // happened to settle last.
-            let (a, b) = if nodes[0] == u {
-                ((k, u, d), (j, v, dist))
-            } else {
-                ((j, v, dist), (k, u, d))
-            };
             let (tau, front) = match self.model {
                 Model::Nodes => {
-                    let tau =
-                        (self.strikes[a.0].info.time + a.2).max(self.strikes[b.0].info.time + b.2);
+                    let tau = (self.strikes[k].info.time + d).max(self.strikes[j].info.time + dist);
                     (tau, 1.0)
                 }
-                Model::BreakPoints => match self.meet(a.0, a.1, a.2, b.0, b.1, b.2, e) {
-                    Some(m) => m,
-                    None => continue,
-                },
+                Model::BreakPoints => {
+                    let here = Front {
+                        strike: k,
+                        dist: d,
+                        weight: w,
+                    };
+                    let there = Front {
+                        strike: j,
+                        dist,
+                        weight: self.weight(j, e, v),
+                    };
+                    let (a, b) = if nodes[0] == u {
+                        (here, there)
+                    } else {
+                        (there, here)
+                    };
+                    match self.meet(a, b) {
+                        Some(m) => m,
+                        None => continue,
+                    }
+                }
             };
             let best = self.world.edge_crack[e as usize];
             // Equal times: the smaller front wins, so the order candidates arrive in (which
@@ -909,33 +980,30 @@ impl Fracture {
                 self.world.edge_crack[e as usize] = tau;
                 self.world.crack_front[e as usize] = front;
                 if tau < best {
-                    self.world.queue.push(Reverse((Key::new(tau), e)));
+                    self.world.pending.push((Key::new(tau), e));
                 }
             }
         }
     }
 
-    /// When the front of strike `k` from `u` and that of strike `j` from `v` meet on edge
-    /// `e` (their fractions sum to 1), and the fraction from `u` then.
-    #[allow(clippy::too_many_arguments)]
-    fn meet(
-        &self,
-        k: usize,
-        u: u32,
-        du: f64,
-        j: usize,
-        v: u32,
-        dv: f64,
-        e: u32,
-    ) -> Option<(f64, f64)> {
-        let (sk, sj) = (&self.strikes[k], &self.strikes[j]);
-        let (wu, wv) = (self.weight(k, e, u), self.weight(j, e, v));
+    /// When the fronts running along an edge from its two ends, `a` from `nodes[0]` and
+    /// `b` from `nodes[1]`, meet (their fractions sum to 1), and the fraction from
+    /// `nodes[0]` then.
+    fn meet(&self, a: Front, b: Front) -> Option<(f64, f64)> {
+        let (sk, sj) = (&self.strikes[a.strike], &self.strikes[b.strike]);
+        let (du, wu, dv, wv) = (a.dist, a.weight, b.dist, b.weight);
         let start_u = sk.info.time + du;
         let start_v = sj.info.time + dv;
         let end_u = sk.info.time + (du + wu).min(sk.reach);
         let end_v = sj.info.time + (dv + wv).min(sj.reach);
         let mut marks = [start_u, start_v, end_u, end_v];
-        marks.sort_by(f64::total_cmp);
+        // A sorting network: the marks are finite and ≥ 0, where it orders exactly as
+        // `total_cmp` does, without a sort call.
+        for (i, j) in [(0, 1), (2, 3), (0, 2), (1, 3), (1, 2)] {
+            if marks[j] < marks[i] {
+                marks.swap(i, j);
+            }
+        }
         let f = |t: f64| ramp(sk, du, wu, t) + ramp(sj, dv, wv, t);
         let lo = start_u.max(start_v);
         let mut prev = (lo, f(lo));
@@ -1074,7 +1142,7 @@ impl Fracture {
                 .collect()
         };
         let (area, centroid) = self.area_centroid(&cells);
-        self.world.events.push(Event {
+        self.world.detached.push(Event {
             time: tau,
             kind: EventKind::FragmentDetached {
                 body: detached_body,
@@ -1316,12 +1384,12 @@ impl Fracture {
             + w.edge_crack.capacity() * 8
             + w.crack_front.capacity() * 8
             + (w.cracked.capacity() + w.touched_flag.capacity()) * 8
-            + w.queue.capacity() * 16
+            + (w.pending.capacity() + w.due.capacity()) * 16
             + w.touched.capacity() * 4
             + w.uf.capacity() * 4
             + w.bodies.capacity() * std::mem::size_of::<Body>()
             + (w.cell_body.capacity() + w.stamp.capacity()) * 4
-            + w.events.capacity() * std::mem::size_of::<Event>()
+            + (w.events.capacity() + w.detached.capacity()) * std::mem::size_of::<Event>()
             + self.anchored.capacity()
     }
 }
