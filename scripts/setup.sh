@@ -33,11 +33,16 @@ if ! command -v wasm-pack >/dev/null; then
   cargo install wasm-pack --version "=$WASM_PACK_VERSION" --locked
 fi
 
-if ! [ -x /usr/bin/chromium ] || ! [ -x /usr/bin/chromedriver ]; then
-  log "apt-get install chromium chromium-driver"
+# Chromium for the browser tests, and a Japanese font so the playground's title (亀裂)
+# renders in its screenshots instead of as boxes.
+apt_wanted=()
+{ [ -x /usr/bin/chromium ] && [ -x /usr/bin/chromedriver ]; } || apt_wanted+=(chromium chromium-driver)
+dpkg -s fonts-ipafont-gothic >/dev/null 2>&1 || apt_wanted+=(fonts-ipafont-gothic)
+if [ ${#apt_wanted[@]} -gt 0 ]; then
+  log "apt-get install ${apt_wanted[*]}"
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
-  apt-get install -y -qq chromium chromium-driver >/dev/null
+  apt-get install -y -qq "${apt_wanted[@]}" >/dev/null
 fi
 
 # npm packages (vite, playwright-core, binaryen, ...) from package-lock.json.
