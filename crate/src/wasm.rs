@@ -5,6 +5,16 @@
 //! left unchanged; no call can panic (a panic in wasm aborts the instance, and the object
 //! would be dead: "recursive use of an object detected").
 //!
+//! **Reading a caller's value never throws into wasm.** Every read that can run the
+//! caller's code or fail (a getter, a Proxy trap, a revoked Proxy, `Array.isArray`,
+//! `Object.keys`) goes through an import marked `catch` and becomes an error naming what
+//! was read. A JS exception unwinding through wasm would skip the Rust code that releases
+//! what the call holds (externref slots, the shadow stack), and enough of them kill the
+//! module. Number arguments arrive as `JsValue`s and must be numbers (`typeof` is free of
+//! the caller's code): JS would turn `null` into 0 and `"5"` into 5 silently. The typed
+//! Rust methods (`strike`, `seek`, …) are what those JS entry points (`js_strike`,
+//! `js_seek`, …) call after the check; Rust callers use them directly.
+//!
 //! **Zero-copy views.** The per-frame queries (`cellBodies`, `bodyMain`, `crackSegments`,
 //! `tips`, `render`) and the static geometry (`cellCoords`, `cellOffsets`) return typed
 //! arrays that look straight into buffers kept inside the wrapper. A view is valid until
@@ -13,7 +23,9 @@
 //! memory detaches every view of it. Fetch them again every frame; copy (`.slice()`) what
 //! must live longer.
 
-use js_sys::{Array, Float64Array, Object, Reflect, Uint32Array, Uint8Array, Uint8ClampedArray};
+use js_sys::{
+    Array, ArrayBuffer, Float64Array, Reflect, Uint32Array, Uint8Array, Uint8ClampedArray,
+};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
@@ -81,6 +93,9 @@ export function kiretsu_events(num, cells) {
   }
   return out;
 }
+export function kiretsu_copy_f64(v) {
+  return new Float64Array(v);
+}
 export function kiretsu_bodies(num, cells) {
   const out = new Array(num.length >>> 3);
   for (let i = 0, k = 0; k < num.length; i++, k += 8) {
@@ -91,6 +106,10 @@ export function kiretsu_bodies(num, cells) {
 }
 "#)]
 extern "C" {
+    /// `new Float64Array(v)`: a plain copy of a typed array, so reading it runs nothing of
+    /// the caller's (a Proxy of one or a subclass with its own getters fails here, caught).
+    #[wasm_bindgen(catch)]
+    fn kiretsu_copy_f64(v: &JsValue) -> Result<Float64Array, JsValue>;
     /// `KiretsuEvent`s from 8 numbers each (kind 0/1/2, time, id, strike or area, x, y,
     /// start and end in `cells`); `cells` are the fragments' cells.
     fn kiretsu_events(num: &[f64], cells: &[u32]) -> Array;
@@ -99,8 +118,25 @@ extern "C" {
     fn kiretsu_bodies(num: &[f64], cells: &[u32]) -> Array;
 }
 
+// Standard functions that throw for some values (a revoked Proxy, a trap that throws),
+// imported with `catch` (see the module docs).
+#[wasm_bindgen]
+extern "C" {
+    /// `Array.isArray(v)`.
+    #[wasm_bindgen(catch, js_namespace = Array, js_name = isArray)]
+    fn is_array(v: &JsValue) -> Result<bool, JsValue>;
+    /// `Object.keys(v)`.
+    #[wasm_bindgen(catch, js_namespace = Object, js_name = keys)]
+    fn object_keys(v: &JsValue) -> Result<Array, JsValue>;
+}
+
 /// The largest picture [`Fracture::render`] makes, in pixels (an 8K screen's worth).
 const MAX_PIXELS: u64 = 1 << 25;
+
+/// The most points an outline or the anchors may have from JS: far beyond any real
+/// outline, and it keeps a `length` of 2³² − 1 (a sparse array, a Proxy) from asking for
+/// more memory than wasm has.
+const MAX_POINTS: u32 = 1 << 24;
 
 /// The largest seed a JS number holds exactly.
 const MAX_SEED: f64 = 9_007_199_254_740_992.0;
@@ -146,27 +182,77 @@ fn bad(message: String) -> JsError {
     JsError::new(&message)
 }
 
-/// A short description of a JS value for error messages.
+/// A short description of a JS value for error messages. It runs none of the caller's
+/// code (no getters, no Proxy traps), so it cannot throw.
 fn describe(v: &JsValue) -> String {
     if let Some(s) = v.as_string() {
         format!("{s:?}")
     } else if let Some(x) = v.as_f64() {
         format!("{x}")
+    } else if let Some(b) = v.as_bool() {
+        b.to_string()
     } else if v.is_undefined() {
         "undefined".into()
     } else if v.is_null() {
         "null".into()
-    } else if Array::is_array(v) {
+    } else if is_array(v).unwrap_or(false) {
         "an array".into()
+    } else if ArrayBuffer::is_view(v) {
+        "a typed array".into()
     } else {
-        v.js_typeof().as_string().unwrap_or_default()
+        match v.js_typeof().as_string().as_deref() {
+            Some("bigint") => "a bigint".into(),
+            Some("symbol") => "a symbol".into(),
+            Some("function") => "a function".into(),
+            _ => "an object".into(),
+        }
     }
 }
 
-/// Points from a `Float64Array` of flat x,y pairs or an array of `[x, y]` pairs.
-fn points(v: &JsValue, what: &str) -> Result<Vec<[f64; 2]>, JsError> {
-    if let Some(flat) = v.dyn_ref::<Float64Array>() {
-        let flat = flat.to_vec();
+/// Why reading a value failed: the thrown `Error`'s message, or the thrown value.
+fn reason(thrown: &JsValue) -> String {
+    Reflect::get(thrown, &JsValue::from_str("message"))
+        .ok()
+        .and_then(|m| m.as_string())
+        .unwrap_or_else(|| describe(thrown))
+}
+
+/// `v[key]`, or an error "cannot read WHAT: REASON" if that throws.
+fn read(v: &JsValue, key: &JsValue, what: impl FnOnce() -> String) -> Result<JsValue, JsError> {
+    Reflect::get(v, key).map_err(|e| bad(format!("cannot read {}: {}", what(), reason(&e))))
+}
+
+/// `v.length` of a value known to be an array (a Proxy's trap may throw or lie).
+fn length(v: &JsValue, what: impl FnOnce() -> String) -> Result<u32, JsError> {
+    let n = read(v, &JsValue::from_str("length"), what)?;
+    Ok(n.as_f64().map_or(0, |n| n as u32))
+}
+
+/// A number argument: anything else (a string, `null`, `undefined`, an object) is an error
+/// naming `what`, where JS would have converted it silently.
+fn expect_number(v: &JsValue, what: impl FnOnce() -> String) -> Result<f64, JsError> {
+    v.as_f64()
+        .ok_or_else(|| bad(format!("{} must be a number, got {}", what(), describe(v))))
+}
+
+/// Refuses more than [`MAX_POINTS`] points.
+fn too_many(what: &str, n: u32) -> Result<(), JsError> {
+    if n > MAX_POINTS {
+        return Err(bad(format!(
+            "the {what} must have at most {MAX_POINTS} points, got {n}"
+        )));
+    }
+    Ok(())
+}
+
+/// Points from a `Float64Array` of flat x,y pairs or an array of `[x, y]` pairs. `what`
+/// names the whole ("outline"), `item` one point ("outline point", "anchor").
+fn points(v: &JsValue, what: &str, item: &str) -> Result<Vec<[f64; 2]>, JsError> {
+    if v.is_instance_of::<Float64Array>() {
+        let copy = kiretsu_copy_f64(v)
+            .map_err(|e| bad(format!("cannot read the {what}: {}", reason(&e))))?;
+        too_many(what, copy.length() / 2)?;
+        let flat = copy.to_vec();
         if flat.len() % 2 != 0 {
             return Err(bad(format!(
                 "the {what} must hold x,y pairs, but its Float64Array has an odd length {}",
@@ -175,27 +261,40 @@ fn points(v: &JsValue, what: &str) -> Result<Vec<[f64; 2]>, JsError> {
         }
         return Ok(flat.chunks_exact(2).map(|p| [p[0], p[1]]).collect());
     }
-    let Some(array) = v.dyn_ref::<Array>() else {
+    let array = is_array(v).map_err(|e| bad(format!("cannot read the {what}: {}", reason(&e))))?;
+    if !array {
         return Err(bad(format!(
             "the {what} must be a Float64Array or an array of [x, y] pairs, got {}",
             describe(v)
         )));
-    };
-    let mut out = Vec::with_capacity(array.length() as usize);
-    for (i, p) in array.iter().enumerate() {
-        let pair = p
-            .dyn_ref::<Array>()
-            .filter(|a| a.length() == 2)
-            .and_then(|a| Some([a.get(0).as_f64()?, a.get(1).as_f64()?]));
-        match pair {
-            Some(pair) => out.push(pair),
-            None => {
-                return Err(bad(format!(
-                    "{what} point {i} must be an [x, y] pair of numbers, got {}",
-                    describe(&p)
-                )))
-            }
+    }
+    let n = length(v, || format!("the {what}"))?;
+    too_many(what, n)?;
+    let mut out = Vec::new();
+    for i in 0..n {
+        let p = read(v, &i.into(), || format!("{item} {i}"))?;
+        let pair = is_array(&p).unwrap_or(false);
+        let len = if pair {
+            length(&p, || format!("{item} {i}"))?
+        } else {
+            0
+        };
+        if len != 2 {
+            let got = if pair {
+                format!("an array of {len}")
+            } else {
+                describe(&p)
+            };
+            return Err(bad(format!(
+                "{item} {i} must be an [x, y] pair of numbers, got {got}"
+            )));
         }
+        let x = read(&p, &0.into(), || format!("{item} {i}"))?;
+        let y = read(&p, &1.into(), || format!("{item} {i}"))?;
+        out.push([
+            expect_number(&x, || format!("{item} {i} x"))?,
+            expect_number(&y, || format!("{item} {i} y"))?,
+        ]);
     }
     Ok(out)
 }
@@ -211,14 +310,14 @@ fn options(v: &JsValue) -> Result<Options, JsError> {
     if v.is_undefined() || v.is_null() {
         return Ok(o);
     }
-    if !v.is_object() || Array::is_array(v) {
+    let unreadable = |e: JsValue| bad(format!("cannot read the options: {}", reason(&e)));
+    if !v.is_object() || is_array(v).map_err(unreadable)? {
         return Err(bad(format!(
             "the options must be an object, got {}",
             describe(v)
         )));
     }
-    let object: &Object = v.unchecked_ref();
-    for key in Object::keys(object).iter() {
+    for key in object_keys(v).map_err(unreadable)?.iter() {
         let key = key.as_string().unwrap_or_default();
         if !OPTION_FIELDS.contains(&key.as_str()) {
             return Err(bad(format!(
@@ -228,20 +327,13 @@ fn options(v: &JsValue) -> Result<Options, JsError> {
         }
     }
     let field = |name: &str| -> Result<Option<JsValue>, JsError> {
-        let value = Reflect::get(v, &JsValue::from_str(name))
-            .map_err(|_| bad(format!("cannot read option {name}")))?;
+        let value = read(v, &JsValue::from_str(name), || format!("option {name}"))?;
         Ok((!value.is_undefined()).then_some(value))
     };
     let number = |name: &str| -> Result<Option<f64>, JsError> {
-        match field(name)? {
-            None => Ok(None),
-            Some(value) => value.as_f64().map(Some).ok_or_else(|| {
-                bad(format!(
-                    "option {name} must be a number, got {}",
-                    describe(&value)
-                ))
-            }),
-        }
+        field(name)?
+            .map(|value| expect_number(&value, || format!("option {name}")))
+            .transpose()
     };
     if let Some(x) = number("cellSize")? {
         o.cell_size = x;
@@ -279,7 +371,7 @@ fn options(v: &JsValue) -> Result<Options, JsError> {
         };
     }
     if let Some(a) = field("anchors")? {
-        o.anchors = points(&a, "anchors")?;
+        o.anchors = points(&a, "anchors", "anchor")?;
     }
     Ok(o)
 }
@@ -328,6 +420,47 @@ fn view_clamped(buf: &[u8]) -> Uint8ClampedArray {
 }
 
 impl Fracture {
+    /// [`js_strike`](Self::js_strike) with typed arguments (for Rust callers).
+    pub fn strike(
+        &mut self,
+        x: f64,
+        y: f64,
+        dx: f64,
+        dy: f64,
+        reach: Option<f64>,
+    ) -> Result<u32, JsError> {
+        let id = self
+            .inner
+            .strike([x, y], [dx, dy], reach)
+            .map_err(js_error)?;
+        self.forget_cracks();
+        Ok(id)
+    }
+
+    /// [`js_propagate`](Self::js_propagate) with a typed argument.
+    pub fn propagate(&mut self, distance: f64) -> Result<(), JsError> {
+        self.inner.propagate(distance).map_err(js_error)
+    }
+
+    /// [`js_seek`](Self::js_seek) with a typed argument.
+    pub fn seek(&mut self, time: f64) -> Result<(), JsError> {
+        self.inner.seek(time).map_err(js_error)?;
+        self.forget_cracks();
+        Ok(())
+    }
+
+    /// [`js_set_step_size`](Self::js_set_step_size) with a typed argument.
+    pub fn set_step_size(&mut self, step: f64) -> Result<(), JsError> {
+        self.inner.set_step(step).map_err(js_error)
+    }
+
+    /// [`js_set_material`](Self::js_set_material) with typed arguments.
+    pub fn set_material(&mut self, alpha: f64, beta: f64, gamma: f64) -> Result<(), JsError> {
+        self.inner
+            .set_material(Material { alpha, beta, gamma })
+            .map_err(js_error)
+    }
+
     /// Drops the kept whole-crack segments (after a strike or a seek, either of which may
     /// rewrite the history they came from).
     fn forget_cracks(&mut self) {
@@ -360,7 +493,7 @@ impl Fracture {
         outline: JsValue,
         #[wasm_bindgen(unchecked_optional_param_type = "FractureOptions")] options: Option<JsValue>,
     ) -> Result<Fracture, JsError> {
-        let outline = points(&outline, "outline")?;
+        let outline = points(&outline, "outline", "outline point")?;
         let options = self::options(&options.unwrap_or(JsValue::UNDEFINED))?;
         let inner = fracture::Fracture::new(&outline, &options).map_err(js_error)?;
         Ok(Fracture {
@@ -383,20 +516,31 @@ impl Fracture {
     /// Strikes at `(x, y)` with force direction `(dx, dy)` and an optional reach (the
     /// largest propagation distance; `undefined`/`null` for unlimited). Returns the strike
     /// id. Throws for a point outside the object, a zero direction or a bad reach.
-    pub fn strike(
+    #[wasm_bindgen(js_name = strike)]
+    pub fn js_strike(
         &mut self,
-        x: f64,
-        y: f64,
-        dx: f64,
-        dy: f64,
-        reach: Option<f64>,
+        #[wasm_bindgen(unchecked_param_type = "number")] x: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] y: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] dx: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] dy: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "number | null")] reach: Option<JsValue>,
     ) -> Result<u32, JsError> {
-        let id = self
-            .inner
-            .strike([x, y], [dx, dy], reach)
-            .map_err(js_error)?;
-        self.forget_cracks();
-        Ok(id)
+        let reach = match reach {
+            None => None,
+            Some(r) => Some(r.as_f64().ok_or_else(|| {
+                bad(format!(
+                    "the reach must be a number, or undefined or null for none, got {}",
+                    describe(&r)
+                ))
+            })?),
+        };
+        self.strike(
+            expect_number(&x, || "strike x".into())?,
+            expect_number(&y, || "strike y".into())?,
+            expect_number(&dx, || "strike dx".into())?,
+            expect_number(&dy, || "strike dy".into())?,
+            reach,
+        )
     }
 
     /// Advances one step of Δd (`stepSize`).
@@ -405,15 +549,23 @@ impl Fracture {
     }
 
     /// Advances by `distance` (weighted distance, ≥ 0).
-    pub fn propagate(&mut self, distance: f64) -> Result<(), JsError> {
-        self.inner.propagate(distance).map_err(js_error)
+    #[wasm_bindgen(js_name = propagate)]
+    pub fn js_propagate(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "number")] distance: JsValue,
+    ) -> Result<(), JsError> {
+        self.propagate(expect_number(&distance, || {
+            "the propagation distance".into()
+        })?)
     }
 
     /// Moves world time to `time` (≥ 0), forwards or backwards.
-    pub fn seek(&mut self, time: f64) -> Result<(), JsError> {
-        self.inner.seek(time).map_err(js_error)?;
-        self.forget_cracks();
-        Ok(())
+    #[wasm_bindgen(js_name = seek)]
+    pub fn js_seek(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "number")] time: JsValue,
+    ) -> Result<(), JsError> {
+        self.seek(expect_number(&time, || "the seek time".into())?)
     }
 
     /// The world time (weighted distance).
@@ -430,16 +582,26 @@ impl Fracture {
 
     /// Sets Δd for later steps; throws unless it is a positive number.
     #[wasm_bindgen(setter, js_name = stepSize)]
-    pub fn set_step_size(&mut self, step: f64) -> Result<(), JsError> {
-        self.inner.set_step(step).map_err(js_error)
+    pub fn js_set_step_size(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "number")] step: JsValue,
+    ) -> Result<(), JsError> {
+        self.set_step_size(expect_number(&step, || "the step Δd".into())?)
     }
 
     /// Sets the material (α, β, γ, all positive) for strikes made from now on.
     #[wasm_bindgen(js_name = setMaterial)]
-    pub fn set_material(&mut self, alpha: f64, beta: f64, gamma: f64) -> Result<(), JsError> {
-        self.inner
-            .set_material(Material { alpha, beta, gamma })
-            .map_err(js_error)
+    pub fn js_set_material(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "number")] alpha: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] beta: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] gamma: JsValue,
+    ) -> Result<(), JsError> {
+        self.set_material(
+            expect_number(&alpha, || "alpha".into())?,
+            expect_number(&beta, || "beta".into())?,
+            expect_number(&gamma, || "gamma".into())?,
+        )
     }
 
     /// The number of cells.
