@@ -21,7 +21,7 @@ esac
 
 stamp=pkg/.build-stamp
 if [[ "${1:-}" != "--force" && -f $stamp && -f pkg/kiretsu_bg.wasm ]]; then
-  inputs=(crate/src crate/Cargo.toml Cargo.toml Cargo.lock .cargo scripts/build-wasm.sh)
+  inputs=(crate/src crate/Cargo.toml Cargo.toml Cargo.lock .cargo scripts/build-wasm.sh scripts/wasm-guard.js)
   [[ -f README.md ]] && inputs+=(README.md)
   newer=$(find "${inputs[@]}" -newer "$stamp" -print -quit)
   if [[ -z $newer ]]; then
@@ -73,6 +73,15 @@ fs.rmSync('pkg/.gitignore', { force: true });
 for (const f of ['pkg/kiretsu.d.ts', 'pkg/kiretsu_bg.wasm.d.ts']) {
   fs.writeFileSync(f, fs.readFileSync(f, 'utf8').replace(/(:\s*|=>\s*)any\b/g, '$1unknown'));
 }
+// Calls after free() throw an Error naming the class and member (scripts/wasm-guard.js),
+// for every exported class. It relies on wasm-bindgen keeping the pointer in __wbg_ptr.
+const glue = fs.readFileSync('pkg/kiretsu.js', 'utf8');
+const classes = [...glue.matchAll(/^export class (\w+) \{/gm)].map((m) => m[1]);
+if (classes.length === 0 || !glue.includes('this.__wbg_ptr = 0;')) {
+  throw new Error('build-wasm: the wasm-bindgen glue no longer looks as scripts/wasm-guard.js expects');
+}
+fs.writeFileSync('pkg/kiretsu.js',
+  glue + fs.readFileSync('scripts/wasm-guard.js', 'utf8') + classes.map((c) => `kiretsuGuard(${c});\n`).join(''));
 JS
 mv "$started" "$stamp"
 raw=$(stat -c %s pkg/kiretsu_bg.wasm)

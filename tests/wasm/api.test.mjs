@@ -198,8 +198,9 @@ test('Symbol.dispose frees the object like free()', () => {
   const f = slab();
   assert.equal(typeof f[Symbol.dispose], 'function');
   f[Symbol.dispose]();
-  assert.throws(() => f.step(), /null pointer|freed|moved/i);
+  assert.throws(() => f.step(), { message: 'kiretsu: Fracture.step() called after free()' });
   const g = slab();
   g.free();
-  assert.throws(() => g.time, /null pointer|freed|moved/i);
+  assert.throws(() => g.time, { message: 'kiretsu: Fracture.time read after free()' });
+  g.free(); // harmless (every member: hostile.test.mjs)
 });
