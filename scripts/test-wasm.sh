@@ -4,7 +4,8 @@
 #   2. `wasm-pack test --headless --chrome crate`: crate/tests/wasm.rs over the whole
 #      JS-facing API in headless Chromium (the other test files are native only);
 #   3. tests/wasm/*.test.mjs with node's test runner: the API through the JS glue in Node,
-#      the TypeScript declarations, native-vs-Node-vs-Chromium determinism, and installing
+#      the TypeScript declarations, hostile input (Node and Chromium),
+#      native-vs-Node-vs-Chromium determinism, and installing
 #      the packed package into a fresh project (Node and Chromium).
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,0 +1,347 @@
+// The JS API's hostile-input table (issue 7), shared by Node and Chromium
+// (hostile.test.mjs runs it in both): data, not assertions, so it runs in a page too.
+// docs/hostile-input.md, "JavaScript API", lists these cases; keep the two in step.
+//
+// A case is [name, call, expect]. `expect` is the exact message of the `Error` the call
+// must throw, or { like } for a call that must succeed and leave the object exactly as
+// the call `like` would. For a call on an existing object, check() also proves that
+// stateJson() is byte-identical before and after the refused call and that the object then
+// behaves exactly like a twin that never saw it (the same strike and steps give the same
+// stateJson()): a panic would have poisoned it instead.
+
+const SLAB = [[0, 0], [200, 0], [200, 100], [0, 100]];
+const OPTIONS = {
+  cellSize: 12, seed: 7, alpha: 2, beta: 0.2, gamma: 1, model: 'breakpoints', step: 4, anchors: [[5, 5]],
+};
+const opts = (extra) => ({ ...OPTIONS, ...extra });
+const boom = () => { throw new Error('boom'); };
+const revoked = () => { const r = Proxy.revocable({}, {}); r.revoke(); return r.proxy; };
+const TOO_SMALL = 'the cell size is too small: the pattern would have about 5600000 cells, more than the limit of 2000000';
+const NOT_PAIRS = (got) => `the outline must be a Float64Array or an array of [x, y] pairs, got ${got}`;
+
+/** `new Fracture(outline, options)`: [name, () => [outline, options], expect]. */
+export const BUILD = [
+  // The outline.
+  ['outline: a NaN coordinate', () => [[[0, 0], [200, 0], [NaN, 100], [0, 100]]], 'outline point 2 x is not a finite number'],
+  ['outline: an ∞ coordinate', () => [[[0, 0], [200, Infinity], [200, 100], [0, 100]]], 'outline point 1 y is not a finite number'],
+  ['outline: −∞ in a Float64Array', () => [new Float64Array([0, 0, 200, 0, 200, 100, -Infinity, 100])], 'outline point 3 x is not a finite number'],
+  ['outline: no points', () => [[]], 'the outline needs at least 3 points, it has 0'],
+  ['outline: an empty Float64Array', () => [new Float64Array(0)], 'the outline needs at least 3 points, it has 0'],
+  ['outline: two points', () => [[[0, 0], [200, 0]]], 'the outline needs at least 3 points, it has 2'],
+  ['outline: zero area (collinear)', () => [[[0, 0], [50, 50], [100, 100]]], 'the outline encloses no area'],
+  ['outline: self-intersecting (bow tie)', () => [[[0, 0], [100, 100], [100, 0], [0, 100]]], 'the outline intersects itself: edge 0 crosses edge 2'],
+  ['outline: a repeated point', () => [[[0, 0], [100, 0], [100, 100], [100, 0], [0, 100]]], 'outline points 1 and 3 are the same point'],
+  ['outline: the first point repeated at the end', () => [[...SLAB, [0, 0]]], 'outline points 0 and 4 are the same point'],
+  ['outline: a Float64Array of odd length', () => [new Float64Array([0, 0, 200, 0, 200, 100, 0])], 'the outline must hold x,y pairs, but its Float64Array has an odd length 7'],
+  ['outline: missing', () => [], NOT_PAIRS('undefined')],
+  ['outline: null', () => [null], NOT_PAIRS('null')],
+  ['outline: a string', () => ['square'], NOT_PAIRS('"square"')],
+  ['outline: an object', () => [{ 0: [0, 0], length: 1 }], NOT_PAIRS('an object')],
+  ['outline: a Float32Array', () => [new Float32Array([0, 0, 200, 0, 200, 100])], NOT_PAIRS('a typed array')],
+  ['outline: a flat plain array', () => [[0, 0, 200, 0, 200, 100]], 'outline point 0 must be an [x, y] pair of numbers, got 0'],
+  ['outline: a point of three numbers', () => [[[0, 0], [200, 0, 5], [200, 100]]], 'outline point 1 must be an [x, y] pair of numbers, got an array of 3'],
+  ['outline: a null point', () => [[[0, 0], [200, 0], null]], 'outline point 2 must be an [x, y] pair of numbers, got null'],
+  ['outline: a string coordinate', () => [[[0, 0], [200, '0'], [200, 100]]], 'outline point 1 y must be a number, got "0"'],
+  ['outline: an undefined coordinate', () => [[[0, 0], [200, 0], [, 100]]], 'outline point 2 x must be a number, got undefined'],
+  ['outline: a Proxy whose trap throws', () => [new Proxy(SLAB, { get: (t, k) => (k === '1' ? boom() : t[k]) })], 'cannot read outline point 1: boom'],
+  ['outline: a point with a throwing getter', () => [[[0, 0], Object.defineProperty([0, 0], 1, { get: boom }), [200, 100]]], 'cannot read outline point 1: boom'],
+  ['outline: a point whose getter throws a string', () => [[[0, 0], Object.defineProperty([0, 0], 0, { get() { throw 'nope'; } }), [200, 100]]], 'cannot read outline point 1: "nope"'],
+  ['outline: a sparse array of length 2³² − 1', () => [new Array(2 ** 32 - 1)], 'the outline must have at most 16777216 points, got 4294967295'],
+  ['outline: a Proxy claiming 2³¹ points', () => [new Proxy([], { get: (t, k) => (k === 'length' ? 2 ** 31 : [0, 0]) })], 'the outline must have at most 16777216 points, got 2147483648'],
+  ['outline: a revoked Proxy', () => [revoked()], "cannot read the outline: Cannot perform 'IsArray' on a proxy that has been revoked"],
+  ['outline: a Proxy of a Float64Array', () => [new Proxy(new Float64Array(SLAB.flat()), {})], 'cannot read the outline: this is not a typed array.'],
+  // The cell size.
+  ['cellSize 0', () => [SLAB, opts({ cellSize: 0 })], 'the cell size must be a positive number, got 0'],
+  ['cellSize negative', () => [SLAB, opts({ cellSize: -5 })], 'the cell size must be a positive number, got -5'],
+  ['cellSize NaN', () => [SLAB, opts({ cellSize: NaN })], 'the cell size must be a positive number, got NaN'],
+  ['cellSize ∞', () => [SLAB, opts({ cellSize: Infinity })], 'the cell size must be a positive number, got inf'],
+  ['cellSize too small: says how many cells', () => [SLAB, opts({ cellSize: 0.05 })], TOO_SMALL],
+  ['cellSize a string', () => [SLAB, opts({ cellSize: '12' })], 'option cellSize must be a number, got "12"'],
+  ['cellSize null', () => [SLAB, opts({ cellSize: null })], 'option cellSize must be a number, got null'],
+  // The options object.
+  ['options: a string', () => [SLAB, 'fast'], 'the options must be an object, got "fast"'],
+  ['options: a number', () => [SLAB, 5], 'the options must be an object, got 5'],
+  ['options: an array', () => [SLAB, [12]], 'the options must be an object, got an array'],
+  ['options: a function', () => [SLAB, () => 12], 'the options must be an object, got a function'],
+  ['options: true', () => [SLAB, true], 'the options must be an object, got true'],
+  ['options: an unknown field', () => [SLAB, { cellsize: 12 }], 'unknown option "cellsize" (known: cellSize, seed, alpha, beta, gamma, model, step, anchors)'],
+  ['options: a getter that throws', () => [SLAB, { get cellSize() { return boom(); } }], 'cannot read option cellSize: boom'],
+  ['options: a Proxy whose ownKeys throws', () => [SLAB, new Proxy({}, { ownKeys: boom })], 'cannot read the options: boom'],
+  ['options: a revoked Proxy', () => [SLAB, revoked()], "cannot read the options: Cannot perform 'IsArray' on a proxy that has been revoked"],
+  ['options: null means the defaults', () => [SLAB, null], { like: () => [SLAB] }],
+  ['options: missing fields are the defaults', () => [SLAB, { seed: 0, anchors: undefined }], { like: () => [SLAB, {}] }],
+  // The seed.
+  ['seed negative', () => [SLAB, opts({ seed: -1 })], 'option seed must be an integer from 0 to 2^53, got -1'],
+  ['seed fractional', () => [SLAB, opts({ seed: 1.5 })], 'option seed must be an integer from 0 to 2^53, got 1.5'],
+  ['seed above 2^53', () => [SLAB, opts({ seed: 2 ** 60 })], 'option seed must be an integer from 0 to 2^53, got 1152921504606847000'],
+  ['seed NaN', () => [SLAB, opts({ seed: NaN })], 'option seed must be an integer from 0 to 2^53, got NaN'],
+  ['seed a string', () => [SLAB, opts({ seed: '7' })], 'option seed must be a number, got "7"'],
+  // The material.
+  ['alpha 0', () => [SLAB, opts({ alpha: 0 })], 'alpha must be a positive number, got 0'],
+  ['beta negative', () => [SLAB, opts({ beta: -1 })], 'beta must be a positive number, got -1'],
+  ['gamma NaN', () => [SLAB, opts({ gamma: NaN })], 'gamma must be a positive number, got NaN'],
+  ['alpha ∞', () => [SLAB, opts({ alpha: Infinity })], 'alpha must be a positive number, got inf'],
+  ['alpha a string', () => [SLAB, opts({ alpha: '2' })], 'option alpha must be a number, got "2"'],
+  ['gamma an object', () => [SLAB, opts({ gamma: {} })], 'option gamma must be a number, got an object'],
+  // The model.
+  ['model unknown', () => [SLAB, opts({ model: 'A' })], "option model must be 'nodes' or 'breakpoints', got \"A\""],
+  ['model a number', () => [SLAB, opts({ model: 1 })], "option model must be 'nodes' or 'breakpoints', got 1"],
+  ['model null', () => [SLAB, opts({ model: null })], "option model must be 'nodes' or 'breakpoints', got null"],
+  // The step Δd.
+  ['step 0', () => [SLAB, opts({ step: 0 })], 'the step Δd must be a positive number, got 0'],
+  ['step negative', () => [SLAB, opts({ step: -4 })], 'the step Δd must be a positive number, got -4'],
+  ['step NaN', () => [SLAB, opts({ step: NaN })], 'the step Δd must be a positive number, got NaN'],
+  ['step ∞', () => [SLAB, opts({ step: Infinity })], 'the step Δd must be a positive number, got inf'],
+  ['step a string', () => [SLAB, opts({ step: '4' })], 'option step must be a number, got "4"'],
+  // The anchors.
+  ['anchors: outside the object', () => [SLAB, opts({ anchors: [[999, 999]] })], 'the anchor 0 point (999, 999) is outside the object'],
+  ['anchors: a NaN coordinate', () => [SLAB, opts({ anchors: [[5, 5], [NaN, 5]] })], 'anchor 1 x is not a finite number'],
+  ['anchors: a string', () => [SLAB, opts({ anchors: 'x' })], 'the anchors must be a Float64Array or an array of [x, y] pairs, got "x"'],
+  ['anchors: a Float64Array of odd length', () => [SLAB, opts({ anchors: new Float64Array(3) })], 'the anchors must hold x,y pairs, but its Float64Array has an odd length 3'],
+  ['anchors: a point of one number', () => [SLAB, opts({ anchors: [[5]] })], 'anchor 0 must be an [x, y] pair of numbers, got an array of 1'],
+  ['anchors: a flat plain array', () => [SLAB, opts({ anchors: [5, 5] })], 'anchor 0 must be an [x, y] pair of numbers, got 5'],
+  ['anchors: a sparse array of length 2³¹', () => [SLAB, opts({ anchors: new Array(2 ** 31) })], 'the anchors must have at most 16777216 points, got 2147483648'],
+  ['anchors: a string coordinate', () => [SLAB, opts({ anchors: [[5, '5']] })], 'anchor 0 y must be a number, got "5"'],
+];
+
+const DIRECTION = 'the strike direction must be a non-zero, finite vector';
+const REACH = (got) => `the reach must be a positive number (or none), got ${got}`;
+const REACH_TYPE = (got) => `the reach must be a number, or undefined or null for none, got ${got}`;
+const SEEK = (got) => `the seek time must be a finite number ≥ 0, got ${got}`;
+const PROPAGATE = (got) => `the propagation distance must be a finite number ≥ 0, got ${got}`;
+const STEP = (got) => `the step Δd must be a positive number, got ${got}`;
+const PIXELS = (got) => `the picture must be 1 to 33554432 pixels, got ${got}`;
+const AWAY = ' (a method taken off its object?)';
+
+/** Calls on the object of object(): [name, (f, Fracture) => call, expect]. */
+export const CALLS = [
+  // strike: the point.
+  ['strike at a NaN x', (f) => f.strike(NaN, 50, 0, -1), 'strike x is not a finite number'],
+  ['strike at an ∞ y', (f) => f.strike(100, Infinity, 0, -1), 'strike y is not a finite number'],
+  ['strike at a −∞ x', (f) => f.strike(-Infinity, 50, 0, -1), 'strike x is not a finite number'],
+  ['strike outside the object', (f) => f.strike(-1, 50, 0, -1), 'the strike point (-1, 50) is outside the object'],
+  ['strike far outside the object', (f) => f.strike(1e9, -1e9, 0, -1), 'the strike point (1000000000, -1000000000) is outside the object'],
+  // strike: the direction.
+  ['strike with a zero direction', (f) => f.strike(100, 50, 0, 0), DIRECTION],
+  ['strike with a NaN dx', (f) => f.strike(100, 50, NaN, -1), DIRECTION],
+  ['strike with an ∞ dy', (f) => f.strike(100, 50, 0, Infinity), DIRECTION],
+  ['strike with a direction whose length overflows', (f) => f.strike(100, 50, 1e300, 1e300), DIRECTION],
+  // strike: the reach.
+  ['strike with a NaN reach', (f) => f.strike(100, 50, 0, -1, NaN), REACH('NaN')],
+  ['strike with a zero reach', (f) => f.strike(100, 50, 0, -1, 0), REACH('0')],
+  ['strike with a negative reach', (f) => f.strike(100, 50, 0, -1, -10), REACH('-10')],
+  ['strike with reach null is unlimited', (f) => f.strike(100, 50, 0, -1, null), { like: (f) => f.strike(100, 50, 0, -1) }],
+  ['strike with reach ∞ is unlimited', (f) => f.strike(100, 50, 0, -1, Infinity), { like: (f) => f.strike(100, 50, 0, -1, undefined) }],
+  // strike: argument types JS would convert silently.
+  ['strike with no arguments', (f) => f.strike(), 'strike x must be a number, got undefined'],
+  ['strike at a string x', (f) => f.strike('100', 50, 0, -1), 'strike x must be a number, got "100"'],
+  ['strike at a null y (JS: 0)', (f) => f.strike(100, null, 0, -1), 'strike y must be a number, got null'],
+  ['strike with dx missing', (f) => f.strike(100, 50), 'strike dx must be a number, got undefined'],
+  ['strike with an object dy', (f) => f.strike(100, 50, 0, {}), 'strike dy must be a number, got an object'],
+  ['strike at a bigint x', (f) => f.strike(100n, 50, 0, -1), 'strike x must be a number, got a bigint'],
+  ['strike at a boolean x (JS: 1)', (f) => f.strike(true, 50, 0, -1), 'strike x must be a number, got true'],
+  ['strike at a Symbol x', (f) => f.strike(Symbol('x'), 50, 0, -1), 'strike x must be a number, got a symbol'],
+  ['strike at a revoked Proxy x', (f) => f.strike(revoked(), 50, 0, -1), 'strike x must be a number, got an object'],
+  ['strike with a string reach', (f) => f.strike(100, 50, 0, -1, '10'), REACH_TYPE('"10"')],
+  ['strike with an array reach', (f) => f.strike(100, 50, 0, -1, [10]), REACH_TYPE('an array')],
+  // seek.
+  ['seek to a negative time', (f) => f.seek(-1), SEEK('-1')],
+  ['seek to NaN', (f) => f.seek(NaN), SEEK('NaN')],
+  ['seek to ∞', (f) => f.seek(Infinity), SEEK('inf')],
+  ['seek to −0 is time 0', (f) => f.seek(-0), { like: (f) => f.seek(0) }],
+  ['seek with no argument', (f) => f.seek(), 'the seek time must be a number, got undefined'],
+  ['seek to null (JS: 0)', (f) => f.seek(null), 'the seek time must be a number, got null'],
+  ['seek to a string', (f) => f.seek('30'), 'the seek time must be a number, got "30"'],
+  // propagate.
+  ['propagate a negative distance', (f) => f.propagate(-3), PROPAGATE('-3')],
+  ['propagate NaN', (f) => f.propagate(NaN), PROPAGATE('NaN')],
+  ['propagate ∞', (f) => f.propagate(Infinity), PROPAGATE('inf')],
+  ['propagate with no argument', (f) => f.propagate(), 'the propagation distance must be a number, got undefined'],
+  ['propagate a string', (f) => f.propagate('5'), 'the propagation distance must be a number, got "5"'],
+  ['propagate a bigint', (f) => f.propagate(5n), 'the propagation distance must be a number, got a bigint'],
+  // stepSize.
+  ['stepSize = 0', (f) => { f.stepSize = 0; }, STEP('0')],
+  ['stepSize = −0.5', (f) => { f.stepSize = -0.5; }, STEP('-0.5')],
+  ['stepSize = NaN', (f) => { f.stepSize = NaN; }, STEP('NaN')],
+  ['stepSize = ∞', (f) => { f.stepSize = Infinity; }, STEP('inf')],
+  ['stepSize = a string', (f) => { f.stepSize = '2'; }, 'the step Δd must be a number, got "2"'],
+  ['stepSize = null', (f) => { f.stepSize = null; }, 'the step Δd must be a number, got null'],
+  ['stepSize = undefined', (f) => { f.stepSize = undefined; }, 'the step Δd must be a number, got undefined'],
+  // setMaterial.
+  ['setMaterial α = 0', (f) => f.setMaterial(0, 1, 1), 'alpha must be a positive number, got 0'],
+  ['setMaterial β = NaN', (f) => f.setMaterial(1, NaN, 1), 'beta must be a positive number, got NaN'],
+  ['setMaterial γ = −∞', (f) => f.setMaterial(1, 1, -Infinity), 'gamma must be a positive number, got -inf'],
+  ['setMaterial γ negative', (f) => f.setMaterial(1, 1, -1), 'gamma must be a positive number, got -1'],
+  ['setMaterial with no arguments', (f) => f.setMaterial(), 'alpha must be a number, got undefined'],
+  ['setMaterial with a string β', (f) => f.setMaterial(1, '1', 1), 'beta must be a number, got "1"'],
+  ['setMaterial with a null γ', (f) => f.setMaterial(1, 1, null), 'gamma must be a number, got null'],
+  // render (sizes are u32: JS converts them with ToUint32 before Rust sees them).
+  ['render 0 × h', (f) => f.render(0, 10), PIXELS('0×10')],
+  ['render w × 0', (f) => f.render(10, 0), PIXELS('10×0')],
+  ['render too large', (f) => f.render(65536, 65536), PIXELS('65536×65536')],
+  ['render a negative width (JS: 2³² − 1)', (f) => f.render(-1, 10), PIXELS('4294967295×10')],
+  ['render a string width (JS: 0)', (f) => f.render('wide', 10), PIXELS('0×10')],
+  // Members used without their object.
+  ['a method taken off its object', (f) => { const { step } = f; step(); }, `kiretsu: Fracture.step() called on undefined${AWAY}`],
+  ['a method called on another object', (f, Fracture) => Fracture.prototype.seek.call({}, 1), `kiretsu: Fracture.seek() called on something that is not a Fracture${AWAY}`],
+  ['a getter read on another object', (f, Fracture) => Reflect.get(Fracture.prototype, 'time', {}), `kiretsu: Fracture.time read on something that is not a Fracture${AWAY}`],
+];
+
+/** The object every call is tried on: two strikes, the second at t = 40, the view sought
+ * back to t = 20 — so a refused call that wrongly branched history or moved time shows. */
+export function object(Fracture) {
+  const f = new Fracture(SLAB, OPTIONS);
+  f.strike(100, 99, 0, -1);
+  for (let i = 0; i < 10; i++) f.step();
+  f.strike(30, 10, 1, 0.3, 60);
+  f.propagate(25);
+  f.seek(20);
+  return f;
+}
+
+/** What a caller does next with an object: strike, step, seek; returns its stateJson(). */
+export function useIt(f) {
+  f.strike(150, 50, -1, 0);
+  for (let i = 0; i < 8; i++) f.step();
+  f.seek(f.time + 30);
+  return f.stateJson();
+}
+
+/** What `fn` threw, or a description of why it is not a plain `Error`. */
+function thrown(fn) {
+  try {
+    fn();
+  } catch (e) {
+    if (e instanceof WebAssembly.RuntimeError) return { fail: `a wasm trap (a panic?): ${e}` };
+    if (!(e instanceof Error) || e.constructor !== Error) return { fail: `threw ${e?.constructor?.name}: ${e}` };
+    return { message: e.message };
+  }
+  return { fail: 'returned instead of throwing' };
+}
+
+/** Why `result` (of thrown) is not the expected message, or null. */
+const mismatch = (result, expect) =>
+  result.fail ?? (result.message === expect ? null : `threw ${JSON.stringify(result.message)}, expected ${JSON.stringify(expect)}`);
+
+/** Checks one BUILD case; null if it holds, else what went wrong. */
+export function checkBuild({ Fracture }, [, args, expect]) {
+  if (typeof expect === 'object') {
+    const a = new Fracture(...args()), b = new Fracture(...expect.like());
+    const same = useIt(a) === useIt(b);
+    a.free();
+    b.free();
+    return same ? null : 'differs from the equivalent build';
+  }
+  const failure = mismatch(thrown(() => new Fracture(...args()).free()), expect);
+  if (failure) return failure;
+  // Nothing is half-built, and the module still builds.
+  const f = new Fracture(SLAB, OPTIONS);
+  const ok = f.cellCount > 50;
+  f.free();
+  return ok ? null : 'a later build failed';
+}
+
+/** Checks one CALLS case against `twin` (useIt of an untouched object); null if it holds. */
+export function checkCall({ Fracture }, [, call, expect], twin) {
+  const f = object(Fracture);
+  try {
+    const before = f.stateJson(), step = f.stepSize;
+    if (typeof expect === 'object') {
+      const g = object(Fracture);
+      try {
+        call(f, Fracture);
+        expect.like(g, Fracture);
+        return f.stateJson() === g.stateJson() && useIt(f) === useIt(g) ? null : 'differs from the equivalent call';
+      } finally {
+        g.free();
+      }
+    }
+    const failure = mismatch(thrown(() => call(f, Fracture)), expect);
+    if (failure) return failure;
+    if (f.stateJson() !== before) return 'the refused call changed stateJson()';
+    if (f.stepSize !== step) return 'the refused call changed stepSize';
+    return useIt(f) === twin ? null : 'afterwards it behaves differently from a twin that never saw the call';
+  } finally {
+    f.free();
+  }
+}
+
+/** Every member of `cls.prototype` (methods, getters, setters) as [key, kind] pairs. */
+export function members(cls) {
+  const out = [];
+  for (const key of Reflect.ownKeys(cls.prototype)) {
+    if (key === 'constructor' || key === '__destroy_into_raw') continue;
+    const d = Object.getOwnPropertyDescriptor(cls.prototype, key);
+    if (typeof d.value === 'function') out.push([key, 'method']);
+    if (d.get) out.push([key, 'get']);
+    if (d.set) out.push([key, 'set']);
+  }
+  return out;
+}
+
+/**
+ * Uses every member of a freed Fracture; returns the failures (empty when every member
+ * throws `Error("kiretsu: Fracture.<member> … after free()")` and free()/dispose are
+ * harmless), and the number of members tried.
+ */
+export function checkFreed({ Fracture }) {
+  const failures = [];
+  const f = object(Fracture), other = object(Fracture), untouched = object(Fracture);
+  const twin = useIt(untouched);
+  untouched.free();
+  f.free();
+  const list = members(Fracture);
+  for (const [key, kind] of list) {
+    const label = typeof key === 'symbol' ? `[${key.description}]` : key;
+    if (key === 'free' || key === Symbol.dispose) {
+      const r = thrown(() => f[key]());
+      if (r.fail !== 'returned instead of throwing') failures.push(`${label}() after free(): ${r.message ?? r.fail}`);
+      continue;
+    }
+    const [use, text] = {
+      method: [() => f[key](1, 1, 0, -1), `${label}() called`],
+      get: [() => f[key], `${label} read`],
+      set: [() => { f[key] = 1; }, `${label} set`],
+    }[kind];
+    const failure = mismatch(thrown(use), `kiretsu: Fracture.${text} after free()`);
+    if (failure) failures.push(`${label} (${kind}): ${failure}`);
+  }
+  // free() twice, dispose after free, free after dispose: all harmless.
+  const g = object(Fracture);
+  g[Symbol.dispose]();
+  for (const fn of [() => g.free(), () => g[Symbol.dispose](), () => f.free()]) {
+    const r = thrown(fn);
+    if (r.fail !== 'returned instead of throwing') failures.push(`freeing twice threw ${r.message ?? r.fail}`);
+  }
+  // Another object is untouched by all of it.
+  if (useIt(other) !== twin) failures.push('another object changed');
+  other.free();
+  return { failures, tried: list.map(([key, kind]) => `${String(key.description ?? key)}:${kind}`) };
+}
+
+/**
+ * Leaks: at least `atLeast` refused calls, in rounds, of every kind that reads a caller's value (Proxies,
+ * throwing getters, wrong types). A JS exception unwinding through wasm would leak an
+ * externref slot and shadow-stack space per call until the module traps; returns the
+ * growth of wasm memory over the rounds after the first (0 when nothing leaks) and
+ * whether the module still gives the same state as before.
+ */
+export function barrage({ Fracture }, memory, atLeast) {
+  const leaky = [...BUILD.filter(([, , e]) => typeof e === 'string').map(([, args]) => () => new Fracture(...args())),
+    ...CALLS.filter(([, , e]) => typeof e === 'string').map(([, call]) => call)];
+  const f = object(Fracture), untouched = object(Fracture);
+  const twin = useIt(untouched);
+  untouched.free();
+  const rounds = Math.ceil(atLeast / leaky.length);
+  let size = 0, refused = 0;
+  for (let r = 0; r < rounds; r++) {
+    if (r === 1) size = memory.buffer.byteLength;
+    for (const call of leaky) {
+      try { call(f, Fracture); } catch { refused++; }
+    }
+  }
+  const grown = memory.buffer.byteLength - size;
+  const same = useIt(f) === twin;
+  f.free();
+  return { grown, same, refused, calls: rounds * leaky.length };
+}
