@@ -125,7 +125,7 @@ export const CALLS = [
   ['strike with a zero direction', (f) => f.strike(100, 50, 0, 0), DIRECTION],
   ['strike with a NaN dx', (f) => f.strike(100, 50, NaN, -1), DIRECTION],
   ['strike with an ∞ dy', (f) => f.strike(100, 50, 0, Infinity), DIRECTION],
-  ['strike with a direction whose length overflows', (f) => f.strike(100, 50, 1e300, 1e300), DIRECTION],
+  ['strike with a huge direction is normalised', (f) => f.strike(100, 50, 1e300, 1e300), { like: (f) => f.strike(100, 50, 1, 1) }],
   // strike: the reach.
   ['strike with a NaN reach', (f) => f.strike(100, 50, 0, -1, NaN), REACH('NaN')],
   ['strike with a zero reach', (f) => f.strike(100, 50, 0, -1, 0), REACH('0')],
