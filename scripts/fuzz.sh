@@ -51,9 +51,12 @@ case "$cmd" in
         done
       fi
       echo "fuzz: $t for ${secs}s (log: crate/fuzz/target/logs/$t.log)" >&2
+      # The timeout is generous: with -a, spade's own debug checks run too, and its
+      # bulk-load hull check is quadratic — a corpus input with a few thousand sites took
+      # over 10 s under ASan on the loaded machine (a slow check, not a hang of ours).
       # shellcheck disable=SC2046
       cargo +nightly fuzz run -a "$t" "fuzz/corpus/$t" -- \
-        -jobs=1 -workers=1 -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
+        -jobs=1 -workers=1 -max_total_time="$secs" -timeout=60 -rss_limit_mb=2048 \
         -print_final_stats=1 $(flags_for "$t") 2>&1 | tee "fuzz/target/logs/$t.log" | grep -E '^#[0-9]+.*(pulse|DONE)|ERROR|panicked' || true
       # With -jobs the fuzzer's own output goes to fuzz-0.log in the working directory.
       [ -f fuzz-0.log ] && cat fuzz-0.log >> "fuzz/target/logs/$t.log" && rm -f fuzz-0.log
@@ -66,7 +69,7 @@ case "$cmd" in
   check)
     for t in "${TARGETS[@]}"; do
       mkdir -p "fuzz/corpus/$t"
-      cargo +nightly fuzz run -a "$t" "fuzz/corpus/$t" -- -runs=0 -timeout=10
+      cargo +nightly fuzz run -a "$t" "fuzz/corpus/$t" -- -runs=0 -timeout=60
     done
     ;;
   scale)

@@ -64,9 +64,16 @@ impl Outline {
     /// accepted; the outline is stored counter-clockwise (y up) — that is, with positive
     /// signed area.
     ///
+    /// A "closed" list, whose last point repeats the first (as many formats write
+    /// polygons), is taken as the polygon without the repeat.
+    ///
     /// Errors: fewer than 3 points, a coordinate that is not finite, a repeated point,
     /// zero area, or two edges that cross or overlap.
     pub fn new(points: &[[f64; 2]]) -> Result<Outline, Error> {
+        let points = match points {
+            [first, .., last] if points.len() >= 4 && first == last => &points[..points.len() - 1],
+            _ => points,
+        };
         if points.len() < 3 {
             return Err(Error::TooFewPoints {
                 count: points.len(),

@@ -264,11 +264,20 @@ fn outline_repeated_consecutive_point() {
 }
 
 #[test]
-fn outline_closed_explicitly_repeats_the_first_point() {
-    // Writing the first point again at the end (as some formats do) is a repeated point.
+fn outline_closed_explicitly_is_accepted() {
+    // Writing the first point again at the end (as many formats do) closes the polygon:
+    // the same object as without the repeat.
+    let closed = vec![[0.0, 0.0], [100.0, 0.0], [0.0, 100.0], [0.0, 0.0]];
+    check(new(closed.clone()), VALID);
+    let mut o = options(12.0);
+    o.anchors.clear();
+    let a = Fracture::new(&closed, &o).unwrap();
+    let b = Fracture::new(&closed[..3], &o).unwrap();
+    assert!(state_json(&a) == state_json(&b));
+    // Only the last point may close it: a repeat elsewhere is still refused.
     check(
-        new(vec![[0.0, 0.0], [100.0, 0.0], [0.0, 100.0], [0.0, 0.0]]),
-        "outline points 0 and 3 are the same point",
+        new(vec![[0.0, 0.0], [0.0, 0.0], [100.0, 0.0], [0.0, 100.0]]),
+        "outline points 0 and 1 are the same point",
     );
 }
 

@@ -31,7 +31,7 @@ export const BUILD = [
   ['outline: zero area (collinear)', () => [[[0, 0], [50, 50], [100, 100]]], 'the outline encloses no area'],
   ['outline: self-intersecting (bow tie)', () => [[[0, 0], [100, 100], [100, 0], [0, 100]]], 'the outline intersects itself: edge 0 crosses edge 2'],
   ['outline: a repeated point', () => [[[0, 0], [100, 0], [100, 100], [100, 0], [0, 100]]], 'outline points 1 and 3 are the same point'],
-  ['outline: the first point repeated at the end', () => [[...SLAB, [0, 0]]], 'outline points 0 and 4 are the same point'],
+  ['outline: the first point repeated at the end closes it', () => [[...SLAB, [0, 0]]], { like: () => [SLAB] }],
   ['outline: a Float64Array of odd length', () => [new Float64Array([0, 0, 200, 0, 200, 100, 0])], 'the outline must hold x,y pairs, but its Float64Array has an odd length 7'],
   ['outline: missing', () => [], NOT_PAIRS('undefined')],
   ['outline: null', () => [null], NOT_PAIRS('null')],
