@@ -20,7 +20,10 @@
 //! ```
 //!
 //! **Layers**, bottom to top: background; the fills; the cell borders; the cracks; the
-//! outline; the tips.
+//! outline; the tips. Moved bodies ([`BodyTransform`]) are drawn over the rest: where they
+//! were is a hole (background, with the broken edges round it as cracks), and each moved
+//! body is drawn whole — fill, borders, cracks, outline — over those before it, in the
+//! order of body ids; a moved body entirely off the picture costs nothing more.
 //!
 //! **Cost.** A frame costs the pixels covered plus the cells and edges walked, not a draw
 //! call per cell. The fills are two tiny-skia paths — the green region and the yellow one,
@@ -30,17 +33,19 @@
 //! anti-aliased lines that this module rasterises straight into an 8-bit coverage mask
 //! (see `Lines`; tiny-skia's own strokes pay its pipeline per tiny span, tens of
 //! milliseconds for a pattern's edges), and the layers are painted two at a time in one
-//! integer pass over the pixels they touch. Moved fragments ([`BodyTransform`]) add no
-//! draw calls: their points are transformed before they enter the shared paths and masks.
+//! integer pass over the pixels they touch. Moved bodies are filled by an exact-area
+//! scanline accumulator of this module (`Area`) and painted within their own boxes, so
+//! thousands of small pieces in flight cost their pixels, not a tiny-skia span each.
 //!
-//! **Frames.** A [`Renderer`] keeps its masks between frames: the borders' and the
-//! outline's coverage is reused while they are drawn the same, the cracks' grows by the
-//! edges cracked since the last frame while time only moves forward, and only the partial
-//! cracks and what belongs to moved bodies are drawn anew. Coverage is combined by
+//! **Frames.** A [`Renderer`] keeps its masks between frames: the borders' (every edge in
+//! place, whatever moves) and the outline's coverage is reused while they are drawn the
+//! same, the cracks' (every cracked edge in place: a moved body's are painted over by its
+//! hole) grows by the edges cracked since the last frame while time only moves forward,
+//! and only the partial cracks, the holes' rims and the moved bodies are drawn anew. Coverage is combined by
 //! maximum, which does not depend on order, so a kept mask holds exactly the bytes a fresh
 //! one would: frames are identical with or without the cache ([`render`] and
-//! [`render_into`] use a fresh renderer). A renderer holds four to seven masks of the
-//! picture's size (a byte a pixel each).
+//! [`render_into`] use a fresh renderer). A renderer holds up to ten masks of the
+//! picture's size (a byte a pixel each) and, once bodies move, two `f32` sums a pixel.
 //!
 //! **Determinism.** tiny-skia rasterises deterministically (no threads, the same result
 //! on every SIMD level), the world→pixel mapping is plain `f64` multiply and add, the line
@@ -248,24 +253,42 @@ pub fn render_into(
 /// hands [`Pixmap::data`] to a canvas each frame.
 #[derive(Debug, Default)]
 pub struct Renderer {
-    /// Borders of edges between two cells drawn in place (kept while unchanged).
+    /// Every edge's border in place (kept while the view and the style hold).
     borders: Lines,
-    /// `borders` plus this frame's borders of moved bodies.
-    borders_now: Lines,
-    /// Whole cracks between two cells drawn in place, in the order they cracked (kept and
-    /// grown while time moves forward).
+    /// Whole cracks in place, in the order they cracked (kept and grown while time moves
+    /// forward), moved bodies' too: the holes they leave are painted over.
     cracks: Lines,
-    /// `cracks` plus this frame's cracks of moved bodies and partial cracks.
+    /// `cracks` plus this frame's partial cracks in place.
     cracks_now: Lines,
-    /// The outline's pieces in place (kept), and with this frame's moved ones.
+    /// The outline's pieces of the cells in place (kept while unchanged).
     outline: Lines,
-    outline_now: Lines,
+    /// The rims of the holes: cracks between a cell in place and a moved one.
+    rims: Lines,
+    /// A band along the holes' pieces of the outline, painted background.
+    wipe: Lines,
+    /// Moved bodies' borders (of uncracked edges), cracks and outline, where they are now.
+    moving_borders: Lines,
+    moving_cracks: Lines,
+    moving_outline: Lines,
     /// The tips' dots (kept while the tips stand still).
     tips: Lines,
-    /// Scratch lists of segments: in place, moved.
-    fixed: Vec<Segment>,
-    moved: Vec<Segment>,
+    /// The moved bodies' fills: the main body's, the fragments'.
+    areas: [Area; 2],
+    /// Scratch for the moved bodies: their lines as `(map, kind, segment)`, their fills'
+    /// loops as `(group, start, end)` in `ring_points`.
+    tagged: Vec<(u32, u8, Segment)>,
+    rings: Vec<(u32, usize, usize)>,
+    ring_points: Vec<DVec2>,
+    /// Scratch: lists of segments, the boundary of a fill, which edges have cracked.
+    segments: [Vec<Segment>; 2],
+    boundary: Vec<(u32, u32, u32)>,
+    cracked: Vec<bool>,
 }
+
+/// The map of a body drawn nowhere: moved entirely off the picture.
+const HIDDEN: u32 = u32::MAX;
+/// No group: a cell left out of a fill.
+const NONE: u32 = u32::MAX;
 
 impl Renderer {
     /// A renderer with nothing kept yet.
@@ -275,6 +298,10 @@ impl Renderer {
 
     /// Renders the fracture's state at its current time into `pixmap` (the whole pixmap
     /// is redrawn; the view is used as given). See [`render`] for `transforms`.
+    ///
+    /// Bodies in place are drawn first, then the holes moved bodies leave (background,
+    /// with the broken edges round them as cracks), then the moved bodies over everything,
+    /// then the tips.
     pub fn render_into(
         &mut self,
         pixmap: &mut Pixmap,
@@ -292,151 +319,535 @@ impl Renderer {
         let main: Vec<bool> = (0..fracture.body_count() as u32)
             .map(|b| fracture.is_main(b))
             .collect();
-        let (maps, map_of_body) = body_maps(fracture, &cell_body, view, transforms);
+        let reach = style
+            .cell_border_width
+            .max(style.crack_width)
+            .max(style.outline_width)
+            .max(2.0 * style.tip_radius) as f64;
+        let (maps, map_of_body) = body_maps(
+            fracture,
+            &cell_body,
+            view,
+            transforms,
+            (width, height),
+            reach,
+        );
         let map_of_cell = |c: u32| map_of_body[cell_body[c as usize] as usize];
-        // Cells drawn alike (same colour, same map) form a group: 2·map, +1 for fragments.
-        let group = |c: u32| 2 * map_of_cell(c) + u32::from(!main[cell_body[c as usize] as usize]);
+        let fragment = |c: u32| u32::from(!main[cell_body[c as usize] as usize]);
+        let moving = map_of_body.iter().any(|&m| m != 0);
         let outline = outline_segments(fracture);
         let clip = Clip::new(width, height);
-        // An edge as drawn: once in place, or once per side where a side is moved (both
-        // into `moved`, which is redrawn every frame).
-        let push_edge = |fixed: &mut Vec<Segment>, moved: &mut Vec<Segment>, e: u32| {
-            let edge = &edges[e as usize];
-            let [m0, m1] = edge.cells.map(map_of_cell);
-            let [a, b] = edge.nodes.map(|n| points[n as usize]);
-            if m0 == 0 && m1 == 0 {
-                push_segment(fixed, &clip, &maps[0], a, b);
+        let [mut fixed, mut rims] = std::mem::take(&mut self.segments);
+        let mut boundary = std::mem::take(&mut self.boundary);
+
+        // Fills of the cells in place: each colour's region as the closed loops of its
+        // boundary, all green loops in one path and all yellow ones in another.
+        let in_place = |c: u32| {
+            if map_of_cell(c) == 0 {
+                fragment(c)
             } else {
-                push_segment(moved, &clip, &maps[m0 as usize], a, b);
-                if m1 != m0 {
-                    push_segment(moved, &clip, &maps[m1 as usize], a, b);
-                }
+                NONE
             }
         };
+        fill_groups(&mut boundary, fracture, &outline, in_place);
+        fill_loops(pixmap, &mut boundary, &maps, points, &clip, style);
 
-        // Fills: each group's region as the closed loops of its boundary, all green loops
-        // in one path and all yellow ones in another.
-        let mut boundary: Vec<(u32, u32, u32)> = Vec::new();
-        for edge in edges {
-            let [left, right] = edge.cells.map(group);
-            if left != right {
-                let [a, b] = edge.nodes;
-                boundary.push((left, a, b));
-                boundary.push((right, b, a));
-            }
-        }
-        boundary.extend(outline.iter().map(|&[c, a, b]| (group(c), a, b)));
-        let mut main_fill = PathBuilder::new();
-        let mut fragment_fill = PathBuilder::new();
-        push_loops(
-            &mut boundary,
-            &maps,
-            points,
-            &clip,
-            [&mut main_fill, &mut fragment_fill],
-        );
-        fill(pixmap, main_fill, style.main_fill);
-        fill(pixmap, fragment_fill, style.fragment_fill);
-
-        // Cell borders: every edge (under a crack where it cracked).
-        let (mut fixed, mut moved) = (
-            std::mem::take(&mut self.fixed),
-            std::mem::take(&mut self.moved),
-        );
+        // Cell borders: every edge in place (under a crack where it cracked); whole cracks
+        // in the order they cracked, then this frame's partial ones from each end node to
+        // its front. In one pass over the pixels they touch.
         fixed.clear();
-        moved.clear();
         if style.cell_border_width > 0.0 {
-            for e in 0..edges.len() as u32 {
-                push_edge(&mut fixed, &mut moved, e);
-            }
-            let half = style.cell_border_width / 2.0;
-            self.borders.keep(width, height, half, &fixed);
-            if !moved.is_empty() {
-                self.borders_now.copy_from(&self.borders);
-                self.borders_now.add(&moved);
-            }
-        }
-        let borders = if moved.is_empty() {
-            &self.borders
-        } else {
-            &self.borders_now
-        };
-
-        // Cracks: whole cracked edges in the order they cracked, then this frame's partial
-        // ones from each end node to its front.
-        if style.crack_width > 0.0 {
-            fixed.clear();
-            moved.clear();
-            for e in fracture.cracked_edges() {
-                push_edge(&mut fixed, &mut moved, e);
-            }
-            for (e, front) in fracture.partial_edges() {
-                let edge = &edges[e as usize];
-                let m = &maps[map_of_cell(edge.cells[0]) as usize];
+            for edge in edges {
                 let [a, b] = edge.nodes.map(|n| points[n as usize]);
-                if front[0] > 0.0 {
-                    push_segment(&mut moved, &clip, m, a, a + (b - a) * front[0]);
-                }
-                if front[1] > 0.0 {
-                    push_segment(&mut moved, &clip, m, b, b + (a - b) * front[1]);
+                push_segment(&mut fixed, &clip, &maps[0], a, b);
+            }
+            self.borders
+                .keep(width, height, style.cell_border_width / 2.0, &fixed);
+        }
+        fixed.clear();
+        rims.clear();
+        self.tagged.clear();
+        if moving {
+            self.cracked.clear();
+            self.cracked.resize(edges.len(), false);
+        }
+        if style.crack_width > 0.0 {
+            for e in fracture.cracked_edges() {
+                let edge = &edges[e as usize];
+                let [a, b] = edge.nodes.map(|n| points[n as usize]);
+                push_segment(&mut fixed, &clip, &maps[0], a, b);
+                if moving {
+                    self.cracked[e as usize] = true;
+                    let [m0, m1] = edge.cells.map(map_of_cell);
+                    if (m0 == 0) != (m1 == 0) {
+                        push_segment(&mut rims, &clip, &maps[0], a, b);
+                    }
+                    for m in distinct_moved(m0, m1) {
+                        push_tagged(&mut self.tagged, m, CRACK, &clip, &maps, a, b);
+                    }
                 }
             }
             let half = style.crack_width / 2.0;
             self.cracks.keep(width, height, half, &fixed);
             self.cracks_now.copy_from(&self.cracks);
-            self.cracks_now.add(&moved);
+            fixed.clear();
+            for (e, front) in fracture.partial_edges() {
+                let edge = &edges[e as usize];
+                let m = map_of_cell(edge.cells[0]);
+                if m == HIDDEN {
+                    continue;
+                }
+                let [a, b] = edge.nodes.map(|n| points[n as usize]);
+                for (from, to, t) in [(a, b, front[0]), (b, a, front[1])] {
+                    if t > 0.0 {
+                        let to = from + (to - from) * t;
+                        if m == 0 {
+                            push_segment(&mut fixed, &clip, &maps[0], from, to);
+                        } else {
+                            push_tagged(&mut self.tagged, m, CRACK, &clip, &maps, from, to);
+                        }
+                    }
+                }
+            }
+            self.cracks_now.add(&fixed);
         }
-
-        // Borders then cracks, in one pass over the pixels they touch.
         composite(
             pixmap,
             [
-                (style.cell_border_width > 0.0).then_some((borders, style.cell_border)),
+                (style.cell_border_width > 0.0).then_some((&self.borders, style.cell_border)),
                 (style.crack_width > 0.0).then_some((&self.cracks_now, style.crack)),
             ],
             [style.main_fill, style.fragment_fill],
         );
 
-        // The outline: each cell's pieces of the object's outline, so they move with it;
-        // then the tips, as dots (segments of no length).
+        // The outline: each cell's pieces of the object's outline, so they move with it.
         fixed.clear();
-        moved.clear();
         if style.outline_width > 0.0 {
             for &[c, a, b] in &outline {
                 let m = map_of_cell(c);
-                let target = if m == 0 { &mut fixed } else { &mut moved };
                 let [a, b] = [a, b].map(|n| points[n as usize]);
-                push_segment(target, &clip, &maps[m as usize], a, b);
+                match m {
+                    0 => push_segment(&mut fixed, &clip, &maps[0], a, b),
+                    HIDDEN => {}
+                    _ => push_tagged(&mut self.tagged, m, OUTLINE, &clip, &maps, a, b),
+                }
             }
             self.outline
                 .keep(width, height, style.outline_width / 2.0, &fixed);
-            if !moved.is_empty() {
-                self.outline_now.copy_from(&self.outline);
-                self.outline_now.add(&moved);
-            }
         }
-        let outline_layer = if moved.is_empty() {
-            &self.outline
-        } else {
-            &self.outline_now
-        };
+        // The tips, as dots (segments of no length).
         fixed.clear();
         if style.tip_radius > 0.0 {
             for tip in fracture.tips() {
-                let m = &maps[map_of_cell(edges[tip.edge as usize].cells[0]) as usize];
-                push_segment(&mut fixed, &clip, m, tip.pos, tip.pos);
+                let m = map_of_cell(edges[tip.edge as usize].cells[0]);
+                if m != HIDDEN {
+                    push_segment(&mut fixed, &clip, &maps[m as usize], tip.pos, tip.pos);
+                }
             }
             self.tips.keep(width, height, style.tip_radius, &fixed);
         }
-        (self.fixed, self.moved) = (fixed, moved);
+        let outline_layer = (style.outline_width > 0.0).then_some((&self.outline, style.outline));
+        let tips_layer = (style.tip_radius > 0.0).then_some((&self.tips, style.tip));
+        if !moving {
+            composite(
+                pixmap,
+                [outline_layer, tips_layer],
+                [style.main_fill, style.background],
+            );
+            self.segments = [fixed, rims];
+            self.boundary = boundary;
+            return;
+        }
+
+        // The holes moved bodies leave, with the broken edges round them as cracks.
+        fill_groups(&mut boundary, fracture, &outline, |c| {
+            if map_of_cell(c) == 0 {
+                NONE
+            } else {
+                0
+            }
+        });
+        let hole_fill = Style {
+            main_fill: style.background,
+            ..*style
+        };
+        fill_loops(pixmap, &mut boundary, &maps[..1], points, &clip, &hole_fill);
+        // The lines in place end in round caps that poke out past the outline: where the
+        // holes meet the outline, wipe a band wide enough to take them.
+        fixed.clear();
+        for &[c, a, b] in &outline {
+            if map_of_cell(c) != 0 {
+                let [a, b] = [a, b].map(|n| points[n as usize]);
+                push_segment(&mut fixed, &clip, &maps[0], a, b);
+            }
+        }
+        let caps = style.crack_width.max(style.cell_border_width) / 2.0 + 1.0;
+        self.wipe.keep(width, height, caps, &fixed);
+        let half = style.crack_width / 2.0;
+        self.rims.keep(width, height, half, &rims);
         composite(
             pixmap,
             [
-                (style.outline_width > 0.0).then_some((outline_layer, style.outline)),
-                (style.tip_radius > 0.0).then_some((&self.tips, style.tip)),
+                Some((&self.wipe, style.background)),
+                (style.crack_width > 0.0).then_some((&self.rims, style.crack)),
             ],
-            [style.main_fill, style.background],
+            [style.background, style.main_fill],
         );
+        composite(
+            pixmap,
+            [outline_layer, None],
+            [style.main_fill, style.fragment_fill],
+        );
+
+        // The moved bodies where they are now, one after another in the order of their ids
+        // (later over earlier): fill, borders of the edges that have not cracked, cracks,
+        // outline. Then the tips.
+        fill_groups(&mut boundary, fracture, &outline, |c| {
+            match map_of_cell(c) {
+                0 | HIDDEN => NONE,
+                m => 2 * m + fragment(c),
+            }
+        });
+        let (mut rings, mut ring_points) = (
+            std::mem::take(&mut self.rings),
+            std::mem::take(&mut self.ring_points),
+        );
+        rings.clear();
+        ring_points.clear();
+        push_loops(&mut boundary, &maps, points, &clip, |g, ring| {
+            let start = ring_points.len();
+            ring_points.extend_from_slice(ring);
+            rings.push((g, start, ring_points.len()));
+        });
+        if style.cell_border_width > 0.0 {
+            for (e, edge) in edges.iter().enumerate() {
+                if !self.cracked[e] {
+                    let [m0, m1] = edge.cells.map(map_of_cell);
+                    let [a, b] = edge.nodes.map(|n| points[n as usize]);
+                    for m in distinct_moved(m0, m1) {
+                        push_tagged(&mut self.tagged, m, BORDER, &clip, &maps, a, b);
+                    }
+                }
+            }
+        }
+        self.tagged.sort_by_key(|&(m, _, _)| m);
+        for area in &mut self.areas {
+            area.size(width, height);
+        }
+        let halves = [
+            style.cell_border_width / 2.0,
+            style.crack_width / 2.0,
+            style.outline_width / 2.0,
+        ];
+        let (mut r, mut t) = (0, 0);
+        while r < rings.len() || t < self.tagged.len() {
+            let m = match (rings.get(r), self.tagged.get(t)) {
+                (Some(&(g, _, _)), Some(&(tm, _, _))) => (g / 2).min(tm),
+                (Some(&(g, _, _)), None) => g / 2,
+                (None, Some(&(tm, _, _))) => tm,
+                (None, None) => break,
+            };
+            while let Some(&(g, start, end)) = rings.get(r).filter(|x| x.0 / 2 == m) {
+                self.areas[(g % 2) as usize].add(&ring_points[start..end]);
+                r += 1;
+            }
+            let [main_area, fragment_area] = &mut self.areas;
+            main_area.paint(pixmap, style.main_fill);
+            fragment_area.paint(pixmap, style.fragment_fill);
+            let layers = [
+                &mut self.moving_borders,
+                &mut self.moving_cracks,
+                &mut self.moving_outline,
+            ];
+            for (layer, half) in layers.into_iter().zip(halves) {
+                layer.reset(width, height, half);
+            }
+            let first = t;
+            while self.tagged.get(t).is_some_and(|x| x.0 == m) {
+                t += 1;
+            }
+            for kind in [BORDER, CRACK, OUTLINE] {
+                fixed.clear();
+                fixed.extend(
+                    self.tagged[first..t]
+                        .iter()
+                        .filter(|x| x.1 == kind)
+                        .map(|x| x.2),
+                );
+                [
+                    &mut self.moving_borders,
+                    &mut self.moving_cracks,
+                    &mut self.moving_outline,
+                ][kind as usize]
+                    .add(&fixed);
+            }
+            composite(
+                pixmap,
+                [
+                    (style.cell_border_width > 0.0)
+                        .then_some((&self.moving_borders, style.cell_border)),
+                    (style.crack_width > 0.0).then_some((&self.moving_cracks, style.crack)),
+                ],
+                [[0; 4]; 2],
+            );
+            composite(
+                pixmap,
+                [
+                    (style.outline_width > 0.0).then_some((&self.moving_outline, style.outline)),
+                    None,
+                ],
+                [[0; 4]; 2],
+            );
+        }
+        composite(pixmap, [tips_layer, None], [[0; 4]; 2]);
+        (self.rings, self.ring_points) = (rings, ring_points);
+        self.segments = [fixed, rims];
+        self.boundary = boundary;
+    }
+}
+
+/// Kinds of a moved body's lines.
+const BORDER: u8 = 0;
+const CRACK: u8 = 1;
+const OUTLINE: u8 = 2;
+
+/// Pushes segment `a → b` of a moved body, drawn by `maps[m]`, as `(m, kind, segment)`.
+fn push_tagged(
+    tagged: &mut Vec<(u32, u8, Segment)>,
+    m: u32,
+    kind: u8,
+    clip: &Clip,
+    maps: &[Affine],
+    a: DVec2,
+    b: DVec2,
+) {
+    if let Some(s) = segment(clip, &maps[m as usize], a, b) {
+        tagged.push((m, kind, s));
+    }
+}
+
+/// The maps among `m0` and `m1` of moved bodies drawn somewhere, each once.
+fn distinct_moved(m0: u32, m1: u32) -> impl Iterator<Item = u32> {
+    let seen = |m: u32| m != 0 && m != HIDDEN;
+    let first = seen(m0).then_some(m0);
+    let second = (seen(m1) && m1 != m0).then_some(m1);
+    first.into_iter().chain(second)
+}
+
+/// The directed boundary segments `(group, from, to)` of the cells' groups (`NONE`: left
+/// out): the edges between cells of different groups, once for each side in a group, and
+/// the outline's pieces of cells in a group.
+fn fill_groups(
+    boundary: &mut Vec<(u32, u32, u32)>,
+    fracture: &Fracture,
+    outline: &[[u32; 3]],
+    group: impl Fn(u32) -> u32,
+) {
+    boundary.clear();
+    for edge in fracture.pattern().edges() {
+        let [left, right] = edge.cells.map(&group);
+        if left != right {
+            let [a, b] = edge.nodes;
+            if left != NONE {
+                boundary.push((left, a, b));
+            }
+            if right != NONE {
+                boundary.push((right, b, a));
+            }
+        }
+    }
+    for &[c, a, b] in outline {
+        let g = group(c);
+        if g != NONE {
+            boundary.push((g, a, b));
+        }
+    }
+}
+
+/// Fills the groups' loops (group `2·map + fragment`): the main body's in `main_fill`,
+/// the fragments' in `fragment_fill`.
+fn fill_loops(
+    pixmap: &mut Pixmap,
+    boundary: &mut [(u32, u32, u32)],
+    maps: &[Affine],
+    points: &[DVec2],
+    clip: &Clip,
+    style: &Style,
+) {
+    if boundary.is_empty() {
+        return;
+    }
+    let mut paths = [PathBuilder::new(), PathBuilder::new()];
+    push_loops(boundary, maps, points, clip, |g, ring| {
+        let pb = &mut paths[(g % 2) as usize];
+        for (k, p) in ring.iter().enumerate() {
+            let (x, y) = (p.x as f32, p.y as f32);
+            if k == 0 {
+                pb.move_to(x, y);
+            } else {
+                pb.line_to(x, y);
+            }
+        }
+        pb.close();
+    });
+    let [main_fill, fragment_fill] = paths;
+    fill(pixmap, main_fill, style.main_fill);
+    fill(pixmap, fragment_fill, style.fragment_fill);
+}
+
+/// Exact-area coverage of filled loops, for the many small moved pieces (tiny-skia's
+/// fills pay its pipeline per span, which for thousands of small pieces costs tens of
+/// milliseconds): each edge adds the signed area it bounds to the pixels it crosses, and a
+/// running sum along each row gives every pixel's coverage (as font rasterisers do).
+/// Loops that overlap count once. Rows are `width + 2` wide, so edges on the right border
+/// have room.
+#[derive(Debug, Default)]
+struct Area {
+    acc: Vec<f32>,
+    width: usize,
+    height: usize,
+    /// The box written: `x0..x1 × y0..y1`.
+    written: Option<[usize; 4]>,
+    ring: Vec<DVec2>,
+}
+
+impl Area {
+    /// Makes the area `width × height` (its sums are zero between uses).
+    fn size(&mut self, width: u32, height: u32) {
+        let (w, h) = (width as usize, height as usize);
+        if (w, h) != (self.width, self.height) {
+            self.acc = vec![0.0; (w + 2) * h];
+            (self.width, self.height) = (w, h);
+            self.written = None;
+        }
+    }
+
+    /// Adds a closed loop (pixels), clipped to the picture.
+    fn add(&mut self, ring: &[DVec2]) {
+        let (w, h) = (self.width as f64, self.height as f64);
+        let picture = Clip {
+            min: DVec2::ZERO,
+            max: DVec2::new(w, h),
+        };
+        let mut clipped = std::mem::take(&mut self.ring);
+        clipped.clear();
+        clipped.extend_from_slice(ring);
+        if !clipped.iter().all(|&p| picture.contains(p)) {
+            picture.polygon(&mut clipped);
+        }
+        for (i, &b) in clipped.iter().enumerate() {
+            let a = clipped[(i + clipped.len() - 1) % clipped.len()];
+            self.line([a.x as f32, a.y as f32], [b.x as f32, b.y as f32]);
+        }
+        self.ring = clipped;
+    }
+
+    fn line(&mut self, p: [f32; 2], q: [f32; 2]) {
+        if p[1] == q[1] || !(p.iter().chain(&q).all(|v| v.is_finite())) {
+            return;
+        }
+        let (dir, [ax, ay], [bx, by]) = if p[1] < q[1] {
+            (1.0, p, q)
+        } else {
+            (-1.0, q, p)
+        };
+        let dxdy = (bx - ax) / (by - ay);
+        let stride = self.width + 2;
+        let right = self.width as f32;
+        let y0 = floor(ay).max(0) as usize;
+        let y1 = (ceil(by).max(0) as usize).min(self.height);
+        if y0 >= y1 {
+            return;
+        }
+        let (lo, hi) = if ax < bx { (ax, bx) } else { (bx, ax) };
+        let (x0, x1) = (
+            floor(lo.clamp(0.0, right)) as usize,
+            ceil(hi.clamp(0.0, right)) as usize + 2,
+        );
+        let b = [x0, y0, x1, y1];
+        self.written = Some(self.written.map_or(b, |w| {
+            [w[0].min(x0), w[1].min(y0), w[2].max(x1), w[3].max(y1)]
+        }));
+        let mut x = ax + (y0 as f32 - ay).max(0.0) * dxdy;
+        for y in y0..y1 {
+            let row = &mut self.acc[y * stride..(y + 1) * stride];
+            let dy = ((y + 1) as f32).min(by) - (y as f32).max(ay);
+            let next = x + dxdy * dy;
+            let d = dy * dir;
+            let (l, r) = if x < next { (x, next) } else { (next, x) };
+            let (l, r) = (l.clamp(0.0, right), r.clamp(0.0, right));
+            let i0 = floor(l) as usize;
+            let i1 = ceil(r) as usize;
+            if i1 <= i0 + 1 {
+                // Within one column: split by where the edge crosses it on average.
+                let mid = (0.5 * (l + r) - i0 as f32).clamp(0.0, 1.0);
+                row[i0] += d - d * mid;
+                row[i0 + 1] += d * mid;
+            } else {
+                let s = 1.0 / (r - l);
+                let f0 = l - i0 as f32;
+                let a0 = 0.5 * s * (1.0 - f0) * (1.0 - f0);
+                let f1 = r - i1 as f32 + 1.0;
+                let am = 0.5 * s * f1 * f1;
+                row[i0] += d * a0;
+                if i1 == i0 + 2 {
+                    row[i0 + 1] += d * (1.0 - a0 - am);
+                } else {
+                    let a1 = s * (1.5 - f0);
+                    row[i0 + 1] += d * (a1 - a0);
+                    for v in &mut row[i0 + 2..i1 - 1] {
+                        *v += d * s;
+                    }
+                    let a2 = a1 + (i1 - i0 - 3) as f32 * s;
+                    row[i1 - 1] += d * (1.0 - a2 - am);
+                }
+                row[i1] += d * am;
+            }
+            x = next;
+        }
+    }
+
+    /// Paints `rgba` through the coverage and zeroes the sums for the next use.
+    fn paint(&mut self, pixmap: &mut Pixmap, [r, g, b, a]: [u8; 4]) {
+        let Some([x0, y0, x1, y1]) = self.written.take() else {
+            return;
+        };
+        let x1 = x1.min(self.width + 2);
+        if (pixmap.width() as usize, pixmap.height() as usize) != (self.width, self.height) {
+            self.acc.fill(0.0);
+            return;
+        }
+        let colour = spread(u32::from_le_bytes([r, g, b, 255]));
+        let (w, stride) = (self.width, self.width + 2);
+        let data = pixmap.data_mut();
+        for y in y0..y1 {
+            let row = &mut self.acc[y * stride..(y + 1) * stride];
+            let px = &mut data[4 * y * w..4 * (y + 1) * w];
+            let mut sum = 0.0f32;
+            for (x, v) in row.iter_mut().enumerate().take(x1).skip(x0) {
+                if *v == 0.0 && sum == 0.0 {
+                    continue;
+                }
+                sum += *v;
+                *v = 0.0;
+                if x >= w {
+                    continue;
+                }
+                let cover = sum.abs();
+                let cover = if cover > 1.0 { 1.0 } else { cover };
+                let c = (cover * 255.0 + 0.5) as u8;
+                if c != 0 {
+                    let p = &mut px[4 * x..4 * x + 4];
+                    let q = blend(
+                        u32::from_le_bytes([p[0], p[1], p[2], p[3]]),
+                        c,
+                        a as u32,
+                        colour,
+                    );
+                    p.copy_from_slice(&q.to_le_bytes());
+                }
+            }
+        }
     }
 }
 
@@ -444,12 +855,14 @@ impl Renderer {
 type Segment = [f32; 4];
 
 fn push_segment(segments: &mut Vec<Segment>, clip: &Clip, m: &Affine, a: DVec2, b: DVec2) {
-    if let Some((a, b)) = clip.segment(m.map(a), m.map(b)) {
-        let s = [a.x as f32, a.y as f32, b.x as f32, b.y as f32];
-        if s.iter().all(|v| v.is_finite()) {
-            segments.push(s);
-        }
-    }
+    segments.extend(segment(clip, m, a, b));
+}
+
+/// Segment `a → b` mapped by `m` and clipped, if anything of it is left.
+fn segment(clip: &Clip, m: &Affine, a: DVec2, b: DVec2) -> Option<Segment> {
+    let (a, b) = clip.segment(m.map(a), m.map(b))?;
+    let s = [a.x as f32, a.y as f32, b.x as f32, b.y as f32];
+    s.iter().all(|v| v.is_finite()).then_some(s)
 }
 
 /// A layer of anti-aliased lines: an 8-bit coverage mask, the segments it holds and the
@@ -577,8 +990,10 @@ fn composite(pixmap: &mut Pixmap, layers: [Option<(&Lines, [u8; 4])>; 2], flat: 
     let [(_, a0, k0), (_, a1, k1)] = masks;
     let flat = flat.map(|[r, g, b, a]| {
         let pixel = u32::from_le_bytes([r, g, b, a]);
-        let table: Vec<u32> = (0..=255u8).map(|c| blend(pixel, c, a0, k0)).collect();
-        (a == 255).then_some((pixel, table))
+        (a == 255).then(|| {
+            let table: Vec<u32> = (0..=255u8).map(|c| blend(pixel, c, a0, k0)).collect();
+            (pixel, table)
+        })
     });
     let (w, x0, x1) = (w as usize, x0 as usize, x1 as usize);
     let zeros = vec![0u8; x1 - x0];
@@ -879,12 +1294,15 @@ impl Clip {
     }
 }
 
-/// The maps to draw with (the plain view first) and, for each body, which one is its.
+/// The maps to draw with (the plain view first) and, for each body, which one is its
+/// (`HIDDEN` for a moved body with nothing within `reach` pixels of a `size` picture).
 fn body_maps(
     fracture: &Fracture,
     cell_body: &[u32],
     view: &View,
     transforms: &[BodyTransform],
+    size: (u32, u32),
+    reach: f64,
 ) -> (Vec<Affine>, Vec<u32>) {
     let body_count = fracture.body_count();
     let mut maps = vec![Affine::view(view)];
@@ -899,29 +1317,53 @@ fn body_maps(
             chosen[t.body as usize] = i as u32;
         }
     }
-    // Centroids of the transformed bodies only.
+    // Centroids of the transformed bodies only, then how far their points reach from them.
+    let cells = fracture.pattern().cells();
     let mut moments = vec![(0.0f64, DVec2::ZERO); body_count];
-    for (cell, &b) in fracture.pattern().cells().iter().zip(cell_body) {
+    for (cell, &b) in cells.iter().zip(cell_body) {
         if chosen[b as usize] != u32::MAX {
             let m = &mut moments[b as usize];
             m.0 += cell.area;
             m.1 += cell.centroid * cell.area;
         }
     }
+    let centres: Vec<DVec2> = moments
+        .iter()
+        .map(|&(area, moment)| {
+            if area > 0.0 {
+                moment / area
+            } else {
+                DVec2::ZERO
+            }
+        })
+        .collect();
+    let mut radius = vec![0.0f64; body_count];
+    let points = fracture.pattern().points();
+    for (c, &b) in cell_body.iter().enumerate() {
+        if chosen[b as usize] != u32::MAX {
+            let r = &mut radius[b as usize];
+            for &k in fracture.pattern().polygon(c as u32) {
+                *r = r.max((points[k as usize] - centres[b as usize]).length_squared());
+            }
+        }
+    }
+    let (w, h) = (f64::from(size.0), f64::from(size.1));
     for b in 0..body_count {
         let i = chosen[b];
         if i == u32::MAX {
             continue;
         }
         let t = &transforms[i as usize];
-        let (area, moment) = moments[b];
-        let centre = if area > 0.0 {
-            moment / area
-        } else {
-            DVec2::ZERO
-        };
+        let offset = DVec2::from(t.offset);
+        // Turning about the centre keeps the body within its radius of the moved centre.
+        let p = view.to_pixel(centres[b] + offset);
+        let r = radius[b].sqrt() * view.scale + reach + 1.0;
+        if p.x + r < 0.0 || p.y + r < 0.0 || p.x - r > w || p.y - r > h || !p.is_finite() {
+            map_of_body[b] = HIDDEN;
+            continue;
+        }
         map_of_body[b] = maps.len() as u32;
-        maps.push(Affine::body(view, centre, DVec2::from(t.offset), t.angle));
+        maps.push(Affine::body(view, centres[b], offset, t.angle));
     }
     (maps, map_of_body)
 }
@@ -965,15 +1407,16 @@ fn outline_segments(fracture: &Fracture) -> Vec<[u32; 3]> {
     out
 }
 
-/// Chains directed boundary segments `(group, from, to)` into closed loops and pushes each
-/// into `paths[group % 2]`, mapped by `maps[group / 2]`. The segments of one group bound a
-/// union of cells, so at every point as many leave as arrive and every walk closes.
+/// Chains directed boundary segments `(group, from, to)` into closed loops and hands each,
+/// mapped by `maps[group / 2]` and clipped, to `emit(group, ring)`. The segments of one
+/// group bound a union of cells, so at every point as many leave as arrive and every walk
+/// closes.
 fn push_loops(
     segments: &mut [(u32, u32, u32)],
     maps: &[Affine],
     points: &[DVec2],
     clip: &Clip,
-    paths: [&mut PathBuilder; 2],
+    mut emit: impl FnMut(u32, &[DVec2]),
 ) {
     segments.sort_unstable();
     let n = segments.len();
@@ -1004,17 +1447,8 @@ fn push_loops(
         if !ring.iter().all(|&p| clip.contains(p)) {
             clip.polygon(&mut ring);
         }
-        let pb = &mut *paths[(g % 2) as usize];
-        for (k, p) in ring.iter().enumerate() {
-            let (x, y) = (p.x as f32, p.y as f32);
-            if k == 0 {
-                pb.move_to(x, y);
-            } else {
-                pb.line_to(x, y);
-            }
-        }
         if !ring.is_empty() {
-            pb.close();
+            emit(g, &ring);
         }
     }
 }
