@@ -32,7 +32,7 @@ use wasm_bindgen::JsCast;
 use crate::error::Error;
 use crate::events::EventKind;
 use crate::fracture::{self, Material, Model, Options};
-use crate::render::{Pixmap, Renderer, Style, View};
+use crate::render::{BodyTransform, Pixmap, Renderer, Style, View};
 
 #[wasm_bindgen(typescript_custom_section)]
 const TYPES: &'static str = r#"
@@ -172,6 +172,12 @@ pub struct Fracture {
     /// frames (both made anew when the size changes).
     pixmap: Option<Pixmap>,
     renderer: Renderer,
+    /// `render`'s transforms: the rows as JS gives them (`transformBuffer` views them),
+    /// and as the renderer takes them.
+    transform_rows: Vec<f64>,
+    transforms: Vec<BodyTransform>,
+    /// Rows given in any other array, copied here.
+    copied_rows: Vec<f64>,
 }
 
 fn js_error(e: Error) -> JsError {
@@ -468,6 +474,15 @@ impl Fracture {
         self.whole_events = 0;
     }
 
+    /// Whether `js` is a view of exactly `transform_rows` (made by `transformBuffer` and
+    /// still attached: a view detached by grown memory has no buffer of wasm memory).
+    fn views_transform_buffer(&self, js: &Float64Array) -> bool {
+        let memory: js_sys::WebAssembly::Memory = wasm_bindgen::memory().unchecked_into();
+        JsValue::from(js.buffer()) == memory.buffer()
+            && js.byte_offset() as usize == self.transform_rows.as_ptr() as usize
+            && js.length() as usize == self.transform_rows.len()
+    }
+
     fn fill_cells(&mut self) {
         if !self.cell_offsets.is_empty() {
             return;
@@ -510,6 +525,9 @@ impl Fracture {
             item_cells: Vec::new(),
             pixmap: None,
             renderer: Renderer::new(),
+            transform_rows: Vec::new(),
+            transforms: Vec::new(),
+            copied_rows: Vec::new(),
         })
     }
 
@@ -819,15 +837,35 @@ impl Fracture {
     }
 
     /// Draws the current state (green main body, yellow fragments, dark cracks, tips as
-    /// dots), the outline fitted into `width × height` pixels, y flipped. Returns RGBA
-    /// bytes (opaque, so straight alpha as `ImageData` wants) as a zero-copy view, valid
-    /// until the next call that can allocate.
-    pub fn render(&mut self, width: u32, height: u32) -> Result<Uint8ClampedArray, JsError> {
+    /// dots), the outline fitted into `width × height` pixels, y flipped. `transforms`
+    /// moves bodies: rows of `body, dx, dy, angle` (turned by `angle` radians
+    /// counter-clockwise about the body's centroid, then moved by `(dx, dy)`, world units);
+    /// a body without a row stays in place. A `Float64Array` from `transformBuffer` is read
+    /// in place; any other is copied once into that buffer (no allocation per frame).
+    /// Returns RGBA bytes (opaque, so straight alpha as `ImageData` wants) as a zero-copy
+    /// view, valid until the next call that can allocate. Throws, drawing nothing, for a
+    /// bad size or a bad row.
+    pub fn render(
+        &mut self,
+        width: u32,
+        height: u32,
+        transforms: Option<Float64Array>,
+    ) -> Result<Uint8ClampedArray, JsError> {
         if width == 0 || height == 0 || u64::from(width) * u64::from(height) > MAX_PIXELS {
             return Err(bad(format!(
                 "the picture must be 1 to {MAX_PIXELS} pixels, got {width}×{height}"
             )));
         }
+        let rows: &[f64] = match &transforms {
+            None => &[],
+            Some(js) if self.views_transform_buffer(js) => &self.transform_rows,
+            Some(js) => {
+                self.copied_rows.resize(js.length() as usize, 0.0);
+                js.copy_to(&mut self.copied_rows);
+                &self.copied_rows
+            }
+        };
+        body_transforms(rows, self.inner.body_count(), &mut self.transforms)?;
         let reuse = matches!(&self.pixmap, Some(p) if p.width() == width && p.height() == height);
         if !reuse {
             self.pixmap = None; // free the old picture before making the new one
@@ -838,8 +876,66 @@ impl Fracture {
             return Err(bad(format!("cannot make a {width}×{height} picture")));
         };
         let view = View::of(&self.inner, width, height);
-        self.renderer
-            .render_into(pixmap, &self.inner, &Style::default(), &view, &[]);
+        self.renderer.render_into(
+            pixmap,
+            &self.inner,
+            &Style::default(),
+            &view,
+            &self.transforms,
+        );
         Ok(view_clamped(pixmap.data()))
     }
+
+    /// A buffer for `rows` rows of `body, dx, dy, angle` (zeroed when it grows; rows kept
+    /// otherwise) to fill and hand to `render`, which then reads it in place. A zero-copy
+    /// view, valid until the next call that can allocate.
+    #[wasm_bindgen(js_name = transformBuffer)]
+    pub fn transform_buffer(&mut self, rows: u32) -> Result<Float64Array, JsError> {
+        if rows as usize > MAX_TRANSFORMS {
+            return Err(bad(format!(
+                "a transform buffer holds at most {MAX_TRANSFORMS} rows, asked for {rows}"
+            )));
+        }
+        self.transform_rows.resize(4 * rows as usize, 0.0);
+        Ok(view_f64(&self.transform_rows))
+    }
+}
+
+/// The most rows `transformBuffer` makes (a body per cell of the largest pattern).
+const MAX_TRANSFORMS: usize = crate::MAX_CELLS as usize;
+
+/// Reads `body, dx, dy, angle` rows into `out`, or says which row is bad (leaving `out`
+/// to be refilled by the next call).
+fn body_transforms(
+    rows: &[f64],
+    body_count: usize,
+    out: &mut Vec<BodyTransform>,
+) -> Result<(), JsError> {
+    out.clear();
+    if !rows.len().is_multiple_of(4) {
+        return Err(bad(format!(
+            "transforms must be rows of 4 numbers (body, dx, dy, angle), but the array has {} numbers",
+            rows.len()
+        )));
+    }
+    for (i, row) in rows.chunks_exact(4).enumerate() {
+        let [body, dx, dy, angle] = [row[0], row[1], row[2], row[3]];
+        if !(body.fract() == 0.0 && body >= 0.0 && body < body_count as f64) {
+            out.clear();
+            return Err(bad(format!(
+                "transform {i}: body must be a body id from 0 to {}, got {body}",
+                body_count.saturating_sub(1)
+            )));
+        }
+        for (name, v) in [("dx", dx), ("dy", dy), ("angle", angle)] {
+            if !v.is_finite() {
+                out.clear();
+                return Err(bad(format!(
+                    "transform {i} (body {body}): {name} must be a finite number, got {v}"
+                )));
+            }
+        }
+        out.push(BodyTransform::new(body as u32, [dx, dy], angle));
+    }
+    Ok(())
 }

@@ -194,8 +194,8 @@ fn a_caught_error_leaves_the_object_unchanged_and_working() {
         f.set_step_size(0.0),
         f.set_step_size(f64::NAN),
         f.set_material(1.0, -1.0, 1.0),
-        f.render(0, 10).map(|_| ()),
-        f.render(100_000, 100_000).map(|_| ()),
+        f.render(0, 10, None).map(|_| ()),
+        f.render(100_000, 100_000, None).map(|_| ()),
     ];
     let messages: Vec<String> = errors
         .into_iter()
@@ -435,7 +435,7 @@ fn render_fills_an_rgba_picture() {
     let mut f = slab();
     f.strike(200.0, 195.0, 0.0, -1.0, None).unwrap();
     f.propagate(80.0).unwrap();
-    let view = f.render(160, 90).unwrap();
+    let view = f.render(160, 90, None).unwrap();
     assert!(JsValue::from(&view).is_instance_of::<js_sys::Uint8ClampedArray>());
     let px = view.to_vec();
     assert_eq!(px.len(), 160 * 90 * 4);
@@ -446,9 +446,13 @@ fn render_fills_an_rgba_picture() {
         "greenish middle: {:?}",
         &px[centre..centre + 4]
     );
-    let again = f.render(160, 90).unwrap().to_vec();
+    let again = f.render(160, 90, None).unwrap().to_vec();
     assert_eq!(px, again, "deterministic");
-    assert_eq!(f.render(32, 32).unwrap().length(), 32 * 32 * 4, "resizes");
+    assert_eq!(
+        f.render(32, 32, None).unwrap().length(),
+        32 * 32 * 4,
+        "resizes"
+    );
 }
 
 #[wasm_bindgen_test]
@@ -502,7 +506,7 @@ fn frames_rendered_in_a_sequence_equal_a_fresh_render() {
             f.strike(60.0, 100.0, 1.0, 0.0, Some(50.0)).unwrap();
         }
         f.seek(t).unwrap();
-        let kept = f.render(200, 100).unwrap().to_vec();
+        let kept = f.render(200, 100, None).unwrap().to_vec();
         let mut fresh = slab();
         fresh.strike(200.0, 195.0, 0.0, -1.0, None).unwrap();
         for &u in &times[..i.min(3)] {
@@ -518,7 +522,7 @@ fn frames_rendered_in_a_sequence_equal_a_fresh_render() {
             "same state at frame {i}"
         );
         assert!(
-            fresh.render(200, 100).unwrap().to_vec() == kept,
+            fresh.render(200, 100, None).unwrap().to_vec() == kept,
             "frame {i}"
         );
     }

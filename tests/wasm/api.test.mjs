@@ -204,3 +204,38 @@ test('Symbol.dispose frees the object like free()', () => {
   assert.throws(() => g.time, { message: 'kiretsu: Fracture.time read after free()' });
   g.free(); // harmless (every member: hostile.test.mjs)
 });
+
+test('render moves bodies by transforms; bad rows throw and draw nothing', () => {
+  const f = slab();
+  f.strike(200, 195, 0, -1);
+  f.propagate(400);
+  const bodies = f.bodies();
+  const b = bodies.findIndex((x) => !x.main);
+  assert.ok(b > 0, 'a fragment');
+  const still = f.render(200, 100).slice();
+  // Far away: the fragment leaves a hole (background) where it was.
+  const away = f.render(200, 100, new Float64Array([b, 1e4, 0, 0])).slice();
+  assert.notDeepEqual(away, still);
+  // The zero-copy buffer: filled in place, read in place, same picture as a copy.
+  const rows = f.transformBuffer(2);
+  assert.equal(rows.length, 8);
+  rows.set([b, 1e4, 0, 0, b, 30, -20, 0.5]);
+  const buffered = f.render(200, 100, rows).slice();
+  assert.deepEqual(buffered, f.render(200, 100, new Float64Array([b, 30, -20, 0.5])).slice(), 'the last row for a body counts');
+  assert.notDeepEqual(buffered, away);
+  const shown = f.render(200, 100, rows).slice();
+  const cases = [
+    [() => f.render(200, 100, new Float64Array([b, 1, 2])), /rows of 4 numbers .* 3 numbers/],
+    [() => f.render(200, 100, new Float64Array([b, NaN, 0, 0])), /transform 0 .*dx must be a finite number, got NaN/],
+    [() => f.render(200, 100, new Float64Array([b, 0, 0, 0, b, 0, 0, Infinity])), /transform 1 .*angle must be a finite number, got inf/],
+    [() => f.render(200, 100, new Float64Array([1.5, 0, 0, 0])), /transform 0: body must be a body id from 0 to \d+, got 1.5/],
+    [() => f.render(200, 100, new Float64Array([f.bodyCount, 0, 0, 0])), /body must be a body id/],
+    [() => f.render(200, 100, new Float64Array([-1, 0, 0, 0])), /body must be a body id/],
+    [() => f.transformBuffer(2 ** 31), /at most/],
+  ];
+  for (const [fn, re] of cases) assert.match(thrown(fn).message, re);
+  // What a refused call left: the last picture, and the buffer's rows as they were.
+  assert.deepEqual(f.render(200, 100, rows).slice(), shown);
+  assert.deepEqual([...f.transformBuffer(2)], [b, 1e4, 0, 0, b, 30, -20, 0.5]);
+  f.free();
+});

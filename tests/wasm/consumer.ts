@@ -63,6 +63,12 @@ export async function main(bytes: Uint8Array): Promise<void> {
   const json: string = f.stateJson();
   const pixels: Uint8ClampedArray = f.render(canvas.width, canvas.height);
   draw({ data: pixels, width: canvas.width, height: canvas.height });
+  // Fragments moved: rows of body, dx, dy, angle, copied or filled in place.
+  const moved: Uint8ClampedArray = f.render(canvas.width, canvas.height, new Float64Array([1, 10, -5, 0.3]));
+  const rows: Float64Array = f.transformBuffer(1);
+  rows.set([1, 10, -5, 0.3]);
+  f.render(canvas.width, canvas.height, rows);
+  f.render(canvas.width, canvas.height, null);
   {
     using scoped = new Fracture([[0, 0], [1, 0], [0, 1]]);
     scoped.step();
@@ -70,7 +76,7 @@ export async function main(bytes: Uint8Array): Promise<void> {
   f[Symbol.dispose]();
   g.free();
   h.free();
-  void [memory, id, t, step, counts, bounds, outline, coords, offsets, cellBodies, bodyMain, segments, tips, json];
+  void [memory, id, t, step, counts, bounds, outline, coords, offsets, cellBodies, bodyMain, segments, tips, json, moved];
 
   // @ts-expect-error: unknown option
   new Fracture([[0, 0], [1, 0], [0, 1]], { cellsize: 3 });
@@ -86,6 +92,8 @@ export async function main(bytes: Uint8Array): Promise<void> {
   const wrong: number[] = f.tips();
   // @ts-expect-error: events are a closed union
   if (events[0]?.kind === 'edge_crack') void wrong;
+  // @ts-expect-error: transforms are flat rows in a Float64Array, not objects
+  f.render(10, 10, [{ body: 1, dx: 0, dy: 0, angle: 0 }]);
   // @ts-expect-error: detachedAt may be null
   const d: number = bodies[0].detachedAt;
   void d;

@@ -25,7 +25,8 @@ test('the declarations name the contract: FractureOptions, KiretsuEvent, BodyInf
     'constructor(outline: Float64Array | [number, number][], options?: FractureOptions);',
     'strike(x: number, y: number, dx: number, dy: number, reach?: number | null): number;',
     'drainEvents(): KiretsuEvent[];', 'bodies(): BodyInfo[];', '[Symbol.dispose](): void;',
-    'render(width: number, height: number): Uint8ClampedArray;', 'stepSize: number;',
+    'render(width: number, height: number, transforms?: Float64Array | null): Uint8ClampedArray;',
+    'transformBuffer(rows: number): Float64Array;', 'stepSize: number;',
     'readonly time: number;', 'readonly cellCount: number;',
     'export function initSync(', 'export default function',
   ]) {
