@@ -462,10 +462,13 @@ describe('playground', () => {
 
   test('frame work with a 10k-cell object, both renderers', async () => {
     // Frame work = one step() with its queries + the whole drawing, rasterised (the page
-    // reads one pixel back at the end of each frame, so deferred canvas work is counted).
+    // reads one pixel back at the end of each frame, so deferred canvas work is counted),
+    // over every frame played from the strike until nothing moves: with gravity off
+    // (fragments rest in place, yellow) while the cracks run; with gravity on while the
+    // cracks run (the first pieces already falling) and after they stop (pieces falling).
     const figures = [];
-    for (const gravity of [0, 1]) {
-      for (const renderer of ['2d', 'skia']) {
+    for (const renderer of ['2d', 'skia']) {
+      for (const gravity of [0, 1]) {
         const { page, errors, close } = await open(`?cell=2.2&reach=inf&renderer=${renderer}&gravity=${gravity}`);
         const cells = (await state(page)).cells;
         assert.ok(cells >= 10_000 && cells < 13_000, `about 10k cells: ${cells}`);
@@ -474,49 +477,52 @@ describe('playground', () => {
         await page.waitForTimeout(300);
         await hook(page, () => window.__kiretsu.samples());
         const t0 = Date.now();
-        let moving = [];
-        while (Date.now() - t0 < 3000) {
+        const played = [];
+        while (Date.now() - t0 < 12_000) {
           await page.waitForTimeout(250);
           const s = await state(page);
-          moving.push(...(await hook(page, () => window.__kiretsu.samples())).filter((x) => x.stepMs > 0));
-          if (s.activeTips === 0) break;
+          played.push(...(await hook(page, () => window.__kiretsu.samples())).filter((x) => x.stepMs > 0));
+          if (s.activeTips === 0 && (gravity === 0 || s.flying === 0)) break;
         }
-        assert.ok(moving.length >= 10, `frames while cracks propagate: ${moving.length}`);
-        const mean = (xs) => xs.reduce((a, b) => a + b, 0) / xs.length;
-        const work = moving.map((x) => x.stepMs + x.renderMs).sort((a, b) => a - b);
-        const intervals = moving.map((x) => x.intervalMs).filter((x) => x > 0);
-        figures.push({
-          renderer,
-          gravity,
-          cells,
-          frames: moving.length,
-          step: mean(moving.map((x) => x.stepMs)),
-          render: mean(moving.map((x) => x.renderMs)),
-          work: mean(work),
-          median: work[Math.floor(0.5 * (work.length - 1))],
-          p95: work[Math.floor(0.95 * (work.length - 1))],
-          fps: 1000 / mean(intervals),
-        });
+        const phases = gravity
+          ? [['while cracking, pieces falling', played.filter((x) => x.activeTips > 0)], ['after the cracks stop, pieces falling', played.filter((x) => x.activeTips === 0 && x.flying > 0)]]
+          : [['while cracking, fragments at rest', played.filter((x) => x.activeTips > 0)]];
+        for (const [phase, frames] of phases) {
+          assert.ok(frames.length >= 10, `${renderer}, ${phase}: ${frames.length} frames`);
+          const mean = (xs) => xs.reduce((a, b) => a + b, 0) / xs.length;
+          const work = frames.map((x) => x.stepMs + x.renderMs).sort((a, b) => a - b);
+          const intervals = frames.map((x) => x.intervalMs).filter((x) => x > 0);
+          figures.push({
+            renderer, phase, cells,
+            frames: frames.length,
+            flying: Math.max(...frames.map((x) => x.flying)),
+            step: mean(frames.map((x) => x.stepMs)),
+            render: mean(frames.map((x) => x.renderMs)),
+            median: work[Math.floor(0.5 * (work.length - 1))],
+            p95: work[Math.floor(0.95 * (work.length - 1))],
+            fps: 1000 / mean(intervals),
+          });
+        }
         assert.deepEqual(errors, []);
         await close();
       }
     }
-    const label = (f) => `${f.renderer === '2d' ? 'Canvas 2D' : 'tiny-skia'}${f.gravity ? ', fragments falling' : ', fragments at rest'}`;
-    const load = os.loadavg()[0].toFixed(1);
-    console.log(`\nframe work, ${figures[0].cells}-cell slab struck once (reach ∞), 1280×720 at DPR 1, headless Chromium (software raster), ${os.cpus().length} cores, load average ${load} (other work on the machine inflates these):`);
+    const name = (f) => (f.renderer === '2d' ? 'Canvas 2D' : 'tiny-skia');
+    const load = os.loadavg().map((x) => x.toFixed(1)).join(' ');
+    console.log(`\nframe work (step + draw), ${figures[0].cells}-cell slab struck once (reach ∞), 1280×720 at DPR 1, headless Chromium (software raster), ${os.cpus().length} cores, load average ${load} (other work on the machine inflates these):`);
     for (const f of figures) {
       console.log(
-        `  ${label(f).padEnd(32)} step ${f.step.toFixed(2).padStart(6)} ms + draw ${f.render.toFixed(2).padStart(6)} ms = ${f.work.toFixed(2).padStart(6)} ms/frame (median ${f.median.toFixed(1)}, p95 ${f.p95.toFixed(1)}), ${f.fps.toFixed(1)} fps over ${f.frames} frames${f.work <= 16 ? '' : '  — over the 16 ms budget'}`,
+        `  ${name(f).padEnd(10)} ${f.phase.padEnd(38)} median ${f.median.toFixed(1).padStart(5)} ms, p95 ${f.p95.toFixed(1).padStart(5)} ms over ${String(f.frames).padStart(3)} frames (step ${f.step.toFixed(1)} + draw ${f.render.toFixed(1)} ms mean, ${f.fps.toFixed(0)} fps, up to ${f.flying} pieces in the air)${f.median <= 16 ? '' : '  — median over the 16 ms budget'}`,
       );
     }
-    for (const gravity of [0, 1]) {
-      const [a, b] = figures.filter((f) => f.gravity === gravity);
-      const [fast, slow] = a.work <= b.work ? [a, b] : [b, a];
-      console.log(`  ${gravity ? 'falling' : 'at rest'}: ${label(fast).split(',')[0]} is faster, ${(slow.work / fast.work).toFixed(2)}× less frame work than ${label(slow).split(',')[0]}`);
+    for (const phase of new Set(figures.map((f) => f.phase))) {
+      const [a, b] = figures.filter((f) => f.phase === phase);
+      const [fast, slow] = a.median <= b.median ? [a, b] : [b, a];
+      console.log(`  ${phase}: ${name(fast)} is faster, median ${(slow.median / fast.median).toFixed(2)}× less frame work than ${name(slow)}`);
     }
     console.log('');
     // A sanity bound only (the figures above are the measurement; other work on the
     // machine makes them vary): the page must stay interactive.
-    for (const f of figures) assert.ok(f.work < 250, `${label(f)}: ${f.work.toFixed(1)} ms per frame`);
+    for (const f of figures) assert.ok(f.median < 250, `${name(f)}, ${f.phase}: ${f.median.toFixed(1)} ms per frame`);
   });
 });

@@ -27,6 +27,9 @@ export interface FrameSample {
   renderMs: number;
   intervalMs: number;
   time: number;
+  /** Crack tips still moving, and pieces in the air, when the frame was drawn. */
+  activeTips: number;
+  flying: number;
 }
 
 export interface PlaygroundState {
@@ -131,6 +134,8 @@ export class Playground {
   private bodyIndex: BodyIndex | null = null;
   private readonly flights = new Map<number, Flight>();
   private flying: Airborne[] = [];
+  /** Pieces that have left the canvas for good (drawn nowhere). */
+  private readonly gone: Airborne[] = [];
   private rasterFlush = false;
   private profile: Record<string, number> | null = null;
   private profileFrames = 0;
@@ -385,20 +390,39 @@ export class Playground {
     this.flights.set(body, flight);
   }
 
-  /** The pieces in the air now that are still on the canvas. */
+  /**
+   * The pieces in the air now that are still on the canvas. Those that have left it for
+   * good (below it and falling, or off a side and moving away) go to `gone` with where
+   * they left: they are not moved any more.
+   */
   private airborne(): Airborne[] {
     const out: Airborne[] = [];
+    this.gone.length = 0;
     const f = this.fracture, view = this.view;
     if (!this.settings.gravity || !f || !view) return out;
-    const t = f.time;
+    const t = f.time, g = this.gravityModel;
     for (const flight of this.flights.values()) {
       if (!(flight.birth < t) || this.owner.length === 0) continue;
+      if (flight.goneAt !== undefined && flight.goneRigid && t >= flight.goneAt) {
+        this.gone.push({ flight, rigid: flight.goneRigid });
+        continue;
+      }
       if (this.cellsOf(flight.body).length === 0) continue; // all split off into pieces of its own
-      const [x, y] = this.gravityModel.centre(flight, t);
+      const [x, y] = g.centre(flight, t);
       const [px, py] = view.toCanvas(x, y);
       const r = flight.radius * view.scale + 4;
-      if (py - r > this.height || px + r < 0 || px - r > this.width) continue;
-      out.push({ flight, rigid: this.gravityModel.rigid(flight, t) });
+      const below = py - r > this.height, left = px + r < 0, right = px - r > this.width;
+      if (below || left || right) {
+        // Past the top of its arc below the canvas, or moving away beside it: it never comes back.
+        const [vx, vy] = g.velocity(flight, t);
+        if ((below && vy <= 0) || (left && vx <= 0) || (right && vx >= 0)) {
+          flight.goneAt = t;
+          flight.goneRigid = g.rigid(flight, t);
+          this.gone.push({ flight, rigid: flight.goneRigid });
+        }
+        continue;
+      }
+      out.push({ flight, rigid: g.rigid(flight, t) });
     }
     return out;
   }
@@ -481,6 +505,8 @@ export class Playground {
         renderMs: drawn ? this.lastRenderMs : 0,
         intervalMs: interval,
         time: this.fracture?.time ?? 0,
+        activeTips: this.fracture?.activeTipCount ?? 0,
+        flying: this.flying.length,
       });
       if (this.sampleLog.length > 2000) this.sampleLog.splice(0, 1000);
     }
@@ -521,6 +547,7 @@ export class Playground {
       cellsOf: (b) => this.cellsOf(b),
       gravity: this.settings.gravity,
       flying: this.flying,
+      gone: this.gone,
       time: f.time,
       widths: widthsFor((this.settings.cell * view.scale) / this.dpr, this.dpr),
       falling: (body) => {
@@ -653,6 +680,11 @@ export class Playground {
 
   private updateView(): void {
     if (!this.geometry) return;
+    // Whether a piece has left the canvas depends on the canvas.
+    for (const fl of this.flights.values()) {
+      delete fl.goneAt;
+      delete fl.goneRigid;
+    }
     this.view = new View(this.geometry.bounds, this.stageRect());
     for (const r of Object.values(this.renderers)) r.invalidate();
     this.dirty = true;

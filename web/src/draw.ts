@@ -1,6 +1,6 @@
-// The two renderers. Canvas 2D draws from the engine's query buffers; tiny-skia is the
-// engine's own picture, `render(w, h)`, put into the canvas as ImageData. Falling
-// fragments are drawn by Canvas 2D on top in both (the engine keeps them in place).
+// The two renderers. Canvas 2D draws from the engine's query buffers and moves falling
+// fragments itself; tiny-skia is the engine's own picture, `render(w, h, transforms)`,
+// falling fragments and all, put into the canvas as ImageData.
 //
 // What only grows as time runs forward is painted once into a layer: the object, its cell
 // borders and outline, and each fragment (yellow at rest, or the hole it leaves when it
@@ -264,6 +264,24 @@ export class Geometry {
     return { x0, y0, size, nx, ny, start, cells };
   }
 
+  /** The centre of mass of a set of cells (as the engine has it: area-weighted). */
+  centroid(cells: ArrayLike<number>): [number, number] {
+    const xy = this.coords;
+    let area = 0, mx = 0, my = 0;
+    for (let i = 0; i < cells.length; i++) {
+      const c = cells[i]!, a = this.offsets[c]!, b = this.offsets[c + 1]!;
+      for (let k = a; k < b; k++) {
+        const n = k + 1 < b ? k + 1 : a;
+        const x0 = xy[2 * k]!, y0 = xy[2 * k + 1]!, x1 = xy[2 * n]!, y1 = xy[2 * n + 1]!;
+        const cross = x0 * y1 - x1 * y0;
+        area += cross;
+        mx += (x0 + x1) * cross;
+        my += (y0 + y1) * cross;
+      }
+    }
+    return area !== 0 ? [mx / (3 * area), my / (3 * area)] : [0, 0];
+  }
+
   radius(cells: ArrayLike<number>, cx: number, cy: number): number {
     let r = 0;
     for (let i = 0; i < cells.length; i++) {
@@ -320,6 +338,8 @@ export interface Frame {
   /** Whether fragments fall (then they leave holes), else they rest in place, yellow. */
   gravity: boolean;
   flying: readonly Airborne[];
+  /** Fragments that have left the canvas for good, where they left it. */
+  gone: readonly Airborne[];
   time: number;
   /** Line widths in canvas pixels. */
   widths: Widths;
@@ -487,7 +507,7 @@ function addGrown(geo: Geometry, p: Path2D, c: number, grow: (side: number) => n
  *   its rim — the broken edge — is drawn as a crack. Cracks with holes on both sides
  *   went with the pieces: left out.
  */
-function batch(fr: Frame, marks: readonly Mark[], from: number, to: number, painted: Uint8Array, holesOnly: boolean): Batch {
+function batch(fr: Frame, marks: readonly Mark[], from: number, to: number, painted: Uint8Array): Batch {
   const geo = fr.geometry, g = fr.cracks.segs;
   const fresh: number[] = [];
   const recordOf = new Map<number, number>(); // fresh cell → its fragment record
@@ -495,10 +515,9 @@ function batch(fr: Frame, marks: readonly Mark[], from: number, to: number, pain
   for (let i = from; i < to; i++) {
     const m = marks[i]!;
     if (m.kind === 'crack') {
-      if (!holesOnly) cracks.push(m.index);
+      cracks.push(m.index);
       continue;
     }
-    if (holesOnly && !fr.gravity) continue;
     const rec = fr.log[m.index]!;
     for (let k = 0; k < rec.cells.length; k++) {
       const c = rec.cells[k]!;
@@ -512,7 +531,7 @@ function batch(fr: Frame, marks: readonly Mark[], from: number, to: number, pain
   if (fresh.length > 0) {
     const sides = geo.sides(), xy = geo.coords, off = geo.offsets;
     out.cells = new Path2D();
-    if (!holesOnly) out.rim = new Path2D();
+    out.rim = new Path2D();
     if (fr.gravity) {
       const px = 1 / fr.view.scale;
       const seam = 1.0 * fr.dpr * px + 0.5 * fr.widths.crack * px, edge = 1.4 * fr.dpr * px + 0.5 * fr.widths.crack * px;
@@ -619,9 +638,8 @@ class Marks {
   private upTo = 0;
   private overlay: Batch = EMPTY;
 
-  /** `holesOnly`: just the holes, on a transparent sheet over the engine's own picture (tiny-skia). */
-  constructor(private readonly holesOnly: boolean) {
-    this.sheet = new Sheet(!holesOnly);
+  constructor() {
+    this.sheet = new Sheet(true);
   }
 
   invalidate(): void {
@@ -633,7 +651,6 @@ class Marks {
     this.sheet.size(st);
     this.painted = new Uint8Array(fr.geometry.cellCount);
     this.upTo = 0;
-    if (this.holesOnly) return;
     const ctx = this.sheet.ctx;
     ctx.fillStyle = COLORS.background;
     ctx.fillRect(0, 0, st.w, st.h);
@@ -669,13 +686,13 @@ class Marks {
       const ctx = this.sheet.ctx;
       this.sheet.world(fr);
       while (this.upTo + BUCKET <= n) {
-        paintBatch(ctx, fr, batch(fr, marks, this.upTo, this.upTo + BUCKET, this.painted, this.holesOnly));
+        paintBatch(ctx, fr, batch(fr, marks, this.upTo, this.upTo + BUCKET, this.painted));
         this.upTo += BUCKET;
       }
       ctx.setTransform(1, 0, 0, 1, 0, 0);
     }
     stage(fr, 'marks: buckets', this.sheet.ctx);
-    this.overlay = this.upTo < n ? batch(fr, marks, this.upTo, n, this.painted.slice(), this.holesOnly) : EMPTY;
+    this.overlay = this.upTo < n ? batch(fr, marks, this.upTo, n, this.painted.slice()) : EMPTY;
     return this;
   }
 
@@ -951,7 +968,7 @@ export interface Renderer {
 
 export class Canvas2DRenderer implements Renderer {
   readonly name = 'Canvas 2D';
-  private readonly marks = new Marks(false);
+  private readonly marks = new Marks();
   private readonly airborne = new Airborne2D();
 
   invalidate(): void {
@@ -978,15 +995,15 @@ export class Canvas2DRenderer implements Renderer {
   }
 }
 
+/**
+ * The engine's own picture: `render(w, h, transforms)` with a row (body, dx, dy, angle)
+ * per fragment in the air or gone, so tiny-skia draws the falling pieces, the holes they
+ * leave and the pieces' own cracks itself.
+ */
 export class SkiaRenderer implements Renderer {
   readonly name = 'tiny-skia';
-  private readonly holes = new Marks(true);
-  private readonly airborne = new Airborne2D();
 
-  invalidate(): void {
-    this.holes.invalidate();
-    this.airborne.invalidate();
-  }
+  invalidate(): void {}
 
   draw(fr: Frame): void {
     const { ctx, view, fracture } = fr;
@@ -997,16 +1014,44 @@ export class SkiaRenderer implements Renderer {
       ctx.fillRect(0, 0, fr.width, fr.height);
     }
     stage(fr, '');
-    const rgba = fracture.render(st.w, st.h);
+    let rows: Float64Array | null = null;
+    if (fr.gravity && fr.flying.length + fr.gone.length > 0) {
+      const buf = fracture.transformBuffer(fr.flying.length + fr.gone.length);
+      let k = 0;
+      for (const list of [fr.flying, fr.gone]) {
+        for (const a of list) {
+          const [ox, oy] = bodyOffset(fr, a);
+          buf[k++] = a.flight.body;
+          buf[k++] = ox;
+          buf[k++] = oy;
+          buf[k++] = a.rigid.angle;
+        }
+      }
+      rows = buf;
+    }
+    stage(fr, 'transforms');
+    const rgba = fracture.render(st.w, st.h, rows);
     stage(fr, 'render()');
     const buffer = rgba.buffer;
     if (!(buffer instanceof ArrayBuffer)) throw new Error('the picture is in shared memory, which ImageData cannot take');
     const data = new Uint8ClampedArray(buffer, rgba.byteOffset, rgba.length);
     ctx.putImageData(new ImageData(data, st.w, st.h), st.x, st.y);
     stage(fr, 'putImageData');
-    if (fr.gravity) this.holes.update(fr).compose(fr);
-    stage(fr, 'holes');
-    this.airborne.draw(fr);
-    stage(fr, 'airborne');
   }
+}
+
+/**
+ * A piece's motion as the engine takes it: turned about the centre of mass of the cells
+ * it has now, then moved by the offset returned (the page's rigid motion turns about the
+ * world origin: p′ = R·p + t, so the offset is R·c + t − c).
+ */
+function bodyOffset(fr: Frame, a: Airborne): [number, number] {
+  const f = a.flight, cells = fr.cellsOf(f.body);
+  if (f.pivotCells !== cells.length || !f.pivot) {
+    f.pivot = cells.length === f.cells.length ? [f.cx, f.cy] : fr.geometry.centroid(cells);
+    f.pivotCells = cells.length;
+  }
+  const [cx, cy] = f.pivot, r = a.rigid;
+  const co = Math.cos(r.angle), si = Math.sin(r.angle);
+  return [co * cx - si * cy + r.tx - cx, si * cx + co * cy + r.ty - cy];
 }

@@ -29,6 +29,12 @@ export interface Flight {
   spin: number;
   /** Largest distance of its cells from the centre of mass. */
   radius: number;
+  /** When it left the canvas for good (it is not moved after that), and where it was then. */
+  goneAt?: number;
+  goneRigid?: Rigid;
+  /** The centre of mass of the cells it has now, and how many they are (it may lose some). */
+  pivot?: [number, number];
+  pivotCells?: number;
 }
 
 function hash01(n: number): number {
