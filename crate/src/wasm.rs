@@ -96,6 +96,9 @@ export function kiretsu_events(num, cells) {
 export function kiretsu_copy_f64(v) {
   return new Float64Array(v);
 }
+export function kiretsu_views(v, memory, ptr, len) {
+  return v.buffer === memory.buffer && v.byteOffset === ptr && v.length === len;
+}
 export function kiretsu_bodies(num, cells) {
   const out = new Array(num.length >>> 3);
   for (let i = 0, k = 0; k < num.length; i++, k += 8) {
@@ -110,6 +113,10 @@ extern "C" {
     /// the caller's (a Proxy of one or a subclass with its own getters fails here, caught).
     #[wasm_bindgen(catch)]
     fn kiretsu_copy_f64(v: &JsValue) -> Result<Float64Array, JsValue>;
+    /// Whether typed array `v` views `len` numbers at byte `ptr` of `memory` (its getters
+    /// may be a Proxy's or a subclass's: a throw is caught).
+    #[wasm_bindgen(catch)]
+    fn kiretsu_views(v: &JsValue, memory: &JsValue, ptr: u32, len: u32) -> Result<bool, JsValue>;
     /// `KiretsuEvent`s from 8 numbers each (kind 0/1/2, time, id, strike or area, x, y,
     /// start and end in `cells`); `cells` are the fragments' cells.
     fn kiretsu_events(num: &[f64], cells: &[u32]) -> Array;
@@ -474,13 +481,12 @@ impl Fracture {
         self.whole_events = 0;
     }
 
-    /// Whether `js` is a view of exactly `transform_rows` (made by `transformBuffer` and
+    /// Whether `v` is a view of exactly `transform_rows` (made by `transformBuffer` and
     /// still attached: a view detached by grown memory has no buffer of wasm memory).
-    fn views_transform_buffer(&self, js: &Float64Array) -> bool {
-        let memory: js_sys::WebAssembly::Memory = wasm_bindgen::memory().unchecked_into();
-        JsValue::from(js.buffer()) == memory.buffer()
-            && js.byte_offset() as usize == self.transform_rows.as_ptr() as usize
-            && js.length() as usize == self.transform_rows.len()
+    fn views_transform_buffer(&self, v: &JsValue) -> Result<bool, JsValue> {
+        let rows = &self.transform_rows;
+        let (ptr, len) = (rows.as_ptr() as usize as u32, rows.len() as u32);
+        kiretsu_views(v, &wasm_bindgen::memory(), ptr, len)
     }
 
     fn fill_cells(&mut self) {
@@ -849,19 +855,29 @@ impl Fracture {
         &mut self,
         width: u32,
         height: u32,
-        transforms: Option<Float64Array>,
+        #[wasm_bindgen(unchecked_optional_param_type = "Float64Array | null")] transforms: Option<
+            JsValue,
+        >,
     ) -> Result<Uint8ClampedArray, JsError> {
         if width == 0 || height == 0 || u64::from(width) * u64::from(height) > MAX_PIXELS {
             return Err(bad(format!(
                 "the picture must be 1 to {MAX_PIXELS} pixels, got {width}×{height}"
             )));
         }
-        let rows: &[f64] = match &transforms {
+        let cannot = |e: JsValue| bad(format!("cannot read the transforms: {}", reason(&e)));
+        let rows: &[f64] = match transforms.filter(|v| !v.is_undefined() && !v.is_null()) {
             None => &[],
-            Some(js) if self.views_transform_buffer(js) => &self.transform_rows,
-            Some(js) => {
-                self.copied_rows.resize(js.length() as usize, 0.0);
-                js.copy_to(&mut self.copied_rows);
+            Some(v) if !v.is_instance_of::<Float64Array>() => {
+                return Err(bad(format!(
+                    "the transforms must be a Float64Array of rows (body, dx, dy, angle), got {}",
+                    describe(&v)
+                )))
+            }
+            Some(v) if self.views_transform_buffer(&v).map_err(cannot)? => &self.transform_rows,
+            Some(v) => {
+                let copy = kiretsu_copy_f64(&v).map_err(cannot)?;
+                self.copied_rows.resize(copy.length() as usize, 0.0);
+                copy.copy_to(&mut self.copied_rows);
                 &self.copied_rows
             }
         };

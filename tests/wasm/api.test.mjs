@@ -239,3 +239,21 @@ test('render moves bodies by transforms; bad rows throw and draw nothing', () =>
   assert.deepEqual([...f.transformBuffer(2)], [b, 1e4, 0, 0, b, 30, -20, 0.5]);
   f.free();
 });
+
+test('render refuses transforms that are not a Float64Array, or whose reading throws', () => {
+  const f = slab();
+  f.strike(200, 195, 0, -1);
+  f.propagate(100);
+  const shown = f.render(40, 20).slice();
+  const evil = new Proxy(new Float64Array(4), { get() { throw new Error('boom'); } });
+  const cases = [
+    [() => f.render(40, 20, [0, 0, 0, 0]), /transforms must be a Float64Array .*got an array/],
+    [() => f.render(40, 20, 'rows'), /transforms must be a Float64Array .*got "rows"/],
+    [() => f.render(40, 20, new Uint32Array(4)), /transforms must be a Float64Array .*got a typed array/],
+    [() => f.render(40, 20, evil), /cannot read the transforms: boom/],
+  ];
+  for (const [fn, re] of cases) assert.match(thrown(fn).message, re);
+  assert.deepEqual(f.render(40, 20, undefined).slice(), shown, 'still draws, the same');
+  f.step();
+  f.free();
+});
