@@ -1047,11 +1047,16 @@ export class SkiaRenderer implements Renderer {
  */
 function bodyOffset(fr: Frame, a: Airborne): [number, number] {
   const f = a.flight, cells = fr.cellsOf(f.body);
+  // A piece gone for good keeps one rigid motion: its offset is worked out once (while it
+  // keeps its cells).
+  if (f.offset && f.offsetFor === a.rigid && f.pivotCells === cells.length) return f.offset;
   if (f.pivotCells !== cells.length || !f.pivot) {
     f.pivot = cells.length === f.cells.length ? [f.cx, f.cy] : fr.geometry.centroid(cells);
     f.pivotCells = cells.length;
   }
   const [cx, cy] = f.pivot, r = a.rigid;
   const co = Math.cos(r.angle), si = Math.sin(r.angle);
-  return [co * cx - si * cy + r.tx - cx, si * cx + co * cy + r.ty - cy];
+  f.offset = [co * cx - si * cy + r.tx - cx, si * cx + co * cy + r.ty - cy];
+  f.offsetFor = r;
+  return f.offset;
 }

@@ -35,6 +35,9 @@ export interface Flight {
   /** The centre of mass of the cells it has now, and how many they are (it may lose some). */
   pivot?: [number, number];
   pivotCells?: number;
+  /** The offset the engine's renderer was last given for it, and for which motion. */
+  offset?: [number, number];
+  offsetFor?: Rigid;
 }
 
 function hash01(n: number): number {
