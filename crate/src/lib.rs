@@ -25,6 +25,7 @@
 mod error;
 mod events;
 mod fracture;
+mod grid;
 mod outline;
 mod pattern;
 pub mod render;

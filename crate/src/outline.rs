@@ -4,6 +4,7 @@
 use glam::DVec2;
 
 use crate::error::{finite, Error};
+use crate::grid::Grid;
 
 /// A simple polygon (concave allowed), stored counter-clockwise, with a uniform grid over
 /// its edges so that "is this point inside?" and "where does this segment cross the
@@ -32,10 +33,7 @@ pub(crate) struct Crossing {
 
 #[derive(Clone, Debug)]
 struct EdgeGrid {
-    origin: DVec2,
-    inv_cell: DVec2,
-    nx: usize,
-    ny: usize,
+    grid: Grid,
     /// CSR: edges whose bounding box overlaps each grid cell.
     starts: Vec<u32>,
     items: Vec<u32>,
@@ -145,8 +143,8 @@ impl Outline {
         if !(p.x >= self.min.x && p.x <= self.max.x && p.y >= self.min.y && p.y <= self.max.y) {
             return false;
         }
-        let (cx, cy) = self.grid.cell_of(p);
-        match self.grid.state[cy * self.grid.nx + cx] {
+        let (cx, cy) = self.grid.grid.cell_of(p);
+        match self.grid.state[cy * self.grid.grid.nx + cx] {
             OUTSIDE => false,
             INSIDE => true,
             _ => self.crossing_number(p, cy),
@@ -179,9 +177,9 @@ impl Outline {
         if hi.x < self.min.x || hi.y < self.min.y || lo.x > self.max.x || lo.y > self.max.y {
             return false;
         }
-        let (x0, y0) = g.cell_of(lo);
-        let (x1, y1) = g.cell_of(hi);
-        (y0..=y1).any(|y| (x0..=x1).any(|x| g.state[y * g.nx + x] == BOUNDARY))
+        let (x0, y0) = g.grid.cell_of(lo);
+        let (x1, y1) = g.grid.cell_of(hi);
+        (y0..=y1).any(|y| (x0..=x1).any(|x| g.state[y * g.grid.nx + x] == BOUNDARY))
     }
 
     /// Every crossing of segment `p`–`q` with the outline, in no particular order.
@@ -191,12 +189,12 @@ impl Outline {
             return;
         }
         let g = &self.grid;
-        let (x0, y0) = g.cell_of(p.min(q));
-        let (x1, y1) = g.cell_of(p.max(q));
+        let (x0, y0) = g.grid.cell_of(p.min(q));
+        let (x1, y1) = g.grid.cell_of(p.max(q));
         let mut candidates: Vec<u32> = Vec::new();
         for y in y0..=y1 {
             for x in x0..=x1 {
-                let c = y * g.nx + x;
+                let c = y * g.grid.nx + x;
                 candidates
                     .extend_from_slice(&g.items[g.starts[c] as usize..g.starts[c + 1] as usize]);
             }
@@ -363,12 +361,8 @@ impl EdgeGrid {
                 long,
             )
         };
-        let inv_cell = DVec2::new(nx as f64 / size.x, ny as f64 / size.y);
         let mut grid = EdgeGrid {
-            origin: min,
-            inv_cell,
-            nx,
-            ny,
+            grid: Grid::fitted(min, size, nx, ny),
             starts: vec![0; nx * ny + 1],
             items: Vec::new(),
             state: vec![OUTSIDE; nx * ny],
@@ -378,8 +372,8 @@ impl EdgeGrid {
         let boxes: Vec<(usize, usize, usize, usize)> = (0..n)
             .map(|i| {
                 let (a, b) = (pts[i], pts[(i + 1) % n]);
-                let (x0, y0) = grid.cell_of(a.min(b));
-                let (x1, y1) = grid.cell_of(a.max(b));
+                let (x0, y0) = grid.grid.cell_of(a.min(b));
+                let (x1, y1) = grid.grid.cell_of(a.max(b));
                 (x0, y0, x1, y1)
             })
             .collect();
@@ -427,8 +421,7 @@ impl EdgeGrid {
                 grid.state[c] = if grid.starts[c] != grid.starts[c + 1] {
                     BOUNDARY
                 } else {
-                    let centre = min
-                        + DVec2::new((x as f64 + 0.5) / inv_cell.x, (y as f64 + 0.5) / inv_cell.y);
+                    let centre = min + DVec2::new(x as f64 + 0.5, y as f64 + 0.5) * grid.grid.cell;
                     if probe.crossing_number(centre, y) {
                         INSIDE
                     } else {
@@ -438,21 +431,6 @@ impl EdgeGrid {
             }
         }
         grid
-    }
-
-    fn cell_of(&self, p: DVec2) -> (usize, usize) {
-        let g = (p - self.origin) * self.inv_cell;
-        let x = if g.x > 0.0 {
-            (g.x as usize).min(self.nx - 1)
-        } else {
-            0
-        };
-        let y = if g.y > 0.0 {
-            (g.y as usize).min(self.ny - 1)
-        } else {
-            0
-        };
-        (x, y)
     }
 }
 

@@ -10,6 +10,7 @@ use glam::DVec2;
 use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation};
 
 use crate::error::Error;
+use crate::grid::{for_each_tiled, Grid};
 use crate::outline::{Crossing, Outline};
 use crate::sampling::{poisson_disk, SiteGrid};
 
@@ -85,93 +86,32 @@ impl HasPosition for SiteVertex {
 /// A uniform grid of nodes for nearest-node queries.
 #[derive(Clone, Debug)]
 struct NodeGrid {
-    origin: DVec2,
-    cell: f64,
-    nx: usize,
-    ny: usize,
+    grid: Grid,
     starts: Vec<u32>,
     items: Vec<u32>,
 }
 
 impl NodeGrid {
     fn new(points: &[DVec2], min: DVec2, max: DVec2, cell: f64) -> NodeGrid {
-        let nx = (((max.x - min.x) / cell).ceil() as usize).max(1);
-        let ny = (((max.y - min.y) / cell).ceil() as usize).max(1);
-        let mut g = NodeGrid {
-            origin: min,
-            cell,
-            nx,
-            ny,
-            starts: vec![0; nx * ny + 1],
-            items: vec![0; points.len()],
-        };
-        let slots: Vec<usize> = points.iter().map(|&p| g.slot(p)).collect();
-        for &s in &slots {
-            g.starts[s + 1] += 1;
+        let grid = Grid::square(min, max, cell);
+        let (starts, items) = csr(
+            grid.len(),
+            points
+                .iter()
+                .enumerate()
+                .map(|(i, &p)| (grid.slot(p) as u32, i as u32)),
+        );
+        NodeGrid {
+            grid,
+            starts,
+            items,
         }
-        for i in 0..nx * ny {
-            g.starts[i + 1] += g.starts[i];
-        }
-        let mut fill = g.starts.clone();
-        for (i, &s) in slots.iter().enumerate() {
-            g.items[fill[s] as usize] = i as u32;
-            fill[s] += 1;
-        }
-        g
-    }
-
-    fn cell_xy(&self, p: DVec2) -> (usize, usize) {
-        let g = (p - self.origin) / self.cell;
-        let x = if g.x > 0.0 {
-            (g.x as usize).min(self.nx - 1)
-        } else {
-            0
-        };
-        let y = if g.y > 0.0 {
-            (g.y as usize).min(self.ny - 1)
-        } else {
-            0
-        };
-        (x, y)
-    }
-
-    fn slot(&self, p: DVec2) -> usize {
-        let (x, y) = self.cell_xy(p);
-        y * self.nx + x
     }
 
     /// The nearest point to `p` among those `accept` takes (ties: lowest index).
     fn nearest(&self, points: &[DVec2], p: DVec2, accept: impl Fn(u32) -> bool) -> Option<u32> {
-        let (cx, cy) = self.cell_xy(p);
-        let mut best = None;
-        let mut best_d2 = f64::INFINITY;
-        for ring in 0..=self.nx.max(self.ny) {
-            let reach = (ring as f64 - 1.0).max(0.0) * self.cell;
-            if best.is_some() && reach * reach > best_d2 {
-                break;
-            }
-            let (x0, x1) = (cx as i64 - ring as i64, cx as i64 + ring as i64);
-            let (y0, y1) = (cy as i64 - ring as i64, cy as i64 + ring as i64);
-            for y in y0.max(0)..=y1.min(self.ny as i64 - 1) {
-                let edge_row = y == y0 || y == y1;
-                let mut x = x0;
-                while x <= x1 {
-                    if x >= 0 && x < self.nx as i64 {
-                        let c = y as usize * self.nx + x as usize;
-                        for &i in &self.items[self.starts[c] as usize..self.starts[c + 1] as usize]
-                        {
-                            let d2 = points[i as usize].distance_squared(p);
-                            if (d2 < best_d2 || (d2 == best_d2 && Some(i) < best)) && accept(i) {
-                                best_d2 = d2;
-                                best = Some(i);
-                            }
-                        }
-                    }
-                    x += if edge_row || x == x1 { 1 } else { x1 - x0 };
-                }
-            }
-        }
-        best
+        let items = |c: usize| &self.items[self.starts[c] as usize..self.starts[c + 1] as usize];
+        self.grid.nearest(points, p, items, accept)
     }
 }
 
@@ -194,6 +134,14 @@ fn pseudo_angle(d: DVec2) -> f64 {
     } else {
         p
     }
+}
+
+/// A Voronoi segment before clipping.
+struct Seg {
+    sites: [u32; 2],
+    p: DVec2,
+    q: DVec2,
+    ends: [End; 2],
 }
 
 /// One end of a Voronoi segment before clipping.
@@ -461,75 +409,79 @@ impl Builder {
         let far = 2.0 * (max - min).length() + r;
 
         // Voronoi segments, directed along the left normal of their Delaunay edge a→b, so
-        // site a is on the left. Near-zero ones (cocircular sites) merge their two ends.
-        struct Seg {
-            sites: [u32; 2],
-            p: DVec2,
-            q: DVec2,
-            ends: [End; 2],
-        }
+        // site a is on the left; kept compactly as (a, b, right face, left face), faces
+        // NONE outside the hull. Near-zero ones (cocircular sites) merge their two ends.
+        let normal = |a: u32, b: u32| {
+            let (pa, pb) = (sites[a as usize], sites[b as usize]);
+            (pb - pa).perp() / (pb - pa).length()
+        };
         let mut parent: Vec<u32> = (0..nf as u32).collect();
-        let mut segs: Vec<Seg> = Vec::with_capacity(tri.num_undirected_edges());
+        let mut segs: Vec<[u32; 4]> = Vec::with_capacity(tri.num_undirected_edges());
         for e in tri.undirected_edges() {
             let d = e.as_directed();
-            let (va, vb) = (d.from(), d.to());
-            let (pa, pb) = (va.position(), vb.position());
-            let (pa, pb) = (DVec2::new(pa.x, pa.y), DVec2::new(pb.x, pb.y));
-            let n = (pb - pa).perp() / (pb - pa).length();
-            let left = d.face().as_inner().map(|f| f.fix().index() as u32);
-            let right = d.rev().face().as_inner().map(|f| f.fix().index() as u32);
-            let start_far = |from: DVec2| from - n * (far + from.distance(centre));
-            let end_far = |from: DVec2| from + n * (far + from.distance(centre));
-            let (p, q, ends) = match (right, left) {
-                (Some(rf), Some(lf)) => {
-                    let (p, q) = (cc[rf as usize], cc[lf as usize]);
-                    if (q - p).dot(n) <= 1e-9 * r {
-                        let (x, y) = (find(&mut parent, rf), find(&mut parent, lf));
-                        parent[x.max(y) as usize] = x.min(y);
-                        continue;
-                    }
-                    (p, q, [End::Vertex(rf), End::Vertex(lf)])
-                }
-                (None, Some(lf)) => {
-                    let q = cc[lf as usize];
-                    (start_far(q), q, [End::Far, End::Vertex(lf)])
-                }
-                (Some(rf), None) => {
-                    let p = cc[rf as usize];
-                    (p, end_far(p), [End::Vertex(rf), End::Far])
-                }
-                (None, None) => {
-                    let m = (pa + pb) * 0.5;
-                    (start_far(m), end_far(m), [End::Far, End::Far])
-                }
+            let (a, b) = (d.from().data().id, d.to().data().id);
+            let face = |f: Option<spade::handles::FaceHandle<'_, _, _, _, _, _>>| {
+                f.map_or(NONE, |f| f.fix().index() as u32)
             };
-            segs.push(Seg {
-                sites: [va.data().id, vb.data().id],
-                p,
-                q,
-                ends,
-            });
-        }
-        // Merged Voronoi vertices sit at their representative's circumcentre.
-        for s in &mut segs {
-            for (k, end) in s.ends.iter_mut().enumerate() {
-                if let End::Vertex(f) = end {
-                    let root = find(&mut parent, *f);
-                    *f = root;
-                    if k == 0 {
-                        s.p = cc[root as usize];
-                    } else {
-                        s.q = cc[root as usize];
-                    }
+            let left = face(d.face().as_inner());
+            let right = face(d.rev().face().as_inner());
+            if left != NONE && right != NONE {
+                let (p, q) = (cc[right as usize], cc[left as usize]);
+                if (q - p).dot(normal(a, b)) <= 1e-9 * r {
+                    let (x, y) = (find(&mut parent, right), find(&mut parent, left));
+                    parent[x.max(y) as usize] = x.min(y);
+                    continue;
                 }
             }
+            segs.push([a, b, right, left]);
         }
+        drop(tri);
+        // Merged Voronoi vertices sit at their representative's circumcentre.
+        for f in 0..nf as u32 {
+            parent[f as usize] = find(&mut parent, f);
+        }
+        let seg = |&[a, b, right, left]: &[u32; 4]| {
+            let n = normal(a, b);
+            let start_far = |from: DVec2| from - n * (far + from.distance(centre));
+            let end_far = |from: DVec2| from + n * (far + from.distance(centre));
+            let vertex = |f: u32| {
+                (
+                    cc[parent[f as usize] as usize],
+                    End::Vertex(parent[f as usize]),
+                )
+            };
+            match (right, left) {
+                (NONE, NONE) => {
+                    let m = (sites[a as usize] + sites[b as usize]) * 0.5;
+                    (start_far(m), end_far(m), [End::Far, End::Far])
+                }
+                (NONE, lf) => {
+                    let (q, end) = vertex(lf);
+                    (start_far(cc[lf as usize]), q, [End::Far, end])
+                }
+                (rf, NONE) => {
+                    let (p, end) = vertex(rf);
+                    (p, end_far(cc[rf as usize]), [end, End::Far])
+                }
+                (rf, lf) => {
+                    let ((p, e0), (q, e1)) = (vertex(rf), vertex(lf));
+                    (p, q, [e0, e1])
+                }
+            }
+        };
 
         let mut face_node = vec![NONE; nf];
         let mut xs: Vec<Crossing> = Vec::new();
         let mut cross_node: Vec<u32> = Vec::new();
         let mut stops: Vec<(f64, End)> = Vec::new();
-        for s in &segs {
+        for sg in &segs {
+            let (p, q, ends) = seg(sg);
+            let s = Seg {
+                sites: [sg[0], sg[1]],
+                p,
+                q,
+                ends,
+            };
             if !outline.near_boundary(s.p, s.q) {
                 if let [End::Vertex(f), End::Vertex(g)] = s.ends {
                     if outline.contains((s.p + s.q) * 0.5) {
@@ -604,26 +556,20 @@ impl Builder {
     fn renumber_nodes(&mut self, outline: &Outline, cell: f64) {
         let n = self.points.len();
         let (min, max) = outline.bounds();
-        let nx = (((max.x - min.x) / cell).ceil() as usize).max(1);
-        let ny = (((max.y - min.y) / cell).ceil() as usize).max(1);
-        let slot_of = |p: DVec2| {
-            let x = (((p.x - min.x) / cell) as i64).clamp(0, nx as i64 - 1) as usize;
-            let y = (((p.y - min.y) / cell) as i64).clamp(0, ny as i64 - 1) as usize;
-            y * nx + x
-        };
+        let grid = Grid::square(min, max, cell);
         // Rank of each grid cell in tile order, then a counting sort of the nodes by it.
-        let mut rank = vec![0u32; nx * ny];
+        let mut rank = vec![0u32; grid.len()];
         let mut next = 0u32;
-        crate::sampling::for_each_tiled(nx, ny, |x, y| {
-            rank[y * nx + x] = next;
+        for_each_tiled(grid.nx, grid.ny, |x, y| {
+            rank[y * grid.nx + x] = next;
             next += 1;
         });
-        let mut starts = vec![0u32; nx * ny + 1];
-        let keys: Vec<u32> = self.points.iter().map(|&p| rank[slot_of(p)]).collect();
+        let mut starts = vec![0u32; grid.len() + 1];
+        let keys: Vec<u32> = self.points.iter().map(|&p| rank[grid.slot(p)]).collect();
         for &k in &keys {
             starts[k as usize + 1] += 1;
         }
-        for i in 0..nx * ny {
+        for i in 0..grid.len() {
             starts[i + 1] += starts[i];
         }
         let mut new_id = vec![0u32; n];
@@ -718,15 +664,29 @@ impl Builder {
             out[fill[o as usize] as usize] = h as u32;
             fill[o as usize] += 1;
         }
-        let angle = |h: u32| {
-            let o = pts[origin[h as usize] as usize];
-            let t = pts[origin[h as usize ^ 1] as usize];
-            pseudo_angle(t - o)
+        // Each half-edge's direction as a pseudo-angle, computed once; a point has ~3
+        // outgoing half-edges, so insertion sort by (angle, half-edge) is the fastest.
+        let angle: Vec<f64> = (0..nh)
+            .map(|h| pseudo_angle(pts[origin[h ^ 1] as usize] - pts[origin[h] as usize]))
+            .collect();
+        let before = |a: u32, b: u32| {
+            angle[a as usize]
+                .total_cmp(&angle[b as usize])
+                .then(a.cmp(&b))
+                .is_lt()
         };
         let mut pos = vec![0u32; nh];
         for p in 0..np {
             let slice = &mut out[out_starts[p] as usize..out_starts[p + 1] as usize];
-            slice.sort_by(|&a, &b| angle(a).total_cmp(&angle(b)).then(a.cmp(&b)));
+            for i in 1..slice.len() {
+                let h = slice[i];
+                let mut j = i;
+                while j > 0 && before(h, slice[j - 1]) {
+                    slice[j] = slice[j - 1];
+                    j -= 1;
+                }
+                slice[j] = h;
+            }
             for (k, &h) in slice.iter().enumerate() {
                 pos[h as usize] = k as u32;
             }
@@ -778,10 +738,12 @@ impl Builder {
         }
 
         // Cells in site order; the outer face gets no cell.
-        let mut order: Vec<u32> = (0..faces.len() as u32)
-            .filter(|&f| faces[f as usize].2 > 0.0)
-            .collect();
-        order.sort_by_key(|&f| (faces[f as usize].0, f));
+        let (_, order) = csr(
+            sites.len().max(1),
+            (0..faces.len() as u32)
+                .filter(|&f| faces[f as usize].2 > 0.0)
+                .map(|f| (faces[f as usize].0, f)),
+        );
         let mut cell_of_face = vec![NONE; faces.len()];
         let mut cells = Vec::with_capacity(order.len());
         let mut poly_starts = Vec::with_capacity(order.len() + 1);

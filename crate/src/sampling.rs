@@ -2,6 +2,7 @@
 
 use glam::DVec2;
 
+use crate::grid::{for_each_tiled, Grid};
 use crate::outline::Outline;
 use crate::rng::Rng;
 
@@ -11,10 +12,7 @@ pub const CANDIDATES: u32 = 30;
 /// The background grid: cells of side `r/√2`, so each holds at most one sample.
 #[derive(Clone, Debug)]
 pub(crate) struct SiteGrid {
-    pub origin: DVec2,
-    pub cell: f64,
-    pub nx: usize,
-    pub ny: usize,
+    pub grid: Grid,
     /// Sample index per cell, `u32::MAX` where empty.
     pub slots: Vec<u32>,
 }
@@ -23,69 +21,24 @@ const EMPTY: u32 = u32::MAX;
 
 impl SiteGrid {
     pub fn new(min: DVec2, max: DVec2, r: f64) -> SiteGrid {
-        let cell = r / std::f64::consts::SQRT_2;
-        let nx = (((max.x - min.x) / cell).ceil() as usize).max(1);
-        let ny = (((max.y - min.y) / cell).ceil() as usize).max(1);
+        let grid = Grid::square(min, max, r / std::f64::consts::SQRT_2);
         SiteGrid {
-            origin: min,
-            cell,
-            nx,
-            ny,
-            slots: vec![EMPTY; nx * ny],
+            grid,
+            slots: vec![EMPTY; grid.len()],
         }
-    }
-
-    pub fn cell_of(&self, p: DVec2) -> (usize, usize) {
-        let g = (p - self.origin) / self.cell;
-        let x = if g.x > 0.0 {
-            (g.x as usize).min(self.nx - 1)
-        } else {
-            0
-        };
-        let y = if g.y > 0.0 {
-            (g.y as usize).min(self.ny - 1)
-        } else {
-            0
-        };
-        (x, y)
     }
 
     /// The sample nearest to `p`, if any.
     pub fn nearest(&self, sites: &[DVec2], p: DVec2) -> Option<u32> {
-        let (cx, cy) = self.cell_of(p);
-        let mut best = None;
-        let mut best_d2 = f64::INFINITY;
-        let max_ring = self.nx.max(self.ny);
-        for ring in 0..=max_ring {
-            // Every cell in this ring is at least (ring - 1) cells away from p.
-            let reach = (ring as f64 - 1.0).max(0.0) * self.cell;
-            if best.is_some() && reach * reach > best_d2 {
-                break;
+        let items = |c: usize| {
+            let s = &self.slots[c];
+            if *s == EMPTY {
+                &[]
+            } else {
+                std::slice::from_ref(s)
             }
-            let (x0, x1) = (cx as i64 - ring as i64, cx as i64 + ring as i64);
-            let (y0, y1) = (cy as i64 - ring as i64, cy as i64 + ring as i64);
-            for y in y0..=y1 {
-                if y < 0 || y >= self.ny as i64 {
-                    continue;
-                }
-                let edge_row = y == y0 || y == y1;
-                let mut x = x0;
-                while x <= x1 {
-                    if x >= 0 && x < self.nx as i64 {
-                        let s = self.slots[y as usize * self.nx + x as usize];
-                        if s != EMPTY {
-                            let d2 = sites[s as usize].distance_squared(p);
-                            if d2 < best_d2 || (d2 == best_d2 && Some(s) < best) {
-                                best_d2 = d2;
-                                best = Some(s);
-                            }
-                        }
-                    }
-                    x += if edge_row || x == x1 { 1 } else { x1 - x0 };
-                }
-            }
-        }
-        best
+        };
+        self.grid.nearest(sites, p, items, |_| true)
     }
 }
 
@@ -98,49 +51,21 @@ struct Dense {
     ny: usize,
     stride: usize,
     pos: Vec<DVec2>,
-    offsets: [isize; 21],
 }
 
 const PAD: usize = 2;
 
 impl Dense {
-    fn new(grid: &SiteGrid) -> Dense {
+    fn new(grid: &Grid) -> Dense {
         let stride = grid.nx + 2 * PAD;
         let rows = grid.ny + 2 * PAD;
-        // The 5×5 block minus its corners, nearest cells first: a rejected candidate
-        // usually meets its conflict at once.
-        const ORDER: [(isize, isize); 21] = [
-            (0, 0),
-            (-1, 0),
-            (1, 0),
-            (0, -1),
-            (0, 1),
-            (-1, -1),
-            (1, -1),
-            (-1, 1),
-            (1, 1),
-            (-2, 0),
-            (2, 0),
-            (0, -2),
-            (0, 2),
-            (-2, -1),
-            (-2, 1),
-            (2, -1),
-            (2, 1),
-            (-1, -2),
-            (1, -2),
-            (-1, 2),
-            (1, 2),
-        ];
-        let offsets = ORDER.map(|(dx, dy)| dy * stride as isize + dx);
         Dense {
             origin: grid.origin,
-            inv_cell: 1.0 / grid.cell,
+            inv_cell: 1.0 / grid.cell.x,
             nx: grid.nx,
             ny: grid.ny,
             stride,
             pos: vec![DVec2::NAN; stride * rows],
-            offsets,
         }
     }
 
@@ -153,12 +78,24 @@ impl Dense {
         (y + PAD) * self.stride + x + PAD
     }
 
-    /// Whether some sample lies closer than `√r2` to `p`, whose cell is `i`.
+    /// Whether some sample lies closer than `√r2` to `p`, whose cell is `i`: the 5×5
+    /// block of cells around it minus its corners (cells have side `r/√2`).
     fn conflicts(&self, i: usize, p: DVec2, r2: f64) -> bool {
-        // Empty cells hold NaN, whose distance compares false.
-        self.offsets
-            .iter()
-            .any(|&o| self.pos[(i as isize + o) as usize].distance_squared(p) < r2)
+        let s = self.stride;
+        // Empty cells hold NaN, whose distance compares false. No early exits inside the
+        // 3×3 block around `i` (it is ~35% full, so they would mispredict); it settles
+        // nine candidates in ten, the block's twelve outer cells the rest.
+        let near = |q: DVec2| (q - p).length_squared() < r2;
+        let three = |at: usize| {
+            let [a, b, c]: [DVec2; 3] = self.pos[at..at + 3].try_into().expect("3 cells");
+            near(a) | near(b) | near(c)
+        };
+        if three(i - s - 1) | three(i - 1) | three(i + s - 1) {
+            return true;
+        }
+        let column =
+            |at: usize| near(self.pos[at - s]) | near(self.pos[at]) | near(self.pos[at + s]);
+        three(i - 2 * s - 1) | three(i + 2 * s - 1) | column(i - 2) | column(i + 2)
     }
 }
 
@@ -170,9 +107,11 @@ impl Dense {
 /// random active sample. Parts of the outline the growth cannot reach (behind a neck
 /// narrower than `r`) are seeded again from the grid, so every part of the object gets
 /// sites.
+#[inline(never)]
 pub(crate) fn poisson_disk(outline: &Outline, r: f64, seed: u64) -> (Vec<DVec2>, SiteGrid) {
     let (min, max) = outline.bounds();
-    let mut grid = SiteGrid::new(min, max, r);
+    let mut site_grid = SiteGrid::new(min, max, r);
+    let grid = site_grid.grid;
     let mut dense = Dense::new(&grid);
     let mut rng = Rng::new(seed);
     let mut active: Vec<DVec2> = Vec::new();
@@ -245,7 +184,11 @@ pub(crate) fn poisson_disk(outline: &Outline, r: f64, seed: u64) -> (Vec<DVec2>,
             if !dense.pos[i].x.is_nan() {
                 continue;
             }
-            let p = min + DVec2::new((x as f64 + 0.5) * grid.cell, (y as f64 + 0.5) * grid.cell);
+            let p = min
+                + DVec2::new(
+                    (x as f64 + 0.5) * grid.cell.x,
+                    (y as f64 + 0.5) * grid.cell.y,
+                );
             if !inside(p) || dense.conflicts(i, p, r2) || !outline.contains(p) {
                 continue;
             }
@@ -270,28 +213,11 @@ pub(crate) fn poisson_disk(outline: &Outline, r: f64, seed: u64) -> (Vec<DVec2>,
     for_each_tiled(grid.nx, grid.ny, |x, y| {
         let p = dense.pos[(y + PAD) * dense.stride + x + PAD];
         if !p.x.is_nan() {
-            grid.slots[y * grid.nx + x] = sites.len() as u32;
+            site_grid.slots[y * grid.nx + x] = sites.len() as u32;
             sites.push(p);
         }
     });
-    (sites, grid)
-}
-
-/// Side of the square tiles that [`for_each_tiled`] walks.
-pub(crate) const TILE: usize = 8;
-
-/// Calls `f(x, y)` for every cell of an `nx`×`ny` grid, tile by tile (tiles row by row,
-/// cells row by row inside a tile): a cheap locality-preserving order.
-pub(crate) fn for_each_tiled(nx: usize, ny: usize, mut f: impl FnMut(usize, usize)) {
-    for ty in (0..ny).step_by(TILE) {
-        for tx in (0..nx).step_by(TILE) {
-            for y in ty..(ty + TILE).min(ny) {
-                for x in tx..(tx + TILE).min(nx) {
-                    f(x, y);
-                }
-            }
-        }
-    }
+    (sites, site_grid)
 }
 
 /// Some point strictly inside the outline: near the midpoint of an edge, stepped inward.

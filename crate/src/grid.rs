@@ -1,0 +1,122 @@
+//! A uniform grid over a box: which cell holds a point, and the ring search for the
+//! nearest point. The outline's edge grid, the sampler's site grid, the pattern's node
+//! grid and its renumbering all use it.
+
+use glam::DVec2;
+
+/// `nx × ny` cells of size `cell` from `origin`; points outside fall in the nearest
+/// border cell.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Grid {
+    pub origin: DVec2,
+    pub cell: DVec2,
+    pub nx: usize,
+    pub ny: usize,
+}
+
+impl Grid {
+    /// Square cells of side `cell` covering `min..max` (at least one cell).
+    pub fn square(min: DVec2, max: DVec2, cell: f64) -> Grid {
+        Grid {
+            origin: min,
+            cell: DVec2::splat(cell),
+            nx: (((max.x - min.x) / cell).ceil() as usize).max(1),
+            ny: (((max.y - min.y) / cell).ceil() as usize).max(1),
+        }
+    }
+
+    /// `nx × ny` cells exactly covering the box `min..min + size`.
+    pub fn fitted(min: DVec2, size: DVec2, nx: usize, ny: usize) -> Grid {
+        Grid {
+            origin: min,
+            cell: size / DVec2::new(nx as f64, ny as f64),
+            nx,
+            ny,
+        }
+    }
+
+    /// The number of cells.
+    pub fn len(&self) -> usize {
+        self.nx * self.ny
+    }
+
+    /// The column and row of the cell holding `p` (NaN goes to the first cell).
+    pub fn cell_of(&self, p: DVec2) -> (usize, usize) {
+        let g = (p - self.origin) / self.cell;
+        let x = if g.x > 0.0 {
+            (g.x as usize).min(self.nx - 1)
+        } else {
+            0
+        };
+        let y = if g.y > 0.0 {
+            (g.y as usize).min(self.ny - 1)
+        } else {
+            0
+        };
+        (x, y)
+    }
+
+    /// The row-major index of the cell holding `p`.
+    pub fn slot(&self, p: DVec2) -> usize {
+        let (x, y) = self.cell_of(p);
+        y * self.nx + x
+    }
+
+    /// The point nearest to `p` among those `accept` takes, searching rings of cells
+    /// outwards from `p`'s; `items(c)` lists the points in cell `c` (ties: lowest index).
+    /// Needs square cells.
+    pub fn nearest<'a>(
+        &self,
+        points: &[DVec2],
+        p: DVec2,
+        items: impl Fn(usize) -> &'a [u32],
+        accept: impl Fn(u32) -> bool,
+    ) -> Option<u32> {
+        let (cx, cy) = self.cell_of(p);
+        let mut best = None;
+        let mut best_d2 = f64::INFINITY;
+        for ring in 0..=self.nx.max(self.ny) {
+            // Every cell in this ring is at least (ring - 1) cells away from p.
+            let reach = (ring as f64 - 1.0).max(0.0) * self.cell.x;
+            if best.is_some() && reach * reach > best_d2 {
+                break;
+            }
+            let (x0, x1) = (cx as i64 - ring as i64, cx as i64 + ring as i64);
+            let (y0, y1) = (cy as i64 - ring as i64, cy as i64 + ring as i64);
+            for y in y0.max(0)..=y1.min(self.ny as i64 - 1) {
+                let edge_row = y == y0 || y == y1;
+                let mut x = x0;
+                while x <= x1 {
+                    if x >= 0 && x < self.nx as i64 {
+                        for &i in items(y as usize * self.nx + x as usize) {
+                            let d2 = points[i as usize].distance_squared(p);
+                            if (d2 < best_d2 || (d2 == best_d2 && Some(i) < best)) && accept(i) {
+                                best_d2 = d2;
+                                best = Some(i);
+                            }
+                        }
+                    }
+                    x += if edge_row || x == x1 { 1 } else { x1 - x0 };
+                }
+            }
+        }
+        best
+    }
+}
+
+/// Side of the square tiles that [`for_each_tiled`] walks.
+pub(crate) const TILE: usize = 8;
+
+/// Calls `f(x, y)` for every cell of an `nx`×`ny` grid, tile by tile (tiles row by row,
+/// cells row by row inside a tile): a cheap locality-preserving order.
+pub(crate) fn for_each_tiled(nx: usize, ny: usize, mut f: impl FnMut(usize, usize)) {
+    for ty in (0..ny).step_by(TILE) {
+        for tx in (0..nx).step_by(TILE) {
+            for y in ty..(ty + TILE).min(ny) {
+                for x in tx..(tx + TILE).min(nx) {
+                    f(x, y);
+                }
+            }
+        }
+    }
+}
