@@ -650,53 +650,43 @@ impl Builder {
         let np = self.points.len();
         let pts = &self.points;
 
-        // Outgoing half-edges of each point, counter-clockwise.
-        let mut out_starts = vec![0u32; np + 1];
-        for &o in &origin {
-            out_starts[o as usize + 1] += 1;
-        }
-        for i in 0..np {
-            out_starts[i + 1] += out_starts[i];
-        }
-        let mut out = vec![0u32; nh];
-        let mut fill = out_starts.clone();
-        for (h, &o) in origin.iter().enumerate() {
-            out[fill[o as usize] as usize] = h as u32;
-            fill[o as usize] += 1;
-        }
-        // Each half-edge's direction as a pseudo-angle, computed once; a point has ~3
-        // outgoing half-edges, so insertion sort by (angle, half-edge) is the fastest.
-        let angle: Vec<f64> = (0..nh)
-            .map(|h| pseudo_angle(pts[origin[h ^ 1] as usize] - pts[origin[h] as usize]))
-            .collect();
-        let before = |a: u32, b: u32| {
-            angle[a as usize]
-                .total_cmp(&angle[b as usize])
-                .then(a.cmp(&b))
-                .is_lt()
-        };
-        let mut pos = vec![0u32; nh];
+        // Outgoing half-edges of each point, sorted counter-clockwise by (pseudo-angle,
+        // half-edge): a point has ~3, so an insertion sort. The face on the left of a
+        // half-edge then continues with the one just clockwise of its twin around its
+        // end: for the sorted half-edges `s` of a point, next(twin(s[k])) = s[k - 1].
+        let (out_starts, out) = csr(np, origin.iter().enumerate().map(|(h, &o)| (o, h as u32)));
+        let mut next = vec![0u32; nh];
+        let mut keys: Vec<(f64, u32)> = Vec::new();
         for p in 0..np {
-            let slice = &mut out[out_starts[p] as usize..out_starts[p + 1] as usize];
-            for i in 1..slice.len() {
-                let h = slice[i];
+            let slice = &out[out_starts[p] as usize..out_starts[p + 1] as usize];
+            let o = pts[p];
+            keys.clear();
+            keys.extend(
+                slice
+                    .iter()
+                    .map(|&h| (pseudo_angle(pts[origin[h as usize ^ 1] as usize] - o), h)),
+            );
+            for i in 1..keys.len() {
+                let key = keys[i];
                 let mut j = i;
-                while j > 0 && before(h, slice[j - 1]) {
-                    slice[j] = slice[j - 1];
+                while j > 0
+                    && key
+                        .0
+                        .total_cmp(&keys[j - 1].0)
+                        .then(key.1.cmp(&keys[j - 1].1))
+                        .is_lt()
+                {
+                    keys[j] = keys[j - 1];
                     j -= 1;
                 }
-                slice[j] = h;
+                keys[j] = key;
             }
-            for (k, &h) in slice.iter().enumerate() {
-                pos[h as usize] = k as u32;
+            let deg = keys.len();
+            for (k, &(_, h)) in keys.iter().enumerate() {
+                next[h as usize ^ 1] = keys[if k == 0 { deg - 1 } else { k - 1 }].1;
             }
         }
-        let next = |h: u32| -> u32 {
-            let twin = h ^ 1;
-            let v = origin[twin as usize] as usize;
-            let deg = out_starts[v + 1] - out_starts[v];
-            out[(out_starts[v] + (pos[twin as usize] + deg - 1) % deg) as usize]
-        };
+        let next = |h: u32| next[h as usize];
 
         // Faces: positive area ones are cells; the one outer face runs clockwise.
         let mut face_of = vec![NONE; nh];
