@@ -10,6 +10,8 @@ use glam::DVec2;
 pub(crate) struct Grid {
     pub origin: DVec2,
     pub cell: DVec2,
+    /// `1 / cell` per axis (`nx / size` for a fitted grid).
+    pub inv: DVec2,
     pub nx: usize,
     pub ny: usize,
 }
@@ -20,6 +22,7 @@ impl Grid {
         Grid {
             origin: min,
             cell: DVec2::splat(cell),
+            inv: DVec2::splat(1.0 / cell),
             nx: (((max.x - min.x) / cell).ceil() as usize).max(1),
             ny: (((max.y - min.y) / cell).ceil() as usize).max(1),
         }
@@ -30,6 +33,7 @@ impl Grid {
         Grid {
             origin: min,
             cell: size / DVec2::new(nx as f64, ny as f64),
+            inv: DVec2::new(nx as f64, ny as f64) / size,
             nx,
             ny,
         }
@@ -40,9 +44,27 @@ impl Grid {
         self.nx * self.ny
     }
 
-    /// The column and row of the cell holding `p` (NaN goes to the first cell).
+    /// The column and row of the cell holding `p` (NaN goes to the first cell). By
+    /// multiplication with `inv`: a point within an ulp of a cell border may land in the
+    /// neighbour cell, which no caller's result depends on.
     pub fn cell_of(&self, p: DVec2) -> (usize, usize) {
-        let g = (p - self.origin) / self.cell;
+        self.clamp((p - self.origin) * self.inv)
+    }
+
+    /// The row-major index of the cell holding `p`.
+    pub fn slot(&self, p: DVec2) -> usize {
+        let (x, y) = self.cell_of(p);
+        y * self.nx + x
+    }
+
+    /// [`slot`](Self::slot) by division, `(p - origin) / cell`: for an order that must
+    /// stay as it was (the node renumbering).
+    pub fn slot_divided(&self, p: DVec2) -> usize {
+        let (x, y) = self.clamp((p - self.origin) / self.cell);
+        y * self.nx + x
+    }
+
+    fn clamp(&self, g: DVec2) -> (usize, usize) {
         let x = if g.x > 0.0 {
             (g.x as usize).min(self.nx - 1)
         } else {
@@ -54,12 +76,6 @@ impl Grid {
             0
         };
         (x, y)
-    }
-
-    /// The row-major index of the cell holding `p`.
-    pub fn slot(&self, p: DVec2) -> usize {
-        let (x, y) = self.cell_of(p);
-        y * self.nx + x
     }
 
     /// The point nearest to `p` among those `accept` takes, searching rings of cells

@@ -565,7 +565,11 @@ impl Builder {
             next += 1;
         });
         let mut starts = vec![0u32; grid.len() + 1];
-        let keys: Vec<u32> = self.points.iter().map(|&p| rank[grid.slot(p)]).collect();
+        let keys: Vec<u32> = self
+            .points
+            .iter()
+            .map(|&p| rank[grid.slot_divided(p)])
+            .collect();
         for &k in &keys {
             starts[k as usize + 1] += 1;
         }

@@ -61,7 +61,7 @@ impl Dense {
         let rows = grid.ny + 2 * PAD;
         Dense {
             origin: grid.origin,
-            inv_cell: 1.0 / grid.cell.x,
+            inv_cell: grid.inv.x,
             nx: grid.nx,
             ny: grid.ny,
             stride,
