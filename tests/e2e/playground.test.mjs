@@ -155,6 +155,24 @@ function pixelHelpers() {
   };
 }
 
+/**
+ * Keeps the wasm module's memory as `window.__wasmMemory` when the page instantiates it
+ * (the playground itself does not expose it), for the long-session memory figures.
+ */
+function keepWasmMemory() {
+  const keep = (result) => {
+    const instance = result.instance ?? result;
+    if (instance?.exports?.memory) window.__wasmMemory = instance.exports.memory;
+    return result;
+  };
+  for (const name of ['instantiate', 'instantiateStreaming']) {
+    const original = WebAssembly[name];
+    WebAssembly[name] = function (...args) {
+      return original.apply(this, args).then(keep);
+    };
+  }
+}
+
 /** Opens the playground with a query string; collects console errors and page errors. */
 async function open(query = '', options = {}) {
   const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: options.dpr ?? 1 });
@@ -165,6 +183,7 @@ async function open(query = '', options = {}) {
   });
   page.on('pageerror', (e) => errors.push(`page: ${e.message}`));
   await page.addInitScript(pixelHelpers);
+  await page.addInitScript(keepWasmMemory);
   await page.goto(`${base}/${query}`);
   await page.waitForFunction(() => window.__kiretsu?.ready === true, null, { timeout: 20_000 });
   return { page, errors, close: () => context.close() };
@@ -524,5 +543,79 @@ describe('playground', () => {
     // A sanity bound only (the figures above are the measurement; other work on the
     // machine makes them vary): the page must stay interactive.
     for (const f of figures) assert.ok(f.median < 250, `${name(f)}, ${f.phase}: ${f.median.toFixed(1)} ms per frame`);
+  });
+
+  test('a long session: hundreds of strikes over rebuilt objects, memory levels off, the page keeps working', async () => {
+    // Twelve rounds: a shape (six, twice over, so the second half repeats the first), a
+    // renderer (alternating), 25 clicks at random spots while the cracks run and pieces
+    // fall, then reset. After each round: wasm linear memory and the JS heap after a
+    // garbage collection.
+    const { page, errors, close } = await open('?gravity=1');
+    const cdp = await page.context().newCDPSession(page);
+    const jsHeap = async () => {
+      await cdp.send('HeapProfiler.collectGarbage');
+      return (await cdp.send('Runtime.getHeapUsage')).usedSize;
+    };
+    let seed = 12345;
+    const random = () => ((seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 2 ** 32);
+    const shapes = ['slab', 'disc', 'star', 'lbeam', 'u', 'glass'];
+    const rounds = [];
+    const started = Date.now();
+    for (let round = 0; round < 12; round++) {
+      await page.selectOption('#shape', shapes[round % shapes.length]);
+      await page.selectOption('#renderer', round % 2 ? 'skia' : '2d');
+      await painted(page);
+      const stage = await hook(page, () => window.__kiretsu.stage());
+      for (let i = 0; i < 25; i++) {
+        const x = (stage.x + stage.w * (0.15 + 0.7 * random())) / stage.dpr;
+        const y = (stage.y + stage.h * (0.15 + 0.7 * random())) / stage.dpr;
+        await page.mouse.click(x, y);
+        await page.waitForTimeout(30);
+      }
+      await page.waitForTimeout(400);
+      const s = await state(page);
+      await page.keyboard.press('r');
+      await painted(page);
+      await hook(page, () => window.__kiretsu.samples()); // the test hook's frame log (capped at 2000)
+      rounds.push({
+        round,
+        shape: shapes[round % shapes.length],
+        renderer: s.renderer,
+        strikes: s.strikes,
+        bodies: s.bodies,
+        frames: s.frames,
+        wasm: await hook(page, () => window.__wasmMemory.buffer.byteLength),
+        js: await jsHeap(),
+      });
+    }
+    const mib = (b) => (b / 2 ** 20).toFixed(2);
+    console.log(`long session, ${((Date.now() - started) / 1000).toFixed(0)} s (load ${os.loadavg()[0].toFixed(1)}):`);
+    for (const r of rounds) {
+      console.log(`  round ${String(r.round + 1).padStart(2)} ${r.shape.padEnd(5)} ${r.renderer.padEnd(4)}: ` +
+        `${String(r.strikes).padStart(2)} strikes, ${String(r.bodies).padStart(4)} bodies, ` +
+        `wasm ${mib(r.wasm)} MiB, JS heap ${mib(r.js)} MiB, frame ${r.frames}`);
+    }
+    assert.deepEqual(errors, []);
+    const total = rounds.reduce((n, r) => n + r.strikes, 0);
+    assert.ok(total >= 150, `${total} strikes landed`);
+    for (const r of rounds) assert.ok(r.strikes >= 5, `round ${r.round}: ${r.strikes} strikes`);
+    for (let i = 1; i < rounds.length; i++) assert.ok(rounds[i].frames > rounds[i - 1].frames, 'frames keep coming');
+    // The second half repeats the first half's shapes and renderers. Linear memory never
+    // shrinks; it may rise a little where a round made more strikes than any before (the
+    // clicks land on whatever frame is showing), but not by another object's worth: 1 MiB.
+    // The JS heap comes back to the first half's.
+    const firstHalf = rounds.slice(0, 6), secondHalf = rounds.slice(6);
+    const wasmTop = Math.max(...firstHalf.map((r) => r.wasm));
+    assert.ok(secondHalf.every((r) => r.wasm <= wasmTop + 2 ** 20), `wasm memory grew past ${wasmTop} + 1 MiB`);
+    const jsTop = Math.max(...firstHalf.map((r) => r.js));
+    assert.ok(secondHalf.every((r) => r.js <= jsTop * 1.1 + 2 ** 18), `the JS heap grew past ${jsTop}`);
+    // And the page still does its job: a click cracks the new object.
+    await page.selectOption('#shape', 'slab');
+    await painted(page);
+    await hook(page, () => window.__kiretsu.pause());
+    await clickWorld(page, 200, 195);
+    await stepFrame(page);
+    assert.ok((await state(page)).strikes === 1 && (await stepFrame(page)).activeTips > 0, 'a click still strikes');
+    await close();
   });
 });
