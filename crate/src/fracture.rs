@@ -853,6 +853,9 @@ impl Fracture {
     fn flush_detached(&mut self, tau: f64) {
         let w = &mut self.world;
         if w.detached.first().is_some_and(|ev| ev.time < tau) {
+            // In body order: a crack that leaves the split-off side as the main body
+            // detaches the older body, so ids need not arrive in order.
+            w.detached.sort_by_key(|ev| ev.kind.order_key());
             w.events.append(&mut w.detached);
         }
     }

@@ -42,3 +42,77 @@ fn scenario_numbers_parse_to_the_nearest_f64() {
         assert_eq!(back.cell_size.to_bits(), x.to_bits(), "{x:e}");
     }
 }
+
+/// Found by `actions` (crash-313347ed…): the event log must be in (time, kind, id) order.
+/// Since the log is merged rather than sorted, the fragments detached at one time are
+/// held back until no other edge cracks then — and were written in the order they broke
+/// off. But a crack can leave the split-off side as the main body (it holds the anchor),
+/// and then the *older* body is the fragment, so two fragments at one time came out with
+/// ids descending. Here: a model-A triangle anchored twice, struck, and propagated by
+/// 2.8e238 in one advance, which cracks everything at a handful of distinct times. Fixed
+/// by ordering the held-back fragments by body before writing them.
+#[test]
+fn fragments_detached_at_one_time_are_logged_in_body_order() {
+    use kiretsu::{EventKind, Fracture, Material, Model, Options};
+    // The fuzz target's mapping of its unit numbers onto ranges.
+    let within = |u: f64, lo: f64, hi: f64| lo + (hi - lo) * u;
+    let u = 0.5843137254901961;
+    let outline: Vec<[f64; 2]> = (0..3)
+        .map(|i| {
+            let r = 20.0 + 80.0 * 128.0 / 255.0;
+            let a = (i as f64 + 0.05 + 0.9 * 128.0 / 255.0) / 3.0 * std::f64::consts::TAU;
+            [r * a.cos(), r * a.sin()]
+        })
+        .collect();
+    let m = within(u, 0.05, 4.0);
+    let options = Options {
+        cell_size: 200.0 / 24.0,
+        seed: 10778586796826924437,
+        material: Material {
+            alpha: m,
+            beta: m,
+            gamma: m,
+        },
+        model: Model::Nodes,
+        step: within(u, 0.0, 20.0),
+        anchors: vec![
+            [within(u, -100.0, 100.0), within(0.5844357976653697, -100.0, 100.0)],
+            [within(u, -100.0, 100.0), -0.0],
+        ],
+    };
+    let mut f = Fracture::new(&outline, &options).unwrap();
+    f.set_material(Material {
+        alpha: 4.0,
+        beta: within(0.9960936903944457, 0.05, 4.0),
+        gamma: 0.05,
+    })
+    .unwrap();
+    f.seek(within(0.7304798962386511, 0.0, 400.0)).unwrap();
+    f.set_step(within(u, 0.0, 20.0)).unwrap();
+    f.propagate(2.8396262443943004e238).unwrap();
+    let p = within(u, -100.0, 100.0);
+    f.strike([p, p], [within(u, -1.0, 1.0), -1.0756753122091417e-204], Some(f64::MAX))
+        .unwrap();
+    f.propagate(2.8396262443943004e238).unwrap();
+
+    let events = f.events();
+    let fragments = events
+        .iter()
+        .filter(|e| matches!(e.kind, EventKind::FragmentDetached { .. }))
+        .count();
+    assert!(fragments > 10, "it shattered: {fragments} fragments");
+    let rank = |k: &EventKind| match k {
+        EventKind::NodeReached { node, .. } => (0, *node),
+        EventKind::EdgeCracked { edge, .. } => (1, *edge),
+        EventKind::FragmentDetached { body, .. } => (2, *body),
+    };
+    for (i, w) in events.windows(2).enumerate() {
+        assert!(
+            (w[0].time, rank(&w[0].kind)) < (w[1].time, rank(&w[1].kind)),
+            "events {i} and {} out of order: {:?} then {:?}",
+            i + 1,
+            (w[0].time, rank(&w[0].kind)),
+            (w[1].time, rank(&w[1].kind))
+        );
+    }
+}
