@@ -76,7 +76,10 @@ fn fragments_detached_at_one_time_are_logged_in_body_order() {
         model: Model::Nodes,
         step: within(u, 0.0, 20.0),
         anchors: vec![
-            [within(u, -100.0, 100.0), within(0.5844357976653697, -100.0, 100.0)],
+            [
+                within(u, -100.0, 100.0),
+                within(0.5844357976653697, -100.0, 100.0),
+            ],
             [within(u, -100.0, 100.0), -0.0],
         ],
     };
@@ -91,8 +94,12 @@ fn fragments_detached_at_one_time_are_logged_in_body_order() {
     f.set_step(within(u, 0.0, 20.0)).unwrap();
     f.propagate(2.8396262443943004e238).unwrap();
     let p = within(u, -100.0, 100.0);
-    f.strike([p, p], [within(u, -1.0, 1.0), -1.0756753122091417e-204], Some(f64::MAX))
-        .unwrap();
+    f.strike(
+        [p, p],
+        [within(u, -1.0, 1.0), -1.0756753122091417e-204],
+        Some(f64::MAX),
+    )
+    .unwrap();
     f.propagate(2.8396262443943004e238).unwrap();
 
     let events = f.events();
