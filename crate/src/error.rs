@@ -60,6 +60,17 @@ pub enum Error {
         /// The limit.
         limit: u64,
     },
+    /// The outline fills so little of its bounding box that the sampler's grid over the
+    /// box would exceed [`MAX_GRID`](crate::MAX_GRID) squares, though the pattern
+    /// itself would be within the cell limit.
+    GridTooLarge {
+        /// About how many squares the grid would have.
+        squares: u64,
+        /// The limit.
+        limit: u64,
+        /// About how many cells the pattern would have.
+        cells: u64,
+    },
     /// A material parameter (alpha, beta or gamma) is not a positive number.
     BadMaterial {
         /// "alpha", "beta" or "gamma".
@@ -159,6 +170,16 @@ impl fmt::Display for Error {
                      more than the limit of {limit}"
                 )
             }
+            Error::GridTooLarge {
+                squares,
+                limit,
+                cells,
+            } => write!(
+                f,
+                "the outline's bounding box is too large for the cell size: the sampler's grid \
+                 over it would have about {squares} squares, more than the limit of {limit} \
+                 (the pattern itself would have about {cells} cells)"
+            ),
             Error::BadMaterial { name, value } => {
                 write!(f, "{name} must be a positive number, got {}", Num(*value))
             }

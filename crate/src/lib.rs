@@ -39,7 +39,7 @@ pub use error::Error;
 pub use events::{Event, EventKind};
 pub use fracture::{BodyInfo, Fracture, Material, Model, Options, StrikeInfo, Tip};
 pub use outline::{Outline, MIN_EXTENT};
-pub use pattern::{Cell, Edge, Pattern, MAX_CELLS};
+pub use pattern::{Cell, Edge, Pattern, MAX_CELLS, MAX_GRID};
 pub use rng::Rng;
 
 /// The README's Rust example is compiled and run as a doctest, so it stays true.

@@ -19,6 +19,10 @@ use crate::sampling::{poisson_disk, SiteGrid};
 /// pattern needs about 600 MB, within wasm32's 4 GiB address space.
 pub const MAX_CELLS: u64 = 2_000_000;
 
+/// The most squares the sampler's background grid (one per `r/√2` square of the outline's
+/// bounding box) may have: [`Error::GridTooLarge`] beyond.
+pub const MAX_GRID: u64 = 16 * MAX_CELLS;
+
 /// Poisson-disk samples per `r²` of area, as measured for Bridson's `k = 30` (used only
 /// to estimate the cell count before sampling).
 const DENSITY: f64 = 0.70;
@@ -167,11 +171,19 @@ impl Pattern {
         let (min, max) = outline.bounds();
         let grid_cells = ((max.x - min.x) / r * std::f64::consts::SQRT_2 + 1.0)
             * ((max.y - min.y) / r * std::f64::consts::SQRT_2 + 1.0);
-        let fits = estimated <= MAX_CELLS as f64 && grid_cells <= 16.0 * MAX_CELLS as f64;
-        if !fits {
+        if estimated > MAX_CELLS as f64 {
             return Err(Error::TooManyCells {
-                estimated: estimated.max(grid_cells / 3.0).min(u64::MAX as f64) as u64,
+                estimated: estimated.min(u64::MAX as f64) as u64,
                 limit: MAX_CELLS,
+            });
+        }
+        if grid_cells > MAX_GRID as f64 {
+            // An outline that fills little of its bounding box (a long thin diagonal): the
+            // sampler's background grid covers the box.
+            return Err(Error::GridTooLarge {
+                squares: grid_cells.min(u64::MAX as f64) as u64,
+                limit: MAX_GRID,
+                cells: estimated as u64,
             });
         }
         let (sites, site_grid) = poisson_disk(&outline, r, seed);

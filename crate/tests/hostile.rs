@@ -391,13 +391,14 @@ fn outline_of_extreme_values_is_refused() {
 fn outline_thin_sliver_is_refused_by_its_bounding_box() {
     // A needle across a 1e6 × 1e6 box: area 500, about 350 cells at this size, but the
     // sampler's background grid would cover the whole bounding box, so it is refused,
-    // with the grid's size (not the cell count) as the estimate.
+    // saying so (not claiming that many cells).
     let mut o = options(1.0);
     o.anchors.clear();
     check(
         Call::New(vec![[0.0, 0.0], [1e6, 1e6], [1e6, 1e6 + 1e-3]], o),
-        "the cell size is too small: the pattern would have about 666667610142 cells, \
-         more than the limit of 2000000",
+        "the outline's bounding box is too large for the cell size: the sampler's grid over \
+         it would have about 2000002830428 squares, more than the limit of 32000000 (the \
+         pattern itself would have about 350 cells)",
     );
 }
 

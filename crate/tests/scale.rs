@@ -79,7 +79,7 @@ fn the_cell_limit_scales_to_absurd_requests() {
 fn the_estimate_is_honest() {
     // The estimate scales as 1/r²: read it off the refusal at r0, predict the count at a
     // buildable r1, and build. (For outlines that fill little of their bounding box the
-    // estimate is the sampler's grid size instead, and overstates the cells: see
+    // refusal names the sampler's grid instead: see
     // `outline_thin_sliver_is_refused_by_its_bounding_box` in tests/hostile.rs.)
     let outline = square(200.0);
     let r0 = 0.02;
