@@ -333,6 +333,90 @@ struct Front {
     weight: f64,
 }
 
+/// One end of an edge seen from a node: the node at the other end and the edge, packed as
+/// `edge << 1 | back` where `back` says the link runs from `nodes[1]` to `nodes[0]`.
+#[derive(Clone, Copy, Debug)]
+struct Link {
+    to: u32,
+    tag: u32,
+}
+
+/// The crack graph laid out for the Dijkstra: each node's links side by side, and each
+/// edge's vector `nodes[1] − nodes[0]` with its length, so relaxing an edge reads one
+/// link and one edge record instead of the edge, both end points and the edge list.
+/// Running an edge backwards negates the vector, which IEEE arithmetic does exactly, so
+/// the weights are bit for bit those computed from the points.
+#[derive(Clone, Debug)]
+struct Graph {
+    starts: Vec<u32>,
+    links: Vec<Link>,
+    /// Per edge: `[dx, dy, length]`.
+    geometry: Vec<[f64; 3]>,
+}
+
+impl Graph {
+    fn new(p: &Pattern) -> Graph {
+        let nn = p.node_count();
+        let mut starts = Vec::with_capacity(nn + 1);
+        let mut links = Vec::with_capacity(2 * p.edges().len());
+        starts.push(0);
+        for n in 0..nn as u32 {
+            for &e in p.node_edges(n) {
+                let [a, b] = p.edges()[e as usize].nodes;
+                let back = a != n;
+                links.push(Link {
+                    to: if back { a } else { b },
+                    tag: e << 1 | back as u32,
+                });
+            }
+            starts.push(links.len() as u32);
+        }
+        let geometry = p
+            .edges()
+            .iter()
+            .map(|e| {
+                let d = p.node(e.nodes[1]) - p.node(e.nodes[0]);
+                [d.x, d.y, e.length]
+            })
+            .collect();
+        Graph {
+            starts,
+            links,
+            geometry,
+        }
+    }
+
+    /// The cosine between edge `e` run forwards (or `back`wards) and `direction`, and the
+    /// edge's length.
+    fn slant(&self, e: u32, back: bool, direction: DVec2) -> (f64, f64) {
+        let [x, y, length] = self.geometry[e as usize];
+        let d = if back {
+            DVec2::new(-x, -y)
+        } else {
+            DVec2::new(x, y)
+        };
+        ((d.dot(direction) / length).clamp(-1.0, 1.0), length)
+    }
+
+    fn heap_bytes(&self) -> usize {
+        self.starts.capacity() * 4
+            + self.links.capacity() * std::mem::size_of::<Link>()
+            + self.geometry.capacity() * 24
+    }
+}
+
+/// Strike `k` relaxing an edge: edge `e` from a node it settled at distance `d` to the
+/// node `v`, `back`wards or not, `w` its weight that way and `back_w` the other way.
+#[derive(Clone, Copy, Debug)]
+struct Hop {
+    e: u32,
+    v: u32,
+    back: bool,
+    d: f64,
+    w: f64,
+    back_w: f64,
+}
+
 /// A node reached by a strike at a distance (a linked list per node).
 #[derive(Clone, Copy, Debug)]
 struct Hit {
@@ -456,6 +540,7 @@ impl World {
 #[derive(Clone, Debug)]
 pub struct Fracture {
     pattern: Pattern,
+    graph: Graph,
     material: Material,
     model: Model,
     step: f64,
@@ -519,6 +604,7 @@ impl Fracture {
         let anchored_cells = anchored.iter().filter(|&&a| a).count() as u32;
         let world = World::new(&pattern, anchored_cells);
         Ok(Fracture {
+            graph: Graph::new(&pattern),
             pattern,
             material: options.material,
             model: options.model,
@@ -763,12 +849,15 @@ impl Fracture {
 
     /// The directed weight `W_new(u→v)` for strike `k` (paper eq. 1–2).
     fn weight(&self, k: usize, e: u32, from: u32) -> f64 {
-        let edge = &self.pattern.edges()[e as usize];
-        let to = self.pattern.other(e, from);
-        let d = self.pattern.node(to) - self.pattern.node(from);
+        let back = self.pattern.edges()[e as usize].nodes[0] != from;
+        self.weight_along(k, e, back)
+    }
+
+    /// The directed weight for strike `k` along edge `e`, forwards or `back`wards.
+    fn weight_along(&self, k: usize, e: u32, back: bool) -> f64 {
         let s = &self.strikes[k];
-        let cos = (d.dot(s.info.direction) / edge.length).clamp(-1.0, 1.0);
-        edge.length * s.material.factor(cos)
+        let (cos, length) = self.graph.slant(e, back, s.info.direction);
+        length * s.material.factor(cos)
     }
 
     /// Computes everything that happens before `t` (no-op if already computed).
@@ -883,24 +972,38 @@ impl Fracture {
             s.marks.set(n, f64::NEG_INFINITY, nodes);
             let reach = s.reach;
             self.record_hit(k, n, d, at);
-            for i in 0..self.pattern.node_edges(n).len() {
-                let e = self.pattern.node_edges(n)[i];
+            let (lo, hi) = (
+                self.graph.starts[n as usize] as usize,
+                self.graph.starts[n as usize + 1] as usize,
+            );
+            for i in lo..hi {
+                let Link { to: v, tag } = self.graph.links[i];
+                let (e, back) = (tag >> 1, tag & 1 == 1);
                 if !self.traversable(k, e) {
                     continue;
                 }
-                let v = self.pattern.other(e, n);
                 if !bit(&self.world.touched_flag, e) {
                     set_bit(&mut self.world.touched_flag, e);
                     self.world.touched.push(e);
                 }
-                let w = self.weight(k, e, n);
+                let s = &self.strikes[k];
+                let (cos, length) = self.graph.slant(e, back, s.info.direction);
+                let w = length * s.material.factor(cos);
                 let nd = d + w;
                 let s = &mut self.strikes[k];
                 if nd < s.marks.get(v) && nd < reach {
                     s.marks.set(v, nd, nodes);
                     s.heap.push(Reverse((Key::new(nd), v)));
                 }
-                self.crack_candidates(k, e, n, d, w);
+                let hop = Hop {
+                    e,
+                    v,
+                    back,
+                    d,
+                    w,
+                    back_w: length * s.material.factor(-cos),
+                };
+                self.crack_candidates(k, hop);
             }
         }
     }
@@ -930,14 +1033,20 @@ impl Fracture {
         ramp(&self.strikes[k], d, self.weight(k, e, u), t)
     }
 
-    /// New crack-time candidates for edge `e` now that strike `k` settled its end `u` at
-    /// distance `d` (`w` is its weight along `e` from `u`): one for each strike that
-    /// already reached the other end.
-    fn crack_candidates(&mut self, k: usize, e: u32, u: u32, d: f64, w: f64) {
+    /// New crack-time candidates for the edge of `hop` now that strike `k` settled its
+    /// near end: one for each strike that already reached the other end.
+    fn crack_candidates(&mut self, k: usize, hop: Hop) {
+        let Hop {
+            e,
+            v,
+            back,
+            d,
+            w,
+            back_w,
+        } = hop;
         if bit(&self.world.cracked, e) {
             return;
         }
-        let v = self.pattern.other(e, u);
         let mut h = self.world.hit_head[v as usize];
         while h != NONE {
             let Hit { strike, dist, next } = self.world.hits[h as usize];
@@ -946,7 +1055,6 @@ impl Fracture {
             if j != k && !self.traversable(j, e) {
                 continue;
             }
-            let nodes = self.pattern.edges()[e as usize].nodes;
             // Always measured from nodes[0], so the result does not depend on which end
             // happened to settle last.
             let (tau, front) = match self.model {
@@ -963,13 +1071,15 @@ impl Fracture {
                     let there = Front {
                         strike: j,
                         dist,
-                        weight: self.weight(j, e, v),
+                        // The same strike runs the edge the other way at minus the cosine
+                        // (negation is exact), so its weight needs no second look-up.
+                        weight: if j == k {
+                            back_w
+                        } else {
+                            self.weight_along(j, e, !back)
+                        },
                     };
-                    let (a, b) = if nodes[0] == u {
-                        (here, there)
-                    } else {
-                        (there, here)
-                    };
+                    let (a, b) = if !back { (here, there) } else { (there, here) };
                     match self.meet(a, b) {
                         Some(m) => m,
                         None => continue,
@@ -1379,6 +1489,7 @@ impl Fracture {
             + self.strikes.capacity() * std::mem::size_of::<Strike>()
             + self.world.active.capacity() * 4;
         self.pattern.heap_bytes()
+            + self.graph.heap_bytes()
             + strikes
             + w.hit_head.capacity() * 4
             + w.hits.capacity() * std::mem::size_of::<Hit>()
