@@ -1158,58 +1158,25 @@ impl Fracture {
         self.split(edge.cells, tau);
     }
 
+    /// Whether every edge of cell `c` has cracked (it is a body of one cell).
+    fn isolated(&self, c: u32) -> bool {
+        let cracked = &self.world.cracked;
+        self.pattern.cell_edges(c).iter().all(|&e| bit(cracked, e))
+    }
+
     /// The crack just made separates cells `c0` and `c1` (planar duality): finds the
-    /// smaller side by two interleaved searches and makes it a body of its own.
+    /// smaller side and makes it a body of its own.
     fn split(&mut self, [c0, c1]: [u32; 2], tau: f64) {
-        let w = &mut self.world;
-        w.stamp_gen = w.stamp_gen.wrapping_add(2);
-        if w.stamp_gen == 0 {
-            w.stamp.iter_mut().for_each(|s| *s = 0);
-            w.stamp_gen = 2;
-        }
-        let g = w.stamp_gen;
-        let mut queues = std::mem::take(&mut w.queues);
-        for q in &mut queues {
-            q.clear();
-        }
-        queues[0].push(c0);
-        queues[1].push(c1);
-        let mut heads = [0usize, 0usize];
-        w.stamp[c0 as usize] = g;
-        w.stamp[c1 as usize] = g + 1;
-        let side = loop {
-            let mut done = None;
-            for s in 0..2 {
-                if heads[s] == queues[s].len() {
-                    done = Some(s);
-                    break;
-                }
-                let c = queues[s][heads[s]];
-                heads[s] += 1;
-                for &e in self.pattern.cell_edges(c) {
-                    if bit(&w.cracked, e) {
-                        continue;
-                    }
-                    let [x, y] = self.pattern.edges()[e as usize].cells;
-                    let n = if x == c { y } else { x };
-                    let st = w.stamp[n as usize];
-                    if st == g + s as u32 {
-                        continue;
-                    }
-                    if st == g + 1 - s as u32 {
-                        w.queues = queues;
-                        return; // still connected: nothing split
-                    }
-                    w.stamp[n as usize] = g + s as u32;
-                    queues[s].push(n);
-                }
-            }
-            if let Some(s) = done {
-                break s;
-            }
+        // The common case, a cell that lost its last edge, without a search: the search
+        // would find the same side (side 0 first when both are alone).
+        let cells = match [c0, c1].into_iter().find(|&c| self.isolated(c)) {
+            Some(c) => vec![c],
+            None => match self.smaller_side(c0, c1) {
+                Some(cells) => cells,
+                None => return, // still connected: nothing split
+            },
         };
-        let cells = queues[side].clone();
-        w.queues = queues;
+        let w = &mut self.world;
         let parent = w.cell_body[c0 as usize];
         let new = w.bodies.len() as u32;
         let area: f64 = cells
@@ -1264,6 +1231,61 @@ impl Fracture {
                 centroid,
             },
         });
+    }
+
+    /// Two interleaved breadth-first searches from `c0` and `c1` over uncracked edges: the
+    /// cells of the side that runs out first, `None` if they meet (nothing split).
+    fn smaller_side(&mut self, c0: u32, c1: u32) -> Option<Vec<u32>> {
+        let w = &mut self.world;
+        w.stamp_gen = w.stamp_gen.wrapping_add(2);
+        if w.stamp_gen == 0 {
+            w.stamp.iter_mut().for_each(|s| *s = 0);
+            w.stamp_gen = 2;
+        }
+        let g = w.stamp_gen;
+        let mut queues = std::mem::take(&mut w.queues);
+        for q in &mut queues {
+            q.clear();
+        }
+        queues[0].push(c0);
+        queues[1].push(c1);
+        let mut heads = [0usize, 0usize];
+        w.stamp[c0 as usize] = g;
+        w.stamp[c1 as usize] = g + 1;
+        let side = loop {
+            let mut done = None;
+            for s in 0..2 {
+                if heads[s] == queues[s].len() {
+                    done = Some(s);
+                    break;
+                }
+                let c = queues[s][heads[s]];
+                heads[s] += 1;
+                for &e in self.pattern.cell_edges(c) {
+                    if bit(&w.cracked, e) {
+                        continue;
+                    }
+                    let [x, y] = self.pattern.edges()[e as usize].cells;
+                    let n = if x == c { y } else { x };
+                    let st = w.stamp[n as usize];
+                    if st == g + s as u32 {
+                        continue;
+                    }
+                    if st == g + 1 - s as u32 {
+                        w.queues = queues;
+                        return None;
+                    }
+                    w.stamp[n as usize] = g + s as u32;
+                    queues[s].push(n);
+                }
+            }
+            if let Some(s) = done {
+                break s;
+            }
+        };
+        let cells = queues[side].clone();
+        w.queues = queues;
+        Some(cells)
     }
 
     fn area_centroid(&self, cells: &[u32]) -> (f64, DVec2) {
