@@ -112,6 +112,8 @@ const PROPAGATE = (got) => `the propagation distance must be a finite number ≥
 const STEP = (got) => `the step Δd must be a positive number, got ${got}`;
 const PIXELS = (got) => `the picture must be 1 to 33554432 pixels, got ${got}`;
 const AWAY = ' (a method taken off its object?)';
+const ROWS = (n) => `transforms must be rows of 4 numbers (body, dx, dy, angle), but the array has ${n} numbers`;
+const NOT_ROWS = (got) => `the transforms must be a Float64Array of rows (body, dx, dy, angle), got ${got}`;
 
 /** Calls on the object of object(): [name, (f, Fracture) => call, expect]. */
 export const CALLS = [
@@ -181,6 +183,25 @@ export const CALLS = [
   ['render too large', (f) => f.render(65536, 65536), PIXELS('65536×65536')],
   ['render a negative width (JS: 2³² − 1)', (f) => f.render(-1, 10), PIXELS('4294967295×10')],
   ['render a string width (JS: 0)', (f) => f.render('wide', 10), PIXELS('0×10')],
+  // render's transforms: rows of body, dx, dy, angle (the object has one body, 0).
+  ['render transforms of 3 numbers', (f) => f.render(40, 20, new Float64Array([0, 1, 2])), ROWS(3)],
+  ['render transforms of 9 numbers', (f) => f.render(40, 20, new Float64Array([0, 0, 0, 0, 0, 1, 2, 3, 4])), ROWS(9)],
+  ['render transforms: an unknown body', (f) => f.render(40, 20, new Float64Array([1, 0, 0, 0])), 'transform 0: body must be a body id from 0 to 0, got 1'],
+  ['render transforms: body −1', (f) => f.render(40, 20, new Float64Array([-1, 0, 0, 0])), 'transform 0: body must be a body id from 0 to 0, got -1'],
+  ['render transforms: body 0.5', (f) => f.render(40, 20, new Float64Array([0.5, 0, 0, 0])), 'transform 0: body must be a body id from 0 to 0, got 0.5'],
+  ['render transforms: body NaN', (f) => f.render(40, 20, new Float64Array([NaN, 0, 0, 0])), 'transform 0: body must be a body id from 0 to 0, got NaN'],
+  ['render transforms: dx NaN', (f) => f.render(40, 20, new Float64Array([0, NaN, 0, 0])), 'transform 0 (body 0): dx must be a finite number, got NaN'],
+  ['render transforms: dy −∞', (f) => f.render(40, 20, new Float64Array([0, 0, -Infinity, 0])), 'transform 0 (body 0): dy must be a finite number, got -inf'],
+  ['render transforms: angle ∞ in the second row', (f) => f.render(40, 20, new Float64Array([0, 0, 0, 0, 0, 0, 0, Infinity])), 'transform 1 (body 0): angle must be a finite number, got inf'],
+  ['render transforms: a bad row in transformBuffer', (f) => { f.transformBuffer(1)[0] = 3; return f.render(40, 20, f.transformBuffer(1)); }, 'transform 0: body must be a body id from 0 to 0, got 3'],
+  ['render transforms: a plain array', (f) => f.render(40, 20, [0, 0, 0, 0]), NOT_ROWS('an array')],
+  ['render transforms: an Int32Array', (f) => f.render(40, 20, new Int32Array(4)), NOT_ROWS('a typed array')],
+  ['render transforms: a string', (f) => f.render(40, 20, 'rows'), NOT_ROWS('"rows"')],
+  ['render transforms: a Proxy whose traps throw', (f) => f.render(40, 20, new Proxy(new Float64Array(4), { get: boom })), 'cannot read the transforms: boom'],
+  ['render transforms: null draws nothing moved', (f) => f.render(40, 20, null), { like: (g) => g.render(40, 20) }],
+  ['render transforms: an empty Float64Array draws nothing moved', (f) => f.render(40, 20, new Float64Array(0)), { like: (g) => g.render(40, 20) }],
+  ['transformBuffer of 2³¹ rows', (f) => f.transformBuffer(2 ** 31), 'a transform buffer holds at most 2000000 rows, asked for 2147483648'],
+  ['transformBuffer of −1 rows (JS: 2³² − 1)', (f) => f.transformBuffer(-1), 'a transform buffer holds at most 2000000 rows, asked for 4294967295'],
   // Members used without their object.
   ['a method taken off its object', (f) => { const { step } = f; step(); }, `kiretsu: Fracture.step() called on undefined${AWAY}`],
   ['a method called on another object', (f, Fracture) => Fracture.prototype.seek.call({}, 1), `kiretsu: Fracture.seek() called on something that is not a Fracture${AWAY}`],
