@@ -10,6 +10,12 @@
 //!   turned a little more each frame, as a physics engine would (moved bodies' lines are
 //!   redrawn every frame).
 //!
+//! - `shattered_falling`: the playground's hardest phase — its 10k-cell slab (cell 2.2)
+//!   struck once with unlimited reach, mid-shattering (thousands of fragments, cracks
+//!   still running), every fragment falling and spinning a little more each frame (a
+//!   kept renderer composites each piece's sprite; the frames that make them are not
+//!   timed).
+//!
 //! `cargo bench -p kiretsu --bench render` (a short run:
 //! `cargo bench -p kiretsu --bench render -- --sample-size 10`).
 #![allow(missing_docs)] // criterion's macros generate undocumented items
@@ -55,6 +61,37 @@ fn moving(f: &Fracture, frame: u32) -> Vec<BodyTransform> {
         .map(|b| {
             let k = f64::from(frame % 30 + b % 3);
             BodyTransform::new(b, [0.0, -0.5 * k], 0.004 * k)
+        })
+        .collect()
+}
+
+/// The playground's slab (400 × 200, cell 2.2: about 10k cells) struck once at the top
+/// with unlimited reach and propagated until `fragments` pieces have broken off.
+fn shattering(fragments: usize) -> Fracture {
+    let options = Options {
+        cell_size: 2.2,
+        ..Options::default()
+    };
+    let slab = [[0.0, 0.0], [400.0, 0.0], [400.0, 200.0], [0.0, 200.0]];
+    let mut f = Fracture::new(&slab, &options).unwrap();
+    f.strike([200.0, 195.0], [0.0, -1.0], None).unwrap();
+    for _ in 0..100_000 {
+        f.step();
+        if f.body_count() >= fragments || f.tips().is_empty() {
+            break;
+        }
+    }
+    f
+}
+
+/// Every fragment falling: down by more each frame, sideways by its id, spinning.
+fn falling(f: &Fracture, frame: u32) -> Vec<BodyTransform> {
+    (0..f.body_count() as u32)
+        .filter(|&b| !f.is_main(b))
+        .map(|b| {
+            let t = f64::from(frame) * 0.05 + f64::from(b % 7) * 0.02;
+            let side = f64::from(b % 11) - 5.0;
+            BodyTransform::new(b, [side * t, -60.0 * t * t], (0.5 + f64::from(b % 5)) * t)
         })
         .collect()
 }
@@ -112,6 +149,40 @@ fn bench(c: &mut Criterion) {
                 let transforms = moving(&f, i as u32 + 1);
                 let start = Instant::now();
                 r.render_into(&mut pixmap, &f, &style, &view, &transforms);
+                total += start.elapsed();
+            }
+            total
+        })
+    });
+    let shattered = shattering(4000);
+    let view = View::of(&shattered, WIDTH, HEIGHT);
+    println!(
+        "shattered_falling: {} cells, {} bodies, {} partial edges, {} tips",
+        shattered.pattern().cells().len(),
+        shattered.body_count(),
+        shattered.partial_edges().len(),
+        shattered.tips().len(),
+    );
+    // The renderer is kept over all samples, and the frames that make its sprites are not
+    // timed (it makes a few hundred a frame; the playground's pieces break off a few dozen
+    // a frame, so it keeps up there).
+    let mut r = Renderer::new();
+    for i in 0..20 {
+        r.render_into(
+            &mut pixmap,
+            &shattered,
+            &style,
+            &view,
+            &falling(&shattered, i),
+        );
+    }
+    group.bench_function("shattered_falling", |b| {
+        b.iter_custom(|iters| {
+            let mut total = Duration::ZERO;
+            for i in 0..iters {
+                let transforms = falling(&shattered, i as u32 % 20 + 1);
+                let start = Instant::now();
+                r.render_into(&mut pixmap, &shattered, &style, &view, &transforms);
                 total += start.elapsed();
             }
             total

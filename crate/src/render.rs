@@ -36,6 +36,10 @@
 //! integer pass over the pixels they touch. Moved bodies are filled by an exact-area
 //! scanline accumulator of this module (`Area`) and painted within their own boxes, so
 //! thousands of small pieces in flight cost their pixels, not a tiny-skia span each.
+//! A moved body with no crack running in it is drawn that way once, unmoved, into a small
+//! premultiplied sprite, and each frame only composited under its transform (bilinear,
+//! source-over; at a move by whole pixels it matches the direct drawing within 2 levels
+//! a channel): see `Sprites`.
 //!
 //! **Frames.** A [`Renderer`] keeps its masks between frames: the borders' (every edge in
 //! place, whatever moves) and the outline's coverage is reused while they are drawn the
@@ -45,7 +49,10 @@
 //! maximum, which does not depend on order, so a kept mask holds exactly the bytes a fresh
 //! one would: frames are identical with or without the cache ([`render`] and
 //! [`render_into`] use a fresh renderer). A renderer holds up to ten masks of the
-//! picture's size (a byte a pixel each) and, once bodies move, two `f32` sums a pixel.
+//! picture's size (a byte a pixel each) and, once bodies move, two `f32` sums a pixel and
+//! the sprites of the moved bodies on the picture (about four bytes a pixel they cover;
+//! a sprite is remade when its body changes and dropped when the body is not drawn from
+//! it, so a long session holds only what is on the picture).
 //!
 //! **Determinism.** tiny-skia rasterises deterministically (no threads, the same result
 //! on every SIMD level), the world→pixel mapping is plain `f64` multiply and add, the line
@@ -283,6 +290,8 @@ pub struct Renderer {
     segments: [Vec<Segment>; 2],
     boundary: Vec<(u32, u32, u32)>,
     cracked: Vec<bool>,
+    /// Moved bodies drawn once, unmoved, and composited where they are now.
+    sprites: Sprites,
 }
 
 /// The map of a body drawn nowhere: moved entirely off the picture.
@@ -454,6 +463,7 @@ impl Renderer {
                 [outline_layer, tips_layer],
                 [style.main_fill, style.background],
             );
+            self.sprites.finish();
             self.segments = [fixed, rims];
             self.boundary = boundary;
             return;
@@ -501,7 +511,28 @@ impl Renderer {
 
         // The moved bodies where they are now, one after another in the order of their ids
         // (later over earlier): fill, borders of the edges that have not cracked, cracks,
-        // outline. Then the tips.
+        // outline. Then the tips. A body with no crack running in it is drawn from its
+        // sprite (made now if it has none or it changed); the others are drawn here.
+        let mut sprites = std::mem::take(&mut self.sprites);
+        let cached = sprites
+            .prepare(
+                fracture,
+                style,
+                view,
+                &cell_body,
+                &map_of_body,
+                maps.len(),
+                &self.cracked,
+                &main,
+                &outline,
+            )
+            .to_vec();
+        let map_of_cell = |c: u32| match map_of_cell(c) {
+            HIDDEN => HIDDEN,
+            m if cached[m as usize] => HIDDEN,
+            m => m,
+        };
+        self.tagged.retain(|&(m, _, _)| !cached[m as usize]);
         fill_groups(&mut boundary, fracture, &outline, |c| {
             match map_of_cell(c) {
                 0 | HIDDEN => NONE,
@@ -540,13 +571,11 @@ impl Renderer {
             style.outline_width / 2.0,
         ];
         let (mut r, mut t) = (0, 0);
-        while r < rings.len() || t < self.tagged.len() {
-            let m = match (rings.get(r), self.tagged.get(t)) {
-                (Some(&(g, _, _)), Some(&(tm, _, _))) => (g / 2).min(tm),
-                (Some(&(g, _, _)), None) => g / 2,
-                (None, Some(&(tm, _, _))) => tm,
-                (None, None) => break,
-            };
+        for m in 1..maps.len() as u32 {
+            if cached[m as usize] {
+                sprites.draw(pixmap, m, &maps[m as usize]);
+                continue;
+            }
             while let Some(&(g, start, end)) = rings.get(r).filter(|x| x.0 / 2 == m) {
                 self.areas[(g % 2) as usize].add(&ring_points[start..end]);
                 r += 1;
@@ -600,10 +629,484 @@ impl Renderer {
             );
         }
         composite(pixmap, [tips_layer, None], [[0; 4]; 2]);
+        sprites.finish();
+        self.sprites = sprites;
         (self.rings, self.ring_points) = (rings, ring_points);
         self.segments = [fixed, rims];
         self.boundary = boundary;
     }
+}
+
+/// The most sprites made in one frame: a shattering detaches thousands of pieces at once,
+/// and those beyond it are drawn directly until a later frame makes theirs.
+const SPRITES_PER_FRAME: usize = 384;
+/// A body whose box on the picture is larger than this (pixels) is drawn directly.
+const SPRITE_PIXELS: usize = 192 * 192;
+
+/// Moved bodies drawn once, unmoved, into small transparent pixmaps (sprites) and
+/// composited where they are now, frame after frame: a moving piece then costs the
+/// pixels it covers, not its fill and line masks each frame. A body with a crack running
+/// in it (a partial edge or a tip) is drawn directly; a sprite is redrawn when its body's
+/// cells, cracks or main/fragment role change (a hash of them), and dropped when its body
+/// is not drawn from it in a frame (at rest, moved off the picture, gone after a seek),
+/// so the sprites held are those of the pieces on the picture. All are dropped when the
+/// style, the view or the pattern changes.
+#[derive(Debug, Default)]
+struct Sprites {
+    /// The style, the view and a fingerprint of the pattern the sprites were drawn for.
+    key: Option<(Style, View, [u64; 4])>,
+    /// Body id → its sprite.
+    by_body: Vec<Option<Sprite>>,
+    /// Whether each body's sprite was drawn from this frame.
+    used: Vec<bool>,
+    /// This frame's moved bodies by map, and which of them are drawn from sprites.
+    body_of_map: Vec<u32>,
+    cached: Vec<bool>,
+    /// Draw every moved body directly (for tests comparing the two ways).
+    off: bool,
+    /// Scratch for drawing a sprite: its fill, its lines, the cells of the bodies to draw.
+    areas: [Area; 2],
+    lines: [Lines; 3],
+    segments: [Vec<Segment>; 3],
+    boundary: Vec<(u32, u32, u32)>,
+    cells: Vec<u32>,
+}
+
+/// One body drawn unmoved.
+#[derive(Debug)]
+struct Sprite {
+    /// A hash of the body's cells, the cracked edges along and inside them, and its role.
+    signature: u64,
+    /// World → the sprite's pixels: the view, moved by whole pixels.
+    at: Affine,
+    /// Its size and its premultiplied RGBA pixels, a little-endian `u32` each.
+    size: (u32, u32),
+    texels: Vec<u32>,
+}
+
+impl Sprites {
+    /// Which maps (moved bodies on the picture) are drawn from sprites this frame, making
+    /// the sprites missing or out of date (up to `SPRITES_PER_FRAME`).
+    #[allow(clippy::too_many_arguments)]
+    fn prepare(
+        &mut self,
+        fracture: &Fracture,
+        style: &Style,
+        view: &View,
+        cell_body: &[u32],
+        map_of_body: &[u32],
+        map_count: usize,
+        cracked: &[bool],
+        main: &[bool],
+        outline: &[[u32; 3]],
+    ) -> &[bool] {
+        let pattern = fracture.pattern();
+        let points = pattern.points();
+        let bits = |i: usize| {
+            points
+                .get(i)
+                .map_or(0, |p| p.x.to_bits() ^ p.y.to_bits().rotate_left(32))
+        };
+        let print = [
+            (pattern.cells().len() as u64) << 32 | pattern.edges().len() as u64,
+            points.len() as u64,
+            bits(0),
+            bits(points.len() / 2) ^ bits(points.len().saturating_sub(1)).rotate_left(17),
+        ];
+        let key = Some((*style, *view, print));
+        if self.key != key {
+            self.by_body.clear();
+            self.key = key;
+        }
+        let bodies = map_of_body.len();
+        self.by_body.truncate(bodies);
+        self.by_body.resize_with(bodies, || None);
+        self.used.clear();
+        self.used.resize(bodies, false);
+        self.body_of_map.clear();
+        self.body_of_map.resize(map_count, 0);
+        for (b, &m) in map_of_body.iter().enumerate() {
+            if m != 0 && m != HIDDEN {
+                self.body_of_map[m as usize] = b as u32;
+            }
+        }
+        // Each moved body's signature; those with a crack running in them are drawn directly.
+        let mut signature = vec![0u64; map_count];
+        let mut direct = vec![false; map_count];
+        direct[0] = true;
+        let moved = |m: u32| m != 0 && m != HIDDEN;
+        for (c, &b) in cell_body.iter().enumerate() {
+            let m = map_of_body[b as usize];
+            if moved(m) {
+                signature[m as usize] = signature[m as usize].wrapping_add(mix(c as u64));
+            }
+        }
+        let edges = pattern.edges();
+        for (e, edge) in edges.iter().enumerate() {
+            if cracked.get(e) == Some(&true) {
+                let [m0, m1] = edge
+                    .cells
+                    .map(|c| map_of_body[cell_body[c as usize] as usize]);
+                for m in distinct_moved(m0, m1) {
+                    signature[m as usize] =
+                        signature[m as usize].wrapping_add(mix(e as u64 | 1 << 40));
+                }
+            }
+        }
+        for (e, _) in fracture.partial_edges() {
+            for c in edges[e as usize].cells {
+                let m = map_of_body[cell_body[c as usize] as usize];
+                if moved(m) {
+                    direct[m as usize] = true;
+                }
+            }
+        }
+        let mut build = Vec::new();
+        self.cached.clear();
+        self.cached.resize(map_count, false);
+        for m in 1..map_count {
+            let b = self.body_of_map[m] as usize;
+            let signature = &mut signature[m];
+            *signature = signature.wrapping_add(u64::from(main[b]));
+            if direct[m] || self.off {
+                continue;
+            }
+            match &self.by_body[b] {
+                Some(sprite) if sprite.signature == *signature => self.cached[m] = true,
+                _ if build.len() < SPRITES_PER_FRAME => build.push(m),
+                _ => {}
+            }
+        }
+        if build.is_empty() {
+            self.mark_used();
+            return &self.cached;
+        }
+        // The cells of the bodies to draw, grouped by map (a counting sort).
+        let mut start = vec![0u32; map_count + 1];
+        let mut wanted = vec![false; map_count];
+        for &m in &build {
+            wanted[m] = true;
+        }
+        let map_of_cell = |c: usize| map_of_body[cell_body[c] as usize] as usize;
+        for c in 0..cell_body.len() {
+            let m = map_of_cell(c);
+            if m != HIDDEN as usize && wanted[m] {
+                start[m + 1] += 1;
+            }
+        }
+        for m in 0..map_count {
+            start[m + 1] += start[m];
+        }
+        let mut at = start.clone();
+        self.cells.clear();
+        self.cells.resize(start[map_count] as usize, 0);
+        for c in 0..cell_body.len() {
+            let m = map_of_cell(c);
+            if m != HIDDEN as usize && wanted[m] {
+                self.cells[at[m] as usize] = c as u32;
+                at[m] += 1;
+            }
+        }
+        let cells = std::mem::take(&mut self.cells);
+        for &m in &build {
+            let b = self.body_of_map[m];
+            let mine = &cells[start[m] as usize..start[m + 1] as usize];
+            let in_body = |c: u32| cell_body[c as usize] == b;
+            let sprite = self.draw_body(
+                fracture,
+                style,
+                view,
+                mine,
+                in_body,
+                cracked,
+                !main[b as usize],
+                outline,
+            );
+            self.cached[m] = sprite.is_some();
+            self.by_body[b as usize] = sprite.map(|(at, pixmap)| Sprite {
+                signature: signature[m],
+                at,
+                size: (pixmap.width(), pixmap.height()),
+                texels: pixmap
+                    .data()
+                    .chunks_exact(4)
+                    .map(|p| u32::from_le_bytes([p[0], p[1], p[2], p[3]]))
+                    .collect(),
+            });
+        }
+        self.cells = cells;
+        self.mark_used();
+        &self.cached
+    }
+
+    fn mark_used(&mut self) {
+        for (m, &cached) in self.cached.iter().enumerate() {
+            if cached {
+                self.used[self.body_of_map[m] as usize] = true;
+            }
+        }
+    }
+
+    /// Draws a body's `cells` unmoved into a transparent pixmap just large enough (with a
+    /// margin for its lines), exactly as the renderer draws a moved body: fill, borders
+    /// of the edges that have not cracked, cracks, outline. `None` when it is too large.
+    #[allow(clippy::too_many_arguments)]
+    fn draw_body(
+        &mut self,
+        fracture: &Fracture,
+        style: &Style,
+        view: &View,
+        cells: &[u32],
+        in_body: impl Fn(u32) -> bool,
+        cracked: &[bool],
+        fragment: bool,
+        outline: &[[u32; 3]],
+    ) -> Option<(Affine, Pixmap)> {
+        let pattern = fracture.pattern();
+        let (points, edges) = (pattern.points(), pattern.edges());
+        let v = Affine::view(view);
+        let (mut lo, mut hi) = (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY));
+        for &c in cells {
+            for &k in pattern.polygon(c) {
+                let p = v.map(points[k as usize]);
+                (lo, hi) = (lo.min(p), hi.max(p));
+            }
+        }
+        let widest = style
+            .cell_border_width
+            .max(style.crack_width)
+            .max(style.outline_width);
+        // A line's coverage reaches half its width and half a pixel past it: the margin
+        // leaves the outermost ring of pixels clear.
+        let pad = (widest.max(0.0) / 2.0 + 1.0).floor() as f64 + 1.0;
+        let (lo, hi) = ((lo - pad).floor(), (hi + pad).ceil());
+        let size = hi - lo;
+        if !(lo.is_finite() && hi.is_finite()) || size.x * size.y > SPRITE_PIXELS as f64 {
+            return None;
+        }
+        let (w, h) = (size.x as u32, size.y as u32);
+        let mut pixmap = Pixmap::new(w, h)?;
+        let at = Affine {
+            tx: v.tx - lo.x,
+            ty: v.ty - lo.y,
+            ..v
+        };
+        let clip = Clip::new(w, h);
+        let mine =
+            |c: u32| outline.partition_point(|s| s[0] < c)..outline.partition_point(|s| s[0] <= c);
+        // The fill: the loops of the body's boundary.
+        let g = u32::from(fragment);
+        self.boundary.clear();
+        for &c in cells {
+            for &e in pattern.cell_edges(c) {
+                let edge = &edges[e as usize];
+                let [c0, c1] = edge.cells;
+                let [a, b] = edge.nodes;
+                if c0 == c && !in_body(c1) {
+                    self.boundary.push((g, a, b));
+                } else if c1 == c && !in_body(c0) {
+                    self.boundary.push((g, b, a));
+                }
+            }
+            for &[_, a, b] in &outline[mine(c)] {
+                self.boundary.push((g, a, b));
+            }
+        }
+        let area = &mut self.areas[g as usize];
+        area.size(w, h);
+        push_loops(&mut self.boundary, &[at], points, &clip, |_, ring| {
+            area.add(ring)
+        });
+        area.paint(
+            &mut pixmap,
+            [style.main_fill, style.fragment_fill][g as usize],
+        );
+        // The lines: each edge once (from its first cell when both are the body's).
+        for list in &mut self.segments {
+            list.clear();
+        }
+        for &c in cells {
+            for &e in pattern.cell_edges(c) {
+                let edge = &edges[e as usize];
+                let c0 = edge.cells[0];
+                if c0 != c && in_body(c0) {
+                    continue;
+                }
+                let kind = if cracked[e as usize] { CRACK } else { BORDER };
+                let [a, b] = edge.nodes.map(|n| points[n as usize]);
+                push_segment(&mut self.segments[kind as usize], &clip, &at, a, b);
+            }
+            for &[_, a, b] in &outline[mine(c)] {
+                let [a, b] = [a, b].map(|n| points[n as usize]);
+                push_segment(&mut self.segments[OUTLINE as usize], &clip, &at, a, b);
+            }
+        }
+        let halves = [
+            style.cell_border_width / 2.0,
+            style.crack_width / 2.0,
+            style.outline_width / 2.0,
+        ];
+        for ((layer, half), list) in self.lines.iter_mut().zip(halves).zip(&self.segments) {
+            layer.reset(w, h, half);
+            layer.add(list);
+        }
+        let [borders, cracks, outline] = &self.lines;
+        composite(
+            &mut pixmap,
+            [
+                (style.cell_border_width > 0.0).then_some((borders, style.cell_border)),
+                (style.crack_width > 0.0).then_some((cracks, style.crack)),
+            ],
+            [[0; 4]; 2],
+        );
+        composite(
+            &mut pixmap,
+            [
+                (style.outline_width > 0.0).then_some((outline, style.outline)),
+                None,
+            ],
+            [[0; 4]; 2],
+        );
+        Some((at, pixmap))
+    }
+
+    /// Composites map `m`'s sprite into `pixmap` under `to_pixel` (world → pixels of the
+    /// body where it is now): bilinear (sixteenth-pixel weights), source-over. At a move
+    /// by whole pixels every pixel is the sprite's own.
+    fn draw(&self, pixmap: &mut Pixmap, m: u32, to_pixel: &Affine) {
+        let Some(sprite) = self.by_body[self.body_of_map[m as usize] as usize].as_ref() else {
+            return;
+        };
+        let (Some(back), Some(from_sprite)) = (to_pixel.inverse(), sprite.at.inverse()) else {
+            return;
+        };
+        // Picture pixel → sprite pixel, and the box the sprite lands in.
+        let t = sprite.at.after(&back);
+        let (sw, sh) = (sprite.size.0 as i32, sprite.size.1 as i32);
+        let (mut lo, mut hi) = (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY));
+        for corner in [[0, 0], [sw, 0], [0, sh], [sw, sh]] {
+            let p = to_pixel.map(from_sprite.map(DVec2::new(corner[0] as f64, corner[1] as f64)));
+            (lo, hi) = (lo.min(p), hi.max(p));
+        }
+        let (w, h) = (pixmap.width() as i32, pixmap.height() as i32);
+        if !(lo.is_finite() && hi.is_finite()) {
+            return;
+        }
+        let x0 = (lo.x.floor() as i32).clamp(0, w);
+        let x1 = (hi.x.ceil() as i32 + 1).clamp(0, w);
+        let y0 = (lo.y.floor() as i32).clamp(0, h);
+        let y1 = (hi.y.ceil() as i32 + 1).clamp(0, h);
+        // Sprite coordinates in 16.16 fixed point, stepped along each row. Its outermost
+        // ring of pixels is clear (the margin is wider than any line reaches), so only
+        // samples with all four texels inside are taken: 0 ≤ u < sw − 1, 0 ≤ v < sh − 1
+        const ONE: f64 = 65536.0;
+        let texels = &sprite.texels[..];
+        let (du, dv) = ((t.xx * ONE).round() as i64, (t.yx * ONE).round() as i64);
+        // (Less a 32nd, so a weight rounded up to a whole texel stays inside.)
+        let (umax, vmax) = (
+            (i64::from(sw - 2) << 16) + 0xF800,
+            (i64::from(sh - 2) << 16) + 0xF800,
+        );
+        let data = pixmap.data_mut();
+        let stride = sw as usize;
+        for y in y0..y1 {
+            let first = t.map(DVec2::new(x0 as f64 + 0.5, y as f64 + 0.5)) - 0.5;
+            let (u0, v0) = (
+                (first.x * ONE).round() as i64,
+                (first.y * ONE).round() as i64,
+            );
+            // The pixels of the row whose sample lands inside: u0 + k·du in [0, umax).
+            let (mut k0, mut k1) = (0i64, i64::from(x1 - x0));
+            for (start, step, max) in [(u0, du, umax), (v0, dv, vmax)] {
+                if step == 0 {
+                    if start < 0 || start >= max {
+                        k1 = 0;
+                    }
+                } else {
+                    // start + k·step ≥ 0 and < max, as a range of k (rounded outwards, the
+                    // test below is exact).
+                    let (a, b) = (
+                        (-start) as f64 / step as f64,
+                        (max - start) as f64 / step as f64,
+                    );
+                    let (lo, hi) = if step > 0 { (a, b) } else { (b, a) };
+                    k0 = k0.max(lo.floor() as i64 - 1);
+                    k1 = k1.min(hi.ceil() as i64 + 1);
+                }
+            }
+            let row = 4 * (y * w) as usize;
+            let k0 = k0.max(0);
+            let (mut u, mut v) = (u0 + k0 * du - du, v0 + k0 * dv - dv);
+            for k in k0..k1 {
+                (u, v) = (u + du, v + dv);
+                if u < 0 || v < 0 || u >= umax || v >= vmax {
+                    continue;
+                }
+                let (i, j) = ((u >> 16) as usize, (v >> 16) as usize);
+                // Sixteenth-pixel weights, rounded: a whole-pixel position is exact.
+                let (mut fu, mut fv) = (((u & 0xFFFF) + 0x800) >> 12, ((v & 0xFFFF) + 0x800) >> 12);
+                let (mut i, mut j) = (i, j);
+                if fu == 16 {
+                    (i, fu) = (i + 1, 0);
+                }
+                if fv == 16 {
+                    (j, fv) = (j + 1, 0);
+                }
+                let q = j * stride + i;
+                let t00 = texels[q];
+                let src = if fu == 0 && fv == 0 {
+                    spread(t00)
+                } else {
+                    let (t10, t01, t11) =
+                        (texels[q + 1], texels[q + stride], texels[q + stride + 1]);
+                    if t00 == t10 && t00 == t01 && t00 == t11 {
+                        spread(t00)
+                    } else {
+                        let (fu, fv) = (fu as u64, fv as u64);
+                        let sum = spread(t00) * ((16 - fu) * (16 - fv))
+                            + spread(t10) * (fu * (16 - fv))
+                            + spread(t01) * ((16 - fu) * fv)
+                            + spread(t11) * (fu * fv);
+                        const LANES: u64 = 0x00FF_00FF_00FF_00FF;
+                        ((sum + 0x0080_0080_0080_0080) >> 8) & LANES
+                    }
+                };
+                let alpha = src >> 48;
+                if alpha == 0 {
+                    continue;
+                }
+                let q = row + 4 * (x0 as i64 + k) as usize;
+                let px: &mut [u8; 4] = (&mut data[q..q + 4]).try_into().unwrap();
+                let out = if alpha == 255 {
+                    src
+                } else {
+                    src + div255_lanes(spread(u32::from_le_bytes(*px)) * (255 - alpha))
+                };
+                *px = gather(out).to_le_bytes();
+            }
+        }
+    }
+
+    /// Drops the sprites not drawn from since the last `prepare`.
+    fn finish(&mut self) {
+        for (sprite, used) in self.by_body.iter_mut().zip(&self.used) {
+            if !used {
+                *sprite = None;
+            }
+        }
+        if self.used.len() < self.by_body.len() {
+            self.by_body.truncate(self.used.len());
+        }
+        self.used.fill(false);
+    }
+}
+
+/// A 64-bit mix of `x` (SplitMix64's finaliser), for order-free hashes by wrapping sums.
+fn mix(x: u64) -> u64 {
+    let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
 }
 
 /// Kinds of a moved body's lines.
@@ -1201,6 +1704,35 @@ impl Affine {
             self.yx * p.x + self.yy * p.y + self.ty,
         )
     }
+
+    /// The inverse map, if this one is invertible.
+    fn inverse(&self) -> Option<Affine> {
+        let det = self.xx * self.yy - self.xy * self.yx;
+        if !(det.is_finite() && det != 0.0) {
+            return None;
+        }
+        let (xx, xy, yx, yy) = (self.yy / det, -self.xy / det, -self.yx / det, self.xx / det);
+        Some(Affine {
+            xx,
+            xy,
+            yx,
+            yy,
+            tx: -(xx * self.tx + xy * self.ty),
+            ty: -(yx * self.tx + yy * self.ty),
+        })
+    }
+
+    /// This map after `first`: `p ↦ self(first(p))`.
+    fn after(&self, first: &Affine) -> Affine {
+        Affine {
+            xx: self.xx * first.xx + self.xy * first.yx,
+            xy: self.xx * first.xy + self.xy * first.yy,
+            yx: self.yx * first.xx + self.yy * first.yx,
+            yy: self.yx * first.xy + self.yy * first.yy,
+            tx: self.xx * first.tx + self.xy * first.ty + self.tx,
+            ty: self.yx * first.tx + self.yy * first.ty + self.ty,
+        }
+    }
 }
 
 /// The picture's area widened by a margin (pixels): geometry reaching beyond it is clipped
@@ -1546,5 +2078,130 @@ mod tests {
             assert!((c - x.cos()).abs() < 1e-15, "cos {x}: {c} vs {}", x.cos());
         }
         assert_eq!(sin_cos(0.0), (0.0, 1.0));
+    }
+
+    /// A slab shattered by one strike of unlimited reach, and its fragments.
+    fn shattered() -> (Fracture, Vec<u32>) {
+        let slab = [[0.0, 0.0], [400.0, 0.0], [400.0, 200.0], [0.0, 200.0]];
+        let options = crate::Options {
+            cell_size: 9.0,
+            ..crate::Options::default()
+        };
+        let mut f = Fracture::new(&slab, &options).unwrap();
+        f.strike([200.0, 195.0], [0.0, -1.0], None).unwrap();
+        f.propagate(120.0).unwrap();
+        let fragments: Vec<u32> = (0..f.body_count() as u32)
+            .filter(|&b| !f.is_main(b))
+            .collect();
+        assert!(fragments.len() > 20, "{} fragments", fragments.len());
+        (f, fragments)
+    }
+
+    /// The largest difference of a channel between two pictures, and how many pixels differ
+    /// by more than `by`.
+    fn differ(a: &Pixmap, b: &Pixmap, by: u8) -> (u8, usize) {
+        let mut worst = 0u8;
+        let mut pixels = 0;
+        for (p, q) in a.data().chunks_exact(4).zip(b.data().chunks_exact(4)) {
+            let d = p
+                .iter()
+                .zip(q)
+                .map(|(x, y)| x.abs_diff(*y))
+                .max()
+                .unwrap_or(0);
+            worst = worst.max(d);
+            pixels += usize::from(d > by);
+        }
+        (worst, pixels)
+    }
+
+    fn difference(a: &Pixmap, b: &Pixmap) -> (u8, usize) {
+        differ(a, b, 0)
+    }
+
+    #[test]
+    fn moved_bodies_drawn_from_sprites_match_the_direct_drawing_at_whole_pixels() {
+        let (f, fragments) = shattered();
+        let style = Style::default();
+        let view = View::of(&f, 640, 360);
+        // Every fragment moved by whole pixels (some far, over the main body and each other).
+        let transforms: Vec<BodyTransform> = fragments
+            .iter()
+            .enumerate()
+            .map(|(i, &b)| {
+                let px = [(i % 7) as f64 * 5.0 - 15.0, (i % 5) as f64 * 9.0 + 3.0];
+                BodyTransform::new(b, [px[0] / view.scale, -px[1] / view.scale], 0.0)
+            })
+            .collect();
+        let mut sprites = Renderer::new();
+        let mut direct = Renderer::new();
+        direct.sprites.off = true;
+        let mut a = Pixmap::new(640, 360).unwrap();
+        let mut b = Pixmap::new(640, 360).unwrap();
+        for _ in 0..2 {
+            // The first frame makes the sprites, the second only composites them.
+            sprites.render_into(&mut a, &f, &style, &view, &transforms);
+            direct.render_into(&mut b, &f, &style, &view, &transforms);
+            let (worst, pixels) = difference(&a, &b);
+            assert!(
+                worst <= 2,
+                "a channel differs by {worst} ({pixels} pixels differ)"
+            );
+        }
+        let held = sprites.sprites.by_body.iter().flatten().count();
+        assert_eq!(held, fragments.len(), "a sprite per moved fragment");
+        // Turned, they land where the direct drawing puts them: resampled, a pixel differs
+        // by more than a quarter of the range only at a few lines' edges.
+        let turned: Vec<BodyTransform> = transforms
+            .iter()
+            .map(|t| BodyTransform { angle: 0.4, ..*t })
+            .collect();
+        sprites.render_into(&mut a, &f, &style, &view, &turned);
+        direct.render_into(&mut b, &f, &style, &view, &turned);
+        let (_, pixels) = differ(&a, &b, 64);
+        let still = render(&f, &style, &view, &[]).unwrap();
+        let (_, moved) = differ(&still, &b, 64);
+        assert!(
+            pixels < moved / 10,
+            "{pixels} pixels differ of {moved} the turn changed"
+        );
+        // Back at rest, the sprites are dropped.
+        sprites.render_into(&mut a, &f, &style, &view, &[]);
+        assert_eq!(sprites.sprites.by_body.iter().flatten().count(), 0);
+        assert_eq!(difference(&a, &still).1, 0);
+    }
+
+    #[test]
+    fn a_sprite_is_redrawn_when_its_body_cracks_further_and_dropped_when_it_leaves() {
+        let (mut f, _) = shattered();
+        f.seek(60.0).unwrap();
+        let style = Style::default();
+        let view = View::of(&f, 640, 360);
+        let mut kept = Renderer::new();
+        let mut pixmap = Pixmap::new(640, 360).unwrap();
+        // Every body (the main one too) moved by whole pixels, frame after frame while the
+        // cracks run: the kept renderer's sprites must follow the bodies' changes.
+        for k in 0..12 {
+            let transforms: Vec<BodyTransform> = (0..f.body_count() as u32)
+                .map(|b| BodyTransform::new(b, [2.0 * k as f64 / view.scale, 0.0], 0.0))
+                .collect();
+            kept.render_into(&mut pixmap, &f, &style, &view, &transforms);
+            let mut direct = Renderer::new();
+            direct.sprites.off = true;
+            let mut fresh = Pixmap::new(640, 360).unwrap();
+            direct.render_into(&mut fresh, &f, &style, &view, &transforms);
+            let (worst, pixels) = difference(&pixmap, &fresh);
+            assert!(
+                worst <= 2,
+                "frame {k}: a channel differs by {worst} ({pixels} pixels)"
+            );
+            f.propagate(5.0).unwrap();
+        }
+        // Moved off the picture: nothing held.
+        let away: Vec<BodyTransform> = (0..f.body_count() as u32)
+            .map(|b| BodyTransform::new(b, [1e5, 0.0], 0.0))
+            .collect();
+        kept.render_into(&mut pixmap, &f, &style, &view, &away);
+        assert_eq!(kept.sprites.by_body.iter().flatten().count(), 0);
     }
 }
