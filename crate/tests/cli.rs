@@ -4,26 +4,12 @@
 // browser tests live in tests/wasm.rs.
 #![cfg(not(target_arch = "wasm32"))]
 
-use std::process::Command;
+mod common;
 
-fn kiretsu(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_kiretsu"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+use common::kiretsu;
 
 fn scenario_file(name: &str, text: &str) -> String {
-    let dir = std::env::temp_dir().join(format!("kiretsu-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(name);
-    std::fs::write(&path, text).unwrap();
-    path.to_string_lossy().into_owned()
+    common::scratch_file("cli", name, text)
 }
 
 const GOOD: &str = r#"{"outline": [[0,0],[200,0],[200,100],[0,100]], "cell_size": 20, "seed": 7,

@@ -17,6 +17,8 @@
 
 mod common;
 
+use common::kiretsu;
+
 use kiretsu::scenario::state_json;
 use kiretsu::{Fracture, Material, Model, Options};
 
@@ -887,18 +889,6 @@ fn a_barrage_of_bad_calls_changes_nothing() {
 
 // ---- The CLI ----
 
-fn kiretsu(args: &[&str]) -> (i32, String, String) {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_kiretsu"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
 /// A scenario over the slab with the given extra fields (`"key": value, ...`).
 fn scenario(fields: &str) -> String {
     let mut s = String::from(r#"{"outline": [[0,0],[200,0],[200,100],[0,100]], "cell_size": 12"#);
@@ -1027,11 +1017,7 @@ fn cli_cases() {
 
 /// A scratch file for the CLI tests.
 fn scratch(name: &str, text: &str) -> String {
-    let dir = std::env::temp_dir().join(format!("kiretsu-hostile-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(name);
-    std::fs::write(&path, text).unwrap();
-    path.to_string_lossy().into_owned()
+    common::scratch_file("hostile", name, text)
 }
 
 #[test]

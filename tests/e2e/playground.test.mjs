@@ -19,6 +19,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { prng } from '../wasm/scenario.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const DIST = path.join(ROOT, 'web/dist');
@@ -547,7 +548,7 @@ describe('playground', () => {
 
   test('a long session: hundreds of strikes over rebuilt objects, memory levels off, the page keeps working', async () => {
     // Twelve rounds: a shape (six, twice over, so the second half repeats the first), a
-    // renderer (alternating), 25 clicks at random spots while the cracks run and pieces
+    // renderer (alternating), 32 clicks at random spots while the cracks run and pieces
     // fall, then reset. After each round: wasm linear memory and the JS heap after a
     // garbage collection.
     const { page, errors, close } = await open('?gravity=1');
@@ -556,8 +557,7 @@ describe('playground', () => {
       await cdp.send('HeapProfiler.collectGarbage');
       return (await cdp.send('Runtime.getHeapUsage')).usedSize;
     };
-    let seed = 12345;
-    const random = () => ((seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 2 ** 32);
+    const random = prng(12345);
     const shapes = ['slab', 'disc', 'star', 'lbeam', 'u', 'glass'];
     const rounds = [];
     const started = Date.now();
@@ -566,7 +566,7 @@ describe('playground', () => {
       await page.selectOption('#renderer', round % 2 ? 'skia' : '2d');
       await painted(page);
       const stage = await hook(page, () => window.__kiretsu.stage());
-      for (let i = 0; i < 25; i++) {
+      for (let i = 0; i < 32; i++) {
         const x = (stage.x + stage.w * (0.15 + 0.7 * random())) / stage.dpr;
         const y = (stage.y + stage.h * (0.15 + 0.7 * random())) / stage.dpr;
         await page.mouse.click(x, y);

@@ -4,12 +4,11 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, readdirSync, rmSync } from 'node:fs';
+import { mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { loadPkg, openPage, root, serve } from './harness.mjs';
 import { randomScenario, runScenario, sha256 } from './scenario.mjs';
-import { writeFileSync } from 'node:fs';
 
 const dir = join(root, 'tests/determinism');
 const files = readdirSync(dir).filter((f) => f.endsWith('.json')).sort();

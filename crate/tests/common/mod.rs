@@ -1,4 +1,4 @@
-//! Shapes shared by the integration tests.
+//! Shapes and helpers shared by the integration tests.
 #![allow(dead_code)]
 
 pub fn rect(w: f64, h: f64) -> Vec<[f64; 2]> {
@@ -46,4 +46,27 @@ pub fn disc(n: usize, r: f64) -> Vec<[f64; 2]> {
             [r * a.cos(), r * a.sin()]
         })
         .collect()
+}
+
+/// Runs the `kiretsu` binary: exit code, stdout, stderr.
+pub fn kiretsu(args: &[&str]) -> (i32, String, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_kiretsu"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// Writes `text` to `name` in a scratch directory of this test process (`kind` tells the
+/// test files' directories apart) and returns its path.
+pub fn scratch_file(kind: &str, name: &str, text: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("kiretsu-{kind}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path.to_string_lossy().into_owned()
 }
