@@ -87,6 +87,42 @@ impl HasPosition for SiteVertex {
     }
 }
 
+/// The sites as spade vertices, in the order spade's bulk load sorts them into first: by
+/// distance from their mean, farthest first, ties by x then y (spade 2.15's
+/// `bulk_load_distance_fn`, with the mean summed in the same order). Spade recomputes that
+/// key in each comparison, a sixth of the triangulation's instructions at 100k sites;
+/// computed once here, its own sort finds the input sorted and only checks it. Should a
+/// later spade order differently, it sorts as before: the triangulation cannot change.
+fn spade_order(sites: &[DVec2]) -> Vec<SiteVertex> {
+    let sum = sites
+        .iter()
+        .fold((0.0, 0.0), |(x, y), p| (x + p.x, y + p.y));
+    let inv = 1.0 / sites.len() as f64;
+    let centre = DVec2::new(sum.0 * inv, sum.1 * inv);
+    // Distances are not negative, so their bits order them; inverted, farthest first.
+    let mut keyed: Vec<(u64, u32)> = sites
+        .iter()
+        .enumerate()
+        .map(|(i, &p)| {
+            let d = centre - p;
+            (!(d.x * d.x + d.y * d.y).to_bits(), i as u32)
+        })
+        .collect();
+    keyed.sort_unstable_by(|a, b| {
+        a.0.cmp(&b.0).then_with(|| {
+            let (p, q) = (sites[a.1 as usize], sites[b.1 as usize]);
+            p.x.total_cmp(&q.x).then(p.y.total_cmp(&q.y))
+        })
+    });
+    keyed
+        .into_iter()
+        .map(|(_, i)| SiteVertex {
+            pos: Point2::new(sites[i as usize].x, sites[i as usize].y),
+            id: i,
+        })
+        .collect()
+}
+
 /// A uniform grid of nodes for nearest-node queries.
 #[derive(Clone, Debug)]
 struct NodeGrid {
@@ -398,14 +434,7 @@ impl Builder {
         if sites.len() < 2 {
             return Ok(b);
         }
-        let verts: Vec<SiteVertex> = sites
-            .iter()
-            .enumerate()
-            .map(|(i, p)| SiteVertex {
-                pos: Point2::new(p.x, p.y),
-                id: i as u32,
-            })
-            .collect();
+        let verts = spade_order(sites);
         let tri: DelaunayTriangulation<SiteVertex> = DelaunayTriangulation::bulk_load(verts)
             .map_err(|e| Error::NotFinite {
                 what: format!("an outline coordinate (too large to triangulate: {e:?})"),
@@ -853,4 +882,53 @@ fn csr(rows: usize, pairs: impl Iterator<Item = (u32, u32)> + Clone) -> (Vec<u32
         fill[r as usize] += 1;
     }
     (starts, items)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sites_reach_spade_in_its_own_order() {
+        // Sampled sites, then a whole-number grid centred on 0 whose mean is exactly 0:
+        // there distances tie ((3, 4), (4, 3), (5, 0), ...) and the x/y tie-break decides.
+        let o = Outline::new(&[[0.0, 0.0], [80.0, 0.0], [80.0, 50.0], [0.0, 50.0]]).unwrap();
+        let (sampled, _) = crate::sampling::poisson_disk(&o, 4.0, 11);
+        let grid: Vec<DVec2> = (-6..=6)
+            .flat_map(|x| (-6..=6).map(move |y| DVec2::new(x as f64, y as f64)))
+            .collect();
+        check_spade_order(&sampled, 0);
+        check_spade_order(&grid, 50);
+    }
+
+    fn check_spade_order(sites: &[DVec2], min_ties: usize) {
+        let order = spade_order(sites);
+        let mut seen = vec![false; sites.len()];
+        for v in &order {
+            assert!(!std::mem::replace(&mut seen[v.id as usize], true));
+            assert_eq!(
+                (v.pos.x, v.pos.y),
+                (sites[v.id as usize].x, sites[v.id as usize].y)
+            );
+        }
+        assert!(seen.iter().all(|&s| s));
+        // The key spade's bulk load sorts by, written out independently.
+        let n = sites.len() as f64;
+        let mean = sites.iter().fold(DVec2::ZERO, |s, &p| s + p) * (1.0 / n);
+        let key = |v: &SiteVertex| {
+            let d = DVec2::new(mean.x - v.pos.x, mean.y - v.pos.y);
+            (-(d.x * d.x + d.y * d.y), v.pos.x, v.pos.y)
+        };
+        let mut ties = 0;
+        for w in order.windows(2) {
+            assert!(
+                key(&w[0]) < key(&w[1]),
+                "{:?} before {:?}",
+                key(&w[0]),
+                key(&w[1])
+            );
+            ties += usize::from(key(&w[0]).0 == key(&w[1]).0);
+        }
+        assert!(ties >= min_ties, "only {ties} ties");
+    }
 }
