@@ -99,6 +99,79 @@ impl Dense {
     }
 }
 
+/// Squares of side `r/6` that lie wholly within `r` of some sample: a candidate in one
+/// conflicts, which one bit test then tells instead of up to 21 distance tests (nine
+/// candidates in ten are settled so). Conservative, so the sampler's choices do not
+/// change: around a sample, a square is marked only when every point of it is closer
+/// than `r` to every point of the sample's own square (a fixed stencil), with room left
+/// for the rounding of the square indices and of the distance test.
+struct Covered {
+    grid: Grid,
+    words: usize,
+    bits: Vec<u64>,
+    /// Per stencil row: (row offset, half-width in squares).
+    stencil: Vec<(isize, usize)>,
+}
+
+/// Squares per `r` in [`Covered`].
+const SUB: f64 = 6.0;
+
+impl Covered {
+    fn new(min: DVec2, max: DVec2, r: f64) -> Covered {
+        let h = r / SUB;
+        let grid = Grid::square(min, max, h);
+        // How far (in squares) a point may sit outside the square its index names:
+        // rounding of `p - origin` (an ulp of the largest coordinate) and of the product
+        // with `1/h`, generously; then a relative margin for the distance test itself.
+        let largest = min.abs().max(max.abs()).max_element() + (max - min).max_element();
+        let slack = 8.0 * f64::EPSILON * largest / h + 1e-9;
+        let limit = SUB * SUB * (1.0 - 1e-9);
+        let reach = |d: usize| d as f64 + 1.0 + 2.0 * slack;
+        let mut stencil = Vec::new();
+        for dy in -(SUB as isize)..=SUB as isize {
+            let fits = |dx: usize| reach(dx).powi(2) + reach(dy.unsigned_abs()).powi(2) < limit;
+            if fits(0) {
+                let w = (0..SUB as usize)
+                    .take_while(|&dx| fits(dx))
+                    .last()
+                    .unwrap_or(0);
+                stencil.push((dy, w));
+            }
+        }
+        let words = grid.nx.div_ceil(64);
+        Covered {
+            grid,
+            words,
+            bits: vec![0; words * grid.ny],
+            stencil,
+        }
+    }
+
+    /// Marks the squares the stencil around `p` covers.
+    fn mark(&mut self, p: DVec2) {
+        let (x, y) = self.grid.cell_of(p);
+        for &(dy, w) in &self.stencil {
+            let Some(row) = y.checked_add_signed(dy).filter(|&r| r < self.grid.ny) else {
+                continue;
+            };
+            let (lo, hi) = (x.saturating_sub(w), (x + w).min(self.grid.nx - 1));
+            // At most 2·SUB - 1 < 64 squares: one word, or two.
+            let (at, shift) = (row * self.words + lo / 64, lo % 64);
+            let run = (1u64 << (hi - lo + 1)) - 1;
+            self.bits[at] |= run << shift;
+            if shift + (hi - lo + 1) > 64 {
+                self.bits[at + 1] |= run >> (64 - shift);
+            }
+        }
+    }
+
+    /// Whether `p`'s square is marked (then some sample is closer than `r` to `p`).
+    fn covers(&self, p: DVec2) -> bool {
+        let (x, y) = self.grid.cell_of(p);
+        self.bits[y * self.words + x / 64] >> (x % 64) & 1 != 0
+    }
+}
+
 /// Poisson-disk samples inside `outline` with minimum distance `r`, reproducible from
 /// `seed`. Returns the samples, numbered in row-major order of the background grid (so
 /// neighbouring sites have nearby numbers), and the grid that indexes them.
@@ -110,6 +183,12 @@ impl Dense {
 #[inline(never)]
 pub(crate) fn poisson_disk(outline: &Outline, r: f64, seed: u64) -> (Vec<DVec2>, SiteGrid) {
     let (min, max) = outline.bounds();
+    sample(outline, r, seed, Covered::new(min, max, r))
+}
+
+/// [`poisson_disk`] with the coverage given (tests compare it with an empty stencil).
+fn sample(outline: &Outline, r: f64, seed: u64, mut covered: Covered) -> (Vec<DVec2>, SiteGrid) {
+    let (min, max) = outline.bounds();
     let mut site_grid = SiteGrid::new(min, max, r);
     let grid = site_grid.grid;
     let mut dense = Dense::new(&grid);
@@ -120,19 +199,24 @@ pub(crate) fn poisson_disk(outline: &Outline, r: f64, seed: u64) -> (Vec<DVec2>,
     let size = max - min;
     let inside = |c: DVec2| c.x >= min.x && c.y >= min.y && c.x <= max.x && c.y <= max.y;
 
-    let add =
-        |p: DVec2, i: usize, dense: &mut Dense, active: &mut Vec<DVec2>, count: &mut usize| {
-            dense.pos[i] = p;
-            active.push(p);
-            *count += 1;
-        };
+    let add = |p: DVec2,
+               i: usize,
+               dense: &mut Dense,
+               covered: &mut Covered,
+               active: &mut Vec<DVec2>,
+               count: &mut usize| {
+        dense.pos[i] = p;
+        covered.mark(p);
+        active.push(p);
+        *count += 1;
+    };
 
     // First sample: uniform in the bounding box until inside.
     for _ in 0..64 {
         let p = min + DVec2::new(rng.next_f64() * size.x, rng.next_f64() * size.y);
         if outline.contains(p) {
             let i = dense.index(p);
-            add(p, i, &mut dense, &mut active, &mut count);
+            add(p, i, &mut dense, &mut covered, &mut active, &mut count);
             break;
         }
     }
@@ -160,14 +244,14 @@ pub(crate) fn poisson_disk(outline: &Outline, r: f64, seed: u64) -> (Vec<DVec2>,
                         break centre + DVec2::new(u, v) * r;
                     }
                 };
-                if !inside(c) {
+                if !inside(c) || covered.covers(c) {
                     continue;
                 }
                 let i = dense.index(c);
                 if dense.conflicts(i, c, r2) || !outline.contains(c) {
                     continue;
                 }
-                add(c, i, &mut dense, &mut active, &mut count);
+                add(c, i, &mut dense, &mut covered, &mut active, &mut count);
                 placed = true;
                 break;
             }
@@ -189,10 +273,11 @@ pub(crate) fn poisson_disk(outline: &Outline, r: f64, seed: u64) -> (Vec<DVec2>,
                     (x as f64 + 0.5) * grid.cell.x,
                     (y as f64 + 0.5) * grid.cell.y,
                 );
-            if !inside(p) || dense.conflicts(i, p, r2) || !outline.contains(p) {
+            if !inside(p) || covered.covers(p) || dense.conflicts(i, p, r2) || !outline.contains(p)
+            {
                 continue;
             }
-            add(p, i, &mut dense, &mut active, &mut count);
+            add(p, i, &mut dense, &mut covered, &mut active, &mut count);
             seeded = true;
             break;
         }
@@ -204,7 +289,7 @@ pub(crate) fn poisson_disk(outline: &Outline, r: f64, seed: u64) -> (Vec<DVec2>,
         // An outline thinner than any grid cell: one site at an interior point.
         if let Some(p) = interior_point(outline) {
             let i = dense.index(p);
-            add(p, i, &mut dense, &mut active, &mut count);
+            add(p, i, &mut dense, &mut covered, &mut active, &mut count);
         }
     }
     // Number the sites tile by tile (tiles of TILE×TILE grid cells), so that sites near
@@ -259,6 +344,74 @@ mod tests {
         assert_eq!(s, again);
         let (other, _) = poisson_disk(&o, 5.0, 4);
         assert_ne!(s, other);
+    }
+
+    #[test]
+    fn coverage_changes_nothing_and_marks_only_covered_squares() {
+        let square = [[0.0, 0.0], [100.0, 0.0], [100.0, 60.0], [0.0, 60.0]];
+        let star: Vec<[f64; 2]> = (0..10)
+            .map(|i| {
+                let a = i as f64 * std::f64::consts::PI / 5.0;
+                let l = if i % 2 == 0 { 50.0 } else { 20.0 };
+                [l * a.cos(), l * a.sin()]
+            })
+            .collect();
+        // Far from the origin the rounding slack grows; at 1e15 it leaves no stencil.
+        let far = |d: f64| square.map(|[x, y]| [x + d, y - d]);
+        for (pts, r) in [
+            (square.to_vec(), 3.0),
+            (star, 2.5),
+            (far(1e9).to_vec(), 3.0),
+            (far(1e15).to_vec(), 3.0),
+        ] {
+            let o = Outline::new(&pts).unwrap();
+            let (min, max) = o.bounds();
+            let covered = Covered::new(min, max, r);
+            let mut bare = Covered::new(min, max, r);
+            bare.stencil.clear();
+            let (with, _) = sample(&o, r, 5, covered);
+            let (without, _) = sample(&o, r, 5, bare);
+            assert_eq!(with, without);
+            // Marks from all samples; every marked square's corners are closer than r to
+            // some sample.
+            let mut c = Covered::new(min, max, r);
+            for &p in &with {
+                c.mark(p);
+            }
+            let g = c.grid;
+            let mut marked = 0;
+            for y in 0..g.ny {
+                for x in 0..g.nx {
+                    let centre = g.origin + (DVec2::new(x as f64, y as f64) + 0.5) * g.cell;
+                    if !c.covers(centre) {
+                        continue;
+                    }
+                    marked += 1;
+                    for corner in [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (1.0, 1.0)] {
+                        let q = g.origin
+                            + (DVec2::new(x as f64, y as f64) + DVec2::from(corner)) * g.cell;
+                        let d2 = with
+                            .iter()
+                            .map(|s| s.distance_squared(q))
+                            .fold(f64::MAX, f64::min);
+                        assert!(
+                            d2 < r * r,
+                            "square ({x}, {y}) marked, corner {q} is {} away",
+                            d2.sqrt()
+                        );
+                    }
+                }
+            }
+            if min.x < 1e12 {
+                assert!(
+                    marked * 2 > g.len() / 3,
+                    "{marked} of {} squares marked",
+                    g.len()
+                );
+            } else {
+                assert_eq!(marked, 0);
+            }
+        }
     }
 
     #[test]
