@@ -138,11 +138,11 @@ impl Covered {
                 stencil.push((dy, w));
             }
         }
-        let words = grid.nx.div_ceil(64);
+        let words = (grid.nx + 1).div_ceil(64);
         Covered {
             grid,
             words,
-            bits: vec![0; words * grid.ny],
+            bits: vec![0; words * (grid.ny + 1)],
             stencil,
         }
     }
@@ -165,9 +165,13 @@ impl Covered {
         }
     }
 
-    /// Whether `p`'s square is marked (then some sample is closer than `r` to `p`).
+    /// Whether `p`'s square is marked (then some sample is closer than `r` to `p`). `p`
+    /// must lie in the bounds: its indices are then in `0..=n` (`n` only by rounding,
+    /// a spare column and row that is never marked), so they need no clamping.
     fn covers(&self, p: DVec2) -> bool {
-        let (x, y) = self.grid.cell_of(p);
+        let g = (p - self.grid.origin) * self.grid.inv;
+        // Signed casts are one instruction; the differences are not negative.
+        let (x, y) = (g.x as i64 as usize, g.y as i64 as usize);
         self.bits[y * self.words + x / 64] >> (x % 64) & 1 != 0
     }
 }
