@@ -65,16 +65,10 @@ impl Grid {
     }
 
     fn clamp(&self, g: DVec2) -> (usize, usize) {
-        let x = if g.x > 0.0 {
-            (g.x as usize).min(self.nx - 1)
-        } else {
-            0
-        };
-        let y = if g.y > 0.0 {
-            (g.y as usize).min(self.ny - 1)
-        } else {
-            0
-        };
+        // Signed casts are one instruction; they saturate, and NaN gives 0 (as unsigned
+        // ones would, at several instructions each).
+        let x = (g.x as i64).clamp(0, self.nx as i64 - 1) as usize;
+        let y = (g.y as i64).clamp(0, self.ny as i64 - 1) as usize;
         (x, y)
     }
 
