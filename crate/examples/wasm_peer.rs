@@ -119,7 +119,7 @@ fn frames() -> (Vec<f64>, Vec<f64>, Fracture, usize, usize) {
         main.extend((0..f.body_count() as u32).map(|b| u8::from(f.is_main(b))));
         // Whole cracks accumulate: append those of the new events (as src/wasm.rs does).
         segments.truncate(whole_len);
-        for ev in &f.events()[whole_events..] {
+        for ev in f.events().since(whole_events) {
             if let EventKind::EdgeCracked { edge, .. } = ev.kind {
                 let [a, b] = p.edges()[edge as usize].nodes.map(|n| p.node(n));
                 segments.extend([a.x, a.y, b.x, b.y]);

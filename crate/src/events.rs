@@ -1,6 +1,15 @@
 //! What happened, and when: the events a fracture emits for games to sync effects to.
+//!
+//! The log keeps one 16-byte [`Record`] per event (a full shattering logs about six per
+//! cell) and the fragments' cells in one flat list; an [`Event`] is made from its record
+//! only when asked for, through an [`Events`] view.
+
+use std::fmt;
+use std::ops::Range;
 
 use glam::DVec2;
+
+use crate::fracture::Fracture;
 
 /// One thing that happened during propagation, at world time `time`.
 #[derive(Clone, Debug, PartialEq)]
@@ -45,15 +54,6 @@ pub enum EventKind {
 }
 
 impl EventKind {
-    /// Sort rank among events at the same time, then the id that orders them.
-    pub(crate) fn order_key(&self) -> (u8, u32) {
-        match self {
-            EventKind::NodeReached { node, .. } => (0, *node),
-            EventKind::EdgeCracked { edge, .. } => (1, *edge),
-            EventKind::FragmentDetached { body, .. } => (2, *body),
-        }
-    }
-
     /// The event's name in the state format.
     pub fn name(&self) -> &'static str {
         match self {
@@ -63,3 +63,184 @@ impl EventKind {
         }
     }
 }
+
+/// Ids are below 2³⁰ (a pattern has at most a few million nodes, edges and bodies), so the
+/// kind fits in the top two bits of the tag.
+const ID_BITS: u32 = 30;
+
+/// What a logged event is, the rank that orders events at the same time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Kind {
+    Node = 0,
+    Edge = 1,
+    Fragment = 2,
+}
+
+/// One event as logged: its time, `kind << 30 | id` (so tags order as (kind, id), the
+/// log's order among events at one time) and a second number — the strike of a node
+/// reached, the fragment's index into the log's cell lists.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Record {
+    pub time: f64,
+    pub tag: u32,
+    pub aux: u32,
+}
+
+impl Record {
+    pub fn new(time: f64, kind: Kind, id: u32, aux: u32) -> Record {
+        debug_assert!(id < 1 << ID_BITS, "an id of 30 bits: {id}");
+        Record {
+            time,
+            tag: (kind as u32) << ID_BITS | id,
+            aux,
+        }
+    }
+    pub fn kind(self) -> Kind {
+        match self.tag >> ID_BITS {
+            0 => Kind::Node,
+            1 => Kind::Edge,
+            _ => Kind::Fragment,
+        }
+    }
+    pub fn id(self) -> u32 {
+        self.tag & ((1 << ID_BITS) - 1)
+    }
+}
+
+/// The event log: records in (time, kind, id) order and the detached fragments' cells.
+#[derive(Clone, Debug)]
+pub(crate) struct Log {
+    pub records: Vec<Record>,
+    /// The cells of every fragment, one list after the other.
+    cells: Vec<u32>,
+    /// Where each fragment's cells start in `cells`, and where the last one ends.
+    starts: Vec<u32>,
+}
+
+impl Default for Log {
+    fn default() -> Log {
+        Log {
+            records: Vec::new(),
+            cells: Vec::new(),
+            starts: vec![0],
+        }
+    }
+}
+
+impl Log {
+    /// Files a fragment's cells; returns its index for the record's `aux`.
+    pub fn add_cells(&mut self, cells: impl IntoIterator<Item = u32>) -> u32 {
+        self.cells.extend(cells);
+        self.starts.push(self.cells.len() as u32);
+        (self.starts.len() - 2) as u32
+    }
+
+    /// The cells of fragment `i`.
+    pub fn cells(&self, i: u32) -> &[u32] {
+        &self.cells[self.starts[i as usize] as usize..self.starts[i as usize + 1] as usize]
+    }
+
+    pub fn heap_bytes(&self) -> usize {
+        self.records.capacity() * std::mem::size_of::<Record>()
+            + (self.cells.capacity() + self.starts.capacity()) * 4
+    }
+}
+
+/// Events of a fracture's log, in time order: a view that makes each [`Event`] when it
+/// is read (from [`Fracture::events`] and [`Fracture::drain_events`]).
+#[derive(Clone)]
+pub struct Events<'a> {
+    fracture: &'a Fracture,
+    range: Range<usize>,
+}
+
+impl<'a> Events<'a> {
+    pub(crate) fn new(fracture: &'a Fracture, range: Range<usize>) -> Events<'a> {
+        Events { fracture, range }
+    }
+    /// How many events.
+    pub fn len(&self) -> usize {
+        self.range.len()
+    }
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.range.is_empty()
+    }
+    /// The `i`th event, if there are more than `i`.
+    pub fn get(&self, i: usize) -> Option<Event> {
+        (i < self.len()).then(|| self.fracture.logged(self.range.start + i))
+    }
+    /// The last event.
+    pub fn last(&self) -> Option<Event> {
+        self.len().checked_sub(1).and_then(|i| self.get(i))
+    }
+    /// The events from the `i`th on (none if there are `i` or fewer).
+    pub fn since(&self, i: usize) -> Events<'a> {
+        let start = (self.range.start + i).min(self.range.end);
+        Events::new(self.fracture, start..self.range.end)
+    }
+    /// The events in order.
+    pub fn iter(&self) -> EventIter<'a> {
+        EventIter {
+            fracture: self.fracture,
+            range: self.range.clone(),
+        }
+    }
+    /// The events collected.
+    pub fn to_vec(&self) -> Vec<Event> {
+        self.iter().collect()
+    }
+}
+
+impl fmt::Debug for Events<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_list().entries(self.iter()).finish()
+    }
+}
+
+impl<'a> IntoIterator for Events<'a> {
+    type Item = Event;
+    type IntoIter = EventIter<'a>;
+    fn into_iter(self) -> EventIter<'a> {
+        EventIter {
+            fracture: self.fracture,
+            range: self.range,
+        }
+    }
+}
+
+impl<'a> IntoIterator for &Events<'a> {
+    type Item = Event;
+    type IntoIter = EventIter<'a>;
+    fn into_iter(self) -> EventIter<'a> {
+        self.iter()
+    }
+}
+
+/// An iterator over [`Events`].
+#[derive(Clone, Debug)]
+pub struct EventIter<'a> {
+    fracture: &'a Fracture,
+    range: Range<usize>,
+}
+
+impl Iterator for EventIter<'_> {
+    type Item = Event;
+    fn next(&mut self) -> Option<Event> {
+        self.range.next().map(|i| self.fracture.logged(i))
+    }
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        self.range.size_hint()
+    }
+    fn nth(&mut self, n: usize) -> Option<Event> {
+        self.range.nth(n).map(|i| self.fracture.logged(i))
+    }
+}
+
+impl DoubleEndedIterator for EventIter<'_> {
+    fn next_back(&mut self) -> Option<Event> {
+        self.range.next_back().map(|i| self.fracture.logged(i))
+    }
+}
+
+impl ExactSizeIterator for EventIter<'_> {}

@@ -14,7 +14,7 @@ use std::collections::BinaryHeap;
 use glam::DVec2;
 
 use crate::error::{finite, Error};
-use crate::events::{Event, EventKind};
+use crate::events::{Event, EventKind, Events, Kind, Log, Record};
 use crate::pattern::Pattern;
 
 const NONE: u32 = u32::MAX;
@@ -455,14 +455,14 @@ struct World {
     /// Scratch: the candidates due in the current advance.
     due: Vec<(Key, u32)>,
     /// Fragments detached at the time of the latest crack, not yet logged.
-    detached: Vec<Event>,
+    detached: Vec<Record>,
     touched: Vec<u32>,
     touched_flag: Vec<u64>,
     /// Union-find over nodes plus one "outside" vertex that all surface nodes start in.
     uf: Vec<u32>,
     bodies: Vec<Body>,
     cell_body: Vec<u32>,
-    events: Vec<Event>,
+    log: Log,
     stamp: Vec<u32>,
     stamp_gen: u32,
     /// Scratch queues of the split search, kept to avoid allocating per split.
@@ -509,7 +509,7 @@ impl World {
                 anchored: anchored_cells,
             }],
             cell_body: vec![0; p.cells().len()],
-            events: Vec::new(),
+            log: Log::default(),
             stamp: vec![0; p.cells().len()],
             stamp_gen: 0,
             queues: [Vec::new(), Vec::new()],
@@ -865,7 +865,7 @@ impl Fracture {
         if t <= self.horizon {
             return;
         }
-        let first_new = self.world.events.len();
+        let first_new = self.world.log.records.len();
         // Only strikes with something left to settle (in strike order, so a node reached
         // by two at once is credited the same way however time was stepped).
         let mut active = std::mem::take(&mut self.world.active);
@@ -910,8 +910,8 @@ impl Fracture {
         self.flush_detached(f64::INFINITY);
         self.emit_reached(next_node, f64::INFINITY);
         self.world.fresh.clear();
-        debug_assert!(self.world.events[first_new..]
-            .is_sorted_by(|a, b| { (a.time, a.kind.order_key()) < (b.time, b.kind.order_key()) }));
+        debug_assert!(self.world.log.records[first_new..]
+            .is_sorted_by(|a, b| (a.time, a.tag) < (b.time, b.tag)));
         self.horizon = t;
     }
 
@@ -925,14 +925,8 @@ impl Fracture {
             if time > tau {
                 break;
             }
-            w.events.push(Event {
-                time,
-                kind: EventKind::NodeReached {
-                    node: n,
-                    strike: w.node_strike[n as usize],
-                    pos: self.pattern.node(n),
-                },
-            });
+            let strike = w.node_strike[n as usize];
+            w.log.records.push(Record::new(time, Kind::Node, n, strike));
             i += 1;
         }
         i
@@ -944,8 +938,8 @@ impl Fracture {
         if w.detached.first().is_some_and(|ev| ev.time < tau) {
             // In body order: a crack that leaves the split-off side as the main body
             // detaches the older body, so ids need not arrive in order.
-            w.detached.sort_by_key(|ev| ev.kind.order_key());
-            w.events.append(&mut w.detached);
+            w.detached.sort_by_key(|r| r.tag);
+            w.log.records.append(&mut w.detached);
         }
     }
 
@@ -1141,15 +1135,10 @@ impl Fracture {
         set_bit(&mut self.world.cracked, e);
         let edge = self.pattern.edges()[e as usize];
         let [a, b] = edge.nodes;
-        let (pa, pb) = (self.pattern.node(a), self.pattern.node(b));
-        let point = match self.model {
-            Model::Nodes => (pa + pb) * 0.5,
-            Model::BreakPoints => pa + (pb - pa) * self.world.crack_front[e as usize],
-        };
-        self.world.events.push(Event {
-            time: tau,
-            kind: EventKind::EdgeCracked { edge: e, point },
-        });
+        self.world
+            .log
+            .records
+            .push(Record::new(tau, Kind::Edge, e, 0));
         let (ra, rb) = (self.world.find(a), self.world.find(b));
         if ra != rb {
             self.world.uf[ra.max(rb) as usize] = ra.min(rb);
@@ -1212,25 +1201,17 @@ impl Fracture {
         } else {
             new
         };
-        let cells = if detached_body == new {
+        let index = if detached_body == new {
             let mut c = cells;
             c.sort_unstable();
-            c
+            w.log.add_cells(c)
         } else {
-            (0..w.cell_body.len() as u32)
-                .filter(|&c| w.cell_body[c as usize] == parent)
-                .collect()
+            let cell_body = &w.cell_body;
+            let rest = (0..cell_body.len() as u32).filter(|&c| cell_body[c as usize] == parent);
+            w.log.add_cells(rest)
         };
-        let (area, centroid) = self.area_centroid(&cells);
-        self.world.detached.push(Event {
-            time: tau,
-            kind: EventKind::FragmentDetached {
-                body: detached_body,
-                cells,
-                area,
-                centroid,
-            },
-        });
+        let record = Record::new(tau, Kind::Fragment, detached_body, index);
+        w.detached.push(record);
     }
 
     /// Two interleaved breadth-first searches from `c0` and `c1` over uncracked edges: the
@@ -1311,21 +1292,55 @@ impl Fracture {
     /// How many events have happened by now (a prefix of the log).
     fn emitted(&self) -> usize {
         let t = self.time();
-        self.world.events.partition_point(|ev| ev.time < t)
+        self.world.log.records.partition_point(|r| r.time < t)
     }
 
     /// Every event so far, in time order.
-    pub fn events(&self) -> &[Event] {
-        &self.world.events[..self.emitted()]
+    pub fn events(&self) -> Events<'_> {
+        Events::new(self, 0..self.emitted())
     }
 
     /// The events since the last call (after seeking back, events replay when time
     /// passes them again).
-    pub fn drain_events(&mut self) -> &[Event] {
+    pub fn drain_events(&mut self) -> Events<'_> {
         let end = self.emitted();
         let start = self.drained.min(end);
         self.drained = end;
-        &self.world.events[start..end]
+        Events::new(self, start..end)
+    }
+
+    /// Event `i` of the log, made from its record.
+    pub(crate) fn logged(&self, i: usize) -> Event {
+        let r = self.world.log.records[i];
+        let id = r.id();
+        let kind = match r.kind() {
+            Kind::Node => EventKind::NodeReached {
+                node: id,
+                strike: r.aux,
+                pos: self.pattern.node(id),
+            },
+            Kind::Edge => {
+                let [a, b] = self.pattern.edges()[id as usize].nodes;
+                let (pa, pb) = (self.pattern.node(a), self.pattern.node(b));
+                // The front is final once the edge has cracked.
+                let point = match self.model {
+                    Model::Nodes => (pa + pb) * 0.5,
+                    Model::BreakPoints => pa + (pb - pa) * self.world.crack_front[id as usize],
+                };
+                EventKind::EdgeCracked { edge: id, point }
+            }
+            Kind::Fragment => {
+                let cells = self.world.log.cells(r.aux).to_vec();
+                let (area, centroid) = self.area_centroid(&cells);
+                EventKind::FragmentDetached {
+                    body: id,
+                    cells,
+                    area,
+                    centroid,
+                }
+            }
+        };
+        Event { time: r.time, kind }
     }
 
     /// When node `n` was first reached, if it has been by now.
@@ -1423,12 +1438,10 @@ impl Fracture {
 
     /// The edges cracked by now, in the order they cracked.
     pub fn cracked_edges(&self) -> Vec<u32> {
-        self.events()
+        self.world.log.records[..self.emitted()]
             .iter()
-            .filter_map(|ev| match ev.kind {
-                EventKind::EdgeCracked { edge, .. } => Some(edge),
-                _ => None,
-            })
+            .filter(|r| r.kind() == Kind::Edge)
+            .map(|r| r.id())
             .collect()
     }
 
@@ -1525,7 +1538,8 @@ impl Fracture {
             + w.uf.capacity() * 4
             + w.bodies.capacity() * std::mem::size_of::<Body>()
             + (w.cell_body.capacity() + w.stamp.capacity()) * 4
-            + (w.events.capacity() + w.detached.capacity()) * std::mem::size_of::<Event>()
+            + w.log.heap_bytes()
+            + w.detached.capacity() * std::mem::size_of::<Record>()
             + self.anchored.capacity()
     }
 }
@@ -1535,6 +1549,65 @@ mod tests {
     use super::*;
     use crate::rng::Rng;
     use std::collections::HashMap;
+
+    #[test]
+    fn the_event_view_reads_the_log_every_way_alike() {
+        let square = [[0.0, 0.0], [300.0, 0.0], [300.0, 300.0], [0.0, 300.0]];
+        for model in [Model::Nodes, Model::BreakPoints] {
+            let options = Options {
+                cell_size: 15.0,
+                model,
+                step: 15.0,
+                ..Options::default()
+            };
+            let mut f = Fracture::new(&square, &options).unwrap();
+            f.strike([150.0, 290.0], [0.0, -1.0], None).unwrap();
+            let mut drained = Vec::new();
+            while f.time() < 800.0 {
+                f.step();
+                drained.extend(f.drain_events());
+            }
+            let all = f.events().to_vec();
+            assert!(all.len() > 1000, "{model:?}: {} events", all.len());
+            assert_eq!(drained, all, "{model:?}: drained in steps");
+            let view = f.events();
+            assert_eq!(view.len(), all.len());
+            assert_eq!(view.last().as_ref(), all.last());
+            assert_eq!(view.get(all.len()), None);
+            for i in [0, 1, all.len() / 3, all.len() - 1] {
+                assert_eq!(view.get(i).as_ref(), Some(&all[i]), "{model:?}: event {i}");
+                assert_eq!(view.since(i).to_vec(), all[i..], "{model:?}: since {i}");
+                assert_eq!(view.iter().nth(i).as_ref(), Some(&all[i]));
+            }
+            assert!(view.since(all.len() + 5).is_empty());
+            let back: Vec<Event> = view.iter().rev().collect();
+            assert!(back.iter().rev().eq(all.iter()), "{model:?}: backwards");
+            // Every kind is there, and the records make the same events as the queries.
+            let mut fragments = 0;
+            for ev in &all {
+                match &ev.kind {
+                    EventKind::NodeReached { node, pos, .. } => {
+                        assert_eq!(f.node_reached_at(*node), Some(ev.time));
+                        assert_eq!(*pos, f.pattern().node(*node));
+                    }
+                    EventKind::EdgeCracked { edge, .. } => {
+                        assert_eq!(f.edge_cracked_at(*edge), Some(ev.time));
+                    }
+                    EventKind::FragmentDetached {
+                        cells,
+                        area,
+                        centroid,
+                        ..
+                    } => {
+                        fragments += 1;
+                        assert!(cells.is_sorted() && !cells.is_empty());
+                        assert_eq!((*area, *centroid), f.area_centroid(cells));
+                    }
+                }
+            }
+            assert_eq!(fragments + 1, f.body_count(), "{model:?}");
+        }
+    }
 
     #[test]
     fn marks_agree_with_a_map_through_the_switch_to_dense() {

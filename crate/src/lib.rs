@@ -36,7 +36,7 @@ pub mod scenario;
 pub mod wasm;
 
 pub use error::Error;
-pub use events::{Event, EventKind};
+pub use events::{Event, EventIter, EventKind, Events};
 pub use fracture::{BodyInfo, Fracture, Material, Model, Options, StrikeInfo, Tip};
 pub use outline::{Outline, MIN_EXTENT};
 pub use pattern::{Cell, Edge, Pattern, MAX_CELLS, MAX_GRID};

@@ -733,7 +733,7 @@ impl Fracture {
         let events = self.inner.events();
         // Whole cracks only accumulate while time moves forward: append the new ones.
         self.segments.truncate(self.whole_len);
-        for ev in &events[self.whole_events..] {
+        for ev in events.since(self.whole_events) {
             if let EventKind::EdgeCracked { edge, .. } = ev.kind {
                 let [a, b] = p.edges()[edge as usize].nodes.map(|n| p.node(n));
                 self.segments.extend([a.x, a.y, b.x, b.y]);

@@ -102,7 +102,7 @@ fn fragments_detached_at_one_time_are_logged_in_body_order() {
     .unwrap();
     f.propagate(2.8396262443943004e238).unwrap();
 
-    let events = f.events();
+    let events = f.events().to_vec();
     let fragments = events
         .iter()
         .filter(|e| matches!(e.kind, EventKind::FragmentDetached { .. }))

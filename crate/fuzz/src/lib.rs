@@ -69,7 +69,7 @@ pub fn check_fracture(f: &Fracture) {
         }
     }
     // Events are in time order and all before now.
-    let events = f.events();
+    let events = f.events().to_vec();
     for w in events.windows(2) {
         assert!(w[0].time <= w[1].time, "events out of order");
     }
