@@ -517,6 +517,20 @@ impl World {
         }
     }
 
+    /// Room for what a shattering of the whole object logs and records (every node
+    /// reached, every edge cracked, every cell a fragment), so the logs grow without
+    /// being copied: a strike of unlimited reach on a large body is heading there.
+    fn reserve(&mut self, p: &Pattern) {
+        fn room<T>(v: &mut Vec<T>, bound: usize) {
+            v.reserve(bound.saturating_sub(v.len()));
+        }
+        let (nodes, edges, cells) = (p.node_count(), p.edges().len(), p.cells().len());
+        room(&mut self.log.records, nodes + edges + cells);
+        room(&mut self.hits, nodes);
+        room(&mut self.touched, edges);
+        room(&mut self.bodies, cells + 1);
+    }
+
     fn find(&mut self, mut x: u32) -> u32 {
         while self.uf[x as usize] != x {
             let p = self.uf[x as usize];
@@ -793,6 +807,7 @@ impl Fracture {
             if strike.reach == f64::INFINITY && 8.0 * self.world.bodies[body as usize].area >= whole
             {
                 strike.marks = Marks::dense(self.pattern.node_count());
+                self.world.reserve(&self.pattern);
             }
             strike.marks.set(r, 0.0, self.pattern.node_count());
             strike.heap.push(Reverse((Key::new(0.0), r)));
