@@ -425,6 +425,26 @@ struct Hit {
     next: u32,
 }
 
+/// What the Dijkstra and the queries read of a node, side by side (one cache line).
+#[derive(Clone, Copy, Debug)]
+struct NodeState {
+    /// When it was first reached (∞ until then).
+    reached: f64,
+    /// The strike that reached it first.
+    strike: u32,
+    /// Its latest hit (the head of its list in `World::hits`).
+    hits: u32,
+}
+
+/// An edge's crack state, side by side.
+#[derive(Clone, Copy, Debug)]
+struct EdgeState {
+    /// Best known crack time (final once below the horizon).
+    crack: f64,
+    /// Cracked fraction from `nodes[0]` at the moment of cracking.
+    front: f64,
+}
+
 #[derive(Clone, Debug)]
 struct Body {
     parent: u32,
@@ -438,17 +458,13 @@ struct Body {
 /// Everything derived from the strikes: reset and replayed when history branches.
 #[derive(Clone, Debug)]
 struct World {
-    hit_head: Vec<u32>,
+    /// Per node: when it was first reached, by which strike, and its hits.
+    nodes: Vec<NodeState>,
     hits: Vec<Hit>,
-    node_reached: Vec<f64>,
-    /// The strike that reached each node first.
-    node_strike: Vec<u32>,
     /// Nodes first reached during the current advance.
     fresh: Vec<u32>,
-    /// Best known crack time per edge (final once below the horizon).
-    edge_crack: Vec<f64>,
-    /// Cracked fraction from `nodes[0]` at the moment of cracking.
-    crack_front: Vec<f64>,
+    /// Per edge: its best known crack time and front.
+    edges: Vec<EdgeState>,
     cracked: Vec<u64>,
     /// Crack-time candidates not yet due (the crack front's width, give or take).
     pending: Vec<(Key, u32)>,
@@ -487,13 +503,23 @@ impl World {
             .map(|n| if n < out && p.is_surface(n) { out } else { n })
             .collect();
         World {
-            hit_head: vec![NONE; nn],
+            nodes: vec![
+                NodeState {
+                    reached: f64::INFINITY,
+                    strike: NONE,
+                    hits: NONE,
+                };
+                nn
+            ],
             hits: Vec::new(),
-            node_reached: vec![f64::INFINITY; nn],
-            node_strike: vec![NONE; nn],
             fresh: Vec::new(),
-            edge_crack: vec![f64::INFINITY; ne],
-            crack_front: vec![0.0; ne],
+            edges: vec![
+                EdgeState {
+                    crack: f64::INFINITY,
+                    front: 0.0,
+                };
+                ne
+            ],
             cracked: vec![0; ne.div_ceil(64)],
             pending: Vec::new(),
             due: Vec::new(),
@@ -890,10 +916,11 @@ impl Fracture {
         // (sorted by time and id) are merged with the cracks (due in time and edge order);
         // the fragments a crack detaches wait until no more edges crack at that time.
         let w = &mut self.world;
-        let reached = &w.node_reached;
+        let nodes = &w.nodes;
         w.fresh.sort_unstable_by(|&a, &b| {
-            reached[a as usize]
-                .total_cmp(&reached[b as usize])
+            nodes[a as usize]
+                .reached
+                .total_cmp(&nodes[b as usize].reached)
                 .then(a.cmp(&b))
         });
         let mut next_node = 0;
@@ -901,7 +928,7 @@ impl Fracture {
         // crack them in (time, edge) order; drop superseded ones on the way.
         let mut due = std::mem::take(&mut w.due);
         w.pending.retain(|&(key, e)| {
-            if key.get() != w.edge_crack[e as usize] || bit(&w.cracked, e) {
+            if key.get() != w.edges[e as usize].crack || bit(&w.cracked, e) {
                 false // a better candidate for the edge exists, or it cracked
             } else if key.get() < t {
                 due.push((key, e));
@@ -936,11 +963,11 @@ impl Fracture {
         let w = &mut self.world;
         let mut i = from;
         while let Some(&n) = w.fresh.get(i) {
-            let time = w.node_reached[n as usize];
+            let time = w.nodes[n as usize].reached;
             if time > tau {
                 break;
             }
-            let strike = w.node_strike[n as usize];
+            let strike = w.nodes[n as usize].strike;
             w.log.records.push(Record::new(time, Kind::Node, n, strike));
             i += 1;
         }
@@ -1022,17 +1049,17 @@ impl Fracture {
         w.hits.push(Hit {
             strike: k as u32,
             dist: d,
-            next: w.hit_head[n as usize],
+            next: w.nodes[n as usize].hits,
         });
-        w.hit_head[n as usize] = (w.hits.len() - 1) as u32;
-        if at < w.node_reached[n as usize] {
-            if w.node_reached[n as usize] == f64::INFINITY {
+        w.nodes[n as usize].hits = (w.hits.len() - 1) as u32;
+        if at < w.nodes[n as usize].reached {
+            if w.nodes[n as usize].reached == f64::INFINITY {
                 // Its event is written once every strike has settled this advance, so it
                 // names the earliest strike whatever order the strikes settle in.
                 w.fresh.push(n);
             }
-            w.node_reached[n as usize] = at;
-            w.node_strike[n as usize] = k as u32;
+            w.nodes[n as usize].reached = at;
+            w.nodes[n as usize].strike = k as u32;
         }
     }
 
@@ -1056,7 +1083,7 @@ impl Fracture {
         if bit(&self.world.cracked, e) {
             return;
         }
-        let mut h = self.world.hit_head[v as usize];
+        let mut h = self.world.nodes[v as usize].hits;
         while h != NONE {
             let Hit { strike, dist, next } = self.world.hits[h as usize];
             h = next;
@@ -1095,12 +1122,12 @@ impl Fracture {
                     }
                 }
             };
-            let best = self.world.edge_crack[e as usize];
+            let best = self.world.edges[e as usize].crack;
             // Equal times: the smaller front wins, so the order candidates arrive in (which
             // depends on how time was stepped) never matters.
-            if tau < best || (tau == best && front < self.world.crack_front[e as usize]) {
-                self.world.edge_crack[e as usize] = tau;
-                self.world.crack_front[e as usize] = front;
+            if tau < best || (tau == best && front < self.world.edges[e as usize].front) {
+                self.world.edges[e as usize].crack = tau;
+                self.world.edges[e as usize].front = front;
                 if tau < best {
                     self.world.pending.push((Key::new(tau), e));
                 }
@@ -1340,7 +1367,7 @@ impl Fracture {
                 // The front is final once the edge has cracked.
                 let point = match self.model {
                     Model::Nodes => (pa + pb) * 0.5,
-                    Model::BreakPoints => pa + (pb - pa) * self.world.crack_front[id as usize],
+                    Model::BreakPoints => pa + (pb - pa) * self.world.edges[id as usize].front,
                 };
                 EventKind::EdgeCracked { edge: id, point }
             }
@@ -1360,13 +1387,13 @@ impl Fracture {
 
     /// When node `n` was first reached, if it has been by now.
     pub fn node_reached_at(&self, n: u32) -> Option<f64> {
-        let t = self.world.node_reached[n as usize];
+        let t = self.world.nodes[n as usize].reached;
         (t < self.time()).then_some(t)
     }
 
     /// When edge `e` cracked, if it has by now.
     pub fn edge_cracked_at(&self, e: u32) -> Option<f64> {
-        let t = self.world.edge_crack[e as usize];
+        let t = self.world.edges[e as usize].crack;
         (t < self.time() && bit(&self.world.cracked, e)).then_some(t)
     }
 
@@ -1377,7 +1404,7 @@ impl Fracture {
             return match self.model {
                 Model::Nodes => [1.0, 1.0],
                 Model::BreakPoints => {
-                    let a = self.world.crack_front[e as usize];
+                    let a = self.world.edges[e as usize].front;
                     [a, 1.0 - a]
                 }
             };
@@ -1395,7 +1422,7 @@ impl Fracture {
     fn front_from(&self, e: u32, n: u32) -> f64 {
         let t = self.time();
         let mut best: f64 = 0.0;
-        let mut h = self.world.hit_head[n as usize];
+        let mut h = self.world.nodes[n as usize].hits;
         while h != NONE {
             let Hit { strike, dist, next } = self.world.hits[h as usize];
             h = next;
@@ -1439,7 +1466,7 @@ impl Fracture {
     }
 
     fn tip_moving(&self, e: u32, n: u32, t: f64) -> bool {
-        let mut h = self.world.hit_head[n as usize];
+        let mut h = self.world.nodes[n as usize].hits;
         while h != NONE {
             let Hit { strike, next, .. } = self.world.hits[h as usize];
             h = next;
@@ -1541,12 +1568,9 @@ impl Fracture {
         self.pattern.heap_bytes()
             + self.graph.heap_bytes()
             + strikes
-            + w.hit_head.capacity() * 4
+            + w.nodes.capacity() * std::mem::size_of::<NodeState>()
             + w.hits.capacity() * std::mem::size_of::<Hit>()
-            + w.node_reached.capacity() * 8
-            + w.node_strike.capacity() * 4
-            + w.edge_crack.capacity() * 8
-            + w.crack_front.capacity() * 8
+            + w.edges.capacity() * std::mem::size_of::<EdgeState>()
             + (w.cracked.capacity() + w.touched_flag.capacity()) * 8
             + (w.pending.capacity() + w.due.capacity()) * 16
             + w.touched.capacity() * 4
