@@ -1200,13 +1200,20 @@ impl Fracture {
     fn split(&mut self, [c0, c1]: [u32; 2], tau: f64) {
         // The common case, a cell that lost its last edge, without a search: the search
         // would find the same side (side 0 first when both are alone).
-        let cells = match [c0, c1].into_iter().find(|&c| self.isolated(c)) {
-            Some(c) => vec![c],
+        let side = match [c0, c1].into_iter().find(|&c| self.isolated(c)) {
+            Some(c) => {
+                let q = &mut self.world.queues[0];
+                q.clear();
+                q.push(c);
+                0
+            }
             None => match self.smaller_side(c0, c1) {
-                Some(cells) => cells,
+                Some(side) => side,
                 None => return, // still connected: nothing split
             },
         };
+        // The side's cells, in the search queue they were found in (given back below).
+        let mut cells = std::mem::take(&mut self.world.queues[side]);
         let w = &mut self.world;
         let parent = w.cell_body[c0 as usize];
         let new = w.bodies.len() as u32;
@@ -1244,9 +1251,8 @@ impl Fracture {
             new
         };
         let index = if detached_body == new {
-            let mut c = cells;
-            c.sort_unstable();
-            w.log.add_cells(c)
+            cells.sort_unstable();
+            w.log.add_cells(cells.iter().copied())
         } else {
             let cell_body = &w.cell_body;
             let rest = (0..cell_body.len() as u32).filter(|&c| cell_body[c as usize] == parent);
@@ -1254,11 +1260,13 @@ impl Fracture {
         };
         let record = Record::new(tau, Kind::Fragment, detached_body, index);
         w.detached.push(record);
+        w.queues[side] = cells;
     }
 
     /// Two interleaved breadth-first searches from `c0` and `c1` over uncracked edges: the
-    /// cells of the side that runs out first, `None` if they meet (nothing split).
-    fn smaller_side(&mut self, c0: u32, c1: u32) -> Option<Vec<u32>> {
+    /// side that runs out first (its cells left in `World::queues`), `None` if they meet
+    /// (nothing split).
+    fn smaller_side(&mut self, c0: u32, c1: u32) -> Option<usize> {
         let w = &mut self.world;
         w.stamp_gen = w.stamp_gen.wrapping_add(2);
         if w.stamp_gen == 0 {
@@ -1306,9 +1314,8 @@ impl Fracture {
                 break s;
             }
         };
-        let cells = queues[side].clone();
         w.queues = queues;
-        Some(cells)
+        Some(side)
     }
 
     fn area_centroid(&self, cells: &[u32]) -> (f64, DVec2) {
