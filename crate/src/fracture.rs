@@ -406,7 +406,8 @@ impl Graph {
 }
 
 /// Strike `k` relaxing an edge: edge `e` from a node it settled at distance `d` to the
-/// node `v`, `back`wards or not, `w` its weight that way and `back_w` the other way.
+/// node `v`, `back`wards or not, `w` its weight that way, `cos` and `length` what it
+/// was made of (the weight the other way is made of them only when needed).
 #[derive(Clone, Copy, Debug)]
 struct Hop {
     e: u32,
@@ -414,7 +415,8 @@ struct Hop {
     back: bool,
     d: f64,
     w: f64,
-    back_w: f64,
+    cos: f64,
+    length: f64,
 }
 
 /// A node reached by a strike at a distance (a linked list per node).
@@ -1037,7 +1039,8 @@ impl Fracture {
                     back,
                     d,
                     w,
-                    back_w: length * s.material.factor(-cos),
+                    cos,
+                    length,
                 };
                 self.crack_candidates(k, hop);
             }
@@ -1078,7 +1081,8 @@ impl Fracture {
             back,
             d,
             w,
-            back_w,
+            cos,
+            length,
         } = hop;
         if bit(&self.world.cracked, e) {
             return;
@@ -1110,7 +1114,7 @@ impl Fracture {
                         // The same strike runs the edge the other way at minus the cosine
                         // (negation is exact), so its weight needs no second look-up.
                         weight: if j == k {
-                            back_w
+                            length * self.strikes[k].material.factor(-cos)
                         } else {
                             self.weight_along(j, e, !back)
                         },
