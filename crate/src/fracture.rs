@@ -1025,11 +1025,19 @@ impl Fracture {
                     self.world.touched.push(e);
                 }
                 let s = &self.strikes[k];
-                let (cos, length) = self.graph.slant(e, back, s.info.direction);
+                let known = s.marks.get(v);
+                // Back to a node this strike settled, the node model needs no weight (the
+                // crack time is when the later end was reached): skip reading the edge's
+                // geometry. NaN weights relax nothing and are never read.
+                let (cos, length) = if known == f64::NEG_INFINITY && self.model == Model::Nodes {
+                    (f64::NAN, f64::NAN)
+                } else {
+                    self.graph.slant(e, back, s.info.direction)
+                };
                 let w = length * s.material.factor(cos);
                 let nd = d + w;
                 let s = &mut self.strikes[k];
-                if nd < s.marks.get(v) && nd < reach {
+                if nd < known && nd < reach {
                     s.marks.set(v, nd, nodes);
                     s.heap.push(Reverse((Key::new(nd), v)));
                 }
