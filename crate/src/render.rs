@@ -37,19 +37,25 @@
 //! scanline accumulator of this module (`Area`) and painted within their own boxes, so
 //! thousands of small pieces in flight cost their pixels, not a tiny-skia span each.
 //! A moved body with no crack running in it is drawn that way once, unmoved, into a small
-//! premultiplied sprite, and each frame only composited under its transform (bilinear,
-//! source-over; at a move by whole pixels it matches the direct drawing within 2 levels
-//! a channel): see `Sprites`.
+//! premultiplied sprite, and each frame only composited under its transform (source-over,
+//! bilinear, or the nearest texel for a sprite at most 24 texels across — the pieces of a
+//! shattering, a few pixels wide; at a move by whole pixels either matches the direct
+//! drawing within 2 levels a channel), row by row over just the samples that reach its
+//! content: see `Sprites`.
 //!
 //! **Frames.** A [`Renderer`] keeps its masks between frames: the borders' (every edge in
 //! place, whatever moves) and the outline's coverage is reused while they are drawn the
-//! same, the cracks' (every cracked edge in place: a moved body's are painted over by its
-//! hole) grows by the edges cracked since the last frame while time only moves forward,
-//! and only the partial cracks, the holes' rims and the moved bodies are drawn anew. Coverage is combined by
+//! same, the cracks' (every cracked edge in place, less those between two moved cells:
+//! inside a hole) grows by the edges cracked since the last frame while time only moves
+//! forward and no body starts moving, and only the partial cracks, the holes' rims and the
+//! moved bodies are drawn anew. Once bodies move, the picture under the cracks —
+//! background, fills (the moved bodies' cells too, under their holes) and borders — is
+//! kept as well, while the fills stay the same. Coverage is combined by
 //! maximum, which does not depend on order, so a kept mask holds exactly the bytes a fresh
 //! one would: frames are identical with or without the cache ([`render`] and
 //! [`render_into`] use a fresh renderer). A renderer holds up to ten masks of the
-//! picture's size (a byte a pixel each) and, once bodies move, two `f32` sums a pixel and
+//! picture's size (a byte a pixel each) and, once bodies move, a copy of the picture's base
+//! (four bytes a pixel), two `f32` sums a pixel and
 //! the sprites of the moved bodies on the picture (about four bytes a pixel they cover;
 //! a sprite is remade when its body changes and dropped when the body is not drawn from
 //! it, so a long session holds only what is on the picture).
@@ -292,6 +298,20 @@ pub struct Renderer {
     cracked: Vec<bool>,
     /// Moved bodies drawn once, unmoved, and composited where they are now.
     sprites: Sprites,
+    /// Once bodies move: the picture of the background, the fills and the borders.
+    base: Base,
+}
+
+/// The bottom of a picture with moved bodies (background, fills in place with the moved
+/// bodies' cells green, every cell border), kept while the fills and what they are drawn
+/// for stay the same.
+#[derive(Debug, Default)]
+struct Base {
+    /// The picture's size, the style, the view and the pattern's fingerprint.
+    key: Option<(u32, u32, Style, View, [u64; 4])>,
+    /// Each cell's fill group.
+    groups: Vec<u32>,
+    pixels: Vec<u8>,
 }
 
 /// The map of a body drawn nowhere: moved entirely off the picture.
@@ -319,7 +339,6 @@ impl Renderer {
         view: &View,
         transforms: &[BodyTransform],
     ) {
-        pixmap.fill(color(style.background));
         let (width, height) = (pixmap.width(), pixmap.height());
         let pattern = fracture.pattern();
         let points = pattern.points();
@@ -350,22 +369,38 @@ impl Renderer {
         let mut boundary = std::mem::take(&mut self.boundary);
 
         // Fills of the cells in place: each colour's region as the closed loops of its
-        // boundary, all green loops in one path and all yellow ones in another.
-        let in_place = |c: u32| {
-            if map_of_cell(c) == 0 {
-                fragment(c)
-            } else {
-                NONE
-            }
+        // boundary, all green loops in one path and all yellow ones in another. Once
+        // bodies move, their cells are filled green too (the holes are painted over them
+        // below), and this base — background, fills, borders — is kept between frames
+        // while the fills are the same.
+        let in_place = |c: u32| match map_of_cell(c) {
+            0 => fragment(c),
+            _ if moving => 0,
+            _ => NONE,
         };
-        fill_groups(&mut boundary, fracture, &outline, in_place);
-        fill_loops(pixmap, &mut boundary, &maps, points, &clip, style);
+        let base_key = (width, height, *style, *view, fingerprint(fracture));
+        let kept = moving && {
+            let same = self.base.key == Some(base_key)
+                && self.base.groups.len() == cell_body.len()
+                && (0..cell_body.len() as u32).all(|c| self.base.groups[c as usize] == in_place(c));
+            if !same {
+                self.base.key = None;
+            }
+            same
+        };
+        if kept {
+            pixmap.data_mut().copy_from_slice(&self.base.pixels);
+        } else {
+            pixmap.fill(color(style.background));
+            fill_groups(&mut boundary, fracture, &outline, in_place);
+            fill_loops(pixmap, &mut boundary, &maps, points, &clip, style);
+        }
 
         // Cell borders: every edge in place (under a crack where it cracked); whole cracks
         // in the order they cracked, then this frame's partial ones from each end node to
         // its front. In one pass over the pixels they touch.
         fixed.clear();
-        if style.cell_border_width > 0.0 {
+        if style.cell_border_width > 0.0 && !kept {
             for edge in edges {
                 let [a, b] = edge.nodes.map(|n| points[n as usize]);
                 push_segment(&mut fixed, &clip, &maps[0], a, b);
@@ -384,10 +419,15 @@ impl Renderer {
             for e in fracture.cracked_edges() {
                 let edge = &edges[e as usize];
                 let [a, b] = edge.nodes.map(|n| points[n as usize]);
-                push_segment(&mut fixed, &clip, &maps[0], a, b);
-                if moving {
+                if !moving {
+                    push_segment(&mut fixed, &clip, &maps[0], a, b);
+                } else {
                     self.cracked[e as usize] = true;
                     let [m0, m1] = edge.cells.map(map_of_cell);
+                    // A crack between two moved cells is inside a hole: left out.
+                    if m0 == 0 || m1 == 0 {
+                        push_segment(&mut fixed, &clip, &maps[0], a, b);
+                    }
                     if (m0 == 0) != (m1 == 0) {
                         push_segment(&mut rims, &clip, &maps[0], a, b);
                     }
@@ -420,14 +460,24 @@ impl Renderer {
             }
             self.cracks_now.add(&fixed);
         }
-        composite(
-            pixmap,
-            [
-                (style.cell_border_width > 0.0).then_some((&self.borders, style.cell_border)),
-                (style.crack_width > 0.0).then_some((&self.cracks_now, style.crack)),
-            ],
-            [style.main_fill, style.fragment_fill],
-        );
+        let borders = (style.cell_border_width > 0.0).then_some((&self.borders, style.cell_border));
+        let cracks = (style.crack_width > 0.0).then_some((&self.cracks_now, style.crack));
+        let fills = [style.main_fill, style.fragment_fill];
+        if moving {
+            if !kept {
+                composite(pixmap, [borders, None], fills);
+                self.base.pixels.clear();
+                self.base.pixels.extend_from_slice(pixmap.data());
+                self.base.groups.clear();
+                self.base
+                    .groups
+                    .extend((0..cell_body.len() as u32).map(in_place));
+                self.base.key = Some(base_key);
+            }
+            composite(pixmap, [cracks, None], fills);
+        } else {
+            composite(pixmap, [borders, cracks], fills);
+        }
 
         // The outline: each cell's pieces of the object's outline, so they move with it.
         fixed.clear();
@@ -642,6 +692,9 @@ impl Renderer {
 const SPRITES_PER_FRAME: usize = 384;
 /// A body whose box on the picture is larger than this (pixels) is drawn directly.
 const SPRITE_PIXELS: usize = 192 * 192;
+/// A sprite whose content box is at most this many texels wide and high is sampled at the
+/// nearest texel, a larger one bilinearly.
+const NEAREST_TEXELS: i32 = 24;
 
 /// Moved bodies drawn once, unmoved, into small transparent pixmaps (sprites) and
 /// composited where they are now, frame after frame: a moving piece then costs the
@@ -682,6 +735,44 @@ struct Sprite {
     /// Its size and its premultiplied RGBA pixels, a little-endian `u32` each.
     size: (u32, u32),
     texels: Vec<u32>,
+    /// The box of its texels that are not clear, `x0..x1 × y0..y1` (empty when all are).
+    content: [i32; 4],
+}
+
+impl Sprite {
+    fn new(signature: u64, at: Affine, pixmap: &Pixmap) -> Sprite {
+        let (w, h) = (pixmap.width() as usize, pixmap.height() as usize);
+        let texels: Vec<u32> = pixmap
+            .data()
+            .chunks_exact(4)
+            .map(|p| u32::from_le_bytes([p[0], p[1], p[2], p[3]]))
+            .collect();
+        let mut content = [i32::MAX, i32::MAX, i32::MIN, i32::MIN];
+        for (y, row) in texels.chunks_exact(w.max(1)).enumerate().take(h) {
+            if let (Some(first), Some(last)) = (
+                row.iter().position(|&t| t != 0),
+                row.iter().rposition(|&t| t != 0),
+            ) {
+                let (first, last, y) = (first as i32, last as i32, y as i32);
+                content = [
+                    content[0].min(first),
+                    content[1].min(y),
+                    content[2].max(last + 1),
+                    content[3].max(y + 1),
+                ];
+            }
+        }
+        if content[0] > content[2] {
+            content = [0; 4];
+        }
+        Sprite {
+            signature,
+            at,
+            size: (w as u32, h as u32),
+            texels,
+            content,
+        }
+    }
 }
 
 impl Sprites {
@@ -701,19 +792,7 @@ impl Sprites {
         outline: &[[u32; 3]],
     ) -> &[bool] {
         let pattern = fracture.pattern();
-        let points = pattern.points();
-        let bits = |i: usize| {
-            points
-                .get(i)
-                .map_or(0, |p| p.x.to_bits() ^ p.y.to_bits().rotate_left(32))
-        };
-        let print = [
-            (pattern.cells().len() as u64) << 32 | pattern.edges().len() as u64,
-            points.len() as u64,
-            bits(0),
-            bits(points.len() / 2) ^ bits(points.len().saturating_sub(1)).rotate_left(17),
-        ];
-        let key = Some((*style, *view, print));
+        let key = Some((*style, *view, fingerprint(fracture)));
         if self.key != key {
             self.by_body.clear();
             self.key = key;
@@ -823,16 +902,8 @@ impl Sprites {
                 outline,
             );
             self.cached[m] = sprite.is_some();
-            self.by_body[b as usize] = sprite.map(|(at, pixmap)| Sprite {
-                signature: signature[m],
-                at,
-                size: (pixmap.width(), pixmap.height()),
-                texels: pixmap
-                    .data()
-                    .chunks_exact(4)
-                    .map(|p| u32::from_le_bytes([p[0], p[1], p[2], p[3]]))
-                    .collect(),
-            });
+            self.by_body[b as usize] =
+                sprite.map(|(at, pixmap)| Sprite::new(signature[m], at, &pixmap));
         }
         self.cells = cells;
         self.mark_used();
@@ -971,8 +1042,10 @@ impl Sprites {
     }
 
     /// Composites map `m`'s sprite into `pixmap` under `to_pixel` (world → pixels of the
-    /// body where it is now): bilinear (sixteenth-pixel weights), source-over. At a move
-    /// by whole pixels every pixel is the sprite's own.
+    /// body where it is now), source-over: bilinear (sixteenth-pixel weights), or for a
+    /// small sprite the nearest texel (see `NEAREST_TEXELS`). At a move by whole pixels
+    /// every pixel is the sprite's own either way. Only the samples that can reach a texel
+    /// of the sprite's content box are taken, as one run per row.
     fn draw(&self, pixmap: &mut Pixmap, m: u32, to_pixel: &Affine) {
         let Some(sprite) = self.by_body[self.body_of_map[m as usize] as usize].as_ref() else {
             return;
@@ -980,103 +1053,148 @@ impl Sprites {
         let (Some(back), Some(from_sprite)) = (to_pixel.inverse(), sprite.at.inverse()) else {
             return;
         };
-        // Picture pixel → sprite pixel, and the box the sprite lands in.
+        let [cx0, cy0, cx1, cy1] = sprite.content;
+        if cx0 >= cx1 || cy0 >= cy1 {
+            return;
+        }
+        // Picture pixel → sprite pixel, and the box the content lands in.
         let t = sprite.at.after(&back);
-        let (sw, sh) = (sprite.size.0 as i32, sprite.size.1 as i32);
         let (mut lo, mut hi) = (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY));
-        for corner in [[0, 0], [sw, 0], [0, sh], [sw, sh]] {
-            let p = to_pixel.map(from_sprite.map(DVec2::new(corner[0] as f64, corner[1] as f64)));
+        let (ex0, ey0, ex1, ey1) = (
+            cx0 as f64 - 0.5,
+            cy0 as f64 - 0.5,
+            cx1 as f64 + 0.5,
+            cy1 as f64 + 0.5,
+        );
+        for corner in [[ex0, ey0], [ex1, ey0], [ex0, ey1], [ex1, ey1]] {
+            let p = to_pixel.map(from_sprite.map(DVec2::from(corner)));
             (lo, hi) = (lo.min(p), hi.max(p));
         }
         let (w, h) = (pixmap.width() as i32, pixmap.height() as i32);
         if !(lo.is_finite() && hi.is_finite()) {
             return;
         }
-        let x0 = (lo.x.floor() as i32).clamp(0, w);
+        let x0 = (lo.x.floor() as i32 - 1).clamp(0, w);
         let x1 = (hi.x.ceil() as i32 + 1).clamp(0, w);
-        let y0 = (lo.y.floor() as i32).clamp(0, h);
+        let y0 = (lo.y.floor() as i32 - 1).clamp(0, h);
         let y1 = (hi.y.ceil() as i32 + 1).clamp(0, h);
-        // Sprite coordinates in 16.16 fixed point, stepped along each row. Its outermost
-        // ring of pixels is clear (the margin is wider than any line reaches), so only
-        // samples with all four texels inside are taken: 0 ≤ u < sw − 1, 0 ≤ v < sh − 1
+        // Sprite coordinates in 16.16 fixed point (texel centres at whole numbers), stepped
+        // along each row, and the range [lo, hi) of each that can reach the content.
         const ONE: f64 = 65536.0;
+        let (sw, sh) = (sprite.size.0 as i64, sprite.size.1 as i64);
+        let nearest = (cx1 - cx0).max(cy1 - cy0) <= NEAREST_TEXELS;
+        let (bias, [ulo, vlo, uhi, vhi]) = if nearest {
+            // The nearest texel, floor(u + ½), lies in the content box.
+            (0x8000, [cx0, cy0, cx1, cy1].map(|c| i64::from(c) << 16))
+        } else {
+            // All four texels, floor(u) and floor(u) + 1, lie in the sprite and one of them
+            // in the content box; a weight rounded up to a whole texel stays inside (less a
+            // 32nd at the top: all four texels of such a sample would be clear).
+            let top = |c: i32, size: i64| ((i64::from(c) - 1).min(size - 2) << 16) + 0xF800;
+            (
+                0,
+                [
+                    (i64::from(cx0) - 1).max(0) << 16,
+                    (i64::from(cy0) - 1).max(0) << 16,
+                    top(cx1, sw),
+                    top(cy1, sh),
+                ],
+            )
+        };
         let texels = &sprite.texels[..];
         let (du, dv) = ((t.xx * ONE).round() as i64, (t.yx * ONE).round() as i64);
-        // (Less a 32nd, so a weight rounded up to a whole texel stays inside.)
-        let (umax, vmax) = (
-            (i64::from(sw - 2) << 16) + 0xF800,
-            (i64::from(sh - 2) << 16) + 0xF800,
-        );
         let data = pixmap.data_mut();
         let stride = sw as usize;
         for y in y0..y1 {
             let first = t.map(DVec2::new(x0 as f64 + 0.5, y as f64 + 0.5)) - 0.5;
             let (u0, v0) = (
-                (first.x * ONE).round() as i64,
-                (first.y * ONE).round() as i64,
+                (first.x * ONE).round() as i64 + bias,
+                (first.y * ONE).round() as i64 + bias,
             );
-            // The pixels of the row whose sample lands inside: u0 + k·du in [0, umax).
+            // The pixels of the row whose sample lands inside: lo ≤ u0 + k·du < hi.
             let (mut k0, mut k1) = (0i64, i64::from(x1 - x0));
-            for (start, step, max) in [(u0, du, umax), (v0, dv, vmax)] {
-                if step == 0 {
-                    if start < 0 || start >= max {
-                        k1 = 0;
-                    }
-                } else {
-                    // start + k·step ≥ 0 and < max, as a range of k (rounded outwards, the
-                    // test below is exact).
-                    let (a, b) = (
-                        (-start) as f64 / step as f64,
-                        (max - start) as f64 / step as f64,
-                    );
-                    let (lo, hi) = if step > 0 { (a, b) } else { (b, a) };
-                    k0 = k0.max(lo.floor() as i64 - 1);
-                    k1 = k1.min(hi.ceil() as i64 + 1);
-                }
+            for (start, step, lo, hi) in [(u0, du, ulo, uhi), (v0, dv, vlo, vhi)] {
+                let (first, last) = match step.signum() {
+                    0 if (lo..hi).contains(&start) => continue,
+                    0 => (0, -1),
+                    1 => (
+                        ceil_div(lo - start, step),
+                        (hi - 1 - start).div_euclid(step),
+                    ),
+                    _ => (
+                        ceil_div(start - (hi - 1), -step),
+                        (start - lo).div_euclid(-step),
+                    ),
+                };
+                k0 = k0.max(first);
+                k1 = k1.min(last + 1);
             }
-            let row = 4 * (y * w) as usize;
-            let k0 = k0.max(0);
+            if k0 >= k1 {
+                continue;
+            }
+            let row = &mut data[4 * (y * w + x0) as usize..4 * (y * w + x1) as usize];
             let (mut u, mut v) = (u0 + k0 * du - du, v0 + k0 * dv - dv);
-            for k in k0..k1 {
+            if nearest {
+                for px in row[4 * k0 as usize..4 * k1 as usize].chunks_exact_mut(4) {
+                    (u, v) = (u + du, v + dv);
+                    debug_assert!(u >= ulo && v >= vlo && u < uhi && v < vhi);
+                    let texel = texels[(v >> 16) as usize * stride + (u >> 16) as usize];
+                    if texel == 0 {
+                        continue;
+                    }
+                    let out = if texel >> 24 == 255 {
+                        texel
+                    } else {
+                        let dst = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
+                        gather(
+                            spread(texel)
+                                + div255_lanes(spread(dst) * (255 - (texel >> 24)) as u64),
+                        )
+                    };
+                    px.copy_from_slice(&out.to_le_bytes());
+                }
+                continue;
+            }
+            for k in k0 as usize..k1 as usize {
                 (u, v) = (u + du, v + dv);
-                if u < 0 || v < 0 || u >= umax || v >= vmax {
-                    continue;
-                }
+                debug_assert!(u >= ulo && v >= vlo && u < uhi && v < vhi);
                 let (i, j) = ((u >> 16) as usize, (v >> 16) as usize);
-                // Sixteenth-pixel weights, rounded: a whole-pixel position is exact.
-                let (mut fu, mut fv) = (((u & 0xFFFF) + 0x800) >> 12, ((v & 0xFFFF) + 0x800) >> 12);
-                let (mut i, mut j) = (i, j);
-                if fu == 16 {
-                    (i, fu) = (i + 1, 0);
-                }
-                if fv == 16 {
-                    (j, fv) = (j + 1, 0);
-                }
-                let q = j * stride + i;
-                let t00 = texels[q];
-                let src = if fu == 0 && fv == 0 {
-                    spread(t00)
-                } else {
-                    let (t10, t01, t11) =
-                        (texels[q + 1], texels[q + stride], texels[q + stride + 1]);
-                    if t00 == t10 && t00 == t01 && t00 == t11 {
+                let src = {
+                    // Sixteenth-pixel weights, rounded: a whole-pixel position is exact.
+                    let (mut fu, mut fv) =
+                        (((u & 0xFFFF) + 0x800) >> 12, ((v & 0xFFFF) + 0x800) >> 12);
+                    let (mut i, mut j) = (i, j);
+                    if fu == 16 {
+                        (i, fu) = (i + 1, 0);
+                    }
+                    if fv == 16 {
+                        (j, fv) = (j + 1, 0);
+                    }
+                    let q = j * stride + i;
+                    let t00 = texels[q];
+                    if fu == 0 && fv == 0 {
                         spread(t00)
                     } else {
-                        let (fu, fv) = (fu as u64, fv as u64);
-                        let sum = spread(t00) * ((16 - fu) * (16 - fv))
-                            + spread(t10) * (fu * (16 - fv))
-                            + spread(t01) * ((16 - fu) * fv)
-                            + spread(t11) * (fu * fv);
-                        const LANES: u64 = 0x00FF_00FF_00FF_00FF;
-                        ((sum + 0x0080_0080_0080_0080) >> 8) & LANES
+                        let (t10, t01, t11) =
+                            (texels[q + 1], texels[q + stride], texels[q + stride + 1]);
+                        if t00 == t10 && t00 == t01 && t00 == t11 {
+                            spread(t00)
+                        } else {
+                            let (fu, fv) = (fu as u64, fv as u64);
+                            let sum = spread(t00) * ((16 - fu) * (16 - fv))
+                                + spread(t10) * (fu * (16 - fv))
+                                + spread(t01) * ((16 - fu) * fv)
+                                + spread(t11) * (fu * fv);
+                            const LANES: u64 = 0x00FF_00FF_00FF_00FF;
+                            ((sum + 0x0080_0080_0080_0080) >> 8) & LANES
+                        }
                     }
                 };
                 let alpha = src >> 48;
                 if alpha == 0 {
                     continue;
                 }
-                let q = row + 4 * (x0 as i64 + k) as usize;
-                let px: &mut [u8; 4] = (&mut data[q..q + 4]).try_into().unwrap();
+                let px: &mut [u8; 4] = (&mut row[4 * k..4 * k + 4]).try_into().unwrap();
                 let out = if alpha == 255 {
                     src
                 } else {
@@ -1099,6 +1217,28 @@ impl Sprites {
         }
         self.used.fill(false);
     }
+}
+
+/// `a / b` rounded up, for `b > 0`.
+fn ceil_div(a: i64, b: i64) -> i64 {
+    -(-a).div_euclid(b)
+}
+
+/// A fingerprint of the fracture's pattern: its sizes and a few of its points' bits.
+fn fingerprint(fracture: &Fracture) -> [u64; 4] {
+    let pattern = fracture.pattern();
+    let points = pattern.points();
+    let bits = |i: usize| {
+        points
+            .get(i)
+            .map_or(0, |p| p.x.to_bits() ^ p.y.to_bits().rotate_left(32))
+    };
+    [
+        (pattern.cells().len() as u64) << 32 | pattern.edges().len() as u64,
+        points.len() as u64,
+        bits(0),
+        bits(points.len() / 2) ^ bits(points.len().saturating_sub(1)).rotate_left(17),
+    ]
 }
 
 /// A 64-bit mix of `x` (SplitMix64's finaliser), for order-free hashes by wrapping sums.
@@ -2119,6 +2259,31 @@ mod tests {
         differ(a, b, 0)
     }
 
+    /// A renderer that draws moved bodies from sprites and one that draws them directly,
+    /// with a `width × height` pixmap each.
+    fn both_ways(width: u32, height: u32) -> (Renderer, Renderer, Pixmap, Pixmap) {
+        let mut direct = Renderer::new();
+        direct.sprites.off = true;
+        let pixmap = || Pixmap::new(width, height).unwrap();
+        (Renderer::new(), direct, pixmap(), pixmap())
+    }
+
+    /// Draws `moved` both ways: how many pixels differ between them by more than a quarter
+    /// of the range, and how many the move changed (the direct drawing against the picture
+    /// at rest).
+    fn turned_differences(
+        (sprites, direct, a, b): &mut (Renderer, Renderer, Pixmap, Pixmap),
+        f: &Fracture,
+        view: &View,
+        moved: &[BodyTransform],
+    ) -> (usize, usize) {
+        let style = Style::default();
+        sprites.render_into(a, f, &style, view, moved);
+        direct.render_into(b, f, &style, view, moved);
+        let still = render(f, &style, view, &[]).unwrap();
+        (differ(a, b, 64).1, differ(&still, b, 64).1)
+    }
+
     #[test]
     fn moved_bodies_drawn_from_sprites_match_the_direct_drawing_at_whole_pixels() {
         let (f, fragments) = shattered();
@@ -2133,16 +2298,13 @@ mod tests {
                 BodyTransform::new(b, [px[0] / view.scale, -px[1] / view.scale], 0.0)
             })
             .collect();
-        let mut sprites = Renderer::new();
-        let mut direct = Renderer::new();
-        direct.sprites.off = true;
-        let mut a = Pixmap::new(640, 360).unwrap();
-        let mut b = Pixmap::new(640, 360).unwrap();
+        let mut ways = both_ways(640, 360);
+        let (sprites, direct, a, b) = &mut ways;
         for _ in 0..2 {
             // The first frame makes the sprites, the second only composites them.
-            sprites.render_into(&mut a, &f, &style, &view, &transforms);
-            direct.render_into(&mut b, &f, &style, &view, &transforms);
-            let (worst, pixels) = difference(&a, &b);
+            sprites.render_into(a, &f, &style, &view, &transforms);
+            direct.render_into(b, &f, &style, &view, &transforms);
+            let (worst, pixels) = difference(a, b);
             assert!(
                 worst <= 2,
                 "a channel differs by {worst} ({pixels} pixels differ)"
@@ -2156,19 +2318,69 @@ mod tests {
             .iter()
             .map(|t| BodyTransform { angle: 0.4, ..*t })
             .collect();
-        sprites.render_into(&mut a, &f, &style, &view, &turned);
-        direct.render_into(&mut b, &f, &style, &view, &turned);
-        let (_, pixels) = differ(&a, &b, 64);
-        let still = render(&f, &style, &view, &[]).unwrap();
-        let (_, moved) = differ(&still, &b, 64);
+        let (pixels, moved) = turned_differences(&mut ways, &f, &view, &turned);
         assert!(
             pixels < moved / 10,
             "{pixels} pixels differ of {moved} the turn changed"
         );
         // Back at rest, the sprites are dropped.
-        sprites.render_into(&mut a, &f, &style, &view, &[]);
+        let (sprites, _, a, _) = &mut ways;
+        sprites.render_into(a, &f, &style, &view, &[]);
         assert_eq!(sprites.sprites.by_body.iter().flatten().count(), 0);
-        assert_eq!(difference(&a, &still).1, 0);
+        let still = render(&f, &style, &view, &[]).unwrap();
+        assert_eq!(difference(a, &still).1, 0);
+    }
+
+    #[test]
+    fn small_sprites_sampled_at_the_nearest_texel_match_the_direct_drawing() {
+        // The playground's scene: a slab of small cells shattered, thousands of pieces a
+        // few pixels wide, every one of them moved (and the main body left in place).
+        let slab = [[0.0, 0.0], [400.0, 0.0], [400.0, 200.0], [0.0, 200.0]];
+        let options = crate::Options {
+            cell_size: 2.2,
+            ..crate::Options::default()
+        };
+        let mut f = Fracture::new(&slab, &options).unwrap();
+        f.strike([200.0, 195.0], [0.0, -1.0], None).unwrap();
+        f.propagate(150.0).unwrap();
+        let style = Style::default();
+        let view = View::of(&f, 980, 690);
+        let fragments: Vec<u32> = (0..f.body_count() as u32)
+            .filter(|&b| !f.is_main(b))
+            .collect();
+        let shift = |i: usize, angle: f64| {
+            let px = [(i % 9) as f64 * 3.0 - 12.0, (i % 4) as f64 * 7.0 + 2.0];
+            BodyTransform::new(
+                fragments[i],
+                [px[0] / view.scale, -px[1] / view.scale],
+                angle,
+            )
+        };
+        let moved: Vec<BodyTransform> = (0..fragments.len()).map(|i| shift(i, 0.0)).collect();
+        let mut ways = both_ways(980, 690);
+        let (sprites, direct, a, b) = &mut ways;
+        for _ in 0..3 {
+            sprites.render_into(a, &f, &style, &view, &moved);
+        }
+        direct.render_into(b, &f, &style, &view, &moved);
+        let small = sprites.sprites.by_body.iter().flatten().filter(|s| {
+            let [x0, y0, x1, y1] = s.content;
+            (x1 - x0).max(y1 - y0) <= NEAREST_TEXELS
+        });
+        assert!(small.count() > 1000, "most pieces have small sprites");
+        // By whole pixels every pixel is the sprite's own, nearest or bilinear.
+        let (worst, pixels) = difference(a, b);
+        assert!(worst <= 2, "a channel differs by {worst} ({pixels} pixels)");
+        // Turned, a pixel takes its nearest texel: they differ from the direct drawing by
+        // more than a quarter of the range only along the pieces' edges.
+        let turned: Vec<BodyTransform> = (0..fragments.len())
+            .map(|i| shift(i, 0.3 + 0.1 * (i % 7) as f64))
+            .collect();
+        let (pixels, moved) = turned_differences(&mut ways, &f, &view, &turned);
+        assert!(
+            pixels < moved / 8,
+            "{pixels} pixels differ of {moved} the move changed"
+        );
     }
 
     #[test]
