@@ -1107,9 +1107,10 @@ impl Sprites {
         let stride = sw as usize;
         for y in y0..y1 {
             let first = t.map(DVec2::new(x0 as f64 + 0.5, y as f64 + 0.5)) - 0.5;
+            // (Rounded as floor(x + ½): one instruction in wasm, unlike `round`.)
             let (u0, v0) = (
-                (first.x * ONE).round() as i64 + bias,
-                (first.y * ONE).round() as i64 + bias,
+                (first.x * ONE + 0.5).floor() as i64 + bias,
+                (first.y * ONE + 0.5).floor() as i64 + bias,
             );
             // The pixels of the row whose sample lands inside: lo ≤ u0 + k·du < hi.
             let (mut k0, mut k1) = (0i64, i64::from(x1 - x0));
@@ -1146,10 +1147,7 @@ impl Sprites {
                         texel
                     } else {
                         let dst = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
-                        gather(
-                            spread(texel)
-                                + div255_lanes(spread(dst) * (255 - (texel >> 24)) as u64),
-                        )
+                        texel + scale_pairs(dst, 255 - (texel >> 24))
                     };
                     px.copy_from_slice(&out.to_le_bytes());
                 }
@@ -1694,6 +1692,17 @@ fn spread(p: u32) -> u64 {
 /// The inverse of [`spread`].
 fn gather(p: u64) -> u32 {
     ((p & 0xFF) | (p >> 8 & 0xFF00) | (p >> 16 & 0xFF_0000) | (p >> 24 & 0xFF00_0000)) as u32
+}
+
+/// Each byte of `p` times `k / 255` (`k ≤ 255`), rounded to nearest — [`div255`] of each
+/// channel, two channels at a time in 16-bit lanes of a `u32`.
+fn scale_pairs(p: u32, k: u32) -> u32 {
+    const PAIRS: u32 = 0x00FF_00FF;
+    let scale = |lanes: u32| {
+        let x = lanes * k + 0x0080_0080;
+        ((x + (x >> 8 & PAIRS)) >> 8) & PAIRS
+    };
+    scale(p & PAIRS) | scale(p >> 8 & PAIRS) << 8
 }
 
 /// [`div255`] in each 16-bit lane (each lane at most 255 · 255).
