@@ -400,29 +400,35 @@ export class Playground {
     this.gone.length = 0;
     const f = this.fracture, view = this.view;
     if (!this.settings.gravity || !f || !view) return out;
-    const t = f.time, g = this.gravityModel;
+    const t = f.time, g = this.gravityModel, bodies = this.bodies();
+    const s = view.scale, w = this.width, h = this.height;
     for (const flight of this.flights.values()) {
       if (!(flight.birth < t) || this.owner.length === 0) continue;
       if (flight.goneAt !== undefined && flight.goneRigid && t >= flight.goneAt) {
-        this.gone.push({ flight, rigid: flight.goneRigid });
+        this.gone.push((flight.goneAir ??= { flight, rigid: flight.goneRigid }));
         continue;
       }
-      if (this.cellsOf(flight.body).length === 0) continue; // all split off into pieces of its own
-      const [x, y] = g.centre(flight, t);
-      const [px, py] = view.toCanvas(x, y);
-      const r = flight.radius * view.scale + 4;
-      const below = py - r > this.height, left = px + r < 0, right = px - r > this.width;
+      if (bodies.count(flight.body) === 0) continue; // all split off into pieces of its own
+      // Its centre on the canvas (as view.toCanvas(g.centre(flight, t)), without the arrays).
+      const tau = Math.max(0, t - flight.birth) * g.secondsPerUnit;
+      const px = view.ox + s * (flight.px + flight.vx * tau);
+      const py = view.oy - s * (flight.py + flight.vy * tau - 0.5 * g.g * tau * tau);
+      const r = flight.radius * s + 4;
+      const below = py - r > h, left = px + r < 0, right = px - r > w;
       if (below || left || right) {
         // Past the top of its arc below the canvas, or moving away beside it: it never comes back.
         const [vx, vy] = g.velocity(flight, t);
         if ((below && vy <= 0) || (left && vx <= 0) || (right && vx >= 0)) {
           flight.goneAt = t;
           flight.goneRigid = g.rigid(flight, t);
-          this.gone.push({ flight, rigid: flight.goneRigid });
+          this.gone.push((flight.goneAir = { flight, rigid: flight.goneRigid }));
         }
         continue;
       }
-      out.push({ flight, rigid: g.rigid(flight, t) });
+      // One entry per piece, its motion updated in place (thousands fly at once).
+      const air = (flight.air ??= { flight, rigid: { angle: 0, tx: 0, ty: 0 } });
+      g.rigidInto(flight, t, air.rigid);
+      out.push(air);
     }
     return out;
   }
@@ -545,6 +551,7 @@ export class Playground {
       logEpoch: this.logEpoch,
       owner: this.owner,
       cellsOf: (b) => this.cellsOf(b),
+      bodies: this.bodies(),
       gravity: this.settings.gravity,
       flying: this.flying,
       gone: this.gone,
@@ -684,6 +691,7 @@ export class Playground {
     for (const fl of this.flights.values()) {
       delete fl.goneAt;
       delete fl.goneRigid;
+      delete fl.goneAir;
     }
     this.view = new View(this.geometry.bounds, this.stageRect());
     for (const r of Object.values(this.renderers)) r.invalidate();
@@ -764,10 +772,14 @@ export class Playground {
     this.scheduleUrl();
   }
 
+  /** The cells of every body now, grouped by body. */
+  private bodies(): BodyIndex {
+    return (this.bodyIndex ??= new BodyIndex(this.owner, this.fracture?.bodyCount ?? 1));
+  }
+
   /** The cells of body `b` now. */
   private cellsOf(b: number): Uint32Array {
-    this.bodyIndex ??= new BodyIndex(this.owner, this.fracture?.bodyCount ?? 1);
-    return this.bodyIndex.cells(b);
+    return this.bodies().cells(b);
   }
 
   /** A flight's body as a path in the engine's frame (for hit tests). */

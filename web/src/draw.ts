@@ -335,6 +335,8 @@ export interface Frame {
   owner: Uint32Array;
   /** The cells of body `b` now. */
   cellsOf: (b: number) => Uint32Array;
+  /** The same, grouped: for loops over many bodies (no view made per body). */
+  bodies: BodyIndex;
   /** Whether fragments fall (then they leave holes), else they rest in place, yellow. */
   gravity: boolean;
   flying: readonly Airborne[];
@@ -376,8 +378,9 @@ function stage(fr: Frame, name: string, ctx: CanvasRenderingContext2D = fr.ctx):
 
 /** Cells grouped by body (a counting sort of `owner`): `cells(b)` are body b's cells. */
 export class BodyIndex {
-  private readonly start: Uint32Array;
-  private readonly list: Uint32Array;
+  /** Body b's cells are `list[start[b]..start[b + 1]]`. */
+  readonly start: Uint32Array;
+  readonly list: Uint32Array;
 
   constructor(owner: Uint32Array, bodies: number) {
     const start = new Uint32Array(bodies + 2);
@@ -393,6 +396,11 @@ export class BodyIndex {
   cells(b: number): Uint32Array {
     if (b + 1 >= this.start.length) return new Uint32Array(0);
     return this.list.subarray(this.start[b]!, this.start[b + 1]!);
+  }
+
+  /** How many cells body `b` has (no view made). */
+  count(b: number): number {
+    return b + 1 < this.start.length ? this.start[b + 1]! - this.start[b]! : 0;
   }
 }
 
@@ -764,6 +772,9 @@ class SmallPieces extends Layer {
   private ids = new Int32Array(0);
   private nextId = 1;
   private xs = new Float64Array(64);
+  /** Scratch: a cell's leftmost and rightmost crossing on each of its rows. */
+  private left = new Float64Array(64);
+  private right = new Float64Array(64);
   private boxes: number[] = [];
   /** Tiles (TILE px square) written this frame and the last one. */
   private tilesNow = new Uint8Array(0);
@@ -787,7 +798,8 @@ class SmallPieces extends Layer {
       for (let t = 0; t < last.length; t++) {
         if (!last[t]) continue;
         const x0 = (t % tw) * TILE, y0 = ((t / tw) | 0) * TILE, x1 = Math.min(w, x0 + TILE), y1 = Math.min(h, y0 + TILE);
-        for (let row = y0; row < y1; row++) this.pixels.fill(0, row * w + x0, row * w + x1);
+        const px = this.pixels;
+        for (let row = y0; row < y1; row++) for (let i = row * w + x0, end = row * w + x1; i < end; i++) px[i] = 0;
       }
       this.tilesNow = this.tilesLast;
       this.tilesLast = last;
@@ -801,6 +813,7 @@ class SmallPieces extends Layer {
     stage(fr, 'small: clear');
     const px = this.pixels, ids = this.ids, v = fr.view;
     const coords = fr.geometry.coords, offsets = fr.geometry.offsets;
+    const bodies = fr.bodies, list = bodies.list;
     const boxes = this.boxes;
     boxes.length = 0;
     let id = this.nextId - 1;
@@ -811,42 +824,59 @@ class SmallPieces extends Layer {
       // world → stage pixels: (ox + s·x', oy − s·y') − stage origin
       const ax = sc * co, bx = -sc * si, cx = sc * r.tx + v.ox - st.x;
       const ay = -sc * si, by = -sc * co, cy = -sc * r.ty + v.oy - st.y;
-      const cells = fr.cellsOf(a.flight.body);
+      const from = bodies.start[a.flight.body]!, to = bodies.start[a.flight.body + 1]!;
       // A piece a few pixels wide is a yellow speck; larger ones get a dark rim.
       const rimmed = a.flight.radius * sc >= 5 * fr.dpr;
       let x0 = w, y0 = h, x1 = -1, y1 = -1;
-      for (let i = 0; i < cells.length; i++) {
-        const c = cells[i]!;
-        const from = offsets[c]!, to = offsets[c + 1]!, n = to - from;
+      for (let i = from; i < to; i++) {
+        const c = list[i]!;
+        const p0 = offsets[c]!, n = offsets[c + 1]! - p0;
         if (n < 3) continue;
         if (2 * n > this.xs.length) this.xs = new Float64Array(4 * n);
         const xs = this.xs;
         let minY = Infinity, maxY = -Infinity;
         for (let k = 0; k < n; k++) {
-          const x = coords[2 * (from + k)]!, y = coords[2 * (from + k) + 1]!;
+          const x = coords[2 * (p0 + k)]!, y = coords[2 * (p0 + k) + 1]!;
           const Y = ay * x + by * y + cy;
           xs[2 * k] = ax * x + bx * y + cx;
           xs[2 * k + 1] = Y;
           if (Y < minY) minY = Y;
           if (Y > maxY) maxY = Y;
         }
-        const rowFrom = Math.max(0, Math.ceil(minY - 0.5)) | 0, rowTo = Math.min(h - 1, Math.ceil(maxY - 0.5) - 1) | 0;
-        for (let row = rowFrom; row <= rowTo; row++) {
-          const yc = row + 0.5;
-          let l = Infinity, rr = -Infinity;
-          for (let k = 0; k < n; k++) {
-            const pxa = xs[2 * k]!, pya = xs[2 * k + 1]!;
-            const kb = k + 1 < n ? k + 1 : 0;
-            const pxb = xs[2 * kb]!, pyb = xs[2 * kb + 1]!;
-            if (pya <= yc !== pyb <= yc) {
-              const x = pxa + ((yc - pya) / (pyb - pya)) * (pxb - pxa);
-              if (x < l) l = x;
-              if (x > rr) rr = x;
-            }
+        // Pixel rows whose centre the cell spans, clipped to the stage.
+        const top = Math.ceil(minY - 0.5), rowFrom = Math.max(0, top) | 0, rowTo = Math.min(h - 1, Math.ceil(maxY - 0.5) - 1) | 0;
+        if (rowFrom > rowTo) continue;
+        const rows = rowTo - rowFrom + 1;
+        if (rows > this.left.length) {
+          this.left = new Float64Array(2 * rows);
+          this.right = new Float64Array(2 * rows);
+        }
+        const left = this.left, right = this.right;
+        for (let at = 0; at < rows; at++) {
+          left[at] = Infinity;
+          right[at] = -Infinity;
+        }
+        // Each side, at the centres of the rows it crosses: the row's leftmost and rightmost
+        // crossing (exactly the rows where one end is at or above the centre, one below).
+        for (let k = 0; k < n; k++) {
+          const kb = k + 1 < n ? k + 1 : 0;
+          const pxa = xs[2 * k]!, pya = xs[2 * k + 1]!, pxb = xs[2 * kb]!, pyb = xs[2 * kb + 1]!;
+          if (pya === pyb) continue;
+          const lo = pya < pyb ? pya : pyb, hi = pya < pyb ? pyb : pya;
+          const r0 = Math.max(rowFrom, Math.ceil(lo - 0.5)), r1 = Math.min(rowTo, Math.ceil(hi - 0.5) - 1);
+          for (let row = r0; row <= r1; row++) {
+            const x = pxa + ((row + 0.5 - pya) / (pyb - pya)) * (pxb - pxa);
+            const at = row - rowFrom;
+            if (x < left[at]!) left[at] = x;
+            if (x > right[at]!) right[at] = x;
           }
+        }
+        for (let at = 0; at < rows; at++) {
+          const l = left[at]!, rr = right[at]!;
           if (!(rr > l)) continue;
           const colFrom = Math.max(0, Math.ceil(l - 0.5)) | 0, colTo = Math.min(w - 1, Math.ceil(rr - 0.5) - 1) | 0;
           if (colFrom > colTo) continue;
+          const row = rowFrom + at;
           const base = (row * w) | 0;
           if (rimmed) for (let col = base + colFrom, end = base + colTo; col <= end; col++) { px[col] = YELLOW32; ids[col] = id; }
           else for (let col = base + colFrom, end = base + colTo; col <= end; col++) px[col] = YELLOW32;
@@ -1046,17 +1076,19 @@ export class SkiaRenderer implements Renderer {
  * world origin: p′ = R·p + t, so the offset is R·c + t − c).
  */
 function bodyOffset(fr: Frame, a: Airborne): [number, number] {
-  const f = a.flight, cells = fr.cellsOf(f.body);
+  const f = a.flight, count = fr.bodies.count(f.body);
   // A piece gone for good keeps one rigid motion: its offset is worked out once (while it
-  // keeps its cells).
-  if (f.offset && f.offsetFor === a.rigid && f.pivotCells === cells.length) return f.offset;
-  if (f.pivotCells !== cells.length || !f.pivot) {
-    f.pivot = cells.length === f.cells.length ? [f.cx, f.cy] : fr.geometry.centroid(cells);
-    f.pivotCells = cells.length;
+  // keeps its cells). (A piece in the air keeps one Rigid whose values change.)
+  if (f.offset && a.rigid === f.goneRigid && f.offsetFor === a.rigid && f.pivotCells === count) return f.offset;
+  if (f.pivotCells !== count || !f.pivot) {
+    f.pivot = count === f.cells.length ? [f.cx, f.cy] : fr.geometry.centroid(fr.bodies.cells(f.body));
+    f.pivotCells = count;
   }
   const [cx, cy] = f.pivot, r = a.rigid;
   const co = Math.cos(r.angle), si = Math.sin(r.angle);
-  f.offset = [co * cx - si * cy + r.tx - cx, si * cx + co * cy + r.ty - cy];
+  const offset = (f.offset ??= [0, 0]); // (reused: this runs for every piece every frame)
+  offset[0] = co * cx - si * cy + r.tx - cx;
+  offset[1] = si * cx + co * cy + r.ty - cy;
   f.offsetFor = r;
   return f.offset;
 }

@@ -3,6 +3,7 @@
 // (a ballistic integrator with no drag), so pausing freezes it, stepping advances it and
 // seeking back puts every piece exactly where it was.
 
+import type { Airborne } from './draw';
 import type { Rigid } from './view';
 import type { StrikeRecord } from './settings';
 
@@ -32,6 +33,9 @@ export interface Flight {
   /** When it left the canvas for good (it is not moved after that), and where it was then. */
   goneAt?: number;
   goneRigid?: Rigid;
+  /** Its entry in the frame's list of pieces in the air (its motion changes in place), or gone. */
+  air?: Airborne;
+  goneAir?: Airborne;
   /** The centre of mass of the cells it has now, and how many they are (it may lose some). */
   pivot?: [number, number];
   pivotCells?: number;
@@ -78,10 +82,19 @@ export class Gravity {
 
   /** Where the body is drawn at world time `t`. */
   rigid(f: Flight, t: number): Rigid {
-    const [x, y] = this.centre(f, t);
-    const angle = this.angle(f, t);
+    return this.rigidInto(f, t, { angle: 0, tx: 0, ty: 0 });
+  }
+
+  /** `rigid(f, t)` written into `out` (this runs for every piece in the air every frame). */
+  rigidInto(f: Flight, t: number, out: Rigid): Rigid {
+    const tau = this.tau(f, t);
+    const x = f.px + f.vx * tau, y = f.py + f.vy * tau - 0.5 * this.g * tau * tau;
+    const angle = f.angle + f.spin * tau;
     const c = Math.cos(angle), s = Math.sin(angle);
-    return { angle, tx: x - (c * f.cx - s * f.cy), ty: y - (s * f.cx + c * f.cy) };
+    out.angle = angle;
+    out.tx = x - (c * f.cx - s * f.cy);
+    out.ty = y - (s * f.cx + c * f.cy);
+    return out;
   }
 
   /** A fragment breaking off a resting body, kicked by `strike`. */
