@@ -689,9 +689,10 @@ export class Playground {
     if (!this.geometry) return;
     // Whether a piece has left the canvas depends on the canvas.
     for (const fl of this.flights.values()) {
-      delete fl.goneAt;
-      delete fl.goneRigid;
-      delete fl.goneAir;
+      // (set to undefined, not deleted: a deleted field would change the flight's shape)
+      fl.goneAt = undefined;
+      fl.goneRigid = undefined;
+      fl.goneAir = undefined;
     }
     this.view = new View(this.geometry.bounds, this.stageRect());
     for (const r of Object.values(this.renderers)) r.invalidate();

@@ -7,15 +7,20 @@ import type { Airborne } from './draw';
 import type { Rigid } from './view';
 import type { StrikeRecord } from './settings';
 
+/**
+ * A piece in flight. Every one has all these fields from the start (the caches
+ * `undefined`; see `newFlight`), so that the engine gives them all one shape: thousands are
+ * read every frame.
+ */
 export interface Flight {
   body: number;
   /** The cells it broke off with (it may lose some to pieces splitting off later). */
   cells: Uint32Array;
   /** Drawing caches (in the engine's frame), and the cell counts they were made for. */
-  rimPath?: Path2D;
-  rimCells?: number;
-  path?: Path2D;
-  pathCells?: number;
+  rimPath?: Path2D | undefined;
+  rimCells?: number | undefined;
+  path?: Path2D | undefined;
+  pathCells?: number | undefined;
   /** World time at which it broke away. */
   birth: number;
   /** Its centre of mass where the engine keeps it (world units). */
@@ -31,17 +36,30 @@ export interface Flight {
   /** Largest distance of its cells from the centre of mass. */
   radius: number;
   /** When it left the canvas for good (it is not moved after that), and where it was then. */
-  goneAt?: number;
-  goneRigid?: Rigid;
+  goneAt?: number | undefined;
+  goneRigid?: Rigid | undefined;
   /** Its entry in the frame's list of pieces in the air (its motion changes in place), or gone. */
-  air?: Airborne;
-  goneAir?: Airborne;
+  air?: Airborne | undefined;
+  goneAir?: Airborne | undefined;
   /** The centre of mass of the cells it has now, and how many they are (it may lose some). */
-  pivot?: [number, number];
-  pivotCells?: number;
+  pivot?: [number, number] | undefined;
+  pivotCells?: number | undefined;
   /** The offset the engine's renderer was last given for it, and for which motion. */
-  offset?: [number, number];
-  offsetFor?: Rigid;
+  offset?: [number, number] | undefined;
+  offsetFor?: Rigid | undefined;
+}
+
+/** A flight with its caches empty: every flight made by this one function, fields in one order. */
+function newFlight(
+  body: number, cells: Uint32Array, birth: number, cx: number, cy: number,
+  px: number, py: number, vx: number, vy: number, angle: number, spin: number, radius: number,
+): Flight {
+  return {
+    body, cells, rimPath: undefined, rimCells: undefined, path: undefined, pathCells: undefined,
+    birth, cx, cy, px, py, vx, vy, angle, spin, radius,
+    goneAt: undefined, goneRigid: undefined, air: undefined, goneAir: undefined,
+    pivot: undefined, pivotCells: undefined, offset: undefined, offsetFor: undefined,
+  };
 }
 
 function hash01(n: number): number {
@@ -113,14 +131,14 @@ export class Gravity {
     const h = hash01(body + 1);
     const push = 0.35 * this.size, spread = (0.2 + 0.15 * h) * this.size;
     const turn = rx * fy - ry * fx;
-    return {
-      body, cells, birth, cx, cy, px: cx, py: cy,
-      vx: push * fx + spread * rx,
-      vy: push * fy + spread * ry + 0.25 * this.size,
-      angle: 0,
-      spin: (turn >= 0 ? 1 : -1) * (0.6 + 1.8 * hash01(body + 7)),
+    return newFlight(
+      body, cells, birth, cx, cy, cx, cy,
+      push * fx + spread * rx,
+      push * fy + spread * ry + 0.25 * this.size,
+      0,
+      (turn >= 0 ? 1 : -1) * (0.6 + 1.8 * hash01(body + 7)),
       radius,
-    };
+    );
   }
 
   /** A piece splitting off a fragment already in flight: it carries on with the parent's motion. */
@@ -132,13 +150,13 @@ export class Gravity {
     const [pvx, pvy] = this.velocity(parent, birth);
     const ox = wx - pcx, oy = wy - pcy, ol = Math.hypot(ox, oy) || 1;
     const kick = 0.06 * this.size;
-    return {
-      body, cells, birth, cx, cy, px: wx, py: wy,
-      vx: pvx - parent.spin * oy + (kick * ox) / ol,
-      vy: pvy + parent.spin * ox + (kick * oy) / ol,
-      angle: r.angle,
-      spin: parent.spin + (hash01(body + 3) - 0.5) * 1.6,
+    return newFlight(
+      body, cells, birth, cx, cy, wx, wy,
+      pvx - parent.spin * oy + (kick * ox) / ol,
+      pvy + parent.spin * ox + (kick * oy) / ol,
+      r.angle,
+      parent.spin + (hash01(body + 3) - 0.5) * 1.6,
       radius,
-    };
+    );
   }
 }
