@@ -775,10 +775,14 @@ class SmallPieces extends Layer {
   /** Scratch: a cell's leftmost and rightmost crossing on each of its rows. */
   private left = new Float64Array(64);
   private right = new Float64Array(64);
-  private boxes: number[] = [];
+  /** The rimmed pieces this frame: id, then the range of their runs in `runs` (three numbers each). */
+  private rimmedPieces: number[] = [];
   /** Tiles (TILE px square) written this frame and the last one. */
   private tilesNow = new Uint8Array(0);
   private tilesLast = new Uint8Array(0);
+  /** The runs of pixels written this frame (first, last index each), cleared the next. */
+  private runs = new Int32Array(1024);
+  private runCount = 0;
 
   drawPieces(fr: Frame, pieces: readonly Airborne[]): void {
     const st = fr.view.stage;
@@ -790,17 +794,14 @@ class SmallPieces extends Layer {
       this.pixels = new Uint32Array(this.image.data.buffer);
       this.ids = new Int32Array(w * h);
       this.nextId = 1;
+      this.runCount = 0;
       this.tilesNow = new Uint8Array(tw * th);
       this.tilesLast = new Uint8Array(tw * th);
     } else {
-      // clear what the last frame wrote
+      // clear what the last frame wrote: its runs of pixels, exactly
+      const px = this.pixels, runs = this.runs;
+      for (let k = 0; k < this.runCount; k += 2) for (let i = runs[k]!, end = runs[k + 1]!; i <= end; i++) px[i] = 0;
       const last = this.tilesNow;
-      for (let t = 0; t < last.length; t++) {
-        if (!last[t]) continue;
-        const x0 = (t % tw) * TILE, y0 = ((t / tw) | 0) * TILE, x1 = Math.min(w, x0 + TILE), y1 = Math.min(h, y0 + TILE);
-        const px = this.pixels;
-        for (let row = y0; row < y1; row++) for (let i = row * w + x0, end = row * w + x1; i < end; i++) px[i] = 0;
-      }
       this.tilesNow = this.tilesLast;
       this.tilesLast = last;
       this.tilesNow.fill(0);
@@ -814,8 +815,9 @@ class SmallPieces extends Layer {
     const px = this.pixels, ids = this.ids, v = fr.view;
     const coords = fr.geometry.coords, offsets = fr.geometry.offsets;
     const bodies = fr.bodies, list = bodies.list;
-    const boxes = this.boxes;
-    boxes.length = 0;
+    let runs = this.runs, runCount = 0;
+    const rimmedPieces = this.rimmedPieces;
+    rimmedPieces.length = 0;
     let id = this.nextId - 1;
     let ux0 = w, uy0 = h, ux1 = -1, uy1 = -1;
     for (const a of pieces) {
@@ -828,6 +830,7 @@ class SmallPieces extends Layer {
       // A piece a few pixels wide is a yellow speck; larger ones get a dark rim.
       const rimmed = a.flight.radius * sc >= 5 * fr.dpr;
       let x0 = w, y0 = h, x1 = -1, y1 = -1;
+      const firstRun = runCount;
       for (let i = from; i < to; i++) {
         const c = list[i]!;
         const p0 = offsets[c]!, n = offsets[c + 1]! - p0;
@@ -878,6 +881,13 @@ class SmallPieces extends Layer {
           if (colFrom > colTo) continue;
           const row = rowFrom + at;
           const base = (row * w) | 0;
+          if (runCount + 2 > runs.length) {
+            const grown = new Int32Array(2 * runs.length);
+            grown.set(runs);
+            this.runs = runs = grown;
+          }
+          runs[runCount++] = base + colFrom;
+          runs[runCount++] = base + colTo;
           if (rimmed) for (let col = base + colFrom, end = base + colTo; col <= end; col++) { px[col] = YELLOW32; ids[col] = id; }
           else for (let col = base + colFrom, end = base + colTo; col <= end; col++) px[col] = YELLOW32;
           if (colFrom < x0) x0 = colFrom;
@@ -887,7 +897,7 @@ class SmallPieces extends Layer {
         }
       }
       if (x1 >= x0) {
-        if (rimmed) boxes.push(id, x0, y0, x1, y1);
+        if (rimmed) rimmedPieces.push(id, firstRun, runCount);
         if (x0 < ux0) ux0 = x0;
         if (y0 < uy0) uy0 = y0;
         if (x1 > ux1) ux1 = x1;
@@ -897,19 +907,21 @@ class SmallPieces extends Layer {
       }
     }
     stage(fr, 'small: raster');
-    // Rims: a piece's pixel with a neighbour outside it.
-    for (let b = 0; b < boxes.length; b += 5) {
-      const me = boxes[b]!, bx0 = boxes[b + 1]!, by0 = boxes[b + 2]!, bx1 = boxes[b + 3]!, by1 = boxes[b + 4]!;
-      for (let row = by0; row <= by1; row++) {
-        const base = row * w;
-        for (let col = bx0; col <= bx1; col++) {
-          const i = base + col;
+    // Rims: a piece's pixel with a neighbour outside it (over the runs the piece wrote).
+    for (let b = 0; b < rimmedPieces.length; b += 3) {
+      const me = rimmedPieces[b]!;
+      for (let k = rimmedPieces[b + 1]!, kEnd = rimmedPieces[b + 2]!; k < kEnd; k += 2) {
+        const from = runs[k]!, to = runs[k + 1]!, row = (from / w) | 0, base = row * w;
+        const edgeRow = row === 0 || row === h - 1;
+        for (let i = from; i <= to; i++) {
           if (ids[i] !== me) continue;
-          if (col === 0 || col === w - 1 || row === 0 || row === h - 1 || ids[i - 1] !== me || ids[i + 1] !== me || ids[i - w] !== me || ids[i + w] !== me) px[i] = DARK32;
+          const col = i - base;
+          if (edgeRow || col === 0 || col === w - 1 || ids[i - 1] !== me || ids[i + 1] !== me || ids[i - w] !== me || ids[i + w] !== me) px[i] = DARK32;
         }
       }
     }
     this.nextId = id + 1;
+    this.runCount = runCount;
     stage(fr, 'small: rims');
     // Only the tiles this frame or the last one wrote, in runs along each row of tiles.
     const last = this.tilesLast;
