@@ -2246,6 +2246,15 @@ mod tests {
         (f, fragments)
     }
 
+    /// The shattered slab seen mid-shattering (t = 60) at 640 × 360, a renderer to keep
+    /// over frames and its pixmap.
+    fn mid_shattering() -> (Fracture, View, Renderer, Pixmap) {
+        let (mut f, _) = shattered();
+        f.seek(60.0).unwrap();
+        let view = View::of(&f, 640, 360);
+        (f, view, Renderer::new(), Pixmap::new(640, 360).unwrap())
+    }
+
     /// The largest difference of a channel between two pictures, and how many pixels differ
     /// by more than `by`.
     fn differ(a: &Pixmap, b: &Pixmap, by: u8) -> (u8, usize) {
@@ -2393,13 +2402,62 @@ mod tests {
     }
 
     #[test]
-    fn a_sprite_is_redrawn_when_its_body_cracks_further_and_dropped_when_it_leaves() {
-        let (mut f, _) = shattered();
-        f.seek(60.0).unwrap();
+    fn moving_fragments_away_leaves_the_rest_of_the_picture_as_it_was() {
+        // Frame after frame while the cracks run, every fragment moved off the picture: a
+        // kept renderer (its base and its in-place cracks kept, the cracks inside holes
+        // left out) draws every pixel farther than 4 pixels from a fragment's cell exactly
+        // as the picture at rest does.
+        let (mut f, view, mut kept, mut pixmap) = mid_shattering();
         let style = Style::default();
-        let view = View::of(&f, 640, 360);
-        let mut kept = Renderer::new();
-        let mut pixmap = Pixmap::new(640, 360).unwrap();
+        let mut compared = 0;
+        for _ in 0..8 {
+            let fragments: Vec<u32> = (0..f.body_count() as u32)
+                .filter(|&b| !f.is_main(b))
+                .collect();
+            let away: Vec<BodyTransform> = fragments
+                .iter()
+                .map(|&b| BodyTransform::new(b, [1e5, 0.0], 0.0))
+                .collect();
+            kept.render_into(&mut pixmap, &f, &style, &view, &away);
+            let still = render(&f, &style, &view, &[]).unwrap();
+            let mut near = vec![false; 640 * 360];
+            let pattern = f.pattern();
+            for c in 0..pattern.cells().len() as u32 {
+                if f.is_main(f.cell_body(c)) {
+                    continue;
+                }
+                let (mut lo, mut hi) =
+                    (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY));
+                for &k in pattern.polygon(c) {
+                    let p = view.to_pixel(pattern.points()[k as usize]);
+                    (lo, hi) = (lo.min(p), hi.max(p));
+                }
+                let [x0, y0] = [lo.x, lo.y].map(|v| (v.floor() as i64 - 4).max(0) as usize);
+                let [x1, y1] =
+                    [(hi.x, 640), (hi.y, 360)].map(|(v, n)| (v.ceil() as i64 + 5).min(n) as usize);
+                for y in y0..y1 {
+                    near[y * 640 + x0..y * 640 + x1.max(x0)].fill(true);
+                }
+            }
+            let pixels = |p: &Pixmap| {
+                p.data()
+                    .chunks_exact(4)
+                    .map(|q| q.to_vec())
+                    .collect::<Vec<_>>()
+            };
+            let (a, b) = (pixels(&pixmap), pixels(&still));
+            let differing = (0..a.len()).filter(|&i| !near[i] && a[i] != b[i]).count();
+            assert_eq!(differing, 0, "at t = {}", f.time());
+            compared += near.iter().filter(|&&n| !n).count();
+            f.propagate(5.0).unwrap();
+        }
+        assert!(compared > 8 * 640 * 360 / 4, "{compared} pixels compared");
+    }
+
+    #[test]
+    fn a_sprite_is_redrawn_when_its_body_cracks_further_and_dropped_when_it_leaves() {
+        let (mut f, view, mut kept, mut pixmap) = mid_shattering();
+        let style = Style::default();
         // Every body (the main one too) moved by whole pixels, frame after frame while the
         // cracks run: the kept renderer's sprites must follow the bodies' changes.
         for k in 0..12 {
