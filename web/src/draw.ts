@@ -479,6 +479,7 @@ const EMPTY: Batch = { cracks: null, cells: null, rim: null };
 function addGrown(geo: Geometry, p: Path2D, c: number, grow: (side: number) => number): void {
   const a = geo.offsets[c]!, b = geo.offsets[c + 1]!, n = b - a, xy = geo.coords;
   if (n < 3) return;
+  let fx = 0, fy = 0;
   for (let i = 0; i < n; i++) {
     const k = a + i, kp = a + ((i + n - 1) % n), kn = a + ((i + 1) % n);
     const x = xy[2 * k]!, y = xy[2 * k + 1]!;
@@ -497,10 +498,14 @@ function addGrown(geo: Geometry, p: Path2D, c: number, grow: (side: number) => n
       X = x + du * ux + dv * vx;
       Y = y + du * uy + dv * vy;
     }
-    if (i === 0) p.moveTo(X, Y);
-    else p.lineTo(X, Y);
+    if (i === 0) {
+      p.moveTo(X, Y);
+      fx = X;
+      fy = Y;
+    } else p.lineTo(X, Y);
   }
-  p.closePath();
+  // Only filled, so a line back to the start closes it as well (closePath grows with the path).
+  p.lineTo(fx, fy);
 }
 
 /**
@@ -826,9 +831,13 @@ class SmallPieces extends Layer {
       // world → stage pixels: (ox + s·x', oy − s·y') − stage origin
       const ax = sc * co, bx = -sc * si, cx = sc * r.tx + v.ox - st.x;
       const ay = -sc * si, by = -sc * co, cy = -sc * r.ty + v.oy - st.y;
-      const from = bodies.start[a.flight.body]!, to = bodies.start[a.flight.body + 1]!;
+      const f = a.flight, reach = f.radius * sc + 1;
+      // Wholly off the stage (its cells are all within `radius` of where it broke off's centre): nothing to write.
+      const mx = ax * f.cx + bx * f.cy + cx, my = ay * f.cx + by * f.cy + cy;
+      if (my - reach > h || my + reach < 0 || mx - reach > w || mx + reach < 0) continue;
+      const from = bodies.start[f.body]!, to = bodies.start[f.body + 1]!;
       // A piece a few pixels wide is a yellow speck; larger ones get a dark rim.
-      const rimmed = a.flight.radius * sc >= 5 * fr.dpr;
+      const rimmed = f.radius * sc >= 5 * fr.dpr;
       let x0 = w, y0 = h, x1 = -1, y1 = -1;
       const firstRun = runCount;
       for (let i = from; i < to; i++) {
