@@ -229,13 +229,16 @@ impl fmt::Display for Error {
 impl std::error::Error for Error {}
 
 /// A number as a message shows it: plain when of everyday size, in exponent form when huge
-/// or tiny (`1e300`, not 301 digits).
-struct Num(f64);
+/// or tiny (`1e300`, not 301 digits), infinity as `∞` (not Rust's `inf` or JS's `Infinity`).
+pub(crate) struct Num(pub f64);
 
 impl fmt::Display for Num {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let a = self.0.abs();
-        if a.is_finite() && a != 0.0 && !(1e-6..1e16).contains(&a) {
+        if a == f64::INFINITY {
+            // Rust writes `inf`, JavaScript `Infinity`: the sign reads the same in both.
+            f.write_str(if self.0 > 0.0 { "∞" } else { "-∞" })
+        } else if a.is_finite() && a != 0.0 && !(1e-6..1e16).contains(&a) {
             write!(f, "{:e}", self.0)
         } else {
             write!(f, "{}", self.0)

@@ -29,7 +29,7 @@ use js_sys::{
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
-use crate::error::Error;
+use crate::error::{Error, Num};
 use crate::events::EventKind;
 use crate::fracture::{self, Material, Model, Options};
 use crate::render::{BodyTransform, Pixmap, Renderer, Style, View};
@@ -201,7 +201,7 @@ fn describe(v: &JsValue) -> String {
     if let Some(s) = v.as_string() {
         format!("{s:?}")
     } else if let Some(x) = v.as_f64() {
-        format!("{x}")
+        Num(x).to_string()
     } else if let Some(b) = v.as_bool() {
         b.to_string()
     } else if v.is_undefined() {
@@ -947,7 +947,8 @@ fn body_transforms(
             if !v.is_finite() {
                 out.clear();
                 return Err(bad(format!(
-                    "transform {i} (body {body}): {name} must be a finite number, got {v}"
+                    "transform {i} (body {body}): {name} must be a finite number, got {}",
+                    Num(v)
                 )));
             }
         }

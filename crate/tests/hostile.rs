@@ -434,7 +434,7 @@ fn cell_size_nan() {
 fn cell_size_infinite() {
     check(
         with(|o| o.cell_size = INF),
-        "the cell size must be a positive number, got inf",
+        "the cell size must be a positive number, got ∞",
     );
 }
 
@@ -499,7 +499,7 @@ fn gamma_nan() {
 fn alpha_infinite() {
     check(
         with(|o| o.material.alpha = INF),
-        "alpha must be a positive number, got inf",
+        "alpha must be a positive number, got ∞",
     );
 }
 
@@ -563,7 +563,7 @@ fn set_material_beta_nan() {
 fn set_material_gamma_negative_infinite() {
     check(
         Call::SetMaterial(material(1.0, 1.0, -INF)),
-        "gamma must be a positive number, got -inf",
+        "gamma must be a positive number, got -∞",
     );
 }
 
@@ -595,7 +595,7 @@ fn set_step_nan() {
 fn set_step_infinite() {
     check(
         Call::SetStep(INF),
-        "the step Δd must be a positive number, got inf",
+        "the step Δd must be a positive number, got ∞",
     );
 }
 
@@ -767,7 +767,7 @@ fn seek_nan() {
 fn seek_infinite() {
     check(
         Call::Seek(INF),
-        "the seek time must be a finite number ≥ 0, got inf",
+        "the seek time must be a finite number ≥ 0, got ∞",
     );
 }
 
@@ -801,7 +801,7 @@ fn propagate_nan() {
 fn propagate_infinite() {
     check(
         Call::Propagate(INF),
-        "the propagation distance must be a finite number ≥ 0, got inf",
+        "the propagation distance must be a finite number ≥ 0, got ∞",
     );
 }
 
