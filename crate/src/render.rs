@@ -2229,16 +2229,17 @@ mod tests {
         assert_eq!(sin_cos(0.0), (0.0, 1.0));
     }
 
-    /// A slab shattered by one strike of unlimited reach, and its fragments.
-    fn shattered() -> (Fracture, Vec<u32>) {
+    /// A 400 × 200 slab of `cell_size` cells struck once with unlimited reach and
+    /// propagated by `distance`, and its fragments.
+    fn shattered(cell_size: f64, distance: f64) -> (Fracture, Vec<u32>) {
         let slab = [[0.0, 0.0], [400.0, 0.0], [400.0, 200.0], [0.0, 200.0]];
         let options = crate::Options {
-            cell_size: 9.0,
+            cell_size,
             ..crate::Options::default()
         };
         let mut f = Fracture::new(&slab, &options).unwrap();
         f.strike([200.0, 195.0], [0.0, -1.0], None).unwrap();
-        f.propagate(120.0).unwrap();
+        f.propagate(distance).unwrap();
         let fragments: Vec<u32> = (0..f.body_count() as u32)
             .filter(|&b| !f.is_main(b))
             .collect();
@@ -2249,7 +2250,7 @@ mod tests {
     /// The shattered slab seen mid-shattering (t = 60) at 640 × 360, a renderer to keep
     /// over frames and its pixmap.
     fn mid_shattering() -> (Fracture, View, Renderer, Pixmap) {
-        let (mut f, _) = shattered();
+        let (mut f, _) = shattered(9.0, 120.0);
         f.seek(60.0).unwrap();
         let view = View::of(&f, 640, 360);
         (f, view, Renderer::new(), Pixmap::new(640, 360).unwrap())
@@ -2304,7 +2305,7 @@ mod tests {
 
     #[test]
     fn moved_bodies_drawn_from_sprites_match_the_direct_drawing_at_whole_pixels() {
-        let (f, fragments) = shattered();
+        let (f, fragments) = shattered(9.0, 120.0);
         let style = Style::default();
         let view = View::of(&f, 640, 360);
         // Every fragment moved by whole pixels (some far, over the main body and each other).
@@ -2353,19 +2354,9 @@ mod tests {
     fn small_sprites_sampled_at_the_nearest_texel_match_the_direct_drawing() {
         // The playground's scene: a slab of small cells shattered, thousands of pieces a
         // few pixels wide, every one of them moved (and the main body left in place).
-        let slab = [[0.0, 0.0], [400.0, 0.0], [400.0, 200.0], [0.0, 200.0]];
-        let options = crate::Options {
-            cell_size: 2.2,
-            ..crate::Options::default()
-        };
-        let mut f = Fracture::new(&slab, &options).unwrap();
-        f.strike([200.0, 195.0], [0.0, -1.0], None).unwrap();
-        f.propagate(150.0).unwrap();
+        let (f, fragments) = shattered(2.2, 150.0);
         let style = Style::default();
         let view = View::of(&f, 980, 690);
-        let fragments: Vec<u32> = (0..f.body_count() as u32)
-            .filter(|&b| !f.is_main(b))
-            .collect();
         let shift = |i: usize, angle: f64| {
             let px = [(i % 9) as f64 * 3.0 - 12.0, (i % 4) as f64 * 7.0 + 2.0];
             BodyTransform::new(
