@@ -45,10 +45,7 @@ impl SiteGrid {
 /// The sampler's working grid: positions stored in place (NaN where empty), with a
 /// border of two empty cells so neighbour scans need no bounds tests.
 struct Dense {
-    origin: DVec2,
-    inv_cell: f64,
-    nx: usize,
-    ny: usize,
+    grid: Grid,
     stride: usize,
     pos: Vec<DVec2>,
 }
@@ -60,10 +57,7 @@ impl Dense {
         let stride = grid.nx + 2 * PAD;
         let rows = grid.ny + 2 * PAD;
         Dense {
-            origin: grid.origin,
-            inv_cell: grid.inv.x,
-            nx: grid.nx,
-            ny: grid.ny,
+            grid: *grid,
             stride,
             pos: vec![DVec2::NAN; stride * rows],
         }
@@ -71,10 +65,7 @@ impl Dense {
 
     /// The padded index of the cell holding `p` (which must be inside the bounds).
     fn index(&self, p: DVec2) -> usize {
-        let g = (p - self.origin) * self.inv_cell;
-        // Signed casts are one instruction; they saturate, and NaN gives 0.
-        let x = (g.x as i64).clamp(0, self.nx as i64 - 1) as usize;
-        let y = (g.y as i64).clamp(0, self.ny as i64 - 1) as usize;
+        let (x, y) = self.grid.cell_of(p);
         (y + PAD) * self.stride + x + PAD
     }
 
