@@ -438,7 +438,14 @@ describe('playground', () => {
     await page.mouse.up();
     await page.mouse.move(2, 2);
     for (let i = 0; i < 30; i++) await stepFrame(page);
-    await page.waitForTimeout(400); // the URL is written a moment after a change
+    // The URL is written a moment (250 ms) after a change: wait until it holds the strike
+    // and the time now showing, however long a busy machine delays that timer.
+    await page
+      .waitForFunction(() => {
+        const q = new URLSearchParams(location.search);
+        return q.get('k') !== null && Number(q.get('t')) === window.__kiretsu.state().time;
+      }, null, { timeout: 10_000 })
+      .catch(() => {}); // on timeout, the assertions below say what the link lacks
     const url = page.url();
     const k = new URL(url).searchParams.get('k');
     assert.ok(k, `the strike is in the link: ${url}`);
