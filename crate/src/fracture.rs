@@ -474,7 +474,10 @@ struct World {
     due: Vec<(Key, u32)>,
     /// Fragments detached at the time of the latest crack, not yet logged.
     detached: Vec<Record>,
-    touched: Vec<u32>,
+    /// Edges some strike has reached an end of and that had not cracked by the horizon (at
+    /// the end of each advance the ones that cracked leave; `touched_flag` keeps every
+    /// edge ever reached, so none comes back).
+    open: Vec<u32>,
     touched_flag: Vec<u64>,
     /// Union-find over nodes plus one "outside" vertex that all surface nodes start in.
     uf: Vec<u32>,
@@ -526,7 +529,7 @@ impl World {
             pending: Vec::new(),
             due: Vec::new(),
             detached: Vec::new(),
-            touched: Vec::new(),
+            open: Vec::new(),
             touched_flag: vec![0; ne.div_ceil(64)],
             uf,
             bodies: vec![Body {
@@ -555,7 +558,7 @@ impl World {
         let (nodes, edges, cells) = (p.node_count(), p.edges().len(), p.cells().len());
         room(&mut self.log.records, nodes + edges + cells);
         room(&mut self.hits, nodes);
-        room(&mut self.touched, edges);
+        room(&mut self.open, edges);
         room(&mut self.bodies, cells + 1);
     }
 
@@ -954,6 +957,8 @@ impl Fracture {
         self.flush_detached(f64::INFINITY);
         self.emit_reached(next_node, f64::INFINITY);
         self.world.fresh.clear();
+        let w = &mut self.world;
+        w.open.retain(|&e| !bit(&w.cracked, e));
         debug_assert!(self.world.log.records[first_new..]
             .is_sorted_by(|a, b| (a.time, a.tag) < (b.time, b.tag)));
         self.horizon = t;
@@ -1022,7 +1027,7 @@ impl Fracture {
                 }
                 if !bit(&self.world.touched_flag, e) {
                     set_bit(&mut self.world.touched_flag, e);
-                    self.world.touched.push(e);
+                    self.world.open.push(e);
                 }
                 let s = &self.strikes[k];
                 let known = s.marks.get(v);
@@ -1460,10 +1465,7 @@ impl Fracture {
             return tips;
         }
         let t = self.time();
-        for &e in &self.world.touched {
-            if self.edge_cracked_at(e).is_some() {
-                continue;
-            }
+        for e in self.uncracked_touched() {
             let edge = self.pattern.edges()[e as usize];
             for (i, &n) in edge.nodes.iter().enumerate() {
                 let f = self.front_from(e, n);
@@ -1506,14 +1508,24 @@ impl Fracture {
             .collect()
     }
 
+    /// The edges a strike has reached an end of and that have not cracked by now: those
+    /// still open at the horizon and, after a seek back, those that crack from now on. (So
+    /// the queries on the crack front cost the front, not every edge cracked so far.)
+    fn uncracked_touched(&self) -> impl Iterator<Item = u32> + '_ {
+        let later = self.world.log.records[self.emitted()..]
+            .iter()
+            .filter(|r| r.kind() == Kind::Edge)
+            .map(|r| r.id());
+        let open = self.world.open.iter().copied();
+        open.chain(later)
+            .inspect(|&e| debug_assert!(self.edge_cracked_at(e).is_none()))
+    }
+
     /// The edges some crack has started on by now and not finished, with their fronts.
     pub fn partial_edges(&self) -> Vec<(u32, [f64; 2])> {
         let mut out: Vec<(u32, [f64; 2])> = self
-            .world
-            .touched
-            .iter()
-            .filter(|&&e| self.edge_cracked_at(e).is_none())
-            .map(|&e| (e, self.edge_front(e)))
+            .uncracked_touched()
+            .map(|e| (e, self.edge_front(e)))
             .filter(|(_, f)| f[0] > 0.0 || f[1] > 0.0)
             .collect();
         out.sort_by_key(|x| x.0);
@@ -1592,7 +1604,7 @@ impl Fracture {
             + w.edges.capacity() * std::mem::size_of::<EdgeState>()
             + (w.cracked.capacity() + w.touched_flag.capacity()) * 8
             + (w.pending.capacity() + w.due.capacity()) * 16
-            + w.touched.capacity() * 4
+            + w.open.capacity() * 4
             + w.uf.capacity() * 4
             + w.bodies.capacity() * std::mem::size_of::<Body>()
             + (w.cell_body.capacity() + w.stamp.capacity()) * 4

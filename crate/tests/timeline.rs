@@ -207,6 +207,70 @@ fn the_state_does_not_depend_on_how_time_was_reached() {
     }
 }
 
+/// The crack front from every edge: those not cracked by now with some front.
+fn partial_by_brute_force(f: &Fracture) -> Vec<(u32, [f64; 2])> {
+    (0..f.pattern().edges().len() as u32)
+        .filter(|&e| f.edge_cracked_at(e).is_none())
+        .map(|e| (e, f.edge_front(e)))
+        .filter(|(_, fr)| fr[0] > 0.0 || fr[1] > 0.0)
+        .collect()
+}
+
+#[test]
+fn the_crack_front_queries_equal_a_scan_of_every_edge_forwards_and_back() {
+    // partial_edges() and tips() look only at the edges still open (and, after a seek
+    // back, those cracked later): the same answer as asking every edge.
+    for model in [Model::Nodes, Model::BreakPoints] {
+        let mut f = Fracture::new(&rect(400.0, 200.0), &opts(model, 1.0, 1.0, 1.0)).unwrap();
+        f.strike([120.0, 199.0], [0.3, -1.0], None).unwrap();
+        let check = |f: &Fracture, when: &str| {
+            let want = partial_by_brute_force(f);
+            assert_eq!(
+                f.partial_edges(),
+                want,
+                "{model:?} {when}, t = {}",
+                f.time()
+            );
+            for tip in f.tips() {
+                let (_, fr) = want
+                    .iter()
+                    .find(|(e, _)| *e == tip.edge)
+                    .expect("a tip on a partial edge");
+                let i = usize::from(f.pattern().edges()[tip.edge as usize].nodes[1] == tip.from);
+                assert!(
+                    fr[i] > 0.0 && fr[i] < 1.0,
+                    "{model:?} {when}: tip front {fr:?}"
+                );
+            }
+            want.len()
+        };
+        let mut seen = 0;
+        for i in 0..60 {
+            f.step();
+            seen += check(&f, "stepping");
+            if i == 20 {
+                f.strike([300.0, 1.0], [0.0, 1.0], Some(80.0)).unwrap();
+            }
+        }
+        // (The node model has no partial edges: an edge cracks whole.)
+        assert!(
+            model == Model::Nodes || seen > 100,
+            "{model:?}: the front was never wide ({seen})"
+        );
+        for t in [150.0, 3.0, 90.0, 0.0, 400.0, 60.0] {
+            f.seek(t).unwrap();
+            check(&f, "after a seek");
+        }
+        // A new branch from the past rebuilds the world: still the same answers.
+        f.seek(40.0).unwrap();
+        f.strike([200.0, 100.0], [1.0, 0.0], Some(50.0)).unwrap();
+        for _ in 0..20 {
+            f.step();
+            check(&f, "on a new branch");
+        }
+    }
+}
+
 #[test]
 fn several_strikes_accumulate_and_replay_after_seeking_back() {
     let o = opts(Model::BreakPoints, 1.0, 1.0, 1.0);
