@@ -74,10 +74,13 @@ async function round(url, renderer) {
       const k = window.__kiretsu;
       const frames = [];
       if (profile) k.profile(true);
+      k.samples();
       for (let i = 0; i < max; i++) {
-        const t0 = performance.now();
         const s = k.stepFrame();
-        frames.push({ ms: performance.now() - t0, tips: s.activeTips, flying: s.flying, cells: s.cells });
+        // The page's own figures for the frame, as the e2e test counts them: step() with
+        // its queries and the whole drawing (not the readout or this hook's state).
+        const x = k.samples().at(-1);
+        frames.push({ ms: x.stepMs + x.renderMs, tips: s.activeTips, flying: s.flying, cells: s.cells });
         if (s.activeTips === 0 && s.flying === 0) break;
       }
       return { frames, profile: profile ? k.profile(false) : null };

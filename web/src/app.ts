@@ -56,7 +56,7 @@ export interface TestHook {
   ready: true;
   pause(): void;
   play(): void;
-  /** One step of Δd and a redraw, now, whatever the play state. */
+  /** One step of Δd and a redraw, now, whatever the play state (logged as a frame sample). */
   stepFrame(): PlaygroundState;
   seek(time: number): PlaygroundState;
   state(): PlaygroundState;
@@ -338,7 +338,7 @@ export class Playground {
     const events = f.drainEvents();
     if (this.profile) this.profile['drainEvents()'] = (this.profile['drainEvents()'] ?? 0) + performance.now() - p0;
     const t = f.time;
-    if (events.length > 0 || f.activeTipCount > 0) this.lastActivity = t;
+    if (events.length > 0 || this.activeTips() > 0) this.lastActivity = t;
     for (const ev of events) {
       if (ev.kind === 'edge_cracked') {
         if (!this.crackEdges.has(ev.edge)) {
@@ -505,17 +505,7 @@ export class Playground {
       this.draw();
       drawn = true;
     }
-    if (stepped || drawn) {
-      this.sampleLog.push({
-        stepMs: stepped ? this.lastStepMs : 0,
-        renderMs: drawn ? this.lastRenderMs : 0,
-        intervalMs: interval,
-        time: this.fracture?.time ?? 0,
-        activeTips: this.fracture?.activeTipCount ?? 0,
-        flying: this.flying.length,
-      });
-      if (this.sampleLog.length > 2000) this.sampleLog.splice(0, 1000);
-    }
+    if (stepped || drawn) this.logSample(stepped, drawn, interval);
     if (stamp - this.readoutAt > 200) {
       this.readoutAt = stamp;
       this.updateReadout();
@@ -528,6 +518,18 @@ export class Playground {
   }
 
   private lastRenderMs = 0;
+
+  private logSample(stepped: boolean, drawn: boolean, intervalMs: number): void {
+    this.sampleLog.push({
+      stepMs: stepped ? this.lastStepMs : 0,
+      renderMs: drawn ? this.lastRenderMs : 0,
+      intervalMs,
+      time: this.fracture?.time ?? 0,
+      activeTips: this.activeTips(),
+      flying: this.flying.length,
+    });
+    if (this.sampleLog.length > 2000) this.sampleLog.splice(0, 1000);
+  }
 
   private draw(): void {
     const f = this.fracture, geo = this.geometry, view = this.view;
@@ -1274,7 +1276,7 @@ export class Playground {
     const fragments = Math.max(0, f.bodyCount - 1);
     const rows: [string, string][] = [
       ['cells', f.cellCount.toLocaleString('en')],
-      ['active tips', String(f.activeTipCount)],
+      ['active tips', String(this.activeTips())],
       ['fragments', String(fragments)],
       ['t', fmt(f.time, 1)],
       ['step', `${fmt(this.stepMs, 2)} ms`],
@@ -1297,15 +1299,36 @@ export class Playground {
     );
   }
 
+  /** What the timeline shows, as last written (so a frame writes only what changed). */
+  private timelineShown = { max: '', value: '', label: '' };
+
   private syncTimeline(): void {
     const f = this.fracture;
     if (!f) return;
-    const timeline = this.input('timeline');
+    const timeline = this.input('timeline'), shown = this.timelineShown;
     const max = Math.max(this.maxTime, f.time);
-    const maxText = String(max), valueText = String(f.time);
-    if (timeline.max !== maxText) timeline.max = maxText;
-    if (timeline.value !== valueText) timeline.value = valueText;
-    byId('time-label', HTMLOutputElement).textContent = `${fmt(f.time, 1)} / ${fmt(max, 1)}`;
+    const maxText = String(max), valueText = String(f.time), label = `${fmt(f.time, 1)} / ${fmt(max, 1)}`;
+    // The slider's own value can differ from the last one written (the user drags it).
+    if (shown.max !== maxText || timeline.max !== maxText) timeline.max = shown.max = maxText;
+    if (shown.value !== valueText || timeline.value !== valueText) timeline.value = shown.value = valueText;
+    if (shown.label !== label) byId('time-label', HTMLOutputElement).textContent = shown.label = label;
+  }
+
+  /** The crack tips still moving now (asked of the engine once per time and strike). */
+  private tipMemo = { fracture: null as Fracture | null, time: NaN, strikes: null as StrikeRecord[] | null, count: -1, active: 0 };
+
+  private activeTips(): number {
+    const f = this.fracture, m = this.tipMemo;
+    if (!f) return 0;
+    // (A strike in the past replaces the list, one now grows it.)
+    if (m.fracture !== f || m.time !== f.time || m.strikes !== this.strikes || m.count !== this.strikes.length) {
+      m.fracture = f;
+      m.time = f.time;
+      m.strikes = this.strikes;
+      m.count = this.strikes.length;
+      m.active = f.activeTipCount;
+    }
+    return m.active;
   }
 
   // ---------------------------------------------------------------- messages, URL, export
@@ -1377,7 +1400,7 @@ export class Playground {
       bodies: f?.bodyCount ?? 0,
       fragments: Math.max(0, (f?.bodyCount ?? 1) - 1),
       tips: f?.tipCount ?? 0,
-      activeTips: f?.activeTipCount ?? 0,
+      activeTips: this.activeTips(),
       strikes: this.strikes.length,
       maxTime: this.maxTime,
       renderer: this.settings.renderer,
@@ -1396,6 +1419,7 @@ export class Playground {
       stepFrame: () => {
         this.stepOnce();
         this.draw();
+        this.logSample(true, true, 0);
         this.updateReadout();
         return this.state();
       },
