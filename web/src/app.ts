@@ -360,7 +360,11 @@ export class Playground {
       for (let i = 0; i < ev.cells.length; i++) this.owner[ev.cells[i]!] = ev.body;
     }
     const p1 = this.profile ? performance.now() : 0;
-    this.owner = f.cellBodies().slice();
+    // Copied into the array the page holds (a view of wasm memory lasts only until the
+    // next call), not into a new one each frame.
+    const owners = f.cellBodies();
+    if (this.owner.length === owners.length) this.owner.set(owners);
+    else this.owner = owners.slice();
     this.bodyIndex = null;
     if (this.profile) this.profile['cellBodies()'] = (this.profile['cellBodies()'] ?? 0) + performance.now() - p1;
     // crackSegments(): the k-th whole segment is the k-th cracked edge (copy new ones for
