@@ -768,20 +768,18 @@ const DARK32 = 0xff121418; // 24,20,18
  * Small pieces in the air, rasterised in JS into one ImageData: Chromium's software
  * canvas spends microseconds on each small path it fills, and a shattered 10k-cell
  * object has thousands of pieces in the air at once. No anti-aliasing (they are a few
- * pixels wide and moving); each piece gets a one-pixel dark rim.
+ * pixels wide and moving); each piece larger than a speck gets a one-pixel dark rim. Pieces
+ * are painted one after the other, rim and all, later ones over earlier ones.
  */
 class SmallPieces extends Layer {
   private image: ImageData | null = null;
   private pixels = new Uint32Array(0);
-  /** Which piece wrote each pixel, numbered on from frame to frame (so never cleared). */
-  private ids = new Int32Array(0);
-  private nextId = 1;
   private xs = new Float64Array(64);
   /** Scratch: a cell's leftmost and rightmost crossing on each of its rows. */
   private left = new Float64Array(64);
   private right = new Float64Array(64);
-  /** The rimmed pieces this frame: id, then the range of their runs in `runs` (three numbers each). */
-  private rimmedPieces: number[] = [];
+  /** Scratch: a rimmed piece's pixels over its box and a one-pixel margin (all zero between pieces). */
+  private mask = new Uint8Array(1024);
   /** Tiles (TILE px square) written this frame and the last one. */
   private tilesNow = new Uint8Array(0);
   private tilesLast = new Uint8Array(0);
@@ -797,8 +795,6 @@ class SmallPieces extends Layer {
     if (this.fresh(fr, '') || !this.image || this.image.width !== w || this.image.height !== h) {
       this.image = new ImageData(w, h);
       this.pixels = new Uint32Array(this.image.data.buffer);
-      this.ids = new Int32Array(w * h);
-      this.nextId = 1;
       this.runCount = 0;
       this.tilesNow = new Uint8Array(tw * th);
       this.tilesLast = new Uint8Array(tw * th);
@@ -812,21 +808,13 @@ class SmallPieces extends Layer {
       this.tilesNow.fill(0);
     }
     const tiles = this.tilesNow;
-    if (this.nextId > 0x3fffffff - pieces.length) {
-      this.ids.fill(0);
-      this.nextId = 1;
-    }
     stage(fr, 'small: clear');
-    const px = this.pixels, ids = this.ids, v = fr.view;
+    const px = this.pixels, v = fr.view;
     const coords = fr.geometry.coords, offsets = fr.geometry.offsets;
     const bodies = fr.bodies, list = bodies.list;
     let runs = this.runs, runCount = 0;
-    const rimmedPieces = this.rimmedPieces;
-    rimmedPieces.length = 0;
-    let id = this.nextId - 1;
     let ux0 = w, uy0 = h, ux1 = -1, uy1 = -1;
     for (const a of pieces) {
-      id++;
       const r = a.rigid, co = Math.cos(r.angle), si = Math.sin(r.angle), sc = v.scale;
       // world → stage pixels: (ox + s·x', oy − s·y') − stage origin
       const ax = sc * co, bx = -sc * si, cx = sc * r.tx + v.ox - st.x;
@@ -836,8 +824,6 @@ class SmallPieces extends Layer {
       const mx = ax * f.cx + bx * f.cy + cx, my = ay * f.cx + by * f.cy + cy;
       if (my - reach > h || my + reach < 0 || mx - reach > w || mx + reach < 0) continue;
       const from = bodies.start[f.body]!, to = bodies.start[f.body + 1]!;
-      // A piece a few pixels wide is a yellow speck; larger ones get a dark rim.
-      const rimmed = f.radius * sc >= 5 * fr.dpr;
       let x0 = w, y0 = h, x1 = -1, y1 = -1;
       const firstRun = runCount;
       for (let i = from; i < to; i++) {
@@ -897,41 +883,25 @@ class SmallPieces extends Layer {
           }
           runs[runCount++] = base + colFrom;
           runs[runCount++] = base + colTo;
-          if (rimmed) for (let col = base + colFrom, end = base + colTo; col <= end; col++) { px[col] = YELLOW32; ids[col] = id; }
-          else for (let col = base + colFrom, end = base + colTo; col <= end; col++) px[col] = YELLOW32;
+          for (let col = base + colFrom, end = base + colTo; col <= end; col++) px[col] = YELLOW32;
           if (colFrom < x0) x0 = colFrom;
           if (colTo > x1) x1 = colTo;
           if (row < y0) y0 = row;
           if (row > y1) y1 = row;
         }
       }
-      if (x1 >= x0) {
-        if (rimmed) rimmedPieces.push(id, firstRun, runCount);
-        if (x0 < ux0) ux0 = x0;
-        if (y0 < uy0) uy0 = y0;
-        if (x1 > ux1) ux1 = x1;
-        if (y1 > uy1) uy1 = y1;
-        for (let ty = (y0 / TILE) | 0, ty1 = (y1 / TILE) | 0; ty <= ty1; ty++)
-          for (let tx = (x0 / TILE) | 0, tx1 = (x1 / TILE) | 0; tx <= tx1; tx++) tiles[ty * tw + tx] = 1;
-      }
+      if (x1 < x0) continue;
+      // A piece a few pixels wide is a yellow speck; larger ones get a dark rim.
+      if (f.radius * sc >= 5 * fr.dpr) this.rim(w, h, firstRun, runCount, x0, y0, x1, y1);
+      if (x0 < ux0) ux0 = x0;
+      if (y0 < uy0) uy0 = y0;
+      if (x1 > ux1) ux1 = x1;
+      if (y1 > uy1) uy1 = y1;
+      for (let ty = (y0 / TILE) | 0, ty1 = (y1 / TILE) | 0; ty <= ty1; ty++)
+        for (let tx = (x0 / TILE) | 0, tx1 = (x1 / TILE) | 0; tx <= tx1; tx++) tiles[ty * tw + tx] = 1;
     }
-    stage(fr, 'small: raster');
-    // Rims: a piece's pixel with a neighbour outside it (over the runs the piece wrote).
-    for (let b = 0; b < rimmedPieces.length; b += 3) {
-      const me = rimmedPieces[b]!;
-      for (let k = rimmedPieces[b + 1]!, kEnd = rimmedPieces[b + 2]!; k < kEnd; k += 2) {
-        const from = runs[k]!, to = runs[k + 1]!, row = (from / w) | 0, base = row * w;
-        const edgeRow = row === 0 || row === h - 1;
-        for (let i = from; i <= to; i++) {
-          if (ids[i] !== me) continue;
-          const col = i - base;
-          if (edgeRow || col === 0 || col === w - 1 || ids[i - 1] !== me || ids[i + 1] !== me || ids[i - w] !== me || ids[i + w] !== me) px[i] = DARK32;
-        }
-      }
-    }
-    this.nextId = id + 1;
     this.runCount = runCount;
-    stage(fr, 'small: rims');
+    stage(fr, 'small: raster');
     // Only the tiles this frame or the last one wrote, in runs along each row of tiles.
     const last = this.tilesLast;
     for (let ty = 0; ty < th; ty++) {
@@ -953,6 +923,31 @@ class SmallPieces extends Layer {
       fr.ctx.drawImage(this.canvas, ux0, uy0, cw, ch, st.x + ux0, st.y + uy0, cw, ch);
     }
     stage(fr, 'small: put+draw');
+  }
+
+  /**
+   * Darkens the rim of the piece just written (runs `k0..k1`, inside the box x0..x1,
+   * y0..y1): its pixels with a neighbour outside it or off the stage. Found in a mask of
+   * the piece's own box, so the test stays in a few cache lines.
+   */
+  private rim(w: number, h: number, k0: number, k1: number, x0: number, y0: number, x1: number, y1: number): void {
+    const mw = x1 - x0 + 3, size = mw * (y1 - y0 + 3);
+    if (size > this.mask.length) this.mask = new Uint8Array(2 * size);
+    const mask = this.mask, runs = this.runs, px = this.pixels;
+    // mask index of pixel index i: (row − y0 + 1)·mw + (col − x0 + 1)
+    for (let k = k0; k < k1; k += 2) {
+      const from = runs[k]!, row = (from / w) | 0, m = (row - y0 + 1) * mw + (from - row * w - x0 + 1);
+      for (let j = m, end = m + runs[k + 1]! - from; j <= end; j++) mask[j] = 1;
+    }
+    for (let k = k0; k < k1; k += 2) {
+      const from = runs[k]!, to = runs[k + 1]!, row = (from / w) | 0, base = row * w;
+      const m = (row - y0 + 1) * mw + (from - base - x0 + 1);
+      const edgeRow = row === 0 || row === h - 1;
+      for (let i = from, j = m; i <= to; i++, j++) {
+        if (edgeRow || i === base || i === base + w - 1 || mask[j - 1] === 0 || mask[j + 1] === 0 || mask[j - mw] === 0 || mask[j + mw] === 0) px[i] = DARK32;
+      }
+    }
+    mask.fill(0, 0, size);
   }
 }
 
