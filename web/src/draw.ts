@@ -43,7 +43,8 @@ export class Geometry {
   private outlinePath?: Path2D;
   private neighbours?: Int32Array;
   private vertexTable?: { table: Int32Array; vertex: Int32Array; count: number };
-  private sideByKey?: Map<number, number>;
+  /** Per corner point (numbered as in `vertexTable`), the sides there: `link[2i]` the other corner, `link[2i + 1]` the side, for i in `start[u]..start[u + 1]`. */
+  private links?: { start: Int32Array; link: Int32Array };
   private grid?: { x0: number; y0: number; size: number; nx: number; ny: number; start: Uint32Array; cells: Uint32Array };
 
   constructor(f: Fracture) {
@@ -153,25 +154,45 @@ export class Geometry {
       } else vertex[k] = vertex[found.at]!;
     }
     this.vertexTable = { table, vertex, count: vertices };
-    // 2. match sides by their two corner numbers
-    const out = new Int32Array(count).fill(-1);
-    const byKey = new Map<number, number>();
+    // 2. every side listed at both its corners, as (other corner, side) (a counting sort)
+    const start = new Int32Array(vertices + 1);
     for (let c = 0; c < this.cellCount; c++) {
       const a = this.offsets[c]!, b = this.offsets[c + 1]!;
       for (let k = a; k < b; k++) {
-        const n = k + 1 < b ? k + 1 : a;
-        const u = vertex[k]!, v = vertex[n]!;
-        const key = u < v ? u * vertices + v : v * vertices + u;
-        const other = byKey.get(key);
-        if (other === undefined) byKey.set(key, k);
-        else {
-          out[k] = this.cellOf(other);
-          out[other] = c;
+        start[vertex[k]! + 1]!++;
+        start[vertex[k + 1 < b ? k + 1 : a]! + 1]!++;
+      }
+    }
+    for (let u = 0; u < vertices; u++) start[u + 1]! += start[u]!;
+    const fill = start.slice(0, vertices), link = new Int32Array(2 * start[vertices]!);
+    for (let c = 0; c < this.cellCount; c++) {
+      const a = this.offsets[c]!, b = this.offsets[c + 1]!;
+      for (let k = a; k < b; k++) {
+        const u = vertex[k]!, v = vertex[k + 1 < b ? k + 1 : a]!;
+        let at = 2 * fill[u]!++;
+        link[at] = v;
+        link[at + 1] = k;
+        at = 2 * fill[v]!++;
+        link[at] = u;
+        link[at + 1] = k;
+      }
+    }
+    this.links = { start, link };
+    // 3. a side's twin: the other side with the same two corners
+    const out = new Int32Array(count).fill(-1);
+    for (let c = 0; c < this.cellCount; c++) {
+      const a = this.offsets[c]!, b = this.offsets[c + 1]!;
+      for (let k = a; k < b; k++) {
+        const u = vertex[k]!, v = vertex[k + 1 < b ? k + 1 : a]!;
+        for (let i = 2 * start[u]!, end = 2 * start[u + 1]!; i < end; i += 2) {
+          if (link[i] === v && link[i + 1] !== k) {
+            out[k] = this.cellOf(link[i + 1]!);
+            break;
+          }
         }
       }
     }
     this.neighbours = out;
-    this.sideByKey = byKey;
     return out;
   }
 
@@ -195,13 +216,17 @@ export class Geometry {
 
   /** The two cells on either side of the pattern edge from (x0, y0) to (x1, y1) (−1 for the outside), or null. */
   cellsBeside(x0: number, y0: number, x1: number, y1: number): [number, number] | null {
-    const sides = this.sides(), vt = this.vertexTable!, byKey = this.sideByKey!;
+    const sides = this.sides(), vt = this.vertexTable!, { start, link } = this.links!;
     const p = this.probe(vt.table, x0, y0).at, q = this.probe(vt.table, x1, y1).at;
     if (p < 0 || q < 0) return null;
     const u = vt.vertex[p]!, v = vt.vertex[q]!;
-    const k = byKey.get(u < v ? u * vt.count + v : v * vt.count + u);
-    if (k === undefined) return null;
-    return [this.cellOf(k), sides[k]!];
+    for (let i = 2 * start[u]!, end = 2 * start[u + 1]!; i < end; i += 2) {
+      if (link[i] === v) {
+        const k = link[i + 1]!;
+        return [this.cellOf(k), sides[k]!];
+      }
+    }
+    return null;
   }
 
   /** The cell whose polygon holds point index `k`. */
@@ -1026,10 +1051,13 @@ export class Canvas2DRenderer implements Renderer {
     const ctx = fr.ctx;
     stage(fr, '');
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    if (fr.view.stage.w < fr.width || fr.view.stage.h < fr.height) {
-      ctx.fillStyle = COLORS.background;
-      ctx.fillRect(0, 0, fr.width, fr.height);
-    }
+    // Around the stage (the marks sheet, opaque, covers the stage itself).
+    const st = fr.view.stage, right = st.x + st.w, bottom = st.y + st.h;
+    ctx.fillStyle = COLORS.background;
+    if (st.y > 0) ctx.fillRect(0, 0, fr.width, st.y);
+    if (bottom < fr.height) ctx.fillRect(0, bottom, fr.width, fr.height - bottom);
+    if (st.x > 0) ctx.fillRect(0, st.y, st.x, st.h);
+    if (right < fr.width) ctx.fillRect(right, st.y, fr.width - right, st.h);
     this.marks.update(fr);
     stage(fr, 'marks: update');
     this.marks.compose(fr);
