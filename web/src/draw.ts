@@ -803,6 +803,9 @@ class SmallPieces extends Layer {
   /** Scratch: a cell's leftmost and rightmost crossing on each of its rows. */
   private left = new Float64Array(64);
   private right = new Float64Array(64);
+  /** Scratch: the same rows' spans of pixels, first and last column. */
+  private spanFrom = new Int32Array(64);
+  private spanTo = new Int32Array(64);
   /** Scratch: a rimmed piece's pixels over its box and a one-pixel margin (all zero between pieces). */
   private mask = new Uint8Array(1024);
   /** Tiles (TILE px square) written this frame and the last one. */
@@ -824,9 +827,11 @@ class SmallPieces extends Layer {
       this.tilesNow = new Uint8Array(tw * th);
       this.tilesLast = new Uint8Array(tw * th);
     } else {
-      // clear what the last frame wrote: its runs of pixels, exactly
+      // Clear what the last frame wrote: its runs of pixels, exactly, or with runs all over
+      // the layer (hundreds of pieces or more) all of it in one fill, which costs less.
       const px = this.pixels, runs = this.runs;
-      for (let k = 0; k < this.runCount; k += 2) for (let i = runs[k]!, end = runs[k + 1]!; i <= end; i++) px[i] = 0;
+      if (this.runCount > (w * h) / 128) px.fill(0);
+      else for (let k = 0; k < this.runCount; k += 2) for (let i = runs[k]!, end = runs[k + 1]!; i <= end; i++) px[i] = 0;
       const last = this.tilesNow;
       this.tilesNow = this.tilesLast;
       this.tilesLast = last;
@@ -851,6 +856,9 @@ class SmallPieces extends Layer {
       const from = bodies.start[f.body]!, to = bodies.start[f.body + 1]!;
       let x0 = w, y0 = h, x1 = -1, y1 = -1;
       const firstRun = runCount;
+      // A piece a few pixels wide is a yellow speck; larger ones get a dark rim, worked out
+      // from the spans of its rows if it is one cell, else in a mask of its box.
+      const rimmed = f.radius * sc >= 5 * fr.dpr, oneCell = to - from === 1;
       for (let i = from; i < to; i++) {
         const c = list[i]!;
         const p0 = offsets[c]!, n = offsets[c + 1]! - p0;
@@ -873,8 +881,10 @@ class SmallPieces extends Layer {
         if (rows > this.left.length) {
           this.left = new Float64Array(2 * rows);
           this.right = new Float64Array(2 * rows);
+          this.spanFrom = new Int32Array(2 * rows);
+          this.spanTo = new Int32Array(2 * rows);
         }
-        const left = this.left, right = this.right;
+        const left = this.left, right = this.right, spanFrom = this.spanFrom, spanTo = this.spanTo;
         for (let at = 0; at < rows; at++) {
           left[at] = Infinity;
           right[at] = -Infinity;
@@ -894,10 +904,18 @@ class SmallPieces extends Layer {
             if (x > right[at]!) right[at] = x;
           }
         }
+        // Each row's span of pixels whose centre is inside (1..0 if none).
         for (let at = 0; at < rows; at++) {
           const l = left[at]!, rr = right[at]!;
+          spanFrom[at] = 1;
+          spanTo[at] = 0;
           if (!(rr > l)) continue;
-          const colFrom = Math.max(0, Math.ceil(l - 0.5)) | 0, colTo = Math.min(w - 1, Math.ceil(rr - 0.5) - 1) | 0;
+          spanFrom[at] = Math.max(0, Math.ceil(l - 0.5)) | 0;
+          spanTo[at] = Math.min(w - 1, Math.ceil(rr - 0.5) - 1) | 0;
+        }
+        const rimRows = rimmed && oneCell;
+        for (let at = 0; at < rows; at++) {
+          const colFrom = spanFrom[at]!, colTo = spanTo[at]!;
           if (colFrom > colTo) continue;
           const row = rowFrom + at;
           const base = (row * w) | 0;
@@ -908,7 +926,21 @@ class SmallPieces extends Layer {
           }
           runs[runCount++] = base + colFrom;
           runs[runCount++] = base + colTo;
-          for (let col = base + colFrom, end = base + colTo; col <= end; col++) px[col] = YELLOW32;
+          if (rimRows) {
+            // Inside the rim: not first or last in the row, and within the rows above and
+            // below (a row off the stage or outside the cell has none).
+            let lo = colFrom + 1, hi = colTo - 1;
+            if (at > 0 && at + 1 < rows) {
+              lo = Math.max(lo, spanFrom[at - 1]!, spanFrom[at + 1]!);
+              hi = Math.min(hi, spanTo[at - 1]!, spanTo[at + 1]!);
+            } else hi = lo - 1;
+            if (hi < lo) for (let col = base + colFrom, end = base + colTo; col <= end; col++) px[col] = DARK32;
+            else {
+              for (let col = base + colFrom, end = base + lo; col < end; col++) px[col] = DARK32;
+              for (let col = base + lo, end = base + hi; col <= end; col++) px[col] = YELLOW32;
+              for (let col = base + hi + 1, end = base + colTo; col <= end; col++) px[col] = DARK32;
+            }
+          } else for (let col = base + colFrom, end = base + colTo; col <= end; col++) px[col] = YELLOW32;
           if (colFrom < x0) x0 = colFrom;
           if (colTo > x1) x1 = colTo;
           if (row < y0) y0 = row;
@@ -916,8 +948,7 @@ class SmallPieces extends Layer {
         }
       }
       if (x1 < x0) continue;
-      // A piece a few pixels wide is a yellow speck; larger ones get a dark rim.
-      if (f.radius * sc >= 5 * fr.dpr) this.rim(w, h, firstRun, runCount, x0, y0, x1, y1);
+      if (rimmed && !oneCell) this.rim(w, h, firstRun, runCount, x0, y0, x1, y1);
       if (x0 < ux0) ux0 = x0;
       if (y0 < uy0) uy0 = y0;
       if (x1 > ux1) ux1 = x1;
