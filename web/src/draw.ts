@@ -815,10 +815,13 @@ class SmallPieces extends Layer {
   private runs = new Int32Array(1024);
   private runCount = 0;
 
-  drawPieces(fr: Frame, pieces: readonly Airborne[]): void {
+  /**
+   * Rasterises the pieces in `pieces` smaller than `limit` (radius, canvas px) and puts the
+   * others into `large` (one pass: each piece's objects are read once a frame).
+   */
+  drawPieces(fr: Frame, pieces: readonly Airborne[], limit: number, large: Airborne[]): void {
     const st = fr.view.stage;
     const w = st.w, h = st.h;
-    stage(fr, 'airborne: sort');
     const tw = Math.ceil(w / TILE), th = Math.ceil(h / TILE);
     if (this.fresh(fr, '') || !this.image || this.image.width !== w || this.image.height !== h) {
       this.image = new ImageData(w, h);
@@ -845,11 +848,16 @@ class SmallPieces extends Layer {
     let runs = this.runs, runCount = 0;
     let ux0 = w, uy0 = h, ux1 = -1, uy1 = -1;
     for (const a of pieces) {
-      const r = a.rigid, co = Math.cos(r.angle), si = Math.sin(r.angle), sc = v.scale;
+      const f = a.flight, sc = v.scale;
+      if (!(f.radius * sc < limit)) {
+        large.push(a);
+        continue;
+      }
+      const r = a.rigid, co = Math.cos(r.angle), si = Math.sin(r.angle);
       // world → stage pixels: (ox + s·x', oy − s·y') − stage origin
       const ax = sc * co, bx = -sc * si, cx = sc * r.tx + v.ox - st.x;
       const ay = -sc * si, by = -sc * co, cy = -sc * r.ty + v.oy - st.y;
-      const f = a.flight, reach = f.radius * sc + 1;
+      const reach = f.radius * sc + 1;
       // Wholly off the stage (its cells are all within `radius` of where it broke off's centre): nothing to write.
       const mx = ax * f.cx + bx * f.cy + cx, my = ay * f.cx + by * f.cy + cy;
       if (my - reach > h || my + reach < 0 || mx - reach > w || mx + reach < 0) continue;
@@ -1010,6 +1018,8 @@ class SmallPieces extends Layer {
 /** Pieces in the air: small ones by hand, large ones as canvas paths with borders and rims. */
 class Airborne2D {
   private readonly small = new SmallPieces();
+  /** This frame's pieces drawn as paths (kept between frames). */
+  private readonly largeList: Airborne[] = [];
 
   invalidate(): void {
     this.small.invalidate();
@@ -1018,12 +1028,13 @@ class Airborne2D {
   draw(fr: Frame): void {
     if (fr.flying.length === 0) return;
     const { ctx, view, geometry, dpr } = fr;
-    const small: Airborne[] = [];
-    const large: Airborne[] = [];
     // A few pieces: all as anti-aliased paths. Many: the small ones by hand.
-    const limit = fr.flying.length > MANY_PIECES ? SMALL_PIECE * dpr : 0;
-    for (const a of fr.flying) (a.flight.radius * view.scale < limit ? small : large).push(a);
-    if (small.length > 0) this.small.drawPieces(fr, small);
+    let large = fr.flying;
+    if (fr.flying.length > MANY_PIECES) {
+      large = this.largeList;
+      this.largeList.length = 0;
+      this.small.drawPieces(fr, fr.flying, SMALL_PIECE * dpr, this.largeList);
+    }
     if (large.length === 0) return;
     // Each piece's paths are kept in the engine's frame and drawn moved: rebuilt only when
     // the piece loses cells.
