@@ -803,6 +803,9 @@ class SmallPieces extends Layer {
   /** Scratch: a cell's leftmost and rightmost crossing on each of its rows. */
   private left = new Float64Array(64);
   private right = new Float64Array(64);
+  /** The flight each body's constants in `consts` were copied from, and the constants (radius, cx, cy). */
+  private readonly known: (Flight | undefined)[] = [];
+  private consts = new Float64Array(0);
   /** Scratch: the same rows' spans of pixels, first and last column. */
   private spanFrom = new Int32Array(64);
   private spanTo = new Int32Array(64);
@@ -827,6 +830,7 @@ class SmallPieces extends Layer {
       this.image = new ImageData(w, h);
       this.pixels = new Uint32Array(this.image.data.buffer);
       this.runCount = 0;
+      this.known.length = 0;
       this.tilesNow = new Uint8Array(tw * th);
       this.tilesLast = new Uint8Array(tw * th);
     } else {
@@ -847,9 +851,14 @@ class SmallPieces extends Layer {
     const bodies = fr.bodies, list = bodies.list;
     let runs = this.runs, runCount = 0;
     let ux0 = w, uy0 = h, ux1 = -1, uy1 = -1;
+    const known = this.known, sc = v.scale;
     for (const a of pieces) {
-      const f = a.flight, sc = v.scale;
-      if (!(f.radius * sc < limit)) {
+      // The flight's constants from this layer's copy (flights lie scattered over the heap,
+      // their numbers boxed: reading them cost more than rasterising the piece).
+      const f = a.flight, body = f.body;
+      if (known[body] !== f) this.learn(f);
+      const radius = this.consts[3 * body]!, fcx = this.consts[3 * body + 1]!, fcy = this.consts[3 * body + 2]!;
+      if (!(radius * sc < limit)) {
         large.push(a);
         continue;
       }
@@ -857,16 +866,16 @@ class SmallPieces extends Layer {
       // world → stage pixels: (ox + s·x', oy − s·y') − stage origin
       const ax = sc * co, bx = -sc * si, cx = sc * r.tx + v.ox - st.x;
       const ay = -sc * si, by = -sc * co, cy = -sc * r.ty + v.oy - st.y;
-      const reach = f.radius * sc + 1;
+      const reach = radius * sc + 1;
       // Wholly off the stage (its cells are all within `radius` of where it broke off's centre): nothing to write.
-      const mx = ax * f.cx + bx * f.cy + cx, my = ay * f.cx + by * f.cy + cy;
+      const mx = ax * fcx + bx * fcy + cx, my = ay * fcx + by * fcy + cy;
       if (my - reach > h || my + reach < 0 || mx - reach > w || mx + reach < 0) continue;
-      const from = bodies.start[f.body]!, to = bodies.start[f.body + 1]!;
+      const from = bodies.start[body]!, to = bodies.start[body + 1]!;
       let x0 = w, y0 = h, x1 = -1, y1 = -1;
       const firstRun = runCount;
       // A piece a few pixels wide is a yellow speck; larger ones get a dark rim, worked out
       // from the spans of its rows if it is one cell, else in a mask of its box.
-      const rimmed = f.radius * sc >= 5 * fr.dpr, oneCell = to - from === 1;
+      const rimmed = radius * sc >= 5 * fr.dpr, oneCell = to - from === 1;
       for (let i = from; i < to; i++) {
         const c = list[i]!;
         const p0 = offsets[c]!, n = offsets[c + 1]! - p0;
@@ -987,6 +996,21 @@ class SmallPieces extends Layer {
       fr.ctx.drawImage(this.canvas, ux0, uy0, cw, ch, st.x + ux0, st.y + uy0, cw, ch);
     }
     stage(fr, 'small: put+draw');
+  }
+
+  /** Copies flight `f`'s radius and centre into `consts` (three numbers per body). */
+  private learn(f: Flight): void {
+    const b = f.body;
+    if (3 * b + 3 > this.consts.length) {
+      const grown = new Float64Array(Math.max(6 * b + 6, 768));
+      grown.set(this.consts);
+      this.consts = grown;
+    }
+    while (this.known.length <= b) this.known.push(undefined); // (kept packed: no holes)
+    this.known[b] = f;
+    this.consts[3 * b] = f.radius;
+    this.consts[3 * b + 1] = f.cx;
+    this.consts[3 * b + 2] = f.cy;
   }
 
   /**
