@@ -43,6 +43,8 @@ export class Geometry {
   private outlinePath?: Path2D;
   private neighbours?: Int32Array;
   private vertexTable?: { table: Int32Array; vertex: Int32Array; count: number };
+  /** Scratch for `rim`: which cells are in the set (all zero between calls). */
+  private marked?: Uint8Array;
   /** Per corner point (numbered as in `vertexTable`), the sides there: `link[2i]` the other corner, `link[2i + 1]` the side, for i in `start[u]..start[u + 1]`. */
   private links?: { start: Int32Array; link: Int32Array };
   private grid?: { x0: number; y0: number; size: number; nx: number; ny: number; start: Uint32Array; cells: Uint32Array };
@@ -117,19 +119,20 @@ export class Geometry {
   /** The boundary of a set of cells (the sides no two of them share), x0,y0,x1,y1 each. */
   rim(cells: ArrayLike<number>): Float64Array {
     const sides = this.sides(), xy = this.coords;
-    const mine = new Set<number>();
-    for (let i = 0; i < cells.length; i++) mine.add(cells[i]!);
+    const mine = (this.marked ??= new Uint8Array(this.cellCount));
+    for (let i = 0; i < cells.length; i++) mine[cells[i]!] = 1;
     const out: number[] = [];
     for (let i = 0; i < cells.length; i++) {
       const c = cells[i]!;
       const a = this.offsets[c]!, b = this.offsets[c + 1]!;
       for (let k = a; k < b; k++) {
         const other = sides[k]!;
-        if (other >= 0 && mine.has(other)) continue; // shared by two of the cells: inside
+        if (other >= 0 && mine[other]) continue; // shared by two of the cells: inside
         const n = k + 1 < b ? k + 1 : a;
         out.push(xy[2 * k]!, xy[2 * k + 1]!, xy[2 * n]!, xy[2 * n + 1]!);
       }
     }
+    for (let i = 0; i < cells.length; i++) mine[cells[i]!] = 0;
     return Float64Array.from(out);
   }
 
