@@ -116,24 +116,53 @@ export class Geometry {
     return this.outlinePath;
   }
 
-  /** The boundary of a set of cells (the sides no two of them share), x0,y0,x1,y1 each. */
-  rim(cells: ArrayLike<number>): Float64Array {
-    const sides = this.sides(), xy = this.coords;
+  /**
+   * The boundary of a set of cells (the sides no two of them share) as closed loops, each
+   * side in its cell's direction: counter-clockwise round the outside, clockwise round any
+   * hole. Filled (non-zero) it covers what the cells' own polygons cover, with a fraction of
+   * their edges (a software rasteriser's cost is in the edges: a 1,200-cell piece has some
+   * 7,000 edges inside it, 300 on its rim).
+   */
+  boundaryPath(cells: ArrayLike<number>): Path2D {
+    const sides = this.sides(), vertex = this.vertexTable!.vertex, xy = this.coords, off = this.offsets;
     const mine = (this.marked ??= new Uint8Array(this.cellCount));
     for (let i = 0; i < cells.length; i++) mine[cells[i]!] = 1;
-    const out: number[] = [];
+    // the boundary sides (first and last point each), listed by the corner they start at
+    const ends: number[] = [], at = new Map<number, number[]>();
     for (let i = 0; i < cells.length; i++) {
-      const c = cells[i]!;
-      const a = this.offsets[c]!, b = this.offsets[c + 1]!;
+      const c = cells[i]!, a = off[c]!, b = off[c + 1]!;
       for (let k = a; k < b; k++) {
         const other = sides[k]!;
         if (other >= 0 && mine[other]) continue; // shared by two of the cells: inside
-        const n = k + 1 < b ? k + 1 : a;
-        out.push(xy[2 * k]!, xy[2 * k + 1]!, xy[2 * n]!, xy[2 * n + 1]!);
+        const side = ends.length >> 1;
+        ends.push(k, k + 1 < b ? k + 1 : a);
+        const list = at.get(vertex[k]!);
+        if (list) list.push(side);
+        else at.set(vertex[k]!, [side]);
       }
     }
     for (let i = 0; i < cells.length; i++) mine[cells[i]!] = 0;
-    return Float64Array.from(out);
+    // walk them into loops (at a corner where the set touches itself, any way on closes)
+    const p = new Path2D(), used = new Uint8Array(ends.length >> 1);
+    for (let first = 0; first < used.length; first++) {
+      if (used[first]) continue;
+      const start = ends[2 * first]!;
+      p.moveTo(xy[2 * start]!, xy[2 * start + 1]!);
+      for (let side = first; side >= 0; ) {
+        used[side] = 1;
+        const end = ends[2 * side + 1]!;
+        p.lineTo(xy[2 * end]!, xy[2 * end + 1]!);
+        side = -1;
+        if (vertex[end] === vertex[start]) break;
+        for (const s of at.get(vertex[end]!) ?? []) {
+          if (!used[s]) {
+            side = s;
+            break;
+          }
+        }
+      }
+    }
+    return p;
   }
 
   /**
@@ -1074,17 +1103,12 @@ class Airborne2D {
         f.pathCells = cells.length;
       }
       if (!f.rimPath || f.rimCells !== cells.length) {
-        const seg = geometry.rim(cells), rim = new Path2D();
-        for (let i = 0; i + 3 < seg.length; i += 4) {
-          rim.moveTo(seg[i]!, seg[i + 1]!);
-          rim.lineTo(seg[i + 2]!, seg[i + 3]!);
-        }
-        f.rimPath = rim;
+        f.rimPath = geometry.boundaryPath(cells);
         f.rimCells = cells.length;
       }
       view.apply(ctx, a.rigid);
       ctx.fillStyle = COLORS.fragment;
-      ctx.fill(f.path);
+      ctx.fill(f.rimPath); // the same area as its cells' polygons, with far fewer edges
       if (cells.length > 1) {
         ctx.strokeStyle = COLORS.border;
         ctx.lineWidth = (0.8 * dpr) / s;
