@@ -132,6 +132,8 @@ export class Playground {
   /** The body of every cell now. */
   private owner = new Uint32Array(0);
   private bodyIndex: BodyIndex | null = null;
+  /** Whether `bodyIndex` is of the cells' bodies now (it is indexed again in place when not). */
+  private bodyIndexFresh = false;
   private readonly flights = new Map<number, Flight>();
   private flying: Airborne[] = [];
   /** Pieces that have left the canvas for good (drawn nowhere). */
@@ -365,7 +367,7 @@ export class Playground {
     const owners = f.cellBodies();
     if (this.owner.length === owners.length) this.owner.set(owners);
     else this.owner = owners.slice();
-    this.bodyIndex = null;
+    this.bodyIndexFresh = false;
     if (this.profile) this.profile['cellBodies()'] = (this.profile['cellBodies()'] ?? 0) + performance.now() - p1;
     // crackSegments(): the k-th whole segment is the k-th cracked edge (copy new ones for
     // the marks layer); after the whole ones come the partial ones, drawn every frame.
@@ -781,7 +783,11 @@ export class Playground {
 
   /** The cells of every body now, grouped by body. */
   private bodies(): BodyIndex {
-    return (this.bodyIndex ??= new BodyIndex(this.owner, this.fracture?.bodyCount ?? 1));
+    const bodies = this.fracture?.bodyCount ?? 1;
+    if (!this.bodyIndex) this.bodyIndex = new BodyIndex(this.owner, bodies);
+    else if (!this.bodyIndexFresh) this.bodyIndex.update(this.owner, bodies);
+    this.bodyIndexFresh = true;
+    return this.bodyIndex;
   }
 
   /** The cells of body `b` now. */
