@@ -300,6 +300,8 @@ pub struct Renderer {
     sprites: Sprites,
     /// Once bodies move: the picture of the background, the fills and the borders.
     base: Base,
+    /// The pieces of the outline (`outline_segments`) of the pattern with this fingerprint.
+    outline_of: (Option<[u64; 4]>, Vec<[u32; 3]>),
 }
 
 /// The bottom of a picture with moved bodies (background, fills in place with the moved
@@ -363,7 +365,11 @@ impl Renderer {
         let map_of_cell = |c: u32| map_of_body[cell_body[c as usize] as usize];
         let fragment = |c: u32| u32::from(!main[cell_body[c as usize] as usize]);
         let moving = map_of_body.iter().any(|&m| m != 0);
-        let outline = outline_segments(fracture);
+        let pattern_key = fingerprint(fracture);
+        if self.outline_of.0 != Some(pattern_key) {
+            self.outline_of = (Some(pattern_key), outline_segments(fracture));
+        }
+        let outline = std::mem::take(&mut self.outline_of.1);
         let clip = Clip::new(width, height);
         let [mut fixed, mut rims] = std::mem::take(&mut self.segments);
         let mut boundary = std::mem::take(&mut self.boundary);
@@ -378,7 +384,7 @@ impl Renderer {
             _ if moving => 0,
             _ => NONE,
         };
-        let base_key = (width, height, *style, *view, fingerprint(fracture));
+        let base_key = (width, height, *style, *view, pattern_key);
         let kept = moving && {
             let same = self.base.key == Some(base_key)
                 && self.base.groups.len() == cell_body.len()
@@ -411,18 +417,51 @@ impl Renderer {
         fixed.clear();
         rims.clear();
         self.tagged.clear();
-        if moving {
+        let cracked_edges = if style.crack_width > 0.0 {
+            fracture.cracked_edges()
+        } else {
+            Vec::new()
+        };
+        let partial = fracture.partial_edges();
+        // The moved bodies drawn from sprites (made now if missing or out of date); the
+        // lines of the others are gathered below, tagged with their maps.
+        let mut sprites = std::mem::take(&mut self.sprites);
+        let cached = if moving {
             self.cracked.clear();
             self.cracked.resize(edges.len(), false);
-        }
+            for &e in &cracked_edges {
+                self.cracked[e as usize] = true;
+            }
+            sprites
+                .prepare(
+                    fracture,
+                    style,
+                    view,
+                    &cell_body,
+                    &map_of_body,
+                    maps.len(),
+                    &self.cracked,
+                    &main,
+                    &outline,
+                    &partial,
+                )
+                .to_vec()
+        } else {
+            Vec::new()
+        };
+        let direct = |m: u32| match m {
+            HIDDEN => HIDDEN,
+            m if cached.get(m as usize) == Some(&true) => HIDDEN,
+            m => m,
+        };
+        let direct_of_cell = |c: u32| direct(map_of_cell(c));
         if style.crack_width > 0.0 {
-            for e in fracture.cracked_edges() {
+            for &e in &cracked_edges {
                 let edge = &edges[e as usize];
                 let [a, b] = edge.nodes.map(|n| points[n as usize]);
                 if !moving {
                     push_segment(&mut fixed, &clip, &maps[0], a, b);
                 } else {
-                    self.cracked[e as usize] = true;
                     let [m0, m1] = edge.cells.map(map_of_cell);
                     // A crack between two moved cells is inside a hole: left out.
                     if m0 == 0 || m1 == 0 {
@@ -431,7 +470,7 @@ impl Renderer {
                     if (m0 == 0) != (m1 == 0) {
                         push_segment(&mut rims, &clip, &maps[0], a, b);
                     }
-                    for m in distinct_moved(m0, m1) {
+                    for m in distinct_moved(direct(m0), direct(m1)) {
                         push_tagged(&mut self.tagged, m, CRACK, &clip, &maps, a, b);
                     }
                 }
@@ -440,10 +479,10 @@ impl Renderer {
             self.cracks.keep(width, height, half, &fixed);
             self.cracks_now.copy_from(&self.cracks);
             fixed.clear();
-            for (e, front) in fracture.partial_edges() {
+            for &(e, front) in &partial {
                 let edge = &edges[e as usize];
                 let m = map_of_cell(edge.cells[0]);
-                if m == HIDDEN {
+                if m == HIDDEN || (m != 0 && direct(m) == HIDDEN) {
                     continue;
                 }
                 let [a, b] = edge.nodes.map(|n| points[n as usize]);
@@ -488,6 +527,7 @@ impl Renderer {
                 match m {
                     0 => push_segment(&mut fixed, &clip, &maps[0], a, b),
                     HIDDEN => {}
+                    m if direct(m) == HIDDEN => {}
                     _ => push_tagged(&mut self.tagged, m, OUTLINE, &clip, &maps, a, b),
                 }
             }
@@ -513,9 +553,11 @@ impl Renderer {
                 [outline_layer, tips_layer],
                 [style.main_fill, style.background],
             );
-            self.sprites.finish();
+            sprites.finish();
+            self.sprites = sprites;
             self.segments = [fixed, rims];
             self.boundary = boundary;
+            self.outline_of.1 = outline;
             return;
         }
 
@@ -563,32 +605,19 @@ impl Renderer {
         // (later over earlier): fill, borders of the edges that have not cracked, cracks,
         // outline. Then the tips. A body with no crack running in it is drawn from its
         // sprite (made now if it has none or it changed); the others are drawn here.
-        let mut sprites = std::mem::take(&mut self.sprites);
-        let cached = sprites
-            .prepare(
+        let any_direct = (1..maps.len() as u32).any(|m| direct(m) != HIDDEN);
+        boundary.clear();
+        if any_direct {
+            fill_groups(
+                &mut boundary,
                 fracture,
-                style,
-                view,
-                &cell_body,
-                &map_of_body,
-                maps.len(),
-                &self.cracked,
-                &main,
                 &outline,
-            )
-            .to_vec();
-        let map_of_cell = |c: u32| match map_of_cell(c) {
-            HIDDEN => HIDDEN,
-            m if cached[m as usize] => HIDDEN,
-            m => m,
-        };
-        self.tagged.retain(|&(m, _, _)| !cached[m as usize]);
-        fill_groups(&mut boundary, fracture, &outline, |c| {
-            match map_of_cell(c) {
-                0 | HIDDEN => NONE,
-                m => 2 * m + fragment(c),
-            }
-        });
+                |c| match direct_of_cell(c) {
+                    0 | HIDDEN => NONE,
+                    m => 2 * m + fragment(c),
+                },
+            );
+        }
         let (mut rings, mut ring_points) = (
             std::mem::take(&mut self.rings),
             std::mem::take(&mut self.ring_points),
@@ -600,10 +629,10 @@ impl Renderer {
             ring_points.extend_from_slice(ring);
             rings.push((g, start, ring_points.len()));
         });
-        if style.cell_border_width > 0.0 {
+        if style.cell_border_width > 0.0 && any_direct {
             for (e, edge) in edges.iter().enumerate() {
                 if !self.cracked[e] {
-                    let [m0, m1] = edge.cells.map(map_of_cell);
+                    let [m0, m1] = edge.cells.map(direct_of_cell);
                     let [a, b] = edge.nodes.map(|n| points[n as usize]);
                     for m in distinct_moved(m0, m1) {
                         push_tagged(&mut self.tagged, m, BORDER, &clip, &maps, a, b);
@@ -684,6 +713,7 @@ impl Renderer {
         (self.rings, self.ring_points) = (rings, ring_points);
         self.segments = [fixed, rims];
         self.boundary = boundary;
+        self.outline_of.1 = outline;
     }
 }
 
@@ -779,6 +809,7 @@ impl Sprites {
     /// Which maps (moved bodies on the picture) are drawn from sprites this frame, making
     /// the sprites missing or out of date (up to `SPRITES_PER_FRAME`).
     #[allow(clippy::too_many_arguments)]
+    #[inline(never)]
     fn prepare(
         &mut self,
         fracture: &Fracture,
@@ -790,6 +821,7 @@ impl Sprites {
         cracked: &[bool],
         main: &[bool],
         outline: &[[u32; 3]],
+        partial: &[(u32, [f64; 2])],
     ) -> &[bool] {
         let pattern = fracture.pattern();
         let key = Some((*style, *view, fingerprint(fracture)));
@@ -832,7 +864,7 @@ impl Sprites {
                 }
             }
         }
-        for (e, _) in fracture.partial_edges() {
+        for &(e, _) in partial {
             for c in edges[e as usize].cells {
                 let m = map_of_body[cell_body[c as usize] as usize];
                 if moved(m) {
@@ -922,6 +954,7 @@ impl Sprites {
     /// margin for its lines), exactly as the renderer draws a moved body: fill, borders
     /// of the edges that have not cracked, cracks, outline. `None` when it is too large.
     #[allow(clippy::too_many_arguments)]
+    #[inline(never)]
     fn draw_body(
         &mut self,
         fracture: &Fracture,
@@ -1046,6 +1079,7 @@ impl Sprites {
     /// small sprite the nearest texel (see `NEAREST_TEXELS`). At a move by whole pixels
     /// every pixel is the sprite's own either way. Only the samples that can reach a texel
     /// of the sprite's content box are taken, as one run per row.
+    #[inline(never)]
     fn draw(&self, pixmap: &mut Pixmap, m: u32, to_pixel: &Affine) {
         let Some(sprite) = self.by_body[self.body_of_map[m as usize] as usize].as_ref() else {
             return;
@@ -1107,10 +1141,10 @@ impl Sprites {
         let stride = sw as usize;
         for y in y0..y1 {
             let first = t.map(DVec2::new(x0 as f64 + 0.5, y as f64 + 0.5)) - 0.5;
-            // (Rounded as floor(x + ½): one instruction in wasm, unlike `round`.)
+            // (Rounded as ⌊x + ½⌋, in integers: no call into libm natively, unlike `round`.)
             let (u0, v0) = (
-                (first.x * ONE + 0.5).floor() as i64 + bias,
-                (first.y * ONE + 0.5).floor() as i64 + bias,
+                floor_i64(first.x * ONE + 0.5) + bias,
+                floor_i64(first.y * ONE + 0.5) + bias,
             );
             // The pixels of the row whose sample lands inside: lo ≤ u0 + k·du < hi.
             let (mut k0, mut k1) = (0i64, i64::from(x1 - x0));
@@ -1222,6 +1256,16 @@ fn ceil_div(a: i64, b: i64) -> i64 {
     -(-a).div_euclid(b)
 }
 
+/// `⌊x⌋` of a finite `x` as an integer, without a call into the platform's libm.
+fn floor_i64(x: f64) -> i64 {
+    let i = x as i64;
+    if (i as f64) > x {
+        i - 1
+    } else {
+        i
+    }
+}
+
 /// A fingerprint of the fracture's pattern: its sizes and a few of its points' bits.
 fn fingerprint(fracture: &Fracture) -> [u64; 4] {
     let pattern = fracture.pattern();
@@ -1278,6 +1322,7 @@ fn distinct_moved(m0: u32, m1: u32) -> impl Iterator<Item = u32> {
 /// The directed boundary segments `(group, from, to)` of the cells' groups (`NONE`: left
 /// out): the edges between cells of different groups, once for each side in a group, and
 /// the outline's pieces of cells in a group.
+#[inline(never)]
 fn fill_groups(
     boundary: &mut Vec<(u32, u32, u32)>,
     fracture: &Fracture,
@@ -1307,6 +1352,7 @@ fn fill_groups(
 
 /// Fills the groups' loops (group `2·map + fragment`): the main body's in `main_fill`,
 /// the fragments' in `fragment_fill`.
+#[inline(never)]
 fn fill_loops(
     pixmap: &mut Pixmap,
     boundary: &mut [(u32, u32, u32)],
@@ -1977,6 +2023,7 @@ impl Clip {
 
 /// The maps to draw with (the plain view first) and, for each body, which one is its
 /// (`HIDDEN` for a moved body with nothing within `reach` pixels of a `size` picture).
+#[inline(never)]
 fn body_maps(
     fracture: &Fracture,
     cell_body: &[u32],
@@ -2051,6 +2098,7 @@ fn body_maps(
 
 /// The pieces of the object's outline as `[cell, from, to]` (indices into the pattern's
 /// points), each cell's runs along the outline in its polygon's order.
+#[inline(never)]
 fn outline_segments(fracture: &Fracture) -> Vec<[u32; 3]> {
     let pattern = fracture.pattern();
     let nodes = pattern.node_count() as u32;
@@ -2092,6 +2140,7 @@ fn outline_segments(fracture: &Fracture) -> Vec<[u32; 3]> {
 /// mapped by `maps[group / 2]` and clipped, to `emit(group, ring)`. The segments of one
 /// group bound a union of cells, so at every point as many leave as arrive and every walk
 /// closes.
+#[inline(never)]
 fn push_loops(
     segments: &mut [(u32, u32, u32)],
     maps: &[Affine],
