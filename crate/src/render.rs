@@ -56,9 +56,11 @@
 //! [`render_into`] use a fresh renderer). A renderer holds up to ten masks of the
 //! picture's size (a byte a pixel each) and, once bodies move, a copy of the picture's base
 //! (four bytes a pixel), two `f32` sums a pixel and
-//! the sprites of the moved bodies on the picture (about four bytes a pixel they cover;
-//! a sprite is remade when its body changes and dropped when the body is not drawn from
-//! it, so a long session holds only what is on the picture).
+//! the sprites of the moved bodies on the picture (about four bytes a pixel they cover, in
+//! one buffer in the order they are drawn, so a frame reads it front to back; a sprite is
+//! remade when its body changes and dropped when the body is not drawn from it, and the
+//! buffer is packed once the gaps outweigh what it holds, so a long session holds at most
+//! about twice what is on the picture).
 //!
 //! **Determinism.** tiny-skia rasterises deterministically (no threads, the same result
 //! on every SIMD level), the world→pixel mapping is plain `f64` multiply and add, the line
@@ -740,6 +742,10 @@ struct Sprites {
     key: Option<(Style, View, [u64; 4])>,
     /// Body id → its sprite.
     by_body: Vec<Option<Sprite>>,
+    /// The sprites' texels, one after another: in the order of their bodies (the order
+    /// they are drawn in, so a frame reads them front to back) after each compaction, with
+    /// the sprites made since appended and those dropped left as gaps.
+    texels: Vec<u32>,
     /// Whether each body's sprite was drawn from this frame.
     used: Vec<bool>,
     /// This frame's moved bodies by map, and which of them are drawn from sprites.
@@ -762,21 +768,26 @@ struct Sprite {
     signature: u64,
     /// World → the sprite's pixels: the view, moved by whole pixels.
     at: Affine,
-    /// Its size and its premultiplied RGBA pixels, a little-endian `u32` each.
+    /// Its size, and where its premultiplied RGBA pixels (a little-endian `u32` each, row
+    /// by row) start in `Sprites::texels`.
     size: (u32, u32),
-    texels: Vec<u32>,
+    start: usize,
     /// The box of its texels that are not clear, `x0..x1 × y0..y1` (empty when all are).
     content: [i32; 4],
 }
 
 impl Sprite {
-    fn new(signature: u64, at: Affine, pixmap: &Pixmap) -> Sprite {
+    /// The sprite of `pixmap`, its texels appended to `arena`.
+    fn new(signature: u64, at: Affine, pixmap: &Pixmap, arena: &mut Vec<u32>) -> Sprite {
         let (w, h) = (pixmap.width() as usize, pixmap.height() as usize);
-        let texels: Vec<u32> = pixmap
-            .data()
-            .chunks_exact(4)
-            .map(|p| u32::from_le_bytes([p[0], p[1], p[2], p[3]]))
-            .collect();
+        let start = arena.len();
+        arena.extend(
+            pixmap
+                .data()
+                .chunks_exact(4)
+                .map(|p| u32::from_le_bytes([p[0], p[1], p[2], p[3]])),
+        );
+        let texels = &arena[start..];
         let mut content = [i32::MAX, i32::MAX, i32::MIN, i32::MIN];
         for (y, row) in texels.chunks_exact(w.max(1)).enumerate().take(h) {
             if let (Some(first), Some(last)) = (
@@ -799,9 +810,14 @@ impl Sprite {
             signature,
             at,
             size: (w as u32, h as u32),
-            texels,
+            start,
             content,
         }
+    }
+
+    /// How many texels it has.
+    fn len(&self) -> usize {
+        self.size.0 as usize * self.size.1 as usize
     }
 }
 
@@ -827,6 +843,7 @@ impl Sprites {
         let key = Some((*style, *view, fingerprint(fracture)));
         if self.key != key {
             self.by_body.clear();
+            self.texels.clear();
             self.key = key;
         }
         let bodies = map_of_body.len();
@@ -935,7 +952,7 @@ impl Sprites {
             );
             self.cached[m] = sprite.is_some();
             self.by_body[b as usize] =
-                sprite.map(|(at, pixmap)| Sprite::new(signature[m], at, &pixmap));
+                sprite.map(|(at, pixmap)| Sprite::new(signature[m], at, &pixmap, &mut self.texels));
         }
         self.cells = cells;
         self.mark_used();
@@ -1076,7 +1093,8 @@ impl Sprites {
 
     /// Composites map `m`'s sprite into `pixmap` under `to_pixel` (world → pixels of the
     /// body where it is now), source-over: bilinear (sixteenth-pixel weights), or for a
-    /// small sprite the nearest texel (see `NEAREST_TEXELS`). At a move by whole pixels
+    /// small sprite the nearest texel (see `NEAREST_TEXELS`; without a branch on the
+    /// texel, so the loads of a row overlap instead of waiting on each other). At a move by whole pixels
     /// every pixel is the sprite's own either way. Only the samples that can reach a texel
     /// of the sprite's content box are taken, as one run per row.
     #[inline(never)]
@@ -1135,7 +1153,7 @@ impl Sprites {
                 ],
             )
         };
-        let texels = &sprite.texels[..];
+        let texels = &self.texels[sprite.start..sprite.start + sprite.len()];
         let (du, dv) = ((t.xx * ONE).round() as i64, (t.yx * ONE).round() as i64);
         let data = pixmap.data_mut();
         let stride = sw as usize;
@@ -1174,15 +1192,10 @@ impl Sprites {
                     (u, v) = (u + du, v + dv);
                     debug_assert!(u >= ulo && v >= vlo && u < uhi && v < vhi);
                     let texel = texels[(v >> 16) as usize * stride + (u >> 16) as usize];
-                    if texel == 0 {
-                        continue;
-                    }
-                    let out = if texel >> 24 == 255 {
-                        texel
-                    } else {
-                        let dst = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
-                        texel + scale_pairs(dst, 255 - (texel >> 24))
-                    };
+                    // Source-over without a branch: a clear texel keeps the pixel exactly
+                    // (`scale_pairs(p, 255)` is `p`), an opaque one replaces it.
+                    let dst = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
+                    let out = texel + scale_pairs(dst, 255 - (texel >> 24));
                     px.copy_from_slice(&out.to_le_bytes());
                 }
                 continue;
@@ -1248,6 +1261,17 @@ impl Sprites {
             self.by_body.truncate(self.used.len());
         }
         self.used.fill(false);
+        // Once the gaps outweigh the texels held, pack these in the order of their bodies.
+        let held: usize = self.by_body.iter().flatten().map(Sprite::len).sum();
+        if self.texels.len() > 2 * held + 65536 {
+            let mut packed = Vec::with_capacity(2 * held);
+            for sprite in self.by_body.iter_mut().flatten() {
+                let from = sprite.start..sprite.start + sprite.len();
+                sprite.start = packed.len();
+                packed.extend_from_slice(&self.texels[from]);
+            }
+            self.texels = packed;
+        }
     }
 }
 
