@@ -1188,15 +1188,15 @@ impl Sprites {
             let row = &mut data[4 * (y * w + x0) as usize..4 * (y * w + x1) as usize];
             let (mut u, mut v) = (u0 + k0 * du - du, v0 + k0 * dv - dv);
             if nearest {
-                for px in row[4 * k0 as usize..4 * k1 as usize].chunks_exact_mut(4) {
+                let (pixels, _) = row[4 * k0 as usize..4 * k1 as usize].as_chunks_mut::<4>();
+                for px in pixels {
                     (u, v) = (u + du, v + dv);
                     debug_assert!(u >= ulo && v >= vlo && u < uhi && v < vhi);
                     let texel = texels[(v >> 16) as usize * stride + (u >> 16) as usize];
                     // Source-over without a branch: a clear texel keeps the pixel exactly
                     // (`scale_pairs(p, 255)` is `p`), an opaque one replaces it.
-                    let dst = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
-                    let out = texel + scale_pairs(dst, 255 - (texel >> 24));
-                    px.copy_from_slice(&out.to_le_bytes());
+                    let out = texel + scale_pairs(u32::from_le_bytes(*px), 255 - (texel >> 24));
+                    *px = out.to_le_bytes();
                 }
                 continue;
             }
