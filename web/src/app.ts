@@ -432,7 +432,7 @@ export class Playground {
         continue;
       }
       // One entry per piece, its motion updated in place (thousands fly at once).
-      const air = (flight.air ??= { flight, rigid: { angle: 0, tx: 0, ty: 0 } });
+      const air = (flight.air ??= { flight, rigid: { angle: 0, tx: 0, ty: 0, cos: 1, sin: 0 } });
       g.rigidInto(flight, t, air.rigid);
       out.push(air);
     }
@@ -512,6 +512,7 @@ export class Playground {
       drawn = true;
     }
     if (stepped || drawn) this.logSample(stepped, drawn, interval);
+    if (this.timelineStale && stamp - this.timelineAt >= 100) this.syncTimeline();
     if (stamp - this.readoutAt > 200) {
       this.readoutAt = stamp;
       this.updateReadout();
@@ -585,7 +586,10 @@ export class Playground {
     // Canvas 2D records now and rasterises later; a one-pixel read makes it finish here,
     // so the measured time is the whole drawing (the test turns this on).
     if (this.rasterFlush) this.ctx.getImageData(0, 0, 1, 1);
-    this.syncTimeline();
+    // While playing the timeline follows at the readout's pace (writing a range input is
+    // a style and layout change, ~0.5 ms a frame); otherwise at once.
+    if (this.playing) this.timelineStale = true;
+    else this.syncTimeline();
     this.dirty = false;
     this.frames++;
     this.lastRenderMs = performance.now() - t0;
@@ -1312,8 +1316,13 @@ export class Playground {
   /** What the timeline shows, as last written (so a frame writes only what changed). */
   private timelineShown = { max: '', value: '', label: '' };
 
+  private timelineStale = false;
+  private timelineAt = 0;
+
   private syncTimeline(): void {
     const f = this.fracture;
+    this.timelineStale = false;
+    this.timelineAt = performance.now();
     if (!f) return;
     const timeline = this.input('timeline'), shown = this.timelineShown;
     const max = Math.max(this.maxTime, f.time);

@@ -74,7 +74,7 @@ export class Geometry {
       for (let k = a + 1; k < b; k++) p.lineTo(xy[2 * k]!, xy[2 * k + 1]!);
       p.lineTo(xy[2 * a]!, xy[2 * a + 1]!);
     } else {
-      const co = Math.cos(r.angle), si = Math.sin(r.angle);
+      const co = r.cos, si = r.sin;
       const x0 = xy[2 * a]!, y0 = xy[2 * a + 1]!;
       const X0 = co * x0 - si * y0 + r.tx, Y0 = si * x0 + co * y0 + r.ty;
       p.moveTo(X0, Y0);
@@ -907,7 +907,7 @@ class SmallPieces extends Layer {
         large.push(a);
         continue;
       }
-      const r = a.rigid, co = Math.cos(r.angle), si = Math.sin(r.angle);
+      const r = a.rigid, co = r.cos, si = r.sin;
       // world → stage pixels: (ox + s·x', oy − s·y') − stage origin
       const ax = sc * co, bx = -sc * si, cx = sc * r.tx + v.ox - st.x;
       const ay = -sc * si, by = -sc * co, cy = -sc * r.ty + v.oy - st.y;
@@ -1235,7 +1235,7 @@ function bodyOffset(fr: Frame, a: Airborne): [number, number] {
     f.pivotCells = count;
   }
   const [cx, cy] = f.pivot, r = a.rigid;
-  const co = Math.cos(r.angle), si = Math.sin(r.angle);
+  const co = r.cos, si = r.sin;
   const offset = (f.offset ??= [0, 0]); // (reused: this runs for every piece every frame)
   offset[0] = co * cx - si * cy + r.tx - cx;
   offset[1] = si * cx + co * cy + r.ty - cy;

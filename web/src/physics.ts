@@ -100,7 +100,7 @@ export class Gravity {
 
   /** Where the body is drawn at world time `t`. */
   rigid(f: Flight, t: number): Rigid {
-    return this.rigidInto(f, t, { angle: 0, tx: 0, ty: 0 });
+    return this.rigidInto(f, t, { angle: 0, tx: 0, ty: 0, cos: 1, sin: 0 });
   }
 
   /** `rigid(f, t)` written into `out` (this runs for every piece in the air every frame). */
@@ -110,6 +110,8 @@ export class Gravity {
     const angle = f.angle + f.spin * tau;
     const c = Math.cos(angle), s = Math.sin(angle);
     out.angle = angle;
+    out.cos = c;
+    out.sin = s;
     out.tx = x - (c * f.cx - s * f.cy);
     out.ty = y - (s * f.cx + c * f.cy);
     return out;
@@ -144,7 +146,7 @@ export class Gravity {
   /** A piece splitting off a fragment already in flight: it carries on with the parent's motion. */
   fromParent(parent: Flight, body: number, cells: Uint32Array, birth: number, cx: number, cy: number, radius: number): Flight {
     const r = this.rigid(parent, birth);
-    const c = Math.cos(r.angle), s = Math.sin(r.angle);
+    const c = r.cos, s = r.sin;
     const wx = c * cx - s * cy + r.tx, wy = s * cx + c * cy + r.ty;
     const [pcx, pcy] = this.centre(parent, birth);
     const [pvx, pvy] = this.velocity(parent, birth);

@@ -13,9 +13,12 @@ export interface Rigid {
   angle: number;
   tx: number;
   ty: number;
+  /** cos(angle) and sin(angle), worked out once with it (thousands of pieces read them every frame). */
+  cos: number;
+  sin: number;
 }
 
-export const IDENTITY: Rigid = { angle: 0, tx: 0, ty: 0 };
+export const IDENTITY: Rigid = { angle: 0, tx: 0, ty: 0, cos: 1, sin: 0 };
 
 export class View {
   /** Canvas pixels per world unit. */
@@ -48,18 +51,18 @@ export class View {
 
   /** Sets `ctx` to draw world coordinates, moved by `rigid`, on a canvas whose (0, 0) is canvas pixel (dx, dy). */
   apply(ctx: CanvasRenderingContext2D, rigid: Rigid = IDENTITY, dx = 0, dy = 0): void {
-    const s = this.scale, c = Math.cos(rigid.angle), n = Math.sin(rigid.angle);
+    const s = this.scale, c = rigid.cos, n = rigid.sin;
     ctx.setTransform(s * c, -s * n, -s * n, -s * c, s * rigid.tx + this.ox - dx, -s * rigid.ty + this.oy - dy);
   }
 }
 
 export function applyRigid(r: Rigid, x: number, y: number): [number, number] {
-  const c = Math.cos(r.angle), s = Math.sin(r.angle);
+  const c = r.cos, s = r.sin;
   return [c * x - s * y + r.tx, s * x + c * y + r.ty];
 }
 
 export function invertRigid(r: Rigid, x: number, y: number): [number, number] {
-  const c = Math.cos(r.angle), s = Math.sin(r.angle);
+  const c = r.cos, s = r.sin;
   const px = x - r.tx, py = y - r.ty;
   return [c * px + s * py, -s * px + c * py];
 }
