@@ -56,11 +56,9 @@
 //! [`render_into`] use a fresh renderer). A renderer holds up to ten masks of the
 //! picture's size (a byte a pixel each) and, once bodies move, a copy of the picture's base
 //! (four bytes a pixel), two `f32` sums a pixel and
-//! the sprites of the moved bodies on the picture (about four bytes a pixel they cover, in
-//! one buffer in the order they are drawn, so a frame reads it front to back; a sprite is
-//! remade when its body changes and dropped when the body is not drawn from it, and the
-//! buffer is packed once the gaps outweigh what it holds, so a long session holds at most
-//! about twice what is on the picture).
+//! the sprites of the moved bodies on the picture (about four bytes a pixel they cover;
+//! a sprite is remade when its body changes and dropped when the body is not drawn from
+//! it, so a long session holds only what is on the picture).
 //!
 //! **Determinism.** tiny-skia rasterises deterministically (no threads, the same result
 //! on every SIMD level), the world→pixel mapping is plain `f64` multiply and add, the line
@@ -742,10 +740,6 @@ struct Sprites {
     key: Option<(Style, View, [u64; 4])>,
     /// Body id → its sprite.
     by_body: Vec<Option<Sprite>>,
-    /// The sprites' texels, one after another: in the order of their bodies (the order
-    /// they are drawn in, so a frame reads them front to back) after each compaction, with
-    /// the sprites made since appended and those dropped left as gaps.
-    texels: Vec<u32>,
     /// Whether each body's sprite was drawn from this frame.
     used: Vec<bool>,
     /// This frame's moved bodies by map, and which of them are drawn from sprites.
@@ -768,26 +762,24 @@ struct Sprite {
     signature: u64,
     /// World → the sprite's pixels: the view, moved by whole pixels.
     at: Affine,
-    /// Its size, and where its premultiplied RGBA pixels (a little-endian `u32` each, row
-    /// by row) start in `Sprites::texels`.
+    /// Its size and its premultiplied RGBA pixels, a little-endian `u32` each. (Each
+    /// sprite owns its texels: one buffer for all of them, in drawing order, read a few
+    /// per cent faster but grew the page's wasm memory by megabytes over a long session.)
     size: (u32, u32),
-    start: usize,
+    texels: Vec<u32>,
     /// The box of its texels that are not clear, `x0..x1 × y0..y1` (empty when all are).
     content: [i32; 4],
 }
 
 impl Sprite {
-    /// The sprite of `pixmap`, its texels appended to `arena`.
-    fn new(signature: u64, at: Affine, pixmap: &Pixmap, arena: &mut Vec<u32>) -> Sprite {
+    /// The sprite of `pixmap`.
+    fn new(signature: u64, at: Affine, pixmap: &Pixmap) -> Sprite {
         let (w, h) = (pixmap.width() as usize, pixmap.height() as usize);
-        let start = arena.len();
-        arena.extend(
-            pixmap
-                .data()
-                .chunks_exact(4)
-                .map(|p| u32::from_le_bytes([p[0], p[1], p[2], p[3]])),
-        );
-        let texels = &arena[start..];
+        let texels: Vec<u32> = pixmap
+            .data()
+            .chunks_exact(4)
+            .map(|p| u32::from_le_bytes([p[0], p[1], p[2], p[3]]))
+            .collect();
         let mut content = [i32::MAX, i32::MAX, i32::MIN, i32::MIN];
         for (y, row) in texels.chunks_exact(w.max(1)).enumerate().take(h) {
             if let (Some(first), Some(last)) = (
@@ -810,14 +802,9 @@ impl Sprite {
             signature,
             at,
             size: (w as u32, h as u32),
-            start,
+            texels,
             content,
         }
-    }
-
-    /// How many texels it has.
-    fn len(&self) -> usize {
-        self.size.0 as usize * self.size.1 as usize
     }
 }
 
@@ -843,7 +830,6 @@ impl Sprites {
         let key = Some((*style, *view, fingerprint(fracture)));
         if self.key != key {
             self.by_body.clear();
-            self.texels.clear();
             self.key = key;
         }
         let bodies = map_of_body.len();
@@ -952,7 +938,7 @@ impl Sprites {
             );
             self.cached[m] = sprite.is_some();
             self.by_body[b as usize] =
-                sprite.map(|(at, pixmap)| Sprite::new(signature[m], at, &pixmap, &mut self.texels));
+                sprite.map(|(at, pixmap)| Sprite::new(signature[m], at, &pixmap));
         }
         self.cells = cells;
         self.mark_used();
@@ -1153,7 +1139,7 @@ impl Sprites {
                 ],
             )
         };
-        let texels = &self.texels[sprite.start..sprite.start + sprite.len()];
+        let texels = &sprite.texels[..];
         let (du, dv) = ((t.xx * ONE).round() as i64, (t.yx * ONE).round() as i64);
         let data = pixmap.data_mut();
         let stride = sw as usize;
@@ -1261,17 +1247,6 @@ impl Sprites {
             self.by_body.truncate(self.used.len());
         }
         self.used.fill(false);
-        // Once the gaps outweigh the texels held, pack these in the order of their bodies.
-        let held: usize = self.by_body.iter().flatten().map(Sprite::len).sum();
-        if self.texels.len() > 2 * held + 65536 {
-            let mut packed = Vec::with_capacity(2 * held);
-            for sprite in self.by_body.iter_mut().flatten() {
-                let from = sprite.start..sprite.start + sprite.len();
-                sprite.start = packed.len();
-                packed.extend_from_slice(&self.texels[from]);
-            }
-            self.texels = packed;
-        }
     }
 }
 
