@@ -255,7 +255,11 @@ export class Playground {
     this.fracture?.free();
     this.fracture = f;
     this.outline = outline;
-    this.geometry = new Geometry(f);
+    const geometry = (this.geometry = new Geometry(f));
+    // Its look-up tables are built after this task, not in a strike's first frame.
+    window.setTimeout(() => {
+      if (this.geometry === geometry) geometry.warm();
+    }, 0);
     this.gravityModel = new Gravity(this.geometry.size);
     this.settings = cloneSettings(s);
     this.settings.strikes = [];

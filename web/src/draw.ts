@@ -246,6 +246,16 @@ export class Geometry {
     }
   }
 
+  /**
+   * Builds now what is otherwise built when first needed: the sides' tables (the first
+   * frame a strike cracks) and the cells' grid (the first click). The page calls it when
+   * idle after a rebuild, so a strike's first frame does not pay tens of milliseconds.
+   */
+  warm(): void {
+    this.sides();
+    this.grid ??= this.buildGrid();
+  }
+
   /** The two cells on either side of the pattern edge from (x0, y0) to (x1, y1) (−1 for the outside), or null. */
   cellsBeside(x0: number, y0: number, x1: number, y1: number): [number, number] | null {
     const sides = this.sides(), vt = this.vertexTable!, { start, link } = this.links!;
