@@ -420,7 +420,7 @@ export class Playground {
       }
       if (bodies.count(flight.body) === 0) continue; // all split off into pieces of its own
       // Its centre on the canvas (as view.toCanvas(g.centre(flight, t)), without the arrays).
-      const tau = Math.max(0, t - flight.birth) * g.secondsPerUnit;
+      const tau = g.tau(flight, t);
       const px = view.ox + s * (flight.px + flight.vx * tau);
       const py = view.oy - s * (flight.py + flight.vy * tau - 0.5 * g.g * tau * tau);
       const r = flight.radius * s + 4;
@@ -563,7 +563,6 @@ export class Playground {
       front: this.front,
       logEpoch: this.logEpoch,
       owner: this.owner,
-      cellsOf: (b) => this.cellsOf(b),
       bodies: this.bodies(),
       gravity: this.settings.gravity,
       flying: this.flying,
@@ -742,7 +741,7 @@ export class Playground {
       }
       if (hit) {
         [x, y] = invertRigid(hit.rigid, x, y);
-        const c = Math.cos(hit.rigid.angle), s = Math.sin(hit.rigid.angle);
+        const c = hit.rigid.cos, s = hit.rigid.sin;
         [dx, dy] = [c * dx + s * dy, -s * dx + c * dy];
       } else if (this.flying.some((a) => this.hitCtx.isPointInPath(this.flightPath(a.flight), x, y))) {
         this.showMessage('Nothing there any more: that piece has fallen away.');
@@ -798,14 +797,9 @@ export class Playground {
     return this.bodyIndex;
   }
 
-  /** The cells of body `b` now. */
-  private cellsOf(b: number): Uint32Array {
-    return this.bodies().cells(b);
-  }
-
   /** A flight's body as a path in the engine's frame (for hit tests). */
   private flightPath(f: Flight): Path2D {
-    const cells = this.cellsOf(f.body);
+    const cells = this.bodies().cells(f.body);
     if (!f.path || f.pathCells !== cells.length) {
       f.path = this.geometry?.cellsPath(cells) ?? new Path2D();
       f.pathCells = cells.length;
@@ -1317,8 +1311,8 @@ export class Playground {
     );
   }
 
-  /** What the timeline shows, as last written (so a frame writes only what changed). */
-  private timelineShown = { max: '', value: '', label: '' };
+  /** The timeline's label as last written (so a frame writes it only when it changes). */
+  private timelineLabel = '';
 
   private timelineStale = false;
   private timelineAt = 0;
@@ -1328,13 +1322,12 @@ export class Playground {
     this.timelineStale = false;
     this.timelineAt = performance.now();
     if (!f) return;
-    const timeline = this.input('timeline'), shown = this.timelineShown;
+    const timeline = this.input('timeline');
     const max = Math.max(this.maxTime, f.time);
     const maxText = String(max), valueText = String(f.time), label = `${fmt(f.time, 1)} / ${fmt(max, 1)}`;
-    // The slider's own value can differ from the last one written (the user drags it).
-    if (shown.max !== maxText || timeline.max !== maxText) timeline.max = shown.max = maxText;
-    if (shown.value !== valueText || timeline.value !== valueText) timeline.value = shown.value = valueText;
-    if (shown.label !== label) byId('time-label', HTMLOutputElement).textContent = shown.label = label;
+    if (timeline.max !== maxText) timeline.max = maxText;
+    if (timeline.value !== valueText) timeline.value = valueText;
+    if (this.timelineLabel !== label) byId('time-label', HTMLOutputElement).textContent = this.timelineLabel = label;
   }
 
   /** The crack tips still moving now (asked of the engine once per time and strike). */

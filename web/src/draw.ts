@@ -400,9 +400,7 @@ export interface Frame {
   front: Float64Array;
   /** The body of every cell now (a copy). */
   owner: Uint32Array;
-  /** The cells of body `b` now. */
-  cellsOf: (b: number) => Uint32Array;
-  /** The same, grouped: for loops over many bodies (no view made per body). */
+  /** The cells of every body now, grouped by body (`bodies.cells(b)`: body b's). */
   bodies: BodyIndex;
   /** Whether fragments fall (then they leave holes), else they rest in place, yellow. */
   gravity: boolean;
@@ -1120,7 +1118,7 @@ class Airborne2D {
     const s = view.scale;
     for (const a of large) {
       const f = a.flight;
-      const cells = fr.cellsOf(f.body);
+      const cells = fr.bodies.cells(f.body);
       if (!f.path || f.pathCells !== cells.length) {
         f.path = geometry.cellsPath(cells);
         f.pathCells = cells.length;

@@ -81,7 +81,8 @@ export class Gravity {
     this.g = 3 * this.size;
   }
 
-  private tau(f: Flight, t: number): number {
+  /** Seconds in the air at world time `t`. */
+  tau(f: Flight, t: number): number {
     return Math.max(0, t - f.birth) * this.secondsPerUnit;
   }
 
