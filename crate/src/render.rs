@@ -41,7 +41,11 @@
 //! bilinear, or the nearest texel for a sprite at most 24 texels across — the pieces of a
 //! shattering, a few pixels wide; at a move by whole pixels either matches the direct
 //! drawing within 2 levels a channel), row by row over just the samples that reach its
-//! content: see `Sprites`.
+//! content: see `Sprites`. A one-cell piece a few pixels wide (a speck: up to 6 pixels
+//! from its centre to its farthest corner, the thousands of pieces of a shattering) has
+//! no sprite: it is drawn flat each frame, fill within its cracks' width of its sides and
+//! crack colour there, without anti-aliasing (`Sprites::speck`) — its sprite's texels
+//! cost more to fetch and blend than its few rows cost to work out.
 //!
 //! **Frames.** A [`Renderer`] keeps its masks between frames: the borders' (every edge in
 //! place, whatever moves) and the outline's coverage is reused while they are drawn the
@@ -448,7 +452,7 @@ impl Renderer {
                     &main,
                     &outline,
                     &partial,
-                    &self.shapes.hashes,
+                    &self.shapes,
                 )
                 .to_vec()
         } else {
@@ -655,9 +659,24 @@ impl Renderer {
             style.outline_width / 2.0,
         ];
         let (mut r, mut t) = (0, 0);
+        let speck_half = f64::from(style.crack_width.max(0.0)) / 2.0;
+        let speck_colours = [style.main_fill, style.fragment_fill]
+            .map(|fill| [fill, style.crack].map(premultiplied));
         for m in 1..maps.len() as u32 {
             if cached[m as usize] {
-                sprites.draw(pixmap, m, &maps[m as usize]);
+                if sprites.specks[m as usize] == NONE {
+                    sprites.draw(pixmap, m, &maps[m as usize]);
+                } else {
+                    let role = usize::from(!main[sprites.body_of_map[m as usize] as usize]);
+                    sprites.speck(
+                        pixmap,
+                        m,
+                        &maps[m as usize],
+                        pattern,
+                        speck_half,
+                        speck_colours[role],
+                    );
+                }
                 continue;
             }
             while let Some(&(g, start, end)) = rings.get(r).filter(|x| x.0 / 2 == m) {
@@ -730,6 +749,11 @@ const SPRITE_PIXELS: usize = 192 * 192;
 /// A sprite whose content box is at most this many texels wide and high is sampled at the
 /// nearest texel, a larger one bilinearly.
 const NEAREST_TEXELS: i32 = 24;
+/// A moved one-cell body reaching at most this far (pixels) from its centre is a speck,
+/// drawn flat (`Sprites::speck`): a shattering's pieces, a few pixels wide and thousands
+/// at once, where a sprite's texels cost more to fetch and blend than the speck's few
+/// rows cost to work out, and anti-aliasing is not seen.
+const SPECK_RADIUS: f64 = 6.0;
 
 /// Moved bodies drawn once, unmoved, into small transparent pixmaps (sprites) and
 /// composited where they are now, frame after frame: a moving piece then costs the
@@ -750,8 +774,17 @@ struct Sprites {
     /// This frame's moved bodies by map, and which of them are drawn from sprites.
     body_of_map: Vec<u32>,
     cached: Vec<bool>,
+    /// This frame's specks by map: the cell of a moved one-cell body a few pixels wide,
+    /// drawn flat (`speck`) instead of from a sprite, or `NONE`.
+    specks: Vec<u32>,
     /// Draw every moved body directly (for tests comparing the two ways).
     off: bool,
+    /// Draw specks from sprites too (for tests of the nearest-texel sampler).
+    sampled_specks: bool,
+    /// Scratch for a speck: its points on the picture, its sides bounding x from above
+    /// and from below.
+    ring: Vec<DVec2>,
+    sides: [Vec<[f64; 3]>; 2],
     /// Scratch for drawing a sprite: its fill, its lines, the cells of the bodies to draw.
     areas: [Area; 2],
     lines: [Lines; 3],
@@ -852,8 +885,9 @@ impl Sprites {
         main: &[bool],
         outline: &[[u32; 3]],
         partial: &[(u32, [f64; 2])],
-        cell_hash: &[u64],
+        shapes: &BodyShapes,
     ) -> &[bool] {
+        let cell_hash = &shapes.hashes;
         let pattern = fracture.pattern();
         let key = Some((*style, *view, fingerprint(fracture)));
         if self.key != key {
@@ -906,6 +940,9 @@ impl Sprites {
         let mut build = Vec::new();
         self.cached.clear();
         self.cached.resize(map_count, false);
+        self.specks.clear();
+        self.specks.resize(map_count, NONE);
+        let mut any_speck = false;
         for m in 1..map_count {
             let b = self.body_of_map[m] as usize;
             let signature = &mut signature[m];
@@ -913,10 +950,27 @@ impl Sprites {
             if direct[m] || self.off {
                 continue;
             }
+            let shape = &shapes.shapes[b];
+            if shape.cells == 1
+                && shape.radius2.sqrt() * view.scale <= SPECK_RADIUS
+                && !self.sampled_specks
+            {
+                // (Its cell is found below; it needs no sprite.)
+                (self.cached[m], self.specks[m], any_speck) = (true, 0, true);
+                continue;
+            }
             match &self.by_body[b] {
                 Some(sprite) if sprite.signature == *signature => self.cached[m] = true,
                 _ if build.len() < SPRITES_PER_FRAME => build.push(m),
                 _ => {}
+            }
+        }
+        if any_speck {
+            for (c, &b) in cell_body.iter().enumerate() {
+                let m = map_of_body[b as usize];
+                if m != HIDDEN && self.specks[m as usize] != NONE {
+                    self.specks[m as usize] = c as u32;
+                }
             }
         }
         if build.is_empty() {
@@ -975,7 +1029,7 @@ impl Sprites {
 
     fn mark_used(&mut self) {
         for (m, &cached) in self.cached.iter().enumerate() {
-            if cached {
+            if cached && self.specks[m] == NONE {
                 self.used[self.body_of_map[m] as usize] = true;
             }
         }
@@ -1267,6 +1321,133 @@ impl Sprites {
         }
     }
 
+    /// Draws map `m`'s speck (see `SPECK_RADIUS`) under `to_pixel`, flat: the pixels whose
+    /// centre is in its cell widened by `half` a pixel on every side, those within `half`
+    /// of a side in `rim` and the others in `fill` (premultiplied, source-over). That is its
+    /// sprite's picture — the fill inside its cracks (or outline), lines `2 · half` wide
+    /// along its sides — without the anti-aliasing, and with mitred corners (cut at twice
+    /// `half` out) instead of round ones. Each row's spans come from the sides' half-planes
+    /// moved out and in by `half`: no texels to fetch, no pixel to blend when the colours
+    /// are opaque.
+    #[inline(never)]
+    fn speck(
+        &mut self,
+        pixmap: &mut Pixmap,
+        m: u32,
+        to_pixel: &Affine,
+        pattern: &crate::pattern::Pattern,
+        half: f64,
+        [fill, rim]: [u32; 2],
+    ) {
+        let points = pattern.points();
+        let polygon = pattern.polygon(self.specks[m as usize]);
+        if polygon.len() < 3 {
+            return;
+        }
+        let (mut lo, mut hi) = (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY));
+        let mut area = 0.0;
+        let ring = &mut self.ring;
+        ring.clear();
+        ring.extend(polygon.iter().map(|&k| to_pixel.map(points[k as usize])));
+        let mut p = ring[ring.len() - 1];
+        for &q in ring.iter() {
+            (lo, hi) = (lo.min(q), hi.max(q));
+            area += p.perp_dot(q);
+            p = q;
+        }
+        let reach = 2.0 * half.max(0.0);
+        if !(lo.is_finite() && hi.is_finite()) || area == 0.0 || half.is_nan() {
+            return;
+        }
+        // Each side as a half-plane n·x ≤ c (n its outward unit normal). On a row through y,
+        // one that is not level bounds x on one side by x = a − b·y (less when it bounds x
+        // from above, more from below; ± h for the widened and narrowed cell), kept as
+        // [a − b·y at the first row, b, h]; a level one bounds the rows.
+        let (mut y_lo, mut y_hi) = ([lo.y - reach; 2], [hi.y + reach; 2]);
+        let [above, below] = &mut self.sides;
+        above.clear();
+        below.clear();
+        let orient = area.signum();
+        let (first, mid_x) = (ceil((lo.y - reach - 0.5) as f32).max(0), (lo.x + hi.x) / 2.0);
+        let y_first = f64::from(first) + 0.5;
+        let mut p = ring[ring.len() - 1];
+        for &q in ring.iter() {
+            let d = q - p;
+            let length = d.length();
+            if length > 1e-9 {
+                let n = DVec2::new(d.y, -d.x) * (orient / length);
+                let c = n.dot(p);
+                if n.x.abs() > 1e-6 {
+                    let (a, b, h) = (c / n.x, n.y / n.x, half / n.x);
+                    let side = [a - b * y_first, b, h];
+                    if n.x > 0.0 {
+                        above.push(side)
+                    } else {
+                        below.push(side)
+                    }
+                } else {
+                    // n.y·y ≤ c ± half − n.x·x, x taken at the speck's middle.
+                    for (k, off) in [half, -half].into_iter().enumerate() {
+                        let y = (c + off - n.x * mid_x) / n.y;
+                        if n.y > 0.0 {
+                            y_hi[k] = y_hi[k].min(y);
+                        } else {
+                            y_lo[k] = y_lo[k].max(y);
+                        }
+                    }
+                }
+            }
+            p = q;
+        }
+        let (w, h) = (pixmap.width() as i32, pixmap.height() as i32);
+        // The rows whose centre is in the widened cell's range, and the narrowed one's.
+        let rows = |k: usize| {
+            (
+                ceil((y_lo[k] - 0.5) as f32).max(first),
+                floor((y_hi[k] - 0.5) as f32).min(h - 1),
+            )
+        };
+        let ((y0, y1), (inner_y0, inner_y1)) = (rows(0), rows(1));
+        let (x_lo, x_hi) = (lo.x - reach, hi.x + reach);
+        let data = pixmap.data_mut();
+        for y in y0..=y1 {
+            let dy = f64::from(y - first);
+            // The row's centre line within the widened cell [o0, o1] and the narrowed one [i0, i1].
+            let (mut o0, mut o1, mut i0, mut i1) = (x_lo, x_hi, x_lo, x_hi);
+            for &[x, b, h] in above.iter() {
+                let x = x - b * dy;
+                o1 = if x + h < o1 { x + h } else { o1 };
+                i1 = if x - h < i1 { x - h } else { i1 };
+            }
+            for &[x, b, h] in below.iter() {
+                let x = x - b * dy;
+                o0 = if x + h > o0 { x + h } else { o0 };
+                i0 = if x - h > i0 { x - h } else { i0 };
+            }
+            // The pixels whose centre is in each.
+            let pixels = |a: f64, b: f64| {
+                (
+                    ceil((a - 0.5) as f32).max(0),
+                    floor((b - 0.5) as f32).min(w - 1),
+                )
+            };
+            let (o0, o1) = pixels(o0, o1);
+            if o0 > o1 {
+                continue;
+            }
+            let row = &mut data[4 * (y * w) as usize..4 * ((y + 1) * w) as usize];
+            let (i0, i1) = pixels(i0, i1);
+            let (i0, i1) = (i0.max(o0), i1.min(o1));
+            if i0 > i1 || y < inner_y0 || y > inner_y1 {
+                paint_run(&mut row[4 * o0 as usize..4 * (o1 + 1) as usize], rim);
+                continue;
+            }
+            paint_run(&mut row[4 * o0 as usize..4 * i0 as usize], rim);
+            paint_run(&mut row[4 * i0 as usize..4 * (i1 + 1) as usize], fill);
+            paint_run(&mut row[4 * (i1 + 1) as usize..4 * (o1 + 1) as usize], rim);
+        }
+    }
+
     /// Drops the sprites not drawn from since the last `prepare`.
     fn finish(&mut self) {
         for (sprite, used) in self.by_body.iter_mut().zip(&self.used) {
@@ -1278,6 +1459,26 @@ impl Sprites {
             self.by_body.truncate(self.used.len());
         }
         self.used.fill(false);
+    }
+}
+
+/// A straight RGBA colour premultiplied, as a little-endian `u32`.
+fn premultiplied([r, g, b, a]: [u8; 4]) -> u32 {
+    let a32 = u32::from(a);
+    let [r, g, b] = [r, g, b].map(|c| div255(u32::from(c) * a32) as u8);
+    u32::from_le_bytes([r, g, b, a])
+}
+
+/// Paints the premultiplied `colour` source-over on every pixel of `run`.
+fn paint_run(run: &mut [u8], colour: u32) {
+    let (pixels, _) = run.as_chunks_mut::<4>();
+    if colour >> 24 == 255 {
+        pixels.fill(colour.to_le_bytes());
+    } else {
+        for px in pixels {
+            *px =
+                (colour + scale_pairs(u32::from_le_bytes(*px), 255 - (colour >> 24))).to_le_bytes();
+        }
     }
 }
 
@@ -2471,6 +2672,40 @@ mod tests {
         (worst, pixels)
     }
 
+    /// Fragment `body`, the `i`th, moved by a few whole pixels (its own, from `i`) and
+    /// turned by `angle`.
+    fn scattered(view: &View, body: u32, i: usize, angle: f64) -> BodyTransform {
+        let px = [(i % 9) as f64 * 3.0 - 12.0, (i % 4) as f64 * 7.0 + 2.0];
+        BodyTransform::new(body, [px[0] / view.scale, -px[1] / view.scale], angle)
+    }
+
+    /// The means of each channel over the picture's blocks of 4 × 4 pixels.
+    fn block_means(p: &Pixmap) -> Vec<[u32; 4]> {
+        let (w, h) = (p.width() as usize / 4, p.height() as usize / 4);
+        let mut sums = vec![[0u32; 4]; w * h];
+        for (y, row) in p
+            .data()
+            .chunks_exact(4 * p.width() as usize)
+            .take(4 * h)
+            .enumerate()
+        {
+            for (x, px) in row.chunks_exact(4).take(4 * w).enumerate() {
+                for (sum, &c) in sums[(y / 4) * w + x / 4].iter_mut().zip(px) {
+                    *sum += u32::from(c);
+                }
+            }
+        }
+        sums.into_iter().map(|s| s.map(|c| c / 16)).collect()
+    }
+
+    /// How dark a picture is: the sum over its pixels of how far each is from white.
+    fn ink(p: &Pixmap) -> u64 {
+        p.data()
+            .chunks_exact(4)
+            .map(|c| u64::from(765 - u32::from(c[0]) - u32::from(c[1]) - u32::from(c[2])))
+            .sum()
+    }
+
     fn difference(a: &Pixmap, b: &Pixmap) -> (u8, usize) {
         differ(a, b, 0)
     }
@@ -2554,17 +2789,11 @@ mod tests {
         let (f, fragments) = shattered(2.2, 150.0);
         let style = Style::default();
         let view = View::of(&f, 980, 690);
-        let shift = |i: usize, angle: f64| {
-            let px = [(i % 9) as f64 * 3.0 - 12.0, (i % 4) as f64 * 7.0 + 2.0];
-            BodyTransform::new(
-                fragments[i],
-                [px[0] / view.scale, -px[1] / view.scale],
-                angle,
-            )
-        };
+        let shift = |i: usize, angle: f64| scattered(&view, fragments[i], i, angle);
         let moved: Vec<BodyTransform> = (0..fragments.len()).map(|i| shift(i, 0.0)).collect();
         let mut ways = both_ways(980, 690);
         let (sprites, direct, a, b) = &mut ways;
+        sprites.sprites.sampled_specks = true; // (or most would be drawn flat, as specks)
         for _ in 0..3 {
             sprites.render_into(a, &f, &style, &view, &moved);
         }
@@ -2587,6 +2816,80 @@ mod tests {
             pixels < moved / 8,
             "{pixels} pixels differ of {moved} the move changed"
         );
+    }
+
+    #[test]
+    fn specks_are_drawn_flat_where_the_direct_drawing_puts_them() {
+        // The playground's scene again: most pieces are one cell a few pixels wide, specks.
+        let (f, fragments) = shattered(2.2, 150.0);
+        let view = View::of(&f, 980, 690);
+        let shift = |i: usize, angle: f64| scattered(&view, fragments[i], i, angle);
+        // Opaque colours (stored), and translucent ones (blended).
+        let see_through = Style {
+            fragment_fill: [244, 204, 52, 160],
+            crack: [24, 20, 18, 200],
+            ..Style::default()
+        };
+        for style in [Style::default(), see_through] {
+            let mut ways = both_ways(980, 690);
+            for angle in [0.0, 0.35] {
+                let moved: Vec<BodyTransform> = (0..fragments.len())
+                    .map(|i| shift(i, angle * (i % 3) as f64))
+                    .collect();
+                let (sprites, direct, a, b) = &mut ways;
+                sprites.render_into(a, &f, &style, &view, &moved);
+                direct.render_into(b, &f, &style, &view, &moved);
+                let specks = sprites
+                    .sprites
+                    .specks
+                    .iter()
+                    .filter(|&&c| c != NONE)
+                    .count();
+                assert!(
+                    specks > fragments.len() / 2,
+                    "{specks} specks of {}",
+                    fragments.len()
+                );
+                let held = sprites.sprites.by_body.iter().flatten().count();
+                assert!(
+                    held + specks <= fragments.len(),
+                    "{held} sprites held besides"
+                );
+                // Without anti-aliasing, a pixel differs from the direct drawing by more
+                // than a quarter of the range only along the pieces' edges.
+                let still = render(&f, &style, &view, &[]).unwrap();
+                // Without anti-aliasing, a quarter of the pixels the move changed differ
+                // from the direct drawing by more than a quarter of the range (along every
+                // edge); seen from a little farther away, as means of 4 × 4 pixels, the two
+                // pictures agree, and they hold the same ink.
+                let (pixels, changed) = (differ(a, b, 64).1, differ(&still, b, 64).1);
+                assert!(
+                    pixels < changed / 3,
+                    "{pixels} pixels differ of {changed} (turned {angle})"
+                );
+                let (near, far) = (block_means(a), block_means(b));
+                let apart: Vec<u32> = near
+                    .iter()
+                    .zip(&far)
+                    .map(|(p, q)| (0..4).map(|k| p[k].abs_diff(q[k])).max().unwrap_or(0))
+                    .collect();
+                let worst = apart.iter().max().copied().unwrap_or(0);
+                let over = apart.iter().filter(|&&d| d > 32).count();
+                assert!(
+                    worst <= 64,
+                    "a block's mean differs by {worst} (turned {angle})"
+                );
+                assert!(
+                    over < apart.len() / 400,
+                    "{over} blocks differ by more than 32"
+                );
+                let (ink_a, ink_b) = (ink(a) as f64, ink(b) as f64);
+                assert!(
+                    (ink_a / ink_b - 1.0).abs() < 0.005,
+                    "ink {ink_a} against {ink_b}"
+                );
+            }
+        }
     }
 
     #[test]
