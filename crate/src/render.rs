@@ -784,7 +784,7 @@ struct Sprites {
     /// Scratch for a speck: its points on the picture, its sides bounding x from above
     /// and from below.
     ring: Vec<DVec2>,
-    sides: [Vec<[f64; 3]>; 2],
+    sides: [Vec<[i64; 3]>; 2],
     /// Scratch for drawing a sprite: its fill, its lines, the cells of the bodies to draw.
     areas: [Area; 2],
     lines: [Lines; 3],
@@ -1361,15 +1361,21 @@ impl Sprites {
         }
         // Each side as a half-plane n·x ≤ c (n its outward unit normal). On a row through y,
         // one that is not level bounds x on one side by x = a − b·y (less when it bounds x
-        // from above, more from below; ± h for the widened and narrowed cell), kept as
-        // [a − b·y at the first row, b, h]; a level one bounds the rows.
+        // from above, more from below; ± h for the widened and narrowed cell). In 16.16
+        // fixed point, stepped row by row: [widened bound, narrowed bound, step], from the
+        // first row on. A level one bounds the rows.
+        const ONE: f64 = 65536.0;
         let (mut y_lo, mut y_hi) = ([lo.y - reach; 2], [hi.y + reach; 2]);
         let [above, below] = &mut self.sides;
         above.clear();
         below.clear();
         let orient = area.signum();
-        let (first, mid_x) = (ceil((lo.y - reach - 0.5) as f32).max(0), (lo.x + hi.x) / 2.0);
+        let (first, mid_x) = (
+            ceil((lo.y - reach - 0.5) as f32).max(0),
+            (lo.x + hi.x) / 2.0,
+        );
         let y_first = f64::from(first) + 0.5;
+        let fixed = |x: f64| (x * ONE) as i64;
         let mut p = ring[ring.len() - 1];
         for &q in ring.iter() {
             let d = q - p;
@@ -1377,16 +1383,17 @@ impl Sprites {
             if length > 1e-9 {
                 let n = DVec2::new(d.y, -d.x) * (orient / length);
                 let c = n.dot(p);
-                if n.x.abs() > 1e-6 {
-                    let (a, b, h) = (c / n.x, n.y / n.x, half / n.x);
-                    let side = [a - b * y_first, b, h];
+                if n.x.abs() > 1e-3 {
+                    let (x, b, h) = (c / n.x - n.y / n.x * y_first, n.y / n.x, half / n.x);
+                    let side = [fixed(x + h), fixed(x - h), fixed(b)];
                     if n.x > 0.0 {
                         above.push(side)
                     } else {
                         below.push(side)
                     }
                 } else {
-                    // n.y·y ≤ c ± half − n.x·x, x taken at the speck's middle.
+                    // n.y·y ≤ c ± half − n.x·x, x taken at the speck's middle (within a
+                    // hundredth of a pixel across a speck).
                     for (k, off) in [half, -half].into_iter().enumerate() {
                         let y = (c + off - n.x * mid_x) / n.y;
                         if n.y > 0.0 {
@@ -1408,43 +1415,44 @@ impl Sprites {
             )
         };
         let ((y0, y1), (inner_y0, inner_y1)) = (rows(0), rows(1));
-        let (x_lo, x_hi) = (lo.x - reach, hi.x + reach);
-        let data = pixmap.data_mut();
+        for side in above.iter_mut().chain(below.iter_mut()) {
+            let skip = i64::from(y0 - first) * side[2];
+            (side[0], side[1]) = (side[0] - skip, side[1] - skip);
+        }
+        let (x_lo, x_hi) = (fixed(lo.x - reach), fixed(hi.x + reach));
+        // The pixels whose centre is in [a, b]: from ⌈a − ½⌉ to ⌊b − ½⌋.
+        const HALF: i64 = 0x8000;
+        let (last_column, data) = (i64::from(w - 1), pixmap.data_mut());
         for y in y0..=y1 {
-            let dy = f64::from(y - first);
             // The row's centre line within the widened cell [o0, o1] and the narrowed one [i0, i1].
             let (mut o0, mut o1, mut i0, mut i1) = (x_lo, x_hi, x_lo, x_hi);
-            for &[x, b, h] in above.iter() {
-                let x = x - b * dy;
-                o1 = if x + h < o1 { x + h } else { o1 };
-                i1 = if x - h < i1 { x - h } else { i1 };
+            for side in above.iter_mut() {
+                let [o, i, b] = *side;
+                (o1, i1) = (o1.min(o), i1.min(i));
+                *side = [o - b, i - b, b];
             }
-            for &[x, b, h] in below.iter() {
-                let x = x - b * dy;
-                o0 = if x + h > o0 { x + h } else { o0 };
-                i0 = if x - h > i0 { x - h } else { i0 };
+            for side in below.iter_mut() {
+                let [o, i, b] = *side;
+                (o0, i0) = (o0.max(o), i0.max(i));
+                *side = [o - b, i - b, b];
             }
-            // The pixels whose centre is in each.
-            let pixels = |a: f64, b: f64| {
-                (
-                    ceil((a - 0.5) as f32).max(0),
-                    floor((b - 0.5) as f32).min(w - 1),
-                )
-            };
-            let (o0, o1) = pixels(o0, o1);
+            let first_of = |a: i64| ((a - HALF + 0xFFFF) >> 16).max(0);
+            let last_of = |b: i64| ((b - HALF) >> 16).min(last_column);
+            let (o0, o1) = (first_of(o0), last_of(o1));
             if o0 > o1 {
                 continue;
             }
             let row = &mut data[4 * (y * w) as usize..4 * ((y + 1) * w) as usize];
-            let (i0, i1) = pixels(i0, i1);
-            let (i0, i1) = (i0.max(o0), i1.min(o1));
-            if i0 > i1 || y < inner_y0 || y > inner_y1 {
-                paint_run(&mut row[4 * o0 as usize..4 * (o1 + 1) as usize], rim);
+            let (i0, i1) = (first_of(i0).max(o0), last_of(i1).min(o1));
+            let inner = i0 <= i1 && (inner_y0..=inner_y1).contains(&y);
+            let [o0, o1, i0, i1] = [o0, o1, i0, i1].map(|x| 4 * x as usize);
+            if !inner {
+                paint_run(&mut row[o0..o1 + 4], rim);
                 continue;
             }
-            paint_run(&mut row[4 * o0 as usize..4 * i0 as usize], rim);
-            paint_run(&mut row[4 * i0 as usize..4 * (i1 + 1) as usize], fill);
-            paint_run(&mut row[4 * (i1 + 1) as usize..4 * (o1 + 1) as usize], rim);
+            paint_run(&mut row[o0..i0], rim);
+            paint_run(&mut row[i0..i1 + 4], fill);
+            paint_run(&mut row[i1 + 4..o1 + 4], rim);
         }
     }
 
