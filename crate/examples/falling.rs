@@ -1,7 +1,7 @@
 //! The playground's falling frames drawn natively, for profiling the renderer on its own:
 //!
 //! ```text
-//! cargo run --release --example falling [FROM] [TO] [REDRAWS]
+//! cargo run --release --example falling [FROM] [TO] [REDRAWS] [still]
 //! valgrind --tool=callgrind --toggle-collect='falling::measured' \
 //!     target/release/examples/falling 30 70 0
 //! ```
@@ -13,7 +13,8 @@
 //! the air) are timed; then the last frame is drawn REDRAWS more times (default 40, its
 //! sprites all made) and the least of those is printed, the steadier figure on a busy
 //! machine. Also printed: a hash of every frame's pixels, to check that a change keeps
-//! them. `--toggle-collect` counts only the timed frames.
+//! them. `--toggle-collect` counts only the timed frames. With `still` nothing moves: the
+//! playground with gravity off, its fragments resting where they broke off.
 
 use std::time::Instant;
 
@@ -48,6 +49,7 @@ fn main() {
     };
     let (from, to, redraws) = (arg(1, 30), arg(2, 70).max(1), arg(3, 40));
     let from = from.min(to - 1);
+    let still = std::env::args().nth(4).as_deref() == Some("still");
     let options = Options {
         cell_size: 2.2,
         step: 4.0,
@@ -69,7 +71,7 @@ fn main() {
             birth.push(frame);
         }
         last = (0..f.body_count() as u32)
-            .filter(|&b| !f.is_main(b))
+            .filter(|&b| !f.is_main(b) && !still)
             .map(|b| {
                 let s = (frame - birth[b as usize]) as f64 / 60.0;
                 let (vx, vy) = (80.0 * (hash01(b + 1) - 0.5), -140.0 + 100.0 * hash01(b + 5));
