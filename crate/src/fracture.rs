@@ -1501,11 +1501,16 @@ impl Fracture {
 
     /// The edges cracked by now, in the order they cracked.
     pub fn cracked_edges(&self) -> Vec<u32> {
-        self.world.log.records[..self.emitted()]
-            .iter()
-            .filter(|r| r.kind() == Kind::Edge)
-            .map(|r| r.id())
-            .collect()
+        let mut out = Vec::new();
+        self.extend_cracked_edges(&mut out);
+        out
+    }
+
+    /// Appends [`Fracture::cracked_edges`] to `out` (the renderer keeps one list between
+    /// frames instead of a new one each frame).
+    pub(crate) fn extend_cracked_edges(&self, out: &mut Vec<u32>) {
+        let records = self.world.log.records[..self.emitted()].iter();
+        out.extend(records.filter(|r| r.kind() == Kind::Edge).map(|r| r.id()));
     }
 
     /// The edges a strike has reached an end of and that have not cracked by now: those

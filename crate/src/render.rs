@@ -300,6 +300,8 @@ pub struct Renderer {
     segments: [Vec<Segment>; 2],
     boundary: Vec<(u32, u32, u32)>,
     cracked: Vec<bool>,
+    /// Scratch: the edges cracked by now, in the order they cracked.
+    cracked_edges: Vec<u32>,
     /// Moved bodies drawn once, unmoved, and composited where they are now.
     sprites: Sprites,
     /// Once bodies move: the picture of the background, the fills and the borders.
@@ -425,11 +427,11 @@ impl Renderer {
         fixed.clear();
         rims.clear();
         self.tagged.clear();
-        let cracked_edges = if style.crack_width > 0.0 {
-            fracture.cracked_edges()
-        } else {
-            Vec::new()
-        };
+        let mut cracked_edges = std::mem::take(&mut self.cracked_edges);
+        cracked_edges.clear();
+        if style.crack_width > 0.0 {
+            fracture.extend_cracked_edges(&mut cracked_edges);
+        }
         let partial = fracture.partial_edges();
         // The moved bodies drawn from sprites (made now if missing or out of date); the
         // lines of the others are gathered below, tagged with their maps.
@@ -567,6 +569,7 @@ impl Renderer {
             self.segments = [fixed, rims];
             self.boundary = boundary;
             self.outline_of.1 = outline;
+            self.cracked_edges = cracked_edges;
             return;
         }
 
@@ -738,6 +741,7 @@ impl Renderer {
         self.segments = [fixed, rims];
         self.boundary = boundary;
         self.outline_of.1 = outline;
+        self.cracked_edges = cracked_edges;
     }
 }
 
@@ -1381,10 +1385,13 @@ impl Sprites {
             let d = q - p;
             let length = d.length();
             if length > 1e-9 {
-                let n = DVec2::new(d.y, -d.x) * (orient / length);
+                // (n times the side's length: a and b do not depend on the scale.)
+                let n = DVec2::new(d.y, -d.x) * orient;
                 let c = n.dot(p);
-                if n.x.abs() > 1e-3 {
-                    let (x, b, h) = (c / n.x - n.y / n.x * y_first, n.y / n.x, half / n.x);
+                if n.x.abs() > 1e-3 * length {
+                    let inv = 1.0 / n.x;
+                    let (b, h) = (n.y * inv, half * length * inv);
+                    let x = c * inv - b * y_first;
                     let side = [fixed(x + h), fixed(x - h), fixed(b)];
                     if n.x > 0.0 {
                         above.push(side)
@@ -1392,9 +1399,9 @@ impl Sprites {
                         below.push(side)
                     }
                 } else {
-                    // n.y·y ≤ c ± half − n.x·x, x taken at the speck's middle (within a
-                    // hundredth of a pixel across a speck).
-                    for (k, off) in [half, -half].into_iter().enumerate() {
+                    // n.y·y ≤ c ± half·length − n.x·x, x taken at the speck's middle
+                    // (within a hundredth of a pixel across a speck).
+                    for (k, off) in [half, -half].map(|h| h * length).into_iter().enumerate() {
                         let y = (c + off - n.x * mid_x) / n.y;
                         if n.y > 0.0 {
                             y_hi[k] = y_hi[k].min(y);
@@ -1921,6 +1928,9 @@ fn composite(pixmap: &mut Pixmap, layers: [Option<(&Lines, [u8; 4])>; 2], flat: 
             (pixel, table)
         })
     });
+    // A layer's whole coverage when its colour is opaque (else none: 256), and its colour.
+    let full = [a0, a1].map(|a| if a == 255 { 255u16 } else { 256 });
+    let top = [k0, k1].map(|k| gather(k).to_le_bytes());
     let (w, x0, x1) = (w as usize, x0 as usize, x1 as usize);
     let zeros = vec![0u8; x1 - x0];
     let data = pixmap.data_mut();
@@ -1940,7 +1950,15 @@ fn composite(pixmap: &mut Pixmap, layers: [Option<(&Lines, [u8; 4])>; 2], flat: 
                 }
             }
             let (b0, b1) = (c0[i], c1[i]);
-            if b0 | b1 != 0 {
+            if b0 | b1 == 0 {
+                // (Nothing here: a clear pixel among covered ones.)
+            } else if u16::from(b1) == full[1] {
+                // Wholly under an opaque layer (and nothing over it): its colour, whatever
+                // is below.
+                row[4 * i..4 * i + 4].copy_from_slice(&top[1]);
+            } else if b1 == 0 && u16::from(b0) == full[0] {
+                row[4 * i..4 * i + 4].copy_from_slice(&top[0]);
+            } else {
                 let px = &mut row[4 * i..4 * i + 4];
                 let mut p = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
                 if b0 != 0 {
