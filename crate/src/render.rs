@@ -1895,8 +1895,10 @@ impl Lines {
 /// coverage, in integers (one rounding per channel), on premultiplied pixels. A layer
 /// that is `None` or whose mask does not fit the pixmap is left out.
 ///
-/// `flat` are pixel values common under the first layer (the opaque fills): for those the
-/// first layer's result is looked up in a table made by the same arithmetic.
+/// Eight pixels at a time where any is covered, without a branch in vector lanes
+/// (`blend8`); a row's last few one by one, where `flat` are pixel values common under the
+/// first layer (the opaque fills): for those the first layer's result is looked up in a
+/// table made by the same arithmetic.
 fn composite(pixmap: &mut Pixmap, layers: [Option<(&Lines, [u8; 4])>; 2], flat: [[u8; 4]; 2]) {
     let (w, h) = (pixmap.width(), pixmap.height());
     let mut area: Option<[i32; 4]> = None;
@@ -1928,6 +1930,10 @@ fn composite(pixmap: &mut Pixmap, layers: [Option<(&Lines, [u8; 4])>; 2], flat: 
             (pixel, table)
         })
     });
+    let colours = [k0, k1].map(|k| {
+        let bytes = gather(k).to_le_bytes();
+        std::array::from_fn::<u16, 32, _>(|j| u16::from(bytes[j % 4]))
+    });
     // A layer's whole coverage when its colour is opaque (else none: 256), and its colour.
     let full = [a0, a1].map(|a| if a == 255 { 255u16 } else { 256 });
     let top = [k0, k1].map(|k| gather(k).to_le_bytes());
@@ -1941,14 +1947,21 @@ fn composite(pixmap: &mut Pixmap, layers: [Option<(&Lines, [u8; 4])>; 2], flat: 
         let n = span.len();
         let mut i = 0;
         while i < n {
-            // Skip eight uncovered pixels at a time.
+            // Eight pixels at a time: skipped when none is covered.
             if i + 8 <= n {
                 let word = |c: &[u8]| u64::from_le_bytes(c[i..i + 8].try_into().unwrap());
                 if word(c0) | word(c1) == 0 {
                     i += 8;
                     continue;
                 }
+                // Else all eight in vector lanes.
+                let pixels: &mut [u8; 32] = (&mut row[4 * i..4 * i + 32]).try_into().unwrap();
+                let covers = |c: &[u8]| -> [u8; 8] { c[i..i + 8].try_into().unwrap() };
+                blend8(pixels, [covers(c0), covers(c1)], [a0, a1], &colours);
+                i += 8;
+                continue;
             }
+            // The last few pixels of the row one by one.
             let (b0, b1) = (c0[i], c1[i]);
             if b0 | b1 == 0 {
                 // (Nothing here: a clear pixel among covered ones.)
@@ -1976,6 +1989,29 @@ fn composite(pixmap: &mut Pixmap, layers: [Option<(&Lines, [u8; 4])>; 2], flat: 
             }
             i += 1;
         }
+    }
+}
+
+/// Eight pixels at once, without a branch (so that the compiler can use vector lanes):
+/// each layer's colour (opaque; `colours`, one lane a byte of the eight pixels) at alpha
+/// `alpha · coverage / 255` over them, the first layer then the second, exactly as
+/// [`blend`] (a coverage of 0 keeps the pixel).
+fn blend8(pixels: &mut [u8; 32], covers: [[u8; 8]; 2], alpha: [u32; 2], colours: &[[u16; 32]; 2]) {
+    let lanes = |k: usize| {
+        let s = covers[k].map(|c| div255(alpha[k] * u32::from(c)) as u16);
+        std::array::from_fn::<u16, 32, _>(|j| s[j / 4])
+    };
+    let (s, t) = (lanes(0), lanes(1));
+    let div = |x: u16| {
+        let x = x + 128;
+        (x + (x >> 8)) >> 8
+    };
+    let mut x = [0u16; 32];
+    for j in 0..32 {
+        x[j] = div(colours[0][j] * s[j] + u16::from(pixels[j]) * (255 - s[j]));
+    }
+    for j in 0..32 {
+        pixels[j] = div(colours[1][j] * t[j] + x[j] * (255 - t[j])) as u8;
     }
 }
 
