@@ -13,8 +13,8 @@
 //! - `shattered_falling`: the playground's hardest phase — its 10k-cell slab (cell 2.2)
 //!   struck once with unlimited reach, mid-shattering (thousands of fragments, cracks
 //!   still running), every fragment falling and spinning a little more each frame (a
-//!   kept renderer composites each piece's sprite; the frames that make them are not
-//!   timed).
+//!   kept renderer draws the one-cell specks flat and composites the other pieces'
+//!   sprites; the frames that make them are not timed).
 //!
 //! `cargo bench -p kiretsu --bench render` (a short run:
 //! `cargo bench -p kiretsu --bench render -- --sample-size 10`).
