@@ -1452,11 +1452,12 @@ impl Sprites {
             let row = &mut data[4 * (y * w) as usize..4 * ((y + 1) * w) as usize];
             let (i0, i1) = (first_of(i0).max(o0), last_of(i1).min(o1));
             let inner = i0 <= i1 && (inner_y0..=inner_y1).contains(&y);
-            let [o0, o1, i0, i1] = [o0, o1, i0, i1].map(|x| 4 * x as usize);
+            let (o0, o1) = (4 * o0 as usize, 4 * o1 as usize);
             if !inner {
                 paint_run(&mut row[o0..o1 + 4], rim);
                 continue;
             }
+            let (i0, i1) = (4 * i0 as usize, 4 * i1 as usize);
             paint_run(&mut row[o0..i0], rim);
             paint_run(&mut row[i0..i1 + 4], fill);
             paint_run(&mut row[i1 + 4..o1 + 4], rim);
