@@ -475,7 +475,11 @@ describe('playground', () => {
     const drawn = await state(page);
     assert.ok(drawn.cells > 50, `the drawn outline became an object: ${drawn.cells} cells`);
     assert.equal(await page.inputValue('#shape'), 'custom');
-    await page.waitForTimeout(400);
+    // (As for the strike above: the link is written 250 ms after the change, later on a
+    // busy machine; a fixed 400 ms wait failed once in a clean-clone run at load 3.)
+    await page
+      .waitForFunction(() => new URLSearchParams(location.search).get('outline') !== null, null, { timeout: 10_000 })
+      .catch(() => {}); // on timeout, the assertion below says what the link lacks
     assert.ok(new URL(page.url()).searchParams.get('outline'), 'the outline is in the link');
     await clickWorld(page, 200, 150);
     for (let i = 0; i < 10; i++) await stepFrame(page);
