@@ -272,9 +272,15 @@ pub fn render_into(
 pub struct Renderer {
     /// Every edge's border in place (kept while the view and the style hold).
     borders: Lines,
+    /// The picture's size, the view, the border width and the pattern's fingerprint that
+    /// `borders` holds every edge for (so its segments are not gathered again each frame).
+    borders_of: Option<LayerKey>,
     /// Whole cracks in place, in the order they cracked (kept and grown while time moves
     /// forward), moved bodies' too: the holes they leave are painted over.
     cracks: Lines,
+    /// At rest: the picture's size, the view, the crack width and the pattern's fingerprint
+    /// `cracks` was drawn for, and the cracked edges it holds, in order.
+    cracks_of: (Option<LayerKey>, Vec<u32>),
     /// `cracks` plus this frame's partial cracks in place.
     cracks_now: Lines,
     /// The outline's pieces of the cells in place (kept while unchanged).
@@ -311,6 +317,10 @@ pub struct Renderer {
     /// The transformed bodies' centres and reaches.
     shapes: BodyShapes,
 }
+
+/// What a kept layer of lines was drawn for: the picture's size, the view, the lines'
+/// width and the pattern's fingerprint.
+type LayerKey = (u32, u32, View, f32, [u64; 4]);
 
 /// The bottom of a picture with moved bodies (background, fills in place with the moved
 /// bodies' cells green, every cell border), kept while the fills and what they are drawn
@@ -416,13 +426,15 @@ impl Renderer {
         // in the order they cracked, then this frame's partial ones from each end node to
         // its front. In one pass over the pixels they touch.
         fixed.clear();
-        if style.cell_border_width > 0.0 && !kept {
+        let borders_key = (width, height, *view, style.cell_border_width, pattern_key);
+        if style.cell_border_width > 0.0 && !kept && self.borders_of != Some(borders_key) {
             for edge in edges {
                 let [a, b] = edge.nodes.map(|n| points[n as usize]);
                 push_segment(&mut fixed, &clip, &maps[0], a, b);
             }
             self.borders
                 .keep(width, height, style.cell_border_width / 2.0, &fixed);
+            self.borders_of = Some(borders_key);
         }
         fixed.clear();
         rims.clear();
@@ -467,7 +479,17 @@ impl Renderer {
         };
         let direct_of_cell = |c: u32| direct(map_of_cell(c));
         if style.crack_width > 0.0 {
-            for &e in &cracked_edges {
+            // At rest the layer holds every cracked edge in order: when those it holds
+            // begin the list now (time only moved forward), only the rest are gathered.
+            let cracks_key = (width, height, *view, style.crack_width, pattern_key);
+            let held = &self.cracks_of;
+            let from = match held.0 {
+                Some(key) if !moving && key == cracks_key && cracked_edges.starts_with(&held.1) => {
+                    held.1.len()
+                }
+                _ => 0,
+            };
+            for &e in &cracked_edges[from..] {
                 let edge = &edges[e as usize];
                 let [a, b] = edge.nodes.map(|n| points[n as usize]);
                 if !moving {
@@ -487,7 +509,16 @@ impl Renderer {
                 }
             }
             let half = style.crack_width / 2.0;
-            self.cracks.keep(width, height, half, &fixed);
+            if from > 0 {
+                self.cracks.add(&fixed);
+            } else {
+                self.cracks.keep(width, height, half, &fixed);
+            }
+            self.cracks_of.0 = (!moving).then_some(cracks_key);
+            self.cracks_of.1.truncate(from);
+            if !moving {
+                self.cracks_of.1.extend_from_slice(&cracked_edges[from..]);
+            }
             self.cracks_now.copy_from(&self.cracks);
             fixed.clear();
             for &(e, front) in &partial {
