@@ -1299,10 +1299,7 @@ impl Sprites {
                     (u, v) = (u + du, v + dv);
                     debug_assert!(u >= ulo && v >= vlo && u < uhi && v < vhi);
                     let texel = texels[(v >> 16) as usize * stride + (u >> 16) as usize];
-                    // Source-over without a branch: a clear texel keeps the pixel exactly
-                    // (`scale_pairs(p, 255)` is `p`), an opaque one replaces it.
-                    let out = texel + scale_pairs(u32::from_le_bytes(*px), 255 - (texel >> 24));
-                    *px = out.to_le_bytes();
+                    *px = over(texel, u32::from_le_bytes(*px)).to_le_bytes();
                 }
                 continue;
             }
@@ -1509,11 +1506,16 @@ impl Sprites {
     }
 }
 
-/// A straight RGBA colour premultiplied, as a little-endian `u32`.
+/// A straight RGBA colour premultiplied (tiny-skia's rounding), as a little-endian `u32`.
 fn premultiplied([r, g, b, a]: [u8; 4]) -> u32 {
-    let a32 = u32::from(a);
-    let [r, g, b] = [r, g, b].map(|c| div255(u32::from(c) * a32) as u8);
-    u32::from_le_bytes([r, g, b, a])
+    let p = tiny_skia::ColorU8::from_rgba(r, g, b, a).premultiply();
+    u32::from_le_bytes([p.red(), p.green(), p.blue(), p.alpha()])
+}
+
+/// The premultiplied `src` source-over the premultiplied pixel `p`, without a branch: a
+/// clear `src` keeps `p` exactly (`scale_pairs(p, 255)` is `p`), an opaque one replaces it.
+fn over(src: u32, p: u32) -> u32 {
+    src + scale_pairs(p, 255 - (src >> 24))
 }
 
 /// Paints the premultiplied `colour` source-over on every pixel of `run`.
@@ -1523,8 +1525,7 @@ fn paint_run(run: &mut [u8], colour: u32) {
         pixels.fill(colour.to_le_bytes());
     } else {
         for px in pixels {
-            *px =
-                (colour + scale_pairs(u32::from_le_bytes(*px), 255 - (colour >> 24))).to_le_bytes();
+            *px = over(colour, u32::from_le_bytes(*px)).to_le_bytes();
         }
     }
 }
@@ -1962,13 +1963,11 @@ fn composite(pixmap: &mut Pixmap, layers: [Option<(&Lines, [u8; 4])>; 2], flat: 
             (pixel, table)
         })
     });
-    let colours = [k0, k1].map(|k| {
-        let bytes = gather(k).to_le_bytes();
-        std::array::from_fn::<u16, 32, _>(|j| u16::from(bytes[j % 4]))
-    });
-    // A layer's whole coverage when its colour is opaque (else none: 256), and its colour.
-    let full = [a0, a1].map(|a| if a == 255 { 255u16 } else { 256 });
+    // Each layer's colour, its whole coverage when that colour is opaque (else none: 256),
+    // and the colour in a lane per byte of eight pixels (`blend8`).
     let top = [k0, k1].map(|k| gather(k).to_le_bytes());
+    let full = [a0, a1].map(|a| if a == 255 { 255u16 } else { 256 });
+    let colours = top.map(|bytes| std::array::from_fn::<u16, 32, _>(|j| u16::from(bytes[j % 4])));
     let (w, x0, x1) = (w as usize, x0 as usize, x1 as usize);
     let zeros = vec![0u8; x1 - x0];
     let data = pixmap.data_mut();
