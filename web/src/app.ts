@@ -568,7 +568,11 @@ export class Playground {
     this.airborne();
     if (this.profile) this.profile['page: airborne()'] = (this.profile['page: airborne()'] ?? 0) + performance.now() - t0;
     // Every frame from the same drawing state: what a frame shows depends on its time only.
-    this.ctx.reset();
+    // That is the pristine state saved under it (nothing else saves one), not `reset()`:
+    // both renderers paint every pixel, and clearing them first took ~0.8 ms a frame.
+    this.ctx.restore();
+    this.ctx.save();
+    this.ctx.beginPath();
     const fr: Frame = {
       ctx: this.ctx,
       width: this.width,

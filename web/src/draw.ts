@@ -474,6 +474,20 @@ function stage(fr: Frame, name: string, ctx: CanvasRenderingContext2D = fr.ctx):
   markAt = now;
 }
 
+/**
+ * Paints the background around the stage, in canvas pixels (the renderers cover the stage
+ * itself with opaque pixels; filling the whole canvas first would paint it twice).
+ */
+function fillAroundStage(fr: Frame): void {
+  const ctx = fr.ctx, st = fr.view.stage, right = st.x + st.w, bottom = st.y + st.h;
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.fillStyle = COLORS.background;
+  if (st.y > 0) ctx.fillRect(0, 0, fr.width, st.y);
+  if (bottom < fr.height) ctx.fillRect(0, bottom, fr.width, fr.height - bottom);
+  if (st.x > 0) ctx.fillRect(0, st.y, st.x, st.h);
+  if (right < fr.width) ctx.fillRect(right, st.y, fr.width - right, st.h);
+}
+
 /** Cells grouped by body (a counting sort of `owner`): `cells(b)` are body b's cells. */
 export class BodyIndex {
   /** Body b's cells are `list[start[b]..start[b + 1]]`, for b ≤ `bodies`. */
@@ -1390,14 +1404,8 @@ export class Canvas2DRenderer implements Renderer {
   draw(fr: Frame): void {
     const ctx = fr.ctx;
     stage(fr, '');
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
     // Around the stage (the marks sheet, opaque, covers the stage itself).
-    const st = fr.view.stage, right = st.x + st.w, bottom = st.y + st.h;
-    ctx.fillStyle = COLORS.background;
-    if (st.y > 0) ctx.fillRect(0, 0, fr.width, st.y);
-    if (bottom < fr.height) ctx.fillRect(0, bottom, fr.width, fr.height - bottom);
-    if (st.x > 0) ctx.fillRect(0, st.y, st.x, st.h);
-    if (right < fr.width) ctx.fillRect(right, st.y, fr.width - right, st.h);
+    fillAroundStage(fr);
     this.marks.update(fr);
     stage(fr, 'marks: update');
     this.marks.compose(fr);
@@ -1433,11 +1441,8 @@ export class SkiaRenderer implements Renderer {
   draw(fr: Frame): void {
     const { ctx, view, fracture } = fr;
     const st: Rect = view.stage;
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    if (st.w < fr.width || st.h < fr.height) {
-      ctx.fillStyle = COLORS.background;
-      ctx.fillRect(0, 0, fr.width, fr.height);
-    }
+    // Around the stage (the picture covers the stage itself).
+    fillAroundStage(fr);
     stage(fr, '');
     let rows: Float64Array | null = null;
     const n = fr.flying.length + fr.gone.length;
