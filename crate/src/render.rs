@@ -2645,13 +2645,27 @@ fn sin_cos(x: f64) -> (f64, f64) {
     let k = (x / PIO2_HI).round();
     let r = (x - k * PIO2_HI) - k * PIO2_LO;
     let r2 = r * r;
-    // sin r = r − r³/3! + …, cos r = 1 − r²/2! + …, Horner from the highest term.
+    // sin r = r − r³/3! + …, cos r = 1 − r²/2! + …, Horner from the highest term, each
+    // step's divisor's inverse a constant: this runs for every moved body every frame, and
+    // a division takes several multiplications' time.
+    const INVERSES: [[f64; 2]; 9] = {
+        let mut out = [[0.0; 2]; 9];
+        let mut i = 0;
+        while i < 9 {
+            let n = (i + 1) as f64;
+            out[i] = [
+                1.0 / ((2.0 * n) * (2.0 * n + 1.0)),
+                1.0 / ((2.0 * n - 1.0) * (2.0 * n)),
+            ];
+            i += 1;
+        }
+        out
+    };
     let mut s = 0.0;
     let mut c = 0.0;
-    for i in (1..=9).rev() {
-        let i = i as f64;
-        s = 1.0 - s * r2 / ((2.0 * i) * (2.0 * i + 1.0));
-        c = 1.0 - c * r2 / ((2.0 * i - 1.0) * (2.0 * i));
+    for [to_s, to_c] in INVERSES.iter().rev() {
+        s = 1.0 - s * r2 * to_s;
+        c = 1.0 - c * r2 * to_c;
     }
     let s = r * s;
     match (k.rem_euclid(4.0)) as u8 {
