@@ -467,6 +467,7 @@ impl Renderer {
                     &outline,
                     &partial,
                     &self.shapes,
+                    pattern_key,
                 )
                 .to_vec()
         } else {
@@ -921,10 +922,11 @@ impl Sprites {
         outline: &[[u32; 3]],
         partial: &[(u32, [f64; 2])],
         shapes: &BodyShapes,
+        pattern_key: [u64; 4],
     ) -> &[bool] {
         let cell_hash = &shapes.hashes;
         let pattern = fracture.pattern();
-        let key = Some((*style, *view, fingerprint(fracture)));
+        let key = Some((*style, *view, pattern_key));
         if self.key != key {
             self.by_body.clear();
             self.key = key;

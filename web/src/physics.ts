@@ -234,10 +234,6 @@ export class Gravity {
     return [f.vx, f.vy - this.g * this.tau(f, t)];
   }
 
-  angle(f: Flight, t: number): number {
-    return f.angle + f.spin * this.tau(f, t);
-  }
-
   /** Where the body is drawn at world time `t`. */
   rigid(f: Flight, t: number): Rigid {
     return this.rigidInto(f, t, newRigid());

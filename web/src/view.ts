@@ -72,11 +72,6 @@ export class View {
   }
 }
 
-export function applyRigid(r: Rigid, x: number, y: number): [number, number] {
-  const c = r.cos, s = r.sin;
-  return [c * x - s * y + r.tx, s * x + c * y + r.ty];
-}
-
 export function invertRigid(r: Rigid, x: number, y: number): [number, number] {
   const c = r.cos, s = r.sin;
   const px = x - r.tx, py = y - r.ty;
