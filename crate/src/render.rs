@@ -1460,6 +1460,8 @@ impl Sprites {
         // The pixels whose centre is in [a, b]: from ⌈a − ½⌉ to ⌊b − ½⌋.
         const HALF: i64 = 0x8000;
         let (last_column, data) = (i64::from(w - 1), pixmap.data_mut());
+        let first_of = |a: i64| ((a - HALF + 0xFFFF) >> 16).max(0);
+        let last_of = |b: i64| ((b - HALF) >> 16).min(last_column);
         for y in y0..=y1 {
             // The row's centre line within the widened cell [o0, o1] and the narrowed one [i0, i1].
             let (mut o0, mut o1, mut i0, mut i1) = (x_lo, x_hi, x_lo, x_hi);
@@ -1473,8 +1475,6 @@ impl Sprites {
                 (o0, i0) = (o0.max(o), i0.max(i));
                 *side = [o - b, i - b, b];
             }
-            let first_of = |a: i64| ((a - HALF + 0xFFFF) >> 16).max(0);
-            let last_of = |b: i64| ((b - HALF) >> 16).min(last_column);
             let (o0, o1) = (first_of(o0), last_of(o1));
             if o0 > o1 {
                 continue;
@@ -2964,8 +2964,6 @@ mod tests {
                     held + specks <= fragments.len(),
                     "{held} sprites held besides"
                 );
-                // Without anti-aliasing, a pixel differs from the direct drawing by more
-                // than a quarter of the range only along the pieces' edges.
                 let still = render(&f, &style, &view, &[]).unwrap();
                 // Without anti-aliasing, a quarter of the pixels the move changed differ
                 // from the direct drawing by more than a quarter of the range (along every

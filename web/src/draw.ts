@@ -1402,7 +1402,6 @@ export class Canvas2DRenderer implements Renderer {
   }
 
   draw(fr: Frame): void {
-    const ctx = fr.ctx;
     stage(fr, '');
     // Around the stage (the marks sheet, opaque, covers the stage itself).
     fillAroundStage(fr);
