@@ -29,6 +29,10 @@ const DENSITY: f64 = 0.70;
 
 const NONE: u32 = u32::MAX;
 
+/// Hands out pattern identities: every built pattern gets a number no other pattern of
+/// this process has, so caches keyed on it cannot mistake one pattern for another.
+static NEXT_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+
 /// An edge of the crack graph: a piece of a Voronoi edge inside the object.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Edge {
@@ -54,6 +58,7 @@ pub struct Cell {
 /// A fracture pattern: built once per object, immutable afterwards.
 #[derive(Clone, Debug)]
 pub struct Pattern {
+    id: u64,
     outline: Outline,
     cell_size: f64,
     seed: u64,
@@ -196,6 +201,12 @@ enum End {
 }
 
 impl Pattern {
+    /// This pattern's identity: unique among the patterns built by this process (a clone
+    /// shares it, as it shares every cell). Caches of drawn pictures key on it.
+    pub(crate) fn id(&self) -> u64 {
+        self.id
+    }
+
     /// Builds the pattern of `outline` with cell size `cell_size` (the Poisson-disk
     /// minimum distance `r`) from `seed`.
     pub fn new(outline: Outline, cell_size: f64, seed: u64) -> Result<Pattern, Error> {
@@ -844,6 +855,7 @@ impl Builder {
         points.shrink_to_fit();
         poly.shrink_to_fit();
         Ok(Pattern {
+            id: NEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
             outline,
             cell_size,
             seed,

@@ -272,13 +272,13 @@ pub fn render_into(
 pub struct Renderer {
     /// Every edge's border in place (kept while the view and the style hold).
     borders: Lines,
-    /// The picture's size, the view, the border width and the pattern's fingerprint that
+    /// The picture's size, the view, the border width and the pattern's identity that
     /// `borders` holds every edge for (so its segments are not gathered again each frame).
     borders_of: Option<LayerKey>,
     /// Whole cracks in place, in the order they cracked (kept and grown while time moves
     /// forward), moved bodies' too: the holes they leave are painted over.
     cracks: Lines,
-    /// At rest: the picture's size, the view, the crack width and the pattern's fingerprint
+    /// At rest: the picture's size, the view, the crack width and the pattern's identity
     /// `cracks` was drawn for, and the cracked edges it holds, in order.
     cracks_of: (Option<LayerKey>, Vec<u32>),
     /// `cracks` plus this frame's partial cracks in place.
@@ -312,23 +312,23 @@ pub struct Renderer {
     sprites: Sprites,
     /// Once bodies move: the picture of the background, the fills and the borders.
     base: Base,
-    /// The pieces of the outline (`outline_segments`) of the pattern with this fingerprint.
-    outline_of: (Option<[u64; 4]>, Vec<[u32; 3]>),
+    /// The pieces of the outline (`outline_segments`) of the pattern with this identity.
+    outline_of: (Option<u64>, Vec<[u32; 3]>),
     /// The transformed bodies' centres and reaches.
     shapes: BodyShapes,
 }
 
 /// What a kept layer of lines was drawn for: the picture's size, the view, the lines'
-/// width and the pattern's fingerprint.
-type LayerKey = (u32, u32, View, f32, [u64; 4]);
+/// width and the pattern's identity.
+type LayerKey = (u32, u32, View, f32, u64);
 
 /// The bottom of a picture with moved bodies (background, fills in place with the moved
 /// bodies' cells green, every cell border), kept while the fills and what they are drawn
 /// for stay the same.
 #[derive(Debug, Default)]
 struct Base {
-    /// The picture's size, the style, the view and the pattern's fingerprint.
-    key: Option<(u32, u32, Style, View, [u64; 4])>,
+    /// The picture's size, the style, the view and the pattern's identity.
+    key: Option<(u32, u32, Style, View, u64)>,
     /// Each cell's fill group.
     groups: Vec<u32>,
     pixels: Vec<u8>,
@@ -372,7 +372,7 @@ impl Renderer {
             .max(style.crack_width)
             .max(style.outline_width)
             .max(2.0 * style.tip_radius) as f64;
-        let pattern_key = fingerprint(fracture);
+        let pattern_key = fracture.pattern().id();
         let (maps, map_of_body) = body_maps(
             &mut self.shapes,
             fracture,
@@ -801,8 +801,8 @@ const SPECK_RADIUS: f64 = 6.0;
 /// style, the view or the pattern changes.
 #[derive(Debug, Default)]
 struct Sprites {
-    /// The style, the view and a fingerprint of the pattern the sprites were drawn for.
-    key: Option<(Style, View, [u64; 4])>,
+    /// The style, the view and the identity of the pattern the sprites were drawn for.
+    key: Option<(Style, View, u64)>,
     /// Body id → its sprite.
     by_body: Vec<Option<Sprite>>,
     /// Whether each body's sprite was drawn from this frame.
@@ -922,7 +922,7 @@ impl Sprites {
         outline: &[[u32; 3]],
         partial: &[(u32, [f64; 2])],
         shapes: &BodyShapes,
-        pattern_key: [u64; 4],
+        pattern_key: u64,
     ) -> &[bool] {
         let cell_hash = &shapes.hashes;
         let pattern = fracture.pattern();
@@ -1545,23 +1545,6 @@ fn floor_i64(x: f64) -> i64 {
     } else {
         i
     }
-}
-
-/// A fingerprint of the fracture's pattern: its sizes and a few of its points' bits.
-fn fingerprint(fracture: &Fracture) -> [u64; 4] {
-    let pattern = fracture.pattern();
-    let points = pattern.points();
-    let bits = |i: usize| {
-        points
-            .get(i)
-            .map_or(0, |p| p.x.to_bits() ^ p.y.to_bits().rotate_left(32))
-    };
-    [
-        (pattern.cells().len() as u64) << 32 | pattern.edges().len() as u64,
-        points.len() as u64,
-        bits(0),
-        bits(points.len() / 2) ^ bits(points.len().saturating_sub(1)).rotate_left(17),
-    ]
 }
 
 /// A 64-bit mix of `x` (SplitMix64's finaliser), for order-free hashes by wrapping sums.
@@ -2353,8 +2336,8 @@ impl Clip {
 /// another pattern. A body's cells change only when a crack splits it, or after a seek.
 #[derive(Debug, Default)]
 struct BodyShapes {
-    /// The pattern's fingerprint they were computed for.
-    key: Option<[u64; 4]>,
+    /// The pattern's identity they were computed for.
+    key: Option<u64>,
     /// Per body: its cells' count and hash, centre and squared radius (a count of zero:
     /// not computed).
     shapes: Vec<BodyShape>,
@@ -2378,7 +2361,7 @@ impl BodyShapes {
     fn update(
         &mut self,
         fracture: &Fracture,
-        pattern_key: [u64; 4],
+        pattern_key: u64,
         cell_body: &[u32],
         chosen: &[bool],
     ) {
@@ -2453,7 +2436,7 @@ impl BodyShapes {
 fn body_maps(
     shapes: &mut BodyShapes,
     fracture: &Fracture,
-    pattern_key: [u64; 4],
+    pattern_key: u64,
     cell_body: &[u32],
     view: &View,
     transforms: &[BodyTransform],
