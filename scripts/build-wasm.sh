@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `npm run build`: the npm package `kiretsu` in pkg/ — wasm-pack (release, --target web)
-# with wasm-opt from the npm `binaryen` package, then a package.json fit to publish.
-# Quick when nothing changed: skipped if pkg/ is newer than every input.
+# with wasm-opt from the npm `binaryen` package, then a package.json fit to publish, the
+# README and the files it shows and links to. The wasm build is skipped when pkg/ is newer
+# than every input; the package's files are written every time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -20,53 +21,24 @@ case "$opt_version" in
 esac
 
 stamp=pkg/.build-stamp
+build=yes
 if [[ "${1:-}" != "--force" && -f $stamp && -f pkg/kiretsu_bg.wasm ]]; then
   inputs=(crate/src crate/Cargo.toml Cargo.toml Cargo.lock .cargo scripts/build-wasm.sh scripts/wasm-guard.js)
-  [[ -f README.md ]] && inputs+=(README.md)
   newer=$(find "${inputs[@]}" -newer "$stamp" -print -quit)
-  if [[ -z $newer ]]; then
-    echo "build-wasm: pkg/ is up to date"
-    exit 0
-  fi
+  if [[ -z $newer ]]; then build=no; fi
 fi
 
-# The stamp takes the time the build starts, so a source edited during the build is seen
-# as newer next time.
-mkdir -p pkg
-started=$(mktemp pkg/.build-started.XXXXXX)
-trap 'rm -f "$started"' EXIT
-rm -rf pkg/snippets   # snippet folders are named by hash: drop stale ones
-wasm-pack build crate --release --target web --out-dir ../pkg --out-name kiretsu --no-pack
+if [[ $build == yes ]]; then
+  # The stamp takes the time the build starts, so a source edited during the build is
+  # seen as newer next time.
+  mkdir -p pkg
+  started=$(mktemp pkg/.build-started.XXXXXX)
+  trap 'rm -f "$started"' EXIT
+  rm -rf pkg/snippets   # snippet folders are named by hash: drop stale ones
+  wasm-pack build crate --release --target web --out-dir ../pkg --out-name kiretsu --no-pack
 
-node - <<'JS'
+  node - <<'JS'
 const fs = require('fs');
-const crate = fs.readFileSync('crate/Cargo.toml', 'utf8');
-const version = /^version\s*=\s*"([^"]+)"/m.exec(crate)[1];
-const pkg = {
-  name: 'kiretsu',
-  version,
-  description: 'Progressive 2D fracture for web games: Voronoi patterns whose cracks grow frame by frame (Rust + WebAssembly)',
-  license: 'MIT OR Apache-2.0',
-  type: 'module',
-  main: './kiretsu.js',
-  module: './kiretsu.js',
-  types: './kiretsu.d.ts',
-  exports: {
-    '.': { types: './kiretsu.d.ts', default: './kiretsu.js' },
-    './kiretsu_bg.wasm': './kiretsu_bg.wasm',
-    './package.json': './package.json',
-  },
-  files: ["kiretsu_bg.wasm", "kiretsu.js", "kiretsu.d.ts", "kiretsu_bg.wasm.d.ts", "snippets/", "README.md"],
-  sideEffects: false,
-  keywords: ['fracture', 'voronoi', 'crack', 'wasm', 'game', 'physics'],
-};
-fs.writeFileSync('pkg/package.json', JSON.stringify(pkg, null, 2) + '\n');
-// The project's README (what it is, the JS API, figures) is the package's.
-if (fs.existsSync('README.md')) {
-  fs.copyFileSync('README.md', 'pkg/README.md');
-} else {
-  fs.writeFileSync('pkg/README.md', '# kiretsu\n\nProgressive 2D fracture (Rust + WebAssembly).\n');
-}
 fs.rmSync('pkg/.gitignore', { force: true });
 // The raw wasm exports in InitOutput pass externrefs, typed `any` by wasm-bindgen; nobody
 // calls them directly, and `unknown` keeps the package free of `any`.
@@ -83,7 +55,59 @@ if (classes.length === 0 || !glue.includes('this.__wbg_ptr = 0;')) {
 fs.writeFileSync('pkg/kiretsu.js',
   glue + fs.readFileSync('scripts/wasm-guard.js', 'utf8') + classes.map((c) => `kiretsuGuard(${c});\n`).join(''));
 JS
-mv "$started" "$stamp"
-raw=$(stat -c %s pkg/kiretsu_bg.wasm)
-gz=$(gzip -9 -c pkg/kiretsu_bg.wasm | wc -c)
-echo "build-wasm: pkg/kiretsu_bg.wasm $raw bytes, $gz gzipped ($opt_version)"
+  mv "$started" "$stamp"
+  raw=$(stat -c %s pkg/kiretsu_bg.wasm)
+  gz=$(gzip -9 -c pkg/kiretsu_bg.wasm | wc -c)
+  echo "build-wasm: pkg/kiretsu_bg.wasm $raw bytes, $gz gzipped ($opt_version)"
+else
+  echo "build-wasm: pkg/kiretsu_bg.wasm is up to date"
+fi
+
+# Every time (it is quick, and the README or its pictures may have changed): package.json,
+# and the README with what it shows and links to.
+node --input-type=module - <<'JS'
+import fs from 'node:fs';
+import path from 'node:path';
+import { pathToFileURL } from 'node:url';
+const { shippedFiles } = await import(pathToFileURL(path.resolve('scripts/markdown-links.mjs')).href);
+
+const own = ['kiretsu_bg.wasm', 'kiretsu.js', 'kiretsu.d.ts', 'kiretsu_bg.wasm.d.ts', 'snippets/'];
+// The README is the package's page. The project has no public URL to point its pictures
+// and links at, so the files they name ship inside the package at the same relative
+// paths (and what linked pages name in turn); a link to anything else fails the build.
+let shipped;
+try {
+  shipped = shippedFiles(process.cwd(), 'README.md', own);
+} catch (e) {
+  console.error(`build-wasm: ${e.message}`);
+  process.exit(1);
+}
+const before = fs.existsSync('pkg/package.json') ? JSON.parse(fs.readFileSync('pkg/package.json', 'utf8')).files ?? [] : [];
+for (const f of before.filter((f) => !own.includes(f))) fs.rmSync(path.join('pkg', f), { force: true });
+for (const f of shipped) {
+  fs.mkdirSync(path.dirname(path.join('pkg', f)), { recursive: true });
+  fs.copyFileSync(f, path.join('pkg', f));
+}
+
+const crate = fs.readFileSync('crate/Cargo.toml', 'utf8');
+const version = /^version\s*=\s*"([^"]+)"/m.exec(crate)[1];
+const pkg = {
+  name: 'kiretsu',
+  version,
+  description: 'Progressive 2D fracture for web games: Voronoi patterns whose cracks grow frame by frame (Rust + WebAssembly)',
+  license: 'MIT OR Apache-2.0',
+  type: 'module',
+  main: './kiretsu.js',
+  module: './kiretsu.js',
+  types: './kiretsu.d.ts',
+  exports: {
+    '.': { types: './kiretsu.d.ts', default: './kiretsu.js' },
+    './kiretsu_bg.wasm': './kiretsu_bg.wasm',
+    './package.json': './package.json',
+  },
+  files: [...own, ...shipped],
+  sideEffects: false,
+  keywords: ['fracture', 'voronoi', 'crack', 'wasm', 'game', 'physics'],
+};
+fs.writeFileSync('pkg/package.json', JSON.stringify(pkg, null, 2) + '\n');
+JS

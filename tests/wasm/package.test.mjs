@@ -1,12 +1,14 @@
-// Package consumption: `npm pack` the built pkg/, install the tarball into a fresh project,
-// and run a scenario there — in Node (initSync from the .wasm bytes) and in headless
-// Chromium (the project served over HTTP, `kiretsu` mapped by an import map, init()).
+// Package consumption: `npm pack` the built pkg/, check that the README inside it shows
+// what it links to, install the tarball into a fresh project, and run a scenario there —
+// in Node (initSync from the .wasm bytes) and in headless Chromium (the project served
+// over HTTP, `kiretsu` mapped by an import map, init()).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { copyFileSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
+import { copyFileSync, existsSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { isExternal, linkTargets, namedPaths, resolveTarget } from '../../scripts/markdown-links.mjs';
 import { loadPkg, openPage, pkgDir, root, serve } from './harness.mjs';
 import { runScenario, sha256 } from './scenario.mjs';
 
@@ -15,11 +17,15 @@ const scenario = JSON.parse(readFileSync(join(root, 'tests/determinism', SCENARI
 const work = mkdtempSync(join(tmpdir(), 'kiretsu-pack-'));
 const app = join(work, 'app');
 const npm = (args, cwd) => execFileSync('npm', args, { cwd, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
-let tarball, expected;
+const unpacked = join(work, 'unpacked');
+let tarball, expected, packed;
 
 before(async () => {
-  const [{ filename }] = JSON.parse(npm(['pack', pkgDir, '--json', '--pack-destination', work], work));
+  const [{ filename, files }] = JSON.parse(npm(['pack', pkgDir, '--json', '--pack-destination', work], work));
   tarball = join(work, filename);
+  packed = files.map((f) => f.path).sort();
+  mkdirSync(unpacked);
+  execFileSync('tar', ['-xzf', tarball, '-C', unpacked]);
   const { Fracture } = await loadPkg();
   const f = runScenario(Fracture, scenario);
   expected = await sha256(f.stateJson());
@@ -28,17 +34,86 @@ before(async () => {
 
 after(() => rmSync(work, { recursive: true, force: true }));
 
-test('the tarball holds everything the module loads, and nothing else', () => {
+/** A GitHub-style anchor of a heading: lower case, punctuation dropped, spaces as dashes. */
+const anchor = (heading) => heading.trim().toLowerCase().replace(/[^\p{L}\p{N}\s_-]/gu, '').replace(/\s/g, '-');
+
+/**
+ * Checks the packed package's Markdown pages (`files`: the tarball's paths, unpacked in
+ * `dir`): every link and picture is an https URL, an anchor of the page, or a file in the
+ * tarball (relative to the page); every path a code span names is in the tarball or, for
+ * the repository's own files (`ARCHITECTURE.md`, `web/`), in the repository — never under
+ * `pkg/`, which only the repository has. Returns the problems and the files linked.
+ */
+function checkPages(dir, files) {
+  const problems = [], linked = new Set();
+  const inTarball = (p) => files.includes(p) || (p.endsWith('/') && files.some((f) => f.startsWith(p)));
+  for (const page of files.filter((f) => f.endsWith('.md'))) {
+    const text = readFileSync(join(dir, page), 'utf8');
+    const anchors = new Set([...text.matchAll(/^#{1,6} (.+)$/gm)].map(([, h]) => anchor(h)));
+    for (const target of linkTargets(text)) {
+      if (isExternal(target)) {
+        if (!/^(https|mailto):/.test(target)) problems.push(`${page}: ${target} is not an https URL`);
+      } else if (target.startsWith('#')) {
+        if (!anchors.has(target.slice(1))) problems.push(`${page}: ${target} is no heading of the page`);
+      } else {
+        const file = resolveTarget(page, target);
+        if (file && files.includes(file)) linked.add(file);
+        else problems.push(`${page}: ${target} is not in the tarball`);
+      }
+    }
+    for (const path of namedPaths(text)) {
+      if (path.startsWith('pkg/')) problems.push(`${page}: \`${path}\` is the repository's build folder; name the package's own path`);
+      else if (!inTarball(path) && !existsSync(join(root, path))) problems.push(`${page}: \`${path}\` is neither in the tarball nor in the repository`);
+    }
+  }
+  return { problems, linked };
+}
+
+test('markdown-links reads links and pictures outside code, and the paths code spans name', () => {
+  const page = [
+    '# A page', '![a picture](docs/a.png "title") and [a page](CHANGELOG.md#top), [up](../x.md),',
+    '<img src="b.svg"> [web](https://example.org) [here](#a-page) `web/` `kiretsu.d.ts` `Symbol.dispose`',
+    '`[not](a-link.md)`', '```js', '[[0, 0]](c.md) `d/e.md`', '```', '[ref]: ref.md', '',
+  ].join('\n');
+  assert.deepEqual(linkTargets(page), ['docs/a.png', 'CHANGELOG.md#top', '../x.md', 'https://example.org', '#a-page', 'ref.md', 'b.svg']);
+  assert.deepEqual(namedPaths(page), ['web/', 'kiretsu.d.ts']);
+  assert.equal(resolveTarget('docs/p.md', '../CHANGELOG.md#top'), 'CHANGELOG.md');
+  assert.equal(resolveTarget('docs/p.md', 'a%20b.png'), 'docs/a b.png');
+  assert.equal(resolveTarget('README.md', '../x.md'), null);
+  assert.equal(resolveTarget('README.md', '/docs/a.png'), null);
+  assert.ok(isExternal('https://example.org') && isExternal('//cdn.example.org/x') && !isExternal('docs/a.png'));
+});
+
+test("the README in the tarball is the repository's, and what it shows and links to is in the tarball", () => {
+  assert.equal(readFileSync(join(unpacked, 'package/README.md'), 'utf8'), readFileSync(join(root, 'README.md'), 'utf8'));
+  const { problems, linked } = checkPages(join(unpacked, 'package'), packed);
+  assert.deepEqual(problems, []);
+  // The README shows pictures and links a page: an empty set would mean the check saw nothing.
+  assert.ok([...linked].some((f) => f.endsWith('.png')) && linked.has('CHANGELOG.md'), [...linked].join(', '));
+});
+
+test('a README link to a file left out of the tarball, or to pkg/, is caught', () => {
+  const files = packed.filter((f) => f !== 'CHANGELOG.md');
+  const { problems } = checkPages(join(unpacked, 'package'), files);
+  assert.ok(problems.some((p) => p === 'README.md: CHANGELOG.md is not in the tarball'), problems.join('\n'));
+  const dir = join(work, 'broken');
+  mkdirSync(dir);
+  writeFileSync(join(dir, 'README.md'), 'Types: `pkg/kiretsu.d.ts`, `docs/nowhere.md`.\n');
+  assert.equal(checkPages(dir, ['README.md']).problems.length, 2);
+});
+
+test('the tarball holds everything the module loads, the files its pages link to, and nothing else', () => {
   // wasm-bindgen's inline JS (building events and bodies), in folders named by hash.
   const snippets = readdirSync(join(pkgDir, 'snippets'), { recursive: true })
     .filter((f) => f.endsWith('.js')).map((f) => `snippets/${f}`);
   assert.ok(snippets.length > 0);
-  const [{ name, version, files }] = JSON.parse(npm(['pack', pkgDir, '--dry-run', '--json'], work));
+  const { name, version } = JSON.parse(readFileSync(join(unpacked, 'package/package.json'), 'utf8'));
   assert.equal(name, 'kiretsu');
   assert.match(version, /^\d+\.\d+\.\d+/);
-  assert.deepEqual(files.map((f) => f.path).sort(), [
-    'README.md', 'kiretsu.d.ts', 'kiretsu.js', 'kiretsu_bg.wasm', 'kiretsu_bg.wasm.d.ts', 'package.json', ...snippets,
-  ]);
+  const { linked } = checkPages(join(unpacked, 'package'), packed);
+  assert.deepEqual(packed, [
+    'README.md', 'kiretsu.d.ts', 'kiretsu.js', 'kiretsu_bg.wasm', 'kiretsu_bg.wasm.d.ts', 'package.json', ...snippets, ...linked,
+  ].sort());
   const pkg = JSON.parse(readFileSync(join(pkgDir, 'package.json'), 'utf8'));
   assert.equal(pkg.type, 'module');
   assert.equal(pkg.types, './kiretsu.d.ts');
@@ -51,9 +126,9 @@ test('installs from the tarball into a fresh project', () => {
   execFileSync('mkdir', ['-p', app]);
   writeFileSync(join(app, 'package.json'), JSON.stringify({ name: 'game', private: true, type: 'module' }));
   npm(['install', tarball, '--no-audit', '--no-fund', '--ignore-scripts'], app);
-  assert.deepEqual(readdirSync(join(app, 'node_modules/kiretsu')).sort(), [
-    'README.md', 'kiretsu.d.ts', 'kiretsu.js', 'kiretsu_bg.wasm', 'kiretsu_bg.wasm.d.ts', 'package.json', 'snippets',
-  ]);
+  const top = [...new Set(packed.map((f) => f.split('/')[0]))].sort();
+  assert.ok(top.includes('kiretsu_bg.wasm') && top.includes('snippets'), top.join(', '));
+  assert.deepEqual(readdirSync(join(app, 'node_modules/kiretsu')).sort(), top);
   copyFileSync(join(root, 'tests/wasm/scenario.mjs'), join(app, 'scenario.mjs'));
   writeFileSync(join(app, 'scenario.json'), JSON.stringify(scenario));
 });
