@@ -6,7 +6,8 @@
 #   3. tests/wasm/*.test.mjs with node's test runner: the API through the JS glue in Node,
 #      the TypeScript declarations, hostile input (Node and Chromium),
 #      native-vs-Node-vs-Chromium determinism, and installing
-#      the packed package into a fresh project (Node and Chromium).
+#      the packed package into a fresh project (Node and Chromium), the links and pictures
+#      of the README inside it, and the README's JavaScript quick start in Chromium.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
