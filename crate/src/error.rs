@@ -123,6 +123,50 @@ pub enum Error {
         /// What is wrong, with the position in the file where known.
         message: String,
     },
+    /// An image to trace has no pixel, or more than the limit
+    /// ([`MAX_TRACE_PIXELS`](crate::MAX_TRACE_PIXELS)).
+    ImageSize {
+        /// Its width in pixels.
+        width: u32,
+        /// Its height in pixels.
+        height: u32,
+        /// The most pixels taken.
+        limit: u64,
+    },
+    /// An RGBA buffer whose length is not 4 bytes per pixel of its image.
+    RgbaLength {
+        /// The buffer's length in bytes.
+        len: usize,
+        /// The image's width in pixels.
+        width: u32,
+        /// The image's height in pixels.
+        height: u32,
+    },
+    /// A simplification tolerance that is NaN or negative.
+    BadTolerance {
+        /// The value given.
+        value: f64,
+    },
+    /// No pixel of the image is solid (alpha at or above the threshold): nothing to trace.
+    NoSolidPixel {
+        /// The alpha threshold.
+        threshold: u8,
+    },
+    /// The image's solid pixels form only specks, which tracing drops
+    /// ([`MIN_TRACE_AREA`](crate::MIN_TRACE_AREA)): nothing to trace.
+    OnlySpecks {
+        /// The alpha threshold.
+        threshold: u8,
+        /// The smallest area an island keeps, in pixels².
+        min_area: f64,
+    },
+    /// Memory for tracing an image could not be had.
+    OutOfMemory {
+        /// What it was for ("the image's contours").
+        what: &'static str,
+        /// How many bytes were asked for.
+        bytes: u64,
+    },
 }
 
 impl fmt::Display for Error {
@@ -222,6 +266,51 @@ impl fmt::Display for Error {
             ),
             Error::Pattern { message } => write!(f, "could not build the pattern: {message}"),
             Error::Scenario { message } => write!(f, "bad scenario: {message}"),
+            Error::ImageSize {
+                width,
+                height,
+                limit,
+            } => {
+                if *width == 0 || *height == 0 {
+                    write!(f, "the image is {width}×{height} pixels: it has no pixel")
+                } else {
+                    write!(
+                        f,
+                        "the image is {width}×{height} = {} pixels, more than the limit of {limit}",
+                        u64::from(*width) * u64::from(*height)
+                    )
+                }
+            }
+            Error::RgbaLength { len, width, height } => write!(
+                f,
+                "the RGBA buffer has {len} bytes, a {width}×{height} image needs 4 × {width} × \
+                 {height} = {}",
+                4 * u64::from(*width) * u64::from(*height)
+            ),
+            Error::BadTolerance { value } => write!(
+                f,
+                "the tolerance must be a number of pixels ≥ 0, got {}",
+                Num(*value)
+            ),
+            Error::NoSolidPixel { threshold } => write!(
+                f,
+                "no pixel of the image has alpha ≥ {threshold}: there is nothing to trace"
+            ),
+            Error::OnlySpecks {
+                threshold,
+                min_area,
+            } => write!(
+                f,
+                "the pixels with alpha ≥ {threshold} form only specks of under {} pixels², \
+                 which tracing drops: there is nothing to trace",
+                Num(*min_area)
+            ),
+            Error::OutOfMemory { what, bytes } => {
+                write!(
+                    f,
+                    "not enough memory for {what}: {bytes} bytes were asked for"
+                )
+            }
         }
     }
 }

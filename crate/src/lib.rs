@@ -32,6 +32,7 @@ pub mod render;
 mod rng;
 mod sampling;
 pub mod scenario;
+mod trace;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
@@ -41,6 +42,7 @@ pub use fracture::{BodyInfo, Fracture, Material, Model, Options, StrikeInfo, Tip
 pub use outline::{Outline, MIN_EXTENT};
 pub use pattern::{Cell, Edge, Pattern, MAX_CELLS, MAX_GRID};
 pub use rng::Rng;
+pub use trace::{islands_from_alpha, outline_from_alpha, Rings, MAX_TRACE_PIXELS, MIN_TRACE_AREA};
 
 /// The README's Rust example is compiled and run as a doctest, so it stays true.
 #[cfg(doctest)]
