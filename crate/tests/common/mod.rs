@@ -48,6 +48,28 @@ pub fn disc(n: usize, r: f64) -> Vec<[f64; 2]> {
         .collect()
 }
 
+/// A `w × h` RGBA image (rows from the top) of a shape given as "is (x, y) inside?" in
+/// pixel coordinates with y up from the bottom-left corner: each pixel's alpha is the
+/// covered fraction of `samples × samples` points spread over it (anti-aliased edges).
+pub fn sprite(w: usize, h: usize, samples: usize, inside: impl Fn(f64, f64) -> bool) -> Vec<u8> {
+    let mut rgba = Vec::with_capacity(4 * w * h);
+    let all = (samples * samples) as u32;
+    for j in 0..h {
+        for i in 0..w {
+            let mut n = 0u32;
+            for s in 0..samples {
+                for t in 0..samples {
+                    let x = i as f64 + (s as f64 + 0.5) / samples as f64;
+                    let y = (h - j) as f64 - (t as f64 + 0.5) / samples as f64;
+                    n += u32::from(inside(x, y));
+                }
+            }
+            rgba.extend([120, 160, 200, ((255 * n + all / 2) / all) as u8]);
+        }
+    }
+    rgba
+}
+
 /// Runs the `kiretsu` binary: exit code, stdout, stderr.
 pub fn kiretsu(args: &[&str]) -> (i32, String, String) {
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_kiretsu"))
