@@ -887,6 +887,168 @@ fn a_barrage_of_bad_calls_changes_nothing() {
     assert_eq!(use_it(&mut f), use_it(&mut object()));
 }
 
+// ---- Outlines traced from an image's alpha ----
+
+/// An RGBA image of `w × h` pixels, all of alpha `alpha`.
+fn rgba(w: usize, h: usize, alpha: u8) -> Vec<u8> {
+    [10, 20, 30, alpha].repeat(w * h)
+}
+
+/// Checks `outline_from_alpha` and `islands_from_alpha` against the expected outcome: the
+/// exact error text from both, or [`VALID`]: rings that make an outline.
+fn check_trace(image: &[u8], w: u32, h: u32, threshold: u8, tolerance: f64, expect: &str) {
+    let one = kiretsu::outline_from_alpha(image, w, h, threshold, tolerance);
+    let all = kiretsu::islands_from_alpha(image, w, h, threshold, tolerance);
+    match (one, all, expect) {
+        (Ok(rings), Ok(islands), VALID) => {
+            assert_eq!(rings, islands[0]);
+            kiretsu::Outline::new(&rings[0]).unwrap();
+        }
+        (Err(a), Err(b), _) => {
+            assert_eq!(a.to_string(), expect);
+            assert_eq!(b.to_string(), expect);
+        }
+        (one, all, _) => panic!("{w}×{h}: {one:?} / {all:?}, expected {expect:?}"),
+    }
+}
+
+#[test]
+fn trace_rgba_length_not_four_bytes_a_pixel() {
+    let mut image = rgba(3, 2, 255);
+    image.pop();
+    check_trace(
+        &image,
+        3,
+        2,
+        128,
+        0.5,
+        "the RGBA buffer has 23 bytes, a 3×2 image needs 4 × 3 × 2 = 24",
+    );
+    check_trace(
+        &rgba(3, 3, 255),
+        3,
+        2,
+        128,
+        0.5,
+        "the RGBA buffer has 36 bytes, a 3×2 image needs 4 × 3 × 2 = 24",
+    );
+    check_trace(
+        &[],
+        3,
+        2,
+        128,
+        0.5,
+        "the RGBA buffer has 0 bytes, a 3×2 image needs 4 × 3 × 2 = 24",
+    );
+}
+
+#[test]
+fn trace_image_without_pixels() {
+    check_trace(
+        &[],
+        0,
+        5,
+        128,
+        0.5,
+        "the image is 0×5 pixels: it has no pixel",
+    );
+    check_trace(
+        &[],
+        5,
+        0,
+        128,
+        0.5,
+        "the image is 5×0 pixels: it has no pixel",
+    );
+}
+
+#[test]
+fn trace_image_too_large() {
+    // Refused by its size before its buffer is looked at.
+    check_trace(
+        &[],
+        4097,
+        4096,
+        128,
+        0.5,
+        "the image is 4097×4096 = 16781312 pixels, more than the limit of 16777216",
+    );
+    check_trace(
+        &[],
+        u32::MAX,
+        u32::MAX,
+        128,
+        0.5,
+        "the image is 4294967295×4294967295 = 18446744065119617025 pixels, more than the \
+         limit of 16777216",
+    );
+}
+
+#[test]
+fn trace_tolerance_nan_or_negative() {
+    let image = rgba(8, 8, 255);
+    for (tolerance, shown) in [
+        (NAN, "NaN"),
+        (-1.0, "-1"),
+        (-INF, "-∞"),
+        (-1e-300, "-1e-300"),
+    ] {
+        check_trace(
+            &image,
+            8,
+            8,
+            128,
+            tolerance,
+            &format!("the tolerance must be a number of pixels ≥ 0, got {shown}"),
+        );
+    }
+    // Zero (either sign) keeps every corner; infinity simplifies as far as rings allow.
+    for tolerance in [0.0, -0.0, INF] {
+        check_trace(&image, 8, 8, 128, tolerance, VALID);
+    }
+}
+
+#[test]
+fn trace_no_pixel_at_the_threshold() {
+    check_trace(
+        &rgba(8, 8, 0),
+        8,
+        8,
+        1,
+        0.5,
+        "no pixel of the image has alpha ≥ 1: there is nothing to trace",
+    );
+    check_trace(
+        &rgba(8, 8, 254),
+        8,
+        8,
+        255,
+        0.5,
+        "no pixel of the image has alpha ≥ 255: there is nothing to trace",
+    );
+    // Threshold 0: every pixel is solid, even a clear one.
+    check_trace(&rgba(8, 8, 0), 8, 8, 0, 0.5, VALID);
+}
+
+#[test]
+fn trace_only_specks() {
+    // One opaque pixel, and a 2×2 block: each encloses under 4 pixels².
+    let mut image = rgba(8, 8, 0);
+    image[4 * 9 + 3] = 255;
+    for i in [5 * 8 + 5, 5 * 8 + 6, 6 * 8 + 5, 6 * 8 + 6] {
+        image[4 * i + 3] = 255;
+    }
+    check_trace(
+        &image,
+        8,
+        8,
+        128,
+        0.5,
+        "the pixels with alpha ≥ 128 form only specks of under 4 pixels², which tracing \
+         drops: there is nothing to trace",
+    );
+}
+
 // ---- The CLI ----
 
 /// A scenario over the slab with the given extra fields (`"key": value, ...`).
