@@ -1,94 +1,14 @@
-//! Bridson's Poisson-disk sampling inside an outline (SPEC §1).
+//! Bridson's Poisson-disk sampler (the paper's): growth outwards from active samples.
 
 use glam::DVec2;
 
-use crate::grid::{for_each_tiled, Grid};
+use super::dense::Dense;
+use crate::grid::Grid;
 use crate::outline::Outline;
 use crate::rng::Rng;
 
 /// Candidates tried around each active sample before it retires (Bridson's `k`).
-pub const CANDIDATES: u32 = 30;
-
-/// The background grid: cells of side `r/√2`, so each holds at most one sample.
-#[derive(Clone, Debug)]
-pub(crate) struct SiteGrid {
-    pub grid: Grid,
-    /// Sample index per cell, `u32::MAX` where empty.
-    pub slots: Vec<u32>,
-}
-
-const EMPTY: u32 = u32::MAX;
-
-impl SiteGrid {
-    pub fn new(min: DVec2, max: DVec2, r: f64) -> SiteGrid {
-        let grid = Grid::square(min, max, r / std::f64::consts::SQRT_2);
-        SiteGrid {
-            grid,
-            slots: vec![EMPTY; grid.len()],
-        }
-    }
-
-    /// The sample nearest to `p`, if any.
-    pub fn nearest(&self, sites: &[DVec2], p: DVec2) -> Option<u32> {
-        let items = |c: usize| {
-            let s = &self.slots[c];
-            if *s == EMPTY {
-                &[]
-            } else {
-                std::slice::from_ref(s)
-            }
-        };
-        self.grid.nearest(sites, p, items, |_| true)
-    }
-}
-
-/// The sampler's working grid: positions stored in place (NaN where empty), with a
-/// border of two empty cells so neighbour scans need no bounds tests.
-struct Dense {
-    grid: Grid,
-    stride: usize,
-    pos: Vec<DVec2>,
-}
-
-const PAD: usize = 2;
-
-impl Dense {
-    fn new(grid: &Grid) -> Dense {
-        let stride = grid.nx + 2 * PAD;
-        let rows = grid.ny + 2 * PAD;
-        Dense {
-            grid: *grid,
-            stride,
-            pos: vec![DVec2::NAN; stride * rows],
-        }
-    }
-
-    /// The padded index of the cell holding `p` (which must be inside the bounds).
-    fn index(&self, p: DVec2) -> usize {
-        let (x, y) = self.grid.cell_of(p);
-        (y + PAD) * self.stride + x + PAD
-    }
-
-    /// Whether some sample lies closer than `√r2` to `p`, whose cell is `i`: the 5×5
-    /// block of cells around it minus its corners (cells have side `r/√2`).
-    fn conflicts(&self, i: usize, p: DVec2, r2: f64) -> bool {
-        let s = self.stride;
-        // Empty cells hold NaN, whose distance compares false. No early exits inside the
-        // 3×3 block around `i` (it is ~35% full, so they would mispredict); it settles
-        // nine candidates in ten, the block's twelve outer cells the rest.
-        let near = |q: DVec2| (q - p).length_squared() < r2;
-        let three = |at: usize| {
-            let [a, b, c]: [DVec2; 3] = self.pos[at..at + 3].try_into().expect("3 cells");
-            near(a) | near(b) | near(c)
-        };
-        if three(i - s - 1) | three(i - 1) | three(i + s - 1) {
-            return true;
-        }
-        let column =
-            |at: usize| near(self.pos[at - s]) | near(self.pos[at]) | near(self.pos[at + s]);
-        three(i - 2 * s - 1) | three(i + 2 * s - 1) | column(i - 2) | column(i + 2)
-    }
-}
+const CANDIDATES: u32 = 30;
 
 /// Squares of side `r/6` that lie wholly within `r` of some sample: a candidate in one
 /// conflicts, which one bit test then tells instead of up to 21 distance tests (nine
@@ -167,26 +87,27 @@ impl Covered {
     }
 }
 
-/// Poisson-disk samples inside `outline` with minimum distance `r`, reproducible from
-/// `seed`. Returns the samples, numbered in row-major order of the background grid (so
-/// neighbouring sites have nearby numbers), and the grid that indexes them.
+/// Fills `dense` with Bridson's samples inside `outline` (minimum distance `r`, from
+/// `seed`) and returns how many it placed.
 ///
-/// Bridson's algorithm: `k = 30` candidates uniform in the annulus `[r, 2r]` around a
-/// random active sample. Parts of the outline the growth cannot reach (behind a neck
-/// narrower than `r`) are seeded again from the grid, so every part of the object gets
-/// sites.
-#[inline(never)]
-pub(crate) fn poisson_disk(outline: &Outline, r: f64, seed: u64) -> (Vec<DVec2>, SiteGrid) {
+/// `k = 30` candidates uniform in the annulus `[r, 2r]` around a random active sample.
+/// Parts of the outline the growth cannot reach (behind a neck narrower than `r`) are
+/// seeded again from the grid, so every part of the object gets sites.
+pub(super) fn fill(outline: &Outline, r: f64, seed: u64, dense: &mut Dense) -> usize {
     let (min, max) = outline.bounds();
-    sample(outline, r, seed, Covered::new(min, max, r))
+    fill_covered(outline, r, seed, dense, Covered::new(min, max, r))
 }
 
-/// [`poisson_disk`] with the coverage given (tests compare it with an empty stencil).
-fn sample(outline: &Outline, r: f64, seed: u64, mut covered: Covered) -> (Vec<DVec2>, SiteGrid) {
+/// [`fill`] with the coverage given (tests compare it with an empty stencil).
+fn fill_covered(
+    outline: &Outline,
+    r: f64,
+    seed: u64,
+    dense: &mut Dense,
+    mut covered: Covered,
+) -> usize {
     let (min, max) = outline.bounds();
-    let mut site_grid = SiteGrid::new(min, max, r);
-    let grid = site_grid.grid;
-    let mut dense = Dense::new(&grid);
+    let grid = dense.grid;
     let mut rng = Rng::new(seed);
     let mut active: Vec<DVec2> = Vec::new();
     let mut count = 0usize;
@@ -211,7 +132,7 @@ fn sample(outline: &Outline, r: f64, seed: u64, mut covered: Covered) -> (Vec<DV
         let p = min + DVec2::new(rng.next_f64() * size.x, rng.next_f64() * size.y);
         if outline.contains(p) {
             let i = dense.index(p);
-            add(p, i, &mut dense, &mut covered, &mut active, &mut count);
+            add(p, i, dense, &mut covered, &mut active, &mut count);
             break;
         }
     }
@@ -246,7 +167,7 @@ fn sample(outline: &Outline, r: f64, seed: u64, mut covered: Covered) -> (Vec<DV
                 if dense.conflicts(i, c, r2) || !outline.contains(c) {
                     continue;
                 }
-                add(c, i, &mut dense, &mut covered, &mut active, &mut count);
+                add(c, i, dense, &mut covered, &mut active, &mut count);
                 placed = true;
                 break;
             }
@@ -259,7 +180,7 @@ fn sample(outline: &Outline, r: f64, seed: u64, mut covered: Covered) -> (Vec<DV
         while scan < grid.nx * grid.ny {
             let (x, y) = (scan % grid.nx, scan / grid.nx);
             scan += 1;
-            let i = (y + PAD) * dense.stride + x + PAD;
+            let i = dense.at(x, y);
             if !dense.pos[i].x.is_nan() {
                 continue;
             }
@@ -272,7 +193,7 @@ fn sample(outline: &Outline, r: f64, seed: u64, mut covered: Covered) -> (Vec<DV
             {
                 continue;
             }
-            add(p, i, &mut dense, &mut covered, &mut active, &mut count);
+            add(p, i, dense, &mut covered, &mut active, &mut count);
             seeded = true;
             break;
         }
@@ -280,65 +201,20 @@ fn sample(outline: &Outline, r: f64, seed: u64, mut covered: Covered) -> (Vec<DV
             break;
         }
     }
-    if count == 0 {
-        // An outline thinner than any grid cell: one site at an interior point.
-        if let Some(p) = interior_point(outline) {
-            let i = dense.index(p);
-            add(p, i, &mut dense, &mut covered, &mut active, &mut count);
-        }
-    }
-    // Number the sites tile by tile (tiles of TILE×TILE grid cells), so that sites near
-    // each other in the plane are near each other in memory too.
-    let mut sites = Vec::with_capacity(count);
-    for_each_tiled(grid.nx, grid.ny, |x, y| {
-        let p = dense.pos[(y + PAD) * dense.stride + x + PAD];
-        if !p.x.is_nan() {
-            site_grid.slots[y * grid.nx + x] = sites.len() as u32;
-            sites.push(p);
-        }
-    });
-    (sites, site_grid)
-}
-
-/// Some point strictly inside the outline: near the midpoint of an edge, stepped inward.
-fn interior_point(outline: &Outline) -> Option<DVec2> {
-    let pts = outline.points();
-    let n = pts.len();
-    for i in 0..n {
-        let (a, b) = (pts[i], pts[(i + 1) % n]);
-        let m = (a + b) * 0.5;
-        let inward = DVec2::new(-(b - a).y, (b - a).x); // left of a→b is inside (CCW)
-        let mut step = 0.25;
-        for _ in 0..60 {
-            let p = m + inward * step;
-            if outline.contains(p) {
-                return Some(p);
-            }
-            step *= 0.5;
-        }
-    }
-    None
+    count
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sampling::SiteGrid;
 
-    #[test]
-    fn samples_keep_their_distance_and_stay_inside() {
-        let o = Outline::new(&[[0.0, 0.0], [100.0, 0.0], [100.0, 60.0], [0.0, 60.0]]).unwrap();
-        let (s, _) = poisson_disk(&o, 5.0, 3);
-        assert!(s.len() > 100);
-        for (i, a) in s.iter().enumerate() {
-            assert!(o.contains(*a));
-            for b in &s[i + 1..] {
-                assert!(a.distance(*b) >= 5.0);
-            }
-        }
-        let (again, _) = poisson_disk(&o, 5.0, 3);
-        assert_eq!(s, again);
-        let (other, _) = poisson_disk(&o, 5.0, 4);
-        assert_ne!(s, other);
+    /// The samples [`fill_covered`] places with `covered`, in grid order.
+    fn filled(o: &Outline, r: f64, covered: Covered) -> Vec<DVec2> {
+        let (min, max) = o.bounds();
+        let mut dense = Dense::new(&SiteGrid::new(min, max, r).grid);
+        fill_covered(o, r, 5, &mut dense, covered);
+        dense.pos.into_iter().filter(|p| !p.x.is_nan()).collect()
     }
 
     #[test]
@@ -364,8 +240,8 @@ mod tests {
             let covered = Covered::new(min, max, r);
             let mut bare = Covered::new(min, max, r);
             bare.stencil.clear();
-            let (with, _) = sample(&o, r, 5, covered);
-            let (without, _) = sample(&o, r, 5, bare);
+            let with = filled(&o, r, covered);
+            let without = filled(&o, r, bare);
             assert_eq!(with, without);
             // Marks from all samples; every marked square's corners are closer than r to
             // some sample.
@@ -406,48 +282,6 @@ mod tests {
             } else {
                 assert_eq!(marked, 0);
             }
-        }
-    }
-
-    #[test]
-    fn reaches_behind_a_narrow_neck() {
-        // Two 40×40 rooms joined by a corridor 1 unit wide, much narrower than r = 4.
-        let o = Outline::new(&[
-            [0.0, 0.0],
-            [40.0, 0.0],
-            [40.0, 20.0],
-            [60.0, 20.0],
-            [60.0, 0.0],
-            [100.0, 0.0],
-            [100.0, 40.0],
-            [60.0, 40.0],
-            [60.0, 21.0],
-            [40.0, 21.0],
-            [40.0, 40.0],
-            [0.0, 40.0],
-        ])
-        .unwrap();
-        let (s, _) = poisson_disk(&o, 4.0, 1);
-        assert!(s.iter().filter(|p| p.x < 40.0).count() > 30);
-        assert!(s.iter().filter(|p| p.x > 60.0).count() > 30);
-    }
-
-    #[test]
-    fn nearest_matches_brute_force() {
-        let o = Outline::new(&[[0.0, 0.0], [50.0, 0.0], [50.0, 50.0], [0.0, 50.0]]).unwrap();
-        let (s, g) = poisson_disk(&o, 3.0, 9);
-        let mut rng = Rng::new(5);
-        for _ in 0..500 {
-            let p = DVec2::new(rng.next_f64() * 70.0 - 10.0, rng.next_f64() * 70.0 - 10.0);
-            let brute = (0..s.len() as u32)
-                .min_by(|&a, &b| {
-                    s[a as usize]
-                        .distance_squared(p)
-                        .total_cmp(&s[b as usize].distance_squared(p))
-                        .then(a.cmp(&b))
-                })
-                .unwrap();
-            assert_eq!(g.nearest(&s, p), Some(brute));
         }
     }
 }
