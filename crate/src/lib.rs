@@ -41,6 +41,7 @@ pub use fracture::{BodyInfo, Fracture, Material, Model, Options, StrikeInfo, Tip
 pub use outline::{Outline, MIN_EXTENT};
 pub use pattern::{Cell, Edge, Pattern, MAX_CELLS, MAX_GRID};
 pub use rng::Rng;
+pub use sampling::Sampler;
 
 /// The README's Rust example is compiled and run as a doctest, so it stays true.
 #[cfg(doctest)]

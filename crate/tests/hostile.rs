@@ -20,13 +20,15 @@ mod common;
 use common::kiretsu;
 
 use kiretsu::scenario::state_json;
-use kiretsu::{Fracture, Material, Model, Options};
+use kiretsu::{Fracture, Material, Model, Options, Outline, Sampler};
 
 /// One call into the API, with its arguments.
 #[derive(Clone, Debug)]
 enum Call {
     /// `Fracture::new(outline, options)`.
     New(Vec<[f64; 2]>, Options),
+    /// `sampler.sites(outline, cell_size, seed)` for both samplers (a valid outline).
+    Sites(Vec<[f64; 2]>, f64),
     /// `strike(point, direction, reach)` on [`object`].
     Strike([f64; 2], [f64; 2], Option<f64>),
     /// `propagate(distance)` on [`object`].
@@ -92,7 +94,7 @@ fn use_it(f: &mut Fracture) -> String {
 
 fn apply(f: &mut Fracture, call: &Call) -> Result<(), kiretsu::Error> {
     match *call {
-        Call::New(..) => unreachable!("not a method call"),
+        Call::New(..) | Call::Sites(..) => unreachable!("not a method call"),
         Call::Strike(p, d, r) => f.strike(p, d, r).map(|_| ()),
         Call::Propagate(d) => f.propagate(d),
         Call::Seek(t) => f.seek(t),
@@ -103,6 +105,23 @@ fn apply(f: &mut Fracture, call: &Call) -> Result<(), kiretsu::Error> {
 
 /// Checks one call against its expected outcome (see the module docs).
 fn check(call: Call, expect: Expect) {
+    if let Call::Sites(points, r) = &call {
+        let outline = Outline::new(points).unwrap();
+        for sampler in [Sampler::Bridson, Sampler::Darts] {
+            match (sampler.sites(&outline, *r, 7), expect) {
+                (Ok(sites), VALID) => {
+                    assert!(!sites.is_empty(), "{sampler:?}, {call:?}: no sites");
+                    for (i, p) in sites.iter().enumerate() {
+                        assert!(outline.contains(*p), "{sampler:?}, {call:?}: {p} outside");
+                        assert!(sites[..i].iter().all(|q| q.distance(*p) >= *r));
+                    }
+                }
+                (Ok(_), _) => panic!("{sampler:?}, {call:?}: sampled, expected {expect:?}"),
+                (Err(e), _) => assert_eq!(e.to_string(), expect, "{sampler:?}, {call:?}"),
+            }
+        }
+        return;
+    }
     if let Call::New(outline, options) = &call {
         let result = Fracture::new(outline, options);
         match (result, expect) {
@@ -467,6 +486,50 @@ fn cell_size_denormal_saturates_the_estimate() {
         "the cell size is too small: the pattern would have more than 1.8e19 cells, \
          more than the limit of 2000000",
     );
+}
+
+// ---- Sites without a pattern (`Sampler::sites`) ----
+
+#[test]
+fn sites_cell_size_not_positive() {
+    for (r, words) in [(0.0, "0"), (-5.0, "-5"), (NAN, "NaN"), (INF, "∞")] {
+        let expect = format!("the cell size must be a positive number, got {words}");
+        check(Call::Sites(slab(), r), expect.leak());
+    }
+}
+
+#[test]
+fn sites_cell_size_too_small_says_how_many() {
+    check(
+        Call::Sites(slab(), 0.05),
+        "the cell size is too small: the pattern would have about 5600000 cells, \
+         more than the limit of 2000000",
+    );
+}
+
+#[test]
+fn sites_thin_sliver_is_refused_by_its_bounding_box() {
+    check(
+        Call::Sites(vec![[0.0, 0.0], [1e6, 1e6], [1e6, 1e6 + 1e-3]], 1.0),
+        "the outline's bounding box is too large for the cell size: the sampler's grid over \
+         it would have about 2000002830428 squares, more than the limit of 32000000 (the \
+         pattern itself would have about 350 cells)",
+    );
+}
+
+#[test]
+fn sites_of_extreme_outlines() {
+    // A cell size beyond the object (one site), a needle thinner than any grid cell (one
+    // site), objects at 1e-20 and 1e50, and one far from the origin.
+    check(Call::Sites(slab(), 1e300), VALID);
+    check(
+        Call::Sites(vec![[0.0, 0.0], [100.0, 0.0], [0.0, 0.01]], 5.0),
+        VALID,
+    );
+    check(Call::Sites(square(1e-20), 1e-21), VALID);
+    check(Call::Sites(square(1e50), 1e49), VALID);
+    let far: Vec<[f64; 2]> = slab().iter().map(|&[x, y]| [x + 1e15, y - 1e15]).collect();
+    check(Call::Sites(far, 12.0), VALID);
 }
 
 // ---- Material and step ----
