@@ -21,6 +21,8 @@ if grep -rn "mul_add" crate/src; then
 fi
 step "cargo test (unit, integration, property, CLI, golden images, doctests)"
 cargo test --workspace
+step "sampler statistics at full size (release): the darts sampler against Bridson's"
+KIRETSU_STATS_HEAVY=1 cargo test --release -p kiretsu --test sampler_stats
 step "JavaScript peer (web/bench/peer)"
 node --test web/bench/peer/
 step "WebAssembly: package build, browser tests, determinism, package consumption"
