@@ -1,13 +1,14 @@
-//! Native benchmarks of the core: pattern building, the first step after a strike, a full
-//! shattering, and heap bytes per cell, at 1k, 10k and 100k cells (square outlines).
+//! Native benchmarks of the core: the samplers at 10k and 100k sites, pattern building,
+//! the first step after a strike, a full shattering, and heap bytes per cell, at 1k, 10k
+//! and 100k cells (square outlines).
 //!
 //! `cargo bench -p kiretsu --bench core` (criterion prints the times; the memory figures
 //! are printed first).
 
 #![allow(missing_docs)] // criterion's macros generate undocumented items
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use kiretsu::{Fracture, Model, Options, Outline, Pattern};
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use kiretsu::{Fracture, Model, Options, Outline, Pattern, Sampler};
 
 const CELL: f64 = 10.0;
 
@@ -33,6 +34,26 @@ fn options(model: Model) -> Options {
 
 fn top_centre(cells: f64) -> [f64; 2] {
     [side(cells) / 2.0, side(cells) - 1.0]
+}
+
+/// Both samplers side by side: a square holding about `sites` sites (Bridson's density,
+/// 0.62 per `r²`), throughput in sites per second.
+fn samplers(c: &mut Criterion) {
+    let mut group = c.benchmark_group("sampler");
+    group.sample_size(20);
+    for sites in [10_000.0, 100_000.0] {
+        let s = (sites / 0.623f64).sqrt() * CELL;
+        let outline = Outline::new(&[[0.0, 0.0], [s, 0.0], [s, s], [0.0, s]]).unwrap();
+        for (name, sampler) in [("bridson", Sampler::Bridson), ("darts", Sampler::Darts)] {
+            let n = sampler.sites(&outline, CELL, 1).unwrap().len();
+            group.throughput(Throughput::Elements(n as u64));
+            let id = BenchmarkId::new(name, sites as u64);
+            group.bench_with_input(id, &outline, |b, o| {
+                b.iter(|| sampler.sites(o, CELL, 1).unwrap())
+            });
+        }
+    }
+    group.finish();
 }
 
 fn bench(c: &mut Criterion) {
@@ -103,5 +124,5 @@ fn bench(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, bench);
+criterion_group!(benches, samplers, bench);
 criterion_main!(benches);
