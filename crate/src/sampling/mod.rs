@@ -255,6 +255,21 @@ mod tests {
     }
 
     #[test]
+    fn darts_give_the_same_sites_everywhere() {
+        // A fingerprint of the sites' bits: the sampler uses only integer arithmetic and
+        // IEEE + − × on f64, so this holds on every platform (the wasm determinism test
+        // compares whole patterns).
+        let o = Outline::new(&[[0.0, 0.0], [300.0, 0.0], [300.0, 200.0], [0.0, 200.0]]).unwrap();
+        let (s, _) = sample(&o, 4.0, 21, Sampler::Darts);
+        let print = s.iter().fold(0xCBF2_9CE4_8422_2325u64, |h, p| {
+            [p.x.to_bits(), p.y.to_bits()]
+                .iter()
+                .fold(h, |h, &b| (h ^ b).wrapping_mul(0x0100_0000_01B3))
+        });
+        assert_eq!((s.len(), print), (2350, 0x1FCC_3114_E8E4_3BC6));
+    }
+
+    #[test]
     fn nearest_matches_brute_force() {
         let o = Outline::new(&[[0.0, 0.0], [50.0, 0.0], [50.0, 50.0], [0.0, 50.0]]).unwrap();
         for sampler in BOTH {
