@@ -1,6 +1,6 @@
 //! Dart throwing per background cell: the fast sampler.
 //!
-//! Every cell of the grid (side `r/√2`) is visited once, in one shuffled order; up to
+//! Every cell of the grid (side `r/√2`) is visited once, in one random order; up to
 //! [`DARTS`] darts fall uniformly in it, and the first with no sample within `r` (and
 //! inside the object) is kept. A coverage bitmap (8×8 squares per cell) turns away most
 //! darts without a distance test, and skips cells that are covered whole. A second pass
@@ -9,6 +9,11 @@
 //! which would make the largest empty disks, while the many slivers stay open as they do
 //! in Bridson's patterns (closing them too would raise the density ~8 % above Bridson's).
 //! The grid reaches every cell, so regions behind narrow necks fill like the rest.
+//!
+//! The order is random between neighbouring cells, as a shuffle of all cells would be,
+//! but sweeps up the grid in a band (see [`swept`]): a shuffle touches the whole grid at
+//! random, which past some tens of thousands of sites no longer stays in cache; the
+//! band does.
 
 use glam::DVec2;
 
@@ -93,7 +98,7 @@ impl Darts<'_> {
 /// returns how many it placed.
 pub(super) fn fill(outline: &Outline, r: f64, seed: u64, dense: &mut Dense) -> usize {
     let mut rng = Rng::new(seed);
-    let order = shuffled(dense, &mut rng);
+    let order = swept(dense, &mut rng);
     let mut d = Darts {
         outline,
         cover: Coverage::new(dense),
@@ -151,18 +156,50 @@ pub(super) fn fill(outline: &Outline, r: f64, seed: u64, dense: &mut Dense) -> u
     d.count
 }
 
-/// The padded indices of the grid's cells in a random order (Fisher–Yates).
-fn shuffled(dense: &Dense, rng: &mut Rng) -> Vec<u32> {
+/// Rows a cell's visit may come late by, in [`swept`].
+const WINDOW: u32 = 64;
+
+/// Steps per row in [`swept`]'s visit times.
+const STEPS_PER_ROW: u32 = 4;
+
+/// The padded indices of the grid's cells in a random order that sweeps up the grid:
+/// cell `(x, y)` is visited at a time uniform in `[y, y + WINDOW)` rows (in steps of
+/// `1/STEPS_PER_ROW`, row-major order within a step). Neighbouring cells come in an
+/// all but uniformly random order relative to each other, as in a shuffle, while the
+/// cells being visited at any time lie in a band of `WINDOW` rows, whose data stays in
+/// cache.
+fn swept(dense: &Dense, rng: &mut Rng) -> Vec<u32> {
     let grid = &dense.grid;
-    let mut order = Vec::with_capacity(grid.len());
+    let span = WINDOW * STEPS_PER_ROW;
+    let slots = (grid.ny + WINDOW as usize) * STEPS_PER_ROW as usize;
+    let mut time = Vec::with_capacity(grid.len());
+    let mut bits = 0u64;
     for y in 0..grid.ny {
-        order.extend((0..grid.nx).map(|x| dense.at(x, y) as u32));
+        for x in 0..grid.nx {
+            // Two 32-bit delays from each 64-bit draw.
+            let half = if x % 2 == 0 {
+                bits = rng.next_u64();
+                bits >> 32
+            } else {
+                bits & 0xFFFF_FFFF
+            };
+            let late = ((half * u64::from(span)) >> 32) as usize;
+            time.push((y * STEPS_PER_ROW as usize + late) as u32);
+        }
     }
-    for k in (1..order.len()).rev() {
-        // A uniform index in `0..=k` from 32 random bits (the grid has fewer than 2³²
-        // cells).
-        let j = (((rng.next_u64() >> 32) * (k as u64 + 1)) >> 32) as usize;
-        order.swap(k, j);
+    // Counting sort by visit time.
+    let mut starts = vec![0u32; slots + 1];
+    for &t in &time {
+        starts[t as usize + 1] += 1;
+    }
+    for s in 1..=slots {
+        starts[s] += starts[s - 1];
+    }
+    let mut order = vec![0u32; time.len()];
+    for (c, &t) in time.iter().enumerate() {
+        let (x, y) = (c % grid.nx, c / grid.nx);
+        order[starts[t as usize] as usize] = dense.at(x, y) as u32;
+        starts[t as usize] += 1;
     }
     order
 }

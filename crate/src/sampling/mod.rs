@@ -266,7 +266,7 @@ mod tests {
                 .iter()
                 .fold(h, |h, &b| (h ^ b).wrapping_mul(0x0100_0000_01B3))
         });
-        assert_eq!((s.len(), print), (2350, 0x1FCC_3114_E8E4_3BC6));
+        assert_eq!((s.len(), print), (2341, 0x55F5_C8E5_E1D8_D875));
     }
 
     #[test]
