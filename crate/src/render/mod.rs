@@ -73,6 +73,7 @@
 //! premultiplied alpha. With an opaque background (the default) every pixel is opaque, so
 //! the bytes are also the straight RGBA that a canvas `ImageData` expects.
 
+mod affine;
 mod sin_cos;
 
 use glam::DVec2;
@@ -81,7 +82,7 @@ pub use tiny_skia::Pixmap;
 use tiny_skia::{Color, FillRule, Mask, Paint, Path, PathBuilder, Transform};
 
 use crate::fracture::Fracture;
-use sin_cos::sin_cos;
+use affine::Affine;
 
 /// Colours (RGBA, 8 bits a channel, straight alpha) and line widths (in pixels) of a
 /// picture. A width or radius ≤ 0 leaves that layer out.
@@ -2161,85 +2162,6 @@ fn rasterise(mask: &mut Mask, [ax, ay, bx, by]: Segment, half: f32) -> Option<[i
     } else {
         [vb0, u0, vb1 + 1, u1]
     })
-}
-
-/// An affine map of world points to pixels: `(xx·x + xy·y + tx, yx·x + yy·y + ty)`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Affine {
-    xx: f64,
-    xy: f64,
-    yx: f64,
-    yy: f64,
-    tx: f64,
-    ty: f64,
-}
-
-impl Affine {
-    fn view(view: &View) -> Affine {
-        Affine {
-            xx: view.scale,
-            xy: 0.0,
-            yx: 0.0,
-            yy: -view.scale,
-            tx: view.origin.x,
-            ty: view.origin.y,
-        }
-    }
-
-    /// The view after turning by `angle` about `centre` and moving by `offset`.
-    fn body(view: &View, centre: DVec2, offset: DVec2, angle: f64) -> Affine {
-        let (sin, cos) = sin_cos(angle);
-        // World: q = R (p − c) + c + o = R p + t.
-        let t = DVec2::new(
-            centre.x - (cos * centre.x - sin * centre.y) + offset.x,
-            centre.y - (sin * centre.x + cos * centre.y) + offset.y,
-        );
-        let s = view.scale;
-        Affine {
-            xx: s * cos,
-            xy: -(s * sin),
-            yx: -(s * sin),
-            yy: -(s * cos),
-            tx: view.origin.x + s * t.x,
-            ty: view.origin.y - s * t.y,
-        }
-    }
-
-    fn map(&self, p: DVec2) -> DVec2 {
-        DVec2::new(
-            self.xx * p.x + self.xy * p.y + self.tx,
-            self.yx * p.x + self.yy * p.y + self.ty,
-        )
-    }
-
-    /// The inverse map, if this one is invertible.
-    fn inverse(&self) -> Option<Affine> {
-        let det = self.xx * self.yy - self.xy * self.yx;
-        if !(det.is_finite() && det != 0.0) {
-            return None;
-        }
-        let (xx, xy, yx, yy) = (self.yy / det, -self.xy / det, -self.yx / det, self.xx / det);
-        Some(Affine {
-            xx,
-            xy,
-            yx,
-            yy,
-            tx: -(xx * self.tx + xy * self.ty),
-            ty: -(yx * self.tx + yy * self.ty),
-        })
-    }
-
-    /// This map after `first`: `p ↦ self(first(p))`.
-    fn after(&self, first: &Affine) -> Affine {
-        Affine {
-            xx: self.xx * first.xx + self.xy * first.yx,
-            xy: self.xx * first.xy + self.xy * first.yy,
-            yx: self.yx * first.xx + self.yy * first.yx,
-            yy: self.yx * first.xy + self.yy * first.yy,
-            tx: self.xx * first.tx + self.xy * first.ty + self.tx,
-            ty: self.yx * first.tx + self.yy * first.ty + self.ty,
-        }
-    }
 }
 
 /// The picture's area widened by a margin (pixels): geometry reaching beyond it is clipped
