@@ -74,6 +74,7 @@
 //! the bytes are also the straight RGBA that a canvas `ImageData` expects.
 
 mod affine;
+mod raster;
 mod sin_cos;
 mod style;
 mod view;
@@ -85,6 +86,7 @@ use tiny_skia::{Color, FillRule, Mask, Paint, Path, PathBuilder, Transform};
 
 use crate::fracture::Fracture;
 use affine::Affine;
+use raster::{ceil, ceil_div, floor, floor_i64, Clip};
 pub use style::Style;
 pub use view::View;
 
@@ -1409,21 +1411,6 @@ fn paint_run(run: &mut [u8], colour: u32) {
     }
 }
 
-/// `a / b` rounded up, for `b > 0`.
-fn ceil_div(a: i64, b: i64) -> i64 {
-    -(-a).div_euclid(b)
-}
-
-/// `⌊x⌋` of a finite `x` as an integer, without a call into the platform's libm.
-fn floor_i64(x: f64) -> i64 {
-    let i = x as i64;
-    if (i as f64) > x {
-        i - 1
-    } else {
-        i
-    }
-}
-
 /// A 64-bit mix of `x` (SplitMix64's finaliser), for order-free hashes by wrapping sums.
 fn mix(x: u64) -> u64 {
     let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
@@ -2037,97 +2024,6 @@ fn rasterise(mask: &mut Mask, [ax, ay, bx, by]: Segment, half: f32) -> Option<[i
     })
 }
 
-/// The picture's area widened by a margin (pixels): geometry reaching beyond it is clipped
-/// to it before rasterising, so a view zoomed far in neither loses precision in `f32` nor
-/// hands tiny-skia coordinates beyond its anti-aliasing range. What lies inside it —
-/// everything, in an ordinary view — is drawn exactly as given.
-#[derive(Clone, Copy, Debug)]
-struct Clip {
-    min: DVec2,
-    max: DVec2,
-}
-
-impl Clip {
-    /// Far wider than any line or tip is drawn.
-    const MARGIN: f64 = 64.0;
-
-    fn new(width: u32, height: u32) -> Clip {
-        Clip {
-            min: DVec2::splat(-Clip::MARGIN),
-            max: DVec2::new(width as f64, height as f64) + Clip::MARGIN,
-        }
-    }
-
-    fn contains(&self, p: DVec2) -> bool {
-        p.x >= self.min.x && p.x <= self.max.x && p.y >= self.min.y && p.y <= self.max.y
-    }
-
-    /// The part of segment `a → b` inside (Liang–Barsky), if any.
-    fn segment(&self, a: DVec2, b: DVec2) -> Option<(DVec2, DVec2)> {
-        if self.contains(a) && self.contains(b) {
-            return Some((a, b));
-        }
-        let d = b - a;
-        let (mut t0, mut t1) = (0.0f64, 1.0f64);
-        for (p, q) in [
-            (-d.x, a.x - self.min.x),
-            (d.x, self.max.x - a.x),
-            (-d.y, a.y - self.min.y),
-            (d.y, self.max.y - a.y),
-        ] {
-            if p == 0.0 {
-                if q < 0.0 {
-                    return None;
-                }
-            } else {
-                let r = q / p;
-                if p < 0.0 {
-                    t0 = t0.max(r);
-                } else {
-                    t1 = t1.min(r);
-                }
-            }
-        }
-        (t0 <= t1).then(|| (a + d * t0, a + d * t1))
-    }
-
-    /// Clips a closed polygon to the area (Sutherland–Hodgman, one side at a time).
-    fn polygon(&self, polygon: &mut Vec<DVec2>) {
-        let mut out = Vec::with_capacity(polygon.len() + 4);
-        for side in 0..4 {
-            let inside = |p: DVec2| match side {
-                0 => p.x >= self.min.x,
-                1 => p.x <= self.max.x,
-                2 => p.y >= self.min.y,
-                _ => p.y <= self.max.y,
-            };
-            let cross = |a: DVec2, b: DVec2| {
-                let t = match side {
-                    0 => (self.min.x - a.x) / (b.x - a.x),
-                    1 => (self.max.x - a.x) / (b.x - a.x),
-                    2 => (self.min.y - a.y) / (b.y - a.y),
-                    _ => (self.max.y - a.y) / (b.y - a.y),
-                };
-                a + (b - a) * t
-            };
-            out.clear();
-            for (i, &b) in polygon.iter().enumerate() {
-                let a = polygon[(i + polygon.len() - 1) % polygon.len()];
-                match (inside(a), inside(b)) {
-                    (true, true) => out.push(b),
-                    (true, false) => out.push(cross(a, b)),
-                    (false, true) => {
-                        out.push(cross(a, b));
-                        out.push(b);
-                    }
-                    (false, false) => {}
-                }
-            }
-            std::mem::swap(polygon, &mut out);
-        }
-    }
-}
-
 /// Each transformed body's centre (of its cells' area) and how far its points reach from
 /// it, kept while its cells stay the same: recomputed only for a body whose cells (their
 /// count and an order-free hash of them) changed since the last frame, or all of them for
@@ -2362,26 +2258,6 @@ fn push_loops(
         if !ring.is_empty() {
             emit(g, &ring);
         }
-    }
-}
-
-/// `⌊x⌋` as an integer (saturating), without a call into the platform's libm.
-fn floor(x: f32) -> i32 {
-    let i = x as i32;
-    if (i as f32) > x {
-        i.saturating_sub(1)
-    } else {
-        i
-    }
-}
-
-/// `⌈x⌉` as an integer (saturating).
-fn ceil(x: f32) -> i32 {
-    let i = x as i32;
-    if (i as f32) < x {
-        i.saturating_add(1)
-    } else {
-        i
     }
 }
 
