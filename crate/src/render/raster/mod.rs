@@ -2,7 +2,11 @@
 //! compositing of colours through them, for the many small shapes of a fracture picture.
 
 mod clip;
+mod pixel;
 mod round;
 
 pub(crate) use clip::Clip;
+pub(crate) use pixel::{
+    blend, div255, div255_lanes, gather, over, paint_run, premultiplied, spread,
+};
 pub(crate) use round::{ceil, ceil_div, floor, floor_i64};
