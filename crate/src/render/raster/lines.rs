@@ -19,12 +19,12 @@ pub(crate) type Segment = [f32; 4];
 /// within reach of each segment are visited.
 #[derive(Debug, Default)]
 pub(crate) struct Lines {
-    pub(crate) mask: Option<Mask>,
+    pub(super) mask: Option<Mask>,
     half: f32,
     /// The segments whose coverage the mask holds, in the order they were added.
     drawn: Vec<Segment>,
     /// The box of pixels written: `x0..x1 × y0..y1`.
-    pub(crate) dirty: Option<[i32; 4]>,
+    pub(super) dirty: Option<[i32; 4]>,
 }
 
 impl Lines {

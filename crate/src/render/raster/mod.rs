@@ -2,11 +2,13 @@
 //! compositing of colours through them, for the many small shapes of a fracture picture.
 
 mod clip;
+mod composite;
 mod lines;
 mod pixel;
 mod round;
 
 pub(crate) use clip::Clip;
+pub(crate) use composite::composite;
 pub(crate) use lines::{Lines, Segment};
 pub(crate) use pixel::{
     blend, div255, div255_lanes, gather, over, paint_run, premultiplied, spread,
