@@ -1,12 +1,14 @@
 //! The renderer's own raster code: anti-aliased line masks, an exact-area filler and the
 //! compositing of colours through them, for the many small shapes of a fracture picture.
 
+mod area;
 mod clip;
 mod composite;
 mod lines;
 mod pixel;
 mod round;
 
+pub(crate) use area::Area;
 pub(crate) use clip::Clip;
 pub(crate) use composite::composite;
 pub(crate) use lines::{Lines, Segment};
