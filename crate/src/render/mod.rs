@@ -75,6 +75,7 @@
 
 mod affine;
 mod fills;
+mod outline;
 mod raster;
 mod sin_cos;
 mod style;
@@ -87,6 +88,7 @@ pub use tiny_skia::Pixmap;
 use crate::fracture::Fracture;
 use affine::Affine;
 use fills::{color, fill_groups, fill_loops, push_loops};
+use outline::outline_segments;
 use raster::{
     ceil, ceil_div, composite, div255_lanes, floor, floor_i64, gather, over, paint_run,
     premultiplied, spread, Area, Clip, Lines, Segment,
@@ -1586,46 +1588,6 @@ fn body_maps(
         maps.push(Affine::body(view, shape.centre, offset, t.angle));
     }
     (maps, map_of_body)
-}
-
-/// The pieces of the object's outline as `[cell, from, to]` (indices into the pattern's
-/// points), each cell's runs along the outline in its polygon's order.
-#[inline(never)]
-fn outline_segments(fracture: &Fracture) -> Vec<[u32; 3]> {
-    let pattern = fracture.pattern();
-    let nodes = pattern.node_count() as u32;
-    let mut out = Vec::new();
-    for c in 0..pattern.cells().len() as u32 {
-        let polygon = pattern.polygon(c);
-        let n = polygon.len();
-        // Segment i runs from polygon[i] to polygon[i + 1]: on the outline unless it is an
-        // edge of the graph. Only a segment between two surface nodes needs a look-up.
-        let on_outline = |i: usize| {
-            let (a, b) = (polygon[i], polygon[(i + 1) % n]);
-            if a >= nodes || b >= nodes {
-                return true;
-            }
-            if !(pattern.is_surface(a) && pattern.is_surface(b)) {
-                return false;
-            }
-            !pattern.cell_edges(c).iter().any(|&e| {
-                let [u, v] = pattern.edges()[e as usize].nodes;
-                (u == a && v == b) || (u == b && v == a)
-            })
-        };
-        if n < 2 || !polygon.iter().any(|&p| p >= nodes || pattern.is_surface(p)) {
-            continue; // an inner cell
-        }
-        // Start just after a segment that is not on the outline, so no run is split.
-        let start = (0..n).find(|&i| !on_outline(i)).map_or(0, |i| (i + 1) % n);
-        for k in 0..n {
-            let i = (start + k) % n;
-            if on_outline(i) {
-                out.push([c, polygon[i], polygon[(i + 1) % n]]);
-            }
-        }
-    }
-    out
 }
 
 #[cfg(test)]
