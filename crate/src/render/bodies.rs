@@ -1,0 +1,189 @@
+//! Moved bodies: where the app puts each one, and the map that draws it there.
+
+use glam::DVec2;
+
+use super::{Affine, View, HIDDEN};
+use crate::Fracture;
+
+/// Where to draw one body: turned by `angle` (radians, counter-clockwise in the y-up
+/// world) about its centroid, then moved by `offset` (world units). Cells, borders,
+/// outline, cracks and tips of the body all move together, so an app or a physics engine
+/// can fly fragments around while the crack picture stays right.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BodyTransform {
+    /// The body (an id of [`Fracture::cell_body`]; ids are stable once a body exists).
+    pub body: u32,
+    /// Translation in world units, applied after the rotation.
+    pub offset: [f64; 2],
+    /// Rotation in radians about the body's centroid, counter-clockwise (y up).
+    pub angle: f64,
+}
+
+impl BodyTransform {
+    /// A transform of body `body`.
+    pub fn new(body: u32, offset: [f64; 2], angle: f64) -> BodyTransform {
+        BodyTransform {
+            body,
+            offset,
+            angle,
+        }
+    }
+}
+
+/// A 64-bit mix of `x` (SplitMix64's finaliser), for order-free hashes by wrapping sums.
+pub(super) fn mix(x: u64) -> u64 {
+    let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// Each transformed body's centre (of its cells' area) and how far its points reach from
+/// it, kept while its cells stay the same: recomputed only for a body whose cells (their
+/// count and an order-free hash of them) changed since the last frame, or all of them for
+/// another pattern. A body's cells change only when a crack splits it, or after a seek.
+#[derive(Debug, Default)]
+pub(super) struct BodyShapes {
+    /// The pattern's identity they were computed for.
+    key: Option<u64>,
+    /// Per body: its cells' count and hash, centre and squared radius (a count of zero:
+    /// not computed).
+    pub(super) shapes: Vec<BodyShape>,
+    /// Scratch: this frame's count and hash per body, the hashes alone (for the sprites'
+    /// signatures; zero for a body without a transform), the area moments.
+    now: Vec<(u32, u64)>,
+    pub(super) hashes: Vec<u64>,
+    moments: Vec<(f64, DVec2)>,
+}
+
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct BodyShape {
+    pub(super) cells: u32,
+    hash: u64,
+    centre: DVec2,
+    pub(super) radius2: f64,
+}
+
+impl BodyShapes {
+    /// Brings the shapes of the bodies with `chosen[b]` up to date.
+    pub(super) fn update(
+        &mut self,
+        fracture: &Fracture,
+        pattern_key: u64,
+        cell_body: &[u32],
+        chosen: &[bool],
+    ) {
+        let body_count = chosen.len();
+        if self.key != Some(pattern_key) {
+            self.shapes.clear();
+            self.key = Some(pattern_key);
+        }
+        self.shapes.resize(body_count, BodyShape::default());
+        self.now.clear();
+        self.now.resize(body_count, (0, 0));
+        for (c, &b) in cell_body.iter().enumerate() {
+            if chosen[b as usize] {
+                let n = &mut self.now[b as usize];
+                *n = (n.0 + 1, n.1.wrapping_add(mix(c as u64)));
+            }
+        }
+        self.hashes.clear();
+        self.hashes.extend(self.now.iter().map(|n| n.1));
+        let stale = |shapes: &[BodyShape], now: &[(u32, u64)], b: usize| {
+            chosen[b] && (shapes[b].cells, shapes[b].hash) != now[b]
+        };
+        if !(0..body_count).any(|b| stale(&self.shapes, &self.now, b)) {
+            return;
+        }
+        // The stale bodies' centroids, then how far their points reach from them (summed
+        // over the cells in order, as when every body was computed every frame).
+        let cells = fracture.pattern().cells();
+        self.moments.clear();
+        self.moments.resize(body_count, (0.0, DVec2::ZERO));
+        for (cell, &b) in cells.iter().zip(cell_body) {
+            if stale(&self.shapes, &self.now, b as usize) {
+                let m = &mut self.moments[b as usize];
+                m.0 += cell.area;
+                m.1 += cell.centroid * cell.area;
+            }
+        }
+        for b in 0..body_count {
+            if stale(&self.shapes, &self.now, b) {
+                let (area, moment) = self.moments[b];
+                self.shapes[b].centre = if area > 0.0 {
+                    moment / area
+                } else {
+                    DVec2::ZERO
+                };
+                self.shapes[b].radius2 = 0.0;
+            }
+        }
+        let points = fracture.pattern().points();
+        for (c, &b) in cell_body.iter().enumerate() {
+            if stale(&self.shapes, &self.now, b as usize) {
+                let shape = &mut self.shapes[b as usize];
+                for &k in fracture.pattern().polygon(c as u32) {
+                    shape.radius2 = shape
+                        .radius2
+                        .max((points[k as usize] - shape.centre).length_squared());
+                }
+            }
+        }
+        for (b, shape) in self.shapes.iter_mut().enumerate() {
+            if chosen[b] {
+                (shape.cells, shape.hash) = self.now[b];
+            }
+        }
+    }
+}
+
+/// The maps to draw with (the plain view first) and, for each body, which one is its
+/// (`HIDDEN` for a moved body with nothing within `reach` pixels of a `size` picture).
+#[allow(clippy::too_many_arguments)]
+#[inline(never)]
+pub(super) fn body_maps(
+    shapes: &mut BodyShapes,
+    fracture: &Fracture,
+    pattern_key: u64,
+    cell_body: &[u32],
+    view: &View,
+    transforms: &[BodyTransform],
+    size: (u32, u32),
+    reach: f64,
+) -> (Vec<Affine>, Vec<u32>) {
+    let body_count = fracture.body_count();
+    let mut maps = vec![Affine::view(view)];
+    let mut map_of_body = vec![0u32; body_count];
+    if transforms.is_empty() {
+        return (maps, map_of_body);
+    }
+    // Which transform each body has (the last one given).
+    let mut chosen = vec![u32::MAX; body_count];
+    for (i, t) in transforms.iter().enumerate() {
+        if (t.body as usize) < body_count {
+            chosen[t.body as usize] = i as u32;
+        }
+    }
+    let transformed: Vec<bool> = chosen.iter().map(|&i| i != u32::MAX).collect();
+    shapes.update(fracture, pattern_key, cell_body, &transformed);
+    let (w, h) = (f64::from(size.0), f64::from(size.1));
+    for b in 0..body_count {
+        let i = chosen[b];
+        if i == u32::MAX {
+            continue;
+        }
+        let t = &transforms[i as usize];
+        let offset = DVec2::from(t.offset);
+        let shape = &shapes.shapes[b];
+        // Turning about the centre keeps the body within its radius of the moved centre.
+        let p = view.to_pixel(shape.centre + offset);
+        let r = shape.radius2.sqrt() * view.scale + reach + 1.0;
+        if p.x + r < 0.0 || p.y + r < 0.0 || p.x - r > w || p.y - r > h || !p.is_finite() {
+            map_of_body[b] = HIDDEN;
+            continue;
+        }
+        map_of_body[b] = maps.len() as u32;
+        maps.push(Affine::body(view, shape.centre, offset, t.angle));
+    }
+    (maps, map_of_body)
+}
