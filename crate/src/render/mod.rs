@@ -79,6 +79,7 @@ mod fills;
 mod outline;
 mod raster;
 mod sin_cos;
+mod specks;
 mod sprites;
 mod style;
 mod view;
@@ -97,6 +98,7 @@ use raster::{
     ceil, ceil_div, composite, div255_lanes, floor, floor_i64, gather, over, paint_run,
     premultiplied, spread, Area, Clip, Lines, Segment,
 };
+use specks::Specks;
 use sprites::Sprites;
 pub use style::Style;
 pub use view::View;
@@ -175,6 +177,8 @@ pub struct Renderer {
     cracked_edges: Vec<u32>,
     /// Moved bodies drawn once, unmoved, and composited where they are now.
     sprites: Sprites,
+    /// Moved bodies a few pixels wide, drawn flat.
+    specks: Specks,
     /// Once bodies move: the picture of the background, the fills and the borders.
     base: Base,
     /// The pieces of the outline (`outline_segments`) of the pattern with this identity.
@@ -568,9 +572,9 @@ impl Renderer {
                     sprites.draw(pixmap, m, &maps[m as usize]);
                 } else {
                     let role = usize::from(!main[sprites.body_of_map[m as usize] as usize]);
-                    sprites.speck(
+                    self.specks.draw(
                         pixmap,
-                        m,
+                        sprites.specks[m as usize],
                         &maps[m as usize],
                         pattern,
                         speck_half,
