@@ -187,3 +187,11 @@ pub(super) fn body_maps(
     }
     (maps, map_of_body)
 }
+
+/// The maps among `m0` and `m1` of moved bodies drawn somewhere, each once.
+pub(super) fn distinct_moved(m0: u32, m1: u32) -> impl Iterator<Item = u32> {
+    let seen = |m: u32| m != 0 && m != HIDDEN;
+    let first = seen(m0).then_some(m0);
+    let second = (seen(m1) && m1 != m0).then_some(m1);
+    first.into_iter().chain(second)
+}

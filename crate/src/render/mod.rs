@@ -78,6 +78,7 @@ mod bodies;
 mod fills;
 mod outline;
 mod raster;
+mod segments;
 mod sin_cos;
 mod specks;
 mod sprites;
@@ -91,13 +92,14 @@ pub use tiny_skia::Pixmap;
 use crate::fracture::Fracture;
 use affine::Affine;
 pub use bodies::BodyTransform;
-use bodies::{body_maps, mix, BodyShapes};
+use bodies::{body_maps, distinct_moved, mix, BodyShapes};
 use fills::{color, fill_groups, fill_loops, push_loops};
 use outline::outline_segments;
 use raster::{
     ceil, ceil_div, composite, div255_lanes, floor, floor_i64, gather, over, paint_run,
     premultiplied, spread, Area, Clip, Lines, Segment,
 };
+use segments::{push_segment, push_tagged, BORDER, CRACK, OUTLINE};
 use specks::Specks;
 use sprites::Sprites;
 pub use style::Style;
@@ -644,45 +646,6 @@ impl Renderer {
         self.outline_of.1 = outline;
         self.cracked_edges = cracked_edges;
     }
-}
-
-/// Kinds of a moved body's lines.
-const BORDER: u8 = 0;
-const CRACK: u8 = 1;
-const OUTLINE: u8 = 2;
-
-/// Pushes segment `a → b` of a moved body, drawn by `maps[m]`, as `(m, kind, segment)`.
-fn push_tagged(
-    tagged: &mut Vec<(u32, u8, Segment)>,
-    m: u32,
-    kind: u8,
-    clip: &Clip,
-    maps: &[Affine],
-    a: DVec2,
-    b: DVec2,
-) {
-    if let Some(s) = segment(clip, &maps[m as usize], a, b) {
-        tagged.push((m, kind, s));
-    }
-}
-
-/// The maps among `m0` and `m1` of moved bodies drawn somewhere, each once.
-fn distinct_moved(m0: u32, m1: u32) -> impl Iterator<Item = u32> {
-    let seen = |m: u32| m != 0 && m != HIDDEN;
-    let first = seen(m0).then_some(m0);
-    let second = (seen(m1) && m1 != m0).then_some(m1);
-    first.into_iter().chain(second)
-}
-
-fn push_segment(segments: &mut Vec<Segment>, clip: &Clip, m: &Affine, a: DVec2, b: DVec2) {
-    segments.extend(segment(clip, m, a, b));
-}
-
-/// Segment `a → b` mapped by `m` and clipped, if anything of it is left.
-fn segment(clip: &Clip, m: &Affine, a: DVec2, b: DVec2) -> Option<Segment> {
-    let (a, b) = clip.segment(m.map(a), m.map(b))?;
-    let s = [a.x as f32, a.y as f32, b.x as f32, b.y as f32];
-    s.iter().all(|v| v.is_finite()).then_some(s)
 }
 
 #[cfg(test)]
