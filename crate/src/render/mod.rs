@@ -99,7 +99,7 @@ use raster::{
     ceil, ceil_div, composite, div255_lanes, floor, floor_i64, gather, over, paint_run,
     premultiplied, spread, Area, Clip, Lines, Segment,
 };
-use segments::{push_segment, push_tagged, BORDER, CRACK, OUTLINE};
+use segments::{push_segment, push_tagged, LineKind, Tagged};
 use specks::Specks;
 use sprites::Sprites;
 pub use style::Style;
@@ -168,7 +168,7 @@ pub struct Renderer {
     areas: [Area; 2],
     /// Scratch for the moved bodies: their lines as `(map, kind, segment)`, their fills'
     /// loops as `(group, start, end)` in `ring_points`.
-    tagged: Vec<(u32, u8, Segment)>,
+    tagged: Vec<Tagged>,
     rings: Vec<(u32, usize, usize)>,
     ring_points: Vec<DVec2>,
     /// Scratch: lists of segments, the boundary of a fill, which edges have cracked.
@@ -376,7 +376,7 @@ impl Renderer {
                         push_segment(&mut rims, &clip, &maps[0], a, b);
                     }
                     for m in distinct_moved(direct(m0), direct(m1)) {
-                        push_tagged(&mut self.tagged, m, CRACK, &clip, &maps, a, b);
+                        push_tagged(&mut self.tagged, m, LineKind::Crack, &clip, &maps, a, b);
                     }
                 }
             }
@@ -406,7 +406,15 @@ impl Renderer {
                         if m == 0 {
                             push_segment(&mut fixed, &clip, &maps[0], from, to);
                         } else {
-                            push_tagged(&mut self.tagged, m, CRACK, &clip, &maps, from, to);
+                            push_tagged(
+                                &mut self.tagged,
+                                m,
+                                LineKind::Crack,
+                                &clip,
+                                &maps,
+                                from,
+                                to,
+                            );
                         }
                     }
                 }
@@ -442,7 +450,7 @@ impl Renderer {
                     0 => push_segment(&mut fixed, &clip, &maps[0], a, b),
                     HIDDEN => {}
                     m if direct(m) == HIDDEN => {}
-                    _ => push_tagged(&mut self.tagged, m, OUTLINE, &clip, &maps, a, b),
+                    _ => push_tagged(&mut self.tagged, m, LineKind::Outline, &clip, &maps, a, b),
                 }
             }
             self.outline
@@ -550,12 +558,12 @@ impl Renderer {
                     let [m0, m1] = edge.cells.map(direct_of_cell);
                     let [a, b] = edge.nodes.map(|n| points[n as usize]);
                     for m in distinct_moved(m0, m1) {
-                        push_tagged(&mut self.tagged, m, BORDER, &clip, &maps, a, b);
+                        push_tagged(&mut self.tagged, m, LineKind::Border, &clip, &maps, a, b);
                     }
                 }
             }
         }
-        self.tagged.sort_by_key(|&(m, _, _)| m);
+        self.tagged.sort_by_key(|t| t.map);
         for area in &mut self.areas {
             area.size(width, height);
         }
@@ -601,16 +609,16 @@ impl Renderer {
                 layer.reset(width, height, half);
             }
             let first = t;
-            while self.tagged.get(t).is_some_and(|x| x.0 == m) {
+            while self.tagged.get(t).is_some_and(|x| x.map == m) {
                 t += 1;
             }
-            for kind in [BORDER, CRACK, OUTLINE] {
+            for kind in LineKind::ALL {
                 fixed.clear();
                 fixed.extend(
                     self.tagged[first..t]
                         .iter()
-                        .filter(|x| x.1 == kind)
-                        .map(|x| x.2),
+                        .filter(|x| x.kind == kind)
+                        .map(|x| x.segment),
                 );
                 [
                     &mut self.moving_borders,

@@ -5,23 +5,47 @@ use glam::DVec2;
 
 use super::{Affine, Clip, Segment};
 
-/// Kinds of a moved body's lines.
-pub(super) const BORDER: u8 = 0;
-pub(super) const CRACK: u8 = 1;
-pub(super) const OUTLINE: u8 = 2;
+/// The kinds of lines, each drawn in a layer of its own (as `kind as usize`, the index of
+/// its layer, from the bottom).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum LineKind {
+    /// A border between cells that has not cracked.
+    Border,
+    /// A crack, whole or partial.
+    Crack,
+    /// A piece of the object's outline.
+    Outline,
+}
 
-/// Pushes segment `a → b` of a moved body, drawn by `maps[m]`, as `(m, kind, segment)`.
+impl LineKind {
+    /// Every kind, bottom layer first.
+    pub(super) const ALL: [LineKind; 3] = [LineKind::Border, LineKind::Crack, LineKind::Outline];
+}
+
+/// A moved body's segment: the map that draws it, its kind and where it lands.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Tagged {
+    pub(super) map: u32,
+    pub(super) kind: LineKind,
+    pub(super) segment: Segment,
+}
+
+/// Pushes segment `a → b` of a moved body, drawn by `maps[m]`, tagged.
 pub(super) fn push_tagged(
-    tagged: &mut Vec<(u32, u8, Segment)>,
+    tagged: &mut Vec<Tagged>,
     m: u32,
-    kind: u8,
+    kind: LineKind,
     clip: &Clip,
     maps: &[Affine],
     a: DVec2,
     b: DVec2,
 ) {
-    if let Some(s) = segment(clip, &maps[m as usize], a, b) {
-        tagged.push((m, kind, s));
+    if let Some(segment) = segment(clip, &maps[m as usize], a, b) {
+        tagged.push(Tagged {
+            map: m,
+            kind,
+            segment,
+        });
     }
 }
 

@@ -3,11 +3,12 @@
 use glam::DVec2;
 use tiny_skia::Pixmap;
 
+use super::segments::LineKind;
 use super::specks::SPECK_RADIUS;
 use super::{
     ceil_div, composite, distinct_moved, div255_lanes, floor_i64, gather, mix, over, push_loops,
-    push_segment, spread, Affine, Area, BodyShapes, Clip, Lines, Segment, Style, View, BORDER,
-    CRACK, HIDDEN, NONE, OUTLINE,
+    push_segment, spread, Affine, Area, BodyShapes, Clip, Lines, Segment, Style, View, HIDDEN,
+    NONE,
 };
 use crate::Fracture;
 
@@ -385,13 +386,23 @@ impl Sprites {
                 if c0 != c && in_body(c0) {
                     continue;
                 }
-                let kind = if cracked[e as usize] { CRACK } else { BORDER };
+                let kind = if cracked[e as usize] {
+                    LineKind::Crack
+                } else {
+                    LineKind::Border
+                };
                 let [a, b] = edge.nodes.map(|n| points[n as usize]);
                 push_segment(&mut self.segments[kind as usize], &clip, &at, a, b);
             }
             for &[_, a, b] in &outline[mine(c)] {
                 let [a, b] = [a, b].map(|n| points[n as usize]);
-                push_segment(&mut self.segments[OUTLINE as usize], &clip, &at, a, b);
+                push_segment(
+                    &mut self.segments[LineKind::Outline as usize],
+                    &clip,
+                    &at,
+                    a,
+                    b,
+                );
             }
         }
         let halves = [
