@@ -2,7 +2,7 @@
 
 use glam::DVec2;
 
-use super::{Affine, View, HIDDEN};
+use super::{Affine, View};
 use crate::Fracture;
 
 /// Where to draw one body: turned by `angle` (radians, counter-clockwise in the y-up
@@ -137,8 +137,38 @@ impl BodyShapes {
     }
 }
 
-/// The maps to draw with (the plain view first) and, for each body, which one is its
-/// (`HIDDEN` for a moved body with nothing within `reach` pixels of a `size` picture).
+/// Where a body is drawn this frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Placement {
+    /// In place, by the plain view (`maps[0]`).
+    InPlace,
+    /// Moved, by `maps[m]` (`m ≥ 1`).
+    Moved(u32),
+    /// Moved with nothing left on the picture: drawn nowhere.
+    Hidden,
+}
+
+impl Placement {
+    /// The map that draws the body, if it is drawn.
+    pub(super) fn map(self) -> Option<u32> {
+        match self {
+            Placement::InPlace => Some(0),
+            Placement::Moved(m) => Some(m),
+            Placement::Hidden => None,
+        }
+    }
+
+    /// The map of a moved body drawn on the picture.
+    pub(super) fn moved(self) -> Option<u32> {
+        match self {
+            Placement::Moved(m) => Some(m),
+            _ => None,
+        }
+    }
+}
+
+/// The maps to draw with (the plain view first) and each body's placement (hidden when a
+/// moved body has nothing within `reach` pixels of a `size` picture).
 #[allow(clippy::too_many_arguments)]
 #[inline(never)]
 pub(super) fn body_maps(
@@ -150,48 +180,43 @@ pub(super) fn body_maps(
     transforms: &[BodyTransform],
     size: (u32, u32),
     reach: f64,
-) -> (Vec<Affine>, Vec<u32>) {
+) -> (Vec<Affine>, Vec<Placement>) {
     let body_count = fracture.body_count();
     let mut maps = vec![Affine::view(view)];
-    let mut map_of_body = vec![0u32; body_count];
+    let mut placement = vec![Placement::InPlace; body_count];
     if transforms.is_empty() {
-        return (maps, map_of_body);
+        return (maps, placement);
     }
     // Which transform each body has (the last one given).
-    let mut chosen = vec![u32::MAX; body_count];
-    for (i, t) in transforms.iter().enumerate() {
+    let mut chosen: Vec<Option<&BodyTransform>> = vec![None; body_count];
+    for t in transforms {
         if (t.body as usize) < body_count {
-            chosen[t.body as usize] = i as u32;
+            chosen[t.body as usize] = Some(t);
         }
     }
-    let transformed: Vec<bool> = chosen.iter().map(|&i| i != u32::MAX).collect();
+    let transformed: Vec<bool> = chosen.iter().map(Option::is_some).collect();
     shapes.update(fracture, pattern_key, cell_body, &transformed);
     let (w, h) = (f64::from(size.0), f64::from(size.1));
     for b in 0..body_count {
-        let i = chosen[b];
-        if i == u32::MAX {
+        let Some(t) = chosen[b] else {
             continue;
-        }
-        let t = &transforms[i as usize];
+        };
         let offset = DVec2::from(t.offset);
         let shape = &shapes.shapes[b];
         // Turning about the centre keeps the body within its radius of the moved centre.
         let p = view.to_pixel(shape.centre + offset);
         let r = shape.radius2.sqrt() * view.scale + reach + 1.0;
         if p.x + r < 0.0 || p.y + r < 0.0 || p.x - r > w || p.y - r > h || !p.is_finite() {
-            map_of_body[b] = HIDDEN;
+            placement[b] = Placement::Hidden;
             continue;
         }
-        map_of_body[b] = maps.len() as u32;
+        placement[b] = Placement::Moved(maps.len() as u32);
         maps.push(Affine::body(view, shape.centre, offset, t.angle));
     }
-    (maps, map_of_body)
+    (maps, placement)
 }
 
-/// The maps among `m0` and `m1` of moved bodies drawn somewhere, each once.
-pub(super) fn distinct_moved(m0: u32, m1: u32) -> impl Iterator<Item = u32> {
-    let seen = |m: u32| m != 0 && m != HIDDEN;
-    let first = seen(m0).then_some(m0);
-    let second = (seen(m1) && m1 != m0).then_some(m1);
-    first.into_iter().chain(second)
+/// The maps `m0` and `m1` that are there, each once.
+pub(super) fn distinct(m0: Option<u32>, m1: Option<u32>) -> impl Iterator<Item = u32> {
+    m0.into_iter().chain(m1.filter(|&m| Some(m) != m0))
 }

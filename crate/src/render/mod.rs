@@ -92,7 +92,7 @@ pub use tiny_skia::Pixmap;
 use crate::fracture::Fracture;
 use affine::Affine;
 pub use bodies::BodyTransform;
-use bodies::{body_maps, distinct_moved, mix, BodyShapes};
+use bodies::{body_maps, distinct, mix, BodyShapes, Placement};
 use fills::{color, fill_groups, fill_loops, push_loops};
 use outline::outline_segments;
 use raster::{
@@ -205,8 +205,6 @@ struct Base {
     pixels: Vec<u8>,
 }
 
-/// The map of a body drawn nowhere: moved entirely off the picture.
-const HIDDEN: u32 = u32::MAX;
 /// No group: a cell left out of a fill.
 const NONE: u32 = u32::MAX;
 
@@ -244,7 +242,7 @@ impl Renderer {
             .max(style.outline_width)
             .max(2.0 * style.tip_radius) as f64;
         let pattern_key = fracture.pattern().id();
-        let (maps, map_of_body) = body_maps(
+        let (maps, placement) = body_maps(
             &mut self.shapes,
             fracture,
             pattern_key,
@@ -254,9 +252,9 @@ impl Renderer {
             (width, height),
             reach,
         );
-        let map_of_cell = |c: u32| map_of_body[cell_body[c as usize] as usize];
+        let place_of_cell = |c: u32| placement[cell_body[c as usize] as usize];
         let fragment = |c: u32| u32::from(!main[cell_body[c as usize] as usize]);
-        let moving = map_of_body.iter().any(|&m| m != 0);
+        let moving = placement.iter().any(|&p| p != Placement::InPlace);
         if self.outline_of.0 != Some(pattern_key) {
             self.outline_of = (Some(pattern_key), outline_segments(fracture));
         }
@@ -270,8 +268,8 @@ impl Renderer {
         // bodies move, their cells are filled green too (the holes are painted over them
         // below), and this base — background, fills, borders — is kept between frames
         // while the fills are the same.
-        let in_place = |c: u32| match map_of_cell(c) {
-            0 => fragment(c),
+        let in_place = |c: u32| match place_of_cell(c) {
+            Placement::InPlace => fragment(c),
             _ if moving => 0,
             _ => NONE,
         };
@@ -331,7 +329,7 @@ impl Renderer {
                     style,
                     view,
                     &cell_body,
-                    &map_of_body,
+                    &placement,
                     maps.len(),
                     &self.cracked,
                     &main,
@@ -344,12 +342,10 @@ impl Renderer {
         } else {
             Vec::new()
         };
-        let direct = |m: u32| match m {
-            HIDDEN => HIDDEN,
-            m if cached.get(m as usize) == Some(&true) => HIDDEN,
-            m => m,
-        };
-        let direct_of_cell = |c: u32| direct(map_of_cell(c));
+        // The map of a moved body drawn here, line by line (not from its sprite).
+        let direct_map = |m: u32| cached.get(m as usize) != Some(&true);
+        let direct = |p: Placement| p.moved().filter(|&m| direct_map(m));
+        let direct_of_cell = |c: u32| direct(place_of_cell(c));
         if style.crack_width > 0.0 {
             // At rest the layer holds every cracked edge in order: when those it holds
             // begin the list now (time only moved forward), only the rest are gathered.
@@ -367,15 +363,16 @@ impl Renderer {
                 if !moving {
                     push_segment(&mut fixed, &clip, &maps[0], a, b);
                 } else {
-                    let [m0, m1] = edge.cells.map(map_of_cell);
+                    let [p0, p1] = edge.cells.map(place_of_cell);
+                    let [in0, in1] = [p0, p1].map(|p| p == Placement::InPlace);
                     // A crack between two moved cells is inside a hole: left out.
-                    if m0 == 0 || m1 == 0 {
+                    if in0 || in1 {
                         push_segment(&mut fixed, &clip, &maps[0], a, b);
                     }
-                    if (m0 == 0) != (m1 == 0) {
+                    if in0 != in1 {
                         push_segment(&mut rims, &clip, &maps[0], a, b);
                     }
-                    for m in distinct_moved(direct(m0), direct(m1)) {
+                    for m in distinct(direct(p0), direct(p1)) {
                         push_tagged(&mut self.tagged, m, LineKind::Crack, &clip, &maps, a, b);
                     }
                 }
@@ -395,17 +392,19 @@ impl Renderer {
             fixed.clear();
             for &(e, front) in &partial {
                 let edge = &edges[e as usize];
-                let m = map_of_cell(edge.cells[0]);
-                if m == HIDDEN || (m != 0 && direct(m) == HIDDEN) {
-                    continue;
-                }
+                // In place (none), or the map of a moved body drawn here.
+                let moved = match place_of_cell(edge.cells[0]) {
+                    Placement::InPlace => None,
+                    p => match direct(p) {
+                        Some(m) => Some(m),
+                        None => continue,
+                    },
+                };
                 let [a, b] = edge.nodes.map(|n| points[n as usize]);
                 for (from, to, t) in [(a, b, front[0]), (b, a, front[1])] {
                     if t > 0.0 {
                         let to = from + (to - from) * t;
-                        if m == 0 {
-                            push_segment(&mut fixed, &clip, &maps[0], from, to);
-                        } else {
+                        if let Some(m) = moved {
                             push_tagged(
                                 &mut self.tagged,
                                 m,
@@ -415,6 +414,8 @@ impl Renderer {
                                 from,
                                 to,
                             );
+                        } else {
+                            push_segment(&mut fixed, &clip, &maps[0], from, to);
                         }
                     }
                 }
@@ -444,13 +445,14 @@ impl Renderer {
         fixed.clear();
         if style.outline_width > 0.0 {
             for &[c, a, b] in &outline {
-                let m = map_of_cell(c);
                 let [a, b] = [a, b].map(|n| points[n as usize]);
-                match m {
-                    0 => push_segment(&mut fixed, &clip, &maps[0], a, b),
-                    HIDDEN => {}
-                    m if direct(m) == HIDDEN => {}
-                    _ => push_tagged(&mut self.tagged, m, LineKind::Outline, &clip, &maps, a, b),
+                match place_of_cell(c) {
+                    Placement::InPlace => push_segment(&mut fixed, &clip, &maps[0], a, b),
+                    p => {
+                        if let Some(m) = direct(p) {
+                            push_tagged(&mut self.tagged, m, LineKind::Outline, &clip, &maps, a, b);
+                        }
+                    }
                 }
             }
             self.outline
@@ -460,8 +462,7 @@ impl Renderer {
         fixed.clear();
         if style.tip_radius > 0.0 {
             for tip in fracture.tips() {
-                let m = map_of_cell(edges[tip.edge as usize].cells[0]);
-                if m != HIDDEN {
+                if let Some(m) = place_of_cell(edges[tip.edge as usize].cells[0]).map() {
                     push_segment(&mut fixed, &clip, &maps[m as usize], tip.pos, tip.pos);
                 }
             }
@@ -486,7 +487,7 @@ impl Renderer {
 
         // The holes moved bodies leave, with the broken edges round them as cracks.
         fill_groups(&mut boundary, fracture, &outline, |c| {
-            if map_of_cell(c) == 0 {
+            if place_of_cell(c) == Placement::InPlace {
                 NONE
             } else {
                 0
@@ -501,7 +502,7 @@ impl Renderer {
         // holes meet the outline, wipe a band wide enough to take them.
         fixed.clear();
         for &[c, a, b] in &outline {
-            if map_of_cell(c) != 0 {
+            if place_of_cell(c) != Placement::InPlace {
                 let [a, b] = [a, b].map(|n| points[n as usize]);
                 push_segment(&mut fixed, &clip, &maps[0], a, b);
             }
@@ -528,7 +529,7 @@ impl Renderer {
         // (later over earlier): fill, borders of the edges that have not cracked, cracks,
         // outline. Then the tips. A body with no crack running in it is drawn from its
         // sprite (made now if it has none or it changed); the others are drawn here.
-        let any_direct = (1..maps.len() as u32).any(|m| direct(m) != HIDDEN);
+        let any_direct = (1..maps.len() as u32).any(direct_map);
         boundary.clear();
         if any_direct {
             fill_groups(
@@ -536,8 +537,8 @@ impl Renderer {
                 fracture,
                 &outline,
                 |c| match direct_of_cell(c) {
-                    0 | HIDDEN => NONE,
-                    m => 2 * m + fragment(c),
+                    None => NONE,
+                    Some(m) => 2 * m + fragment(c),
                 },
             );
         }
@@ -557,7 +558,7 @@ impl Renderer {
                 if !self.cracked[e] {
                     let [m0, m1] = edge.cells.map(direct_of_cell);
                     let [a, b] = edge.nodes.map(|n| points[n as usize]);
-                    for m in distinct_moved(m0, m1) {
+                    for m in distinct(m0, m1) {
                         push_tagged(&mut self.tagged, m, LineKind::Border, &clip, &maps, a, b);
                     }
                 }

@@ -6,8 +6,8 @@ use tiny_skia::Pixmap;
 use super::segments::LineKind;
 use super::specks::SPECK_RADIUS;
 use super::{
-    ceil_div, composite, distinct_moved, div255_lanes, floor_i64, gather, mix, over, push_loops,
-    push_segment, spread, Affine, Area, BodyShapes, Clip, Lines, Segment, Style, View, HIDDEN,
+    ceil_div, composite, distinct, div255_lanes, floor_i64, gather, mix, over, push_loops,
+    push_segment, spread, Affine, Area, BodyShapes, Clip, Lines, Placement, Segment, Style, View,
     NONE,
 };
 use crate::Fracture;
@@ -143,7 +143,7 @@ impl Sprites {
         style: &Style,
         view: &View,
         cell_body: &[u32],
-        map_of_body: &[u32],
+        placement: &[Placement],
         map_count: usize,
         cracked: &[bool],
         main: &[bool],
@@ -159,15 +159,15 @@ impl Sprites {
             self.by_body.clear();
             self.key = key;
         }
-        let bodies = map_of_body.len();
+        let bodies = placement.len();
         self.by_body.truncate(bodies);
         self.by_body.resize_with(bodies, || None);
         self.used.clear();
         self.used.resize(bodies, false);
         self.body_of_map.clear();
         self.body_of_map.resize(map_count, 0);
-        for (b, &m) in map_of_body.iter().enumerate() {
-            if m != 0 && m != HIDDEN {
+        for (b, p) in placement.iter().enumerate() {
+            if let Some(m) = p.moved() {
                 self.body_of_map[m as usize] = b as u32;
             }
         }
@@ -181,14 +181,12 @@ impl Sprites {
             .collect();
         let mut direct = vec![false; map_count];
         direct[0] = true;
-        let moved = |m: u32| m != 0 && m != HIDDEN;
+        let moved_of_cell = |c: u32| placement[cell_body[c as usize] as usize].moved();
         let edges = pattern.edges();
         for (e, edge) in edges.iter().enumerate() {
             if cracked.get(e) == Some(&true) {
-                let [m0, m1] = edge
-                    .cells
-                    .map(|c| map_of_body[cell_body[c as usize] as usize]);
-                for m in distinct_moved(m0, m1) {
+                let [m0, m1] = edge.cells.map(moved_of_cell);
+                for m in distinct(m0, m1) {
                     signature[m as usize] =
                         signature[m as usize].wrapping_add(mix(e as u64 | 1 << 40));
                 }
@@ -196,8 +194,7 @@ impl Sprites {
         }
         for &(e, _) in partial {
             for c in edges[e as usize].cells {
-                let m = map_of_body[cell_body[c as usize] as usize];
-                if moved(m) {
+                if let Some(m) = moved_of_cell(c) {
                     direct[m as usize] = true;
                 }
             }
@@ -231,10 +228,11 @@ impl Sprites {
             }
         }
         if any_speck {
-            for (c, &b) in cell_body.iter().enumerate() {
-                let m = map_of_body[b as usize];
-                if m != HIDDEN && self.specks[m as usize] != NONE {
-                    self.specks[m as usize] = c as u32;
+            for c in 0..cell_body.len() as u32 {
+                if let Some(m) = moved_of_cell(c) {
+                    if self.specks[m as usize] != NONE {
+                        self.specks[m as usize] = c;
+                    }
                 }
             }
         }
@@ -248,11 +246,10 @@ impl Sprites {
         for &m in &build {
             wanted[m] = true;
         }
-        let map_of_cell = |c: usize| map_of_body[cell_body[c] as usize] as usize;
-        for c in 0..cell_body.len() {
-            let m = map_of_cell(c);
-            if m != HIDDEN as usize && wanted[m] {
-                start[m + 1] += 1;
+        let wanted_of_cell = |c: u32| moved_of_cell(c).filter(|&m| wanted[m as usize]);
+        for c in 0..cell_body.len() as u32 {
+            if let Some(m) = wanted_of_cell(c) {
+                start[m as usize + 1] += 1;
             }
         }
         for m in 0..map_count {
@@ -261,11 +258,10 @@ impl Sprites {
         let mut at = start.clone();
         self.cells.clear();
         self.cells.resize(start[map_count] as usize, 0);
-        for c in 0..cell_body.len() {
-            let m = map_of_cell(c);
-            if m != HIDDEN as usize && wanted[m] {
-                self.cells[at[m] as usize] = c as u32;
-                at[m] += 1;
+        for c in 0..cell_body.len() as u32 {
+            if let Some(m) = wanted_of_cell(c) {
+                self.cells[at[m as usize] as usize] = c;
+                at[m as usize] += 1;
             }
         }
         let cells = std::mem::take(&mut self.cells);
