@@ -4,35 +4,34 @@
 use glam::DVec2;
 use tiny_skia::{Color, FillRule, Paint, Path, PathBuilder, Pixmap, Transform};
 
-use super::{Affine, Clip, Style, NONE};
+use super::{Affine, Clip, Style};
 use crate::Fracture;
 
-/// The directed boundary segments `(group, from, to)` of the cells' groups (`NONE`: left
-/// out): the edges between cells of different groups, once for each side in a group, and
+/// The directed boundary segments `(group, from, to)` of the cells' groups (a cell of no
+/// group is left out): the edges between cells of different groups, once for each side in a group, and
 /// the outline's pieces of cells in a group.
 #[inline(never)]
 pub(super) fn fill_groups(
     boundary: &mut Vec<(u32, u32, u32)>,
     fracture: &Fracture,
     outline: &[[u32; 3]],
-    group: impl Fn(u32) -> u32,
+    group: impl Fn(u32) -> Option<u32>,
 ) {
     boundary.clear();
     for edge in fracture.pattern().edges() {
         let [left, right] = edge.cells.map(&group);
         if left != right {
             let [a, b] = edge.nodes;
-            if left != NONE {
+            if let Some(left) = left {
                 boundary.push((left, a, b));
             }
-            if right != NONE {
+            if let Some(right) = right {
                 boundary.push((right, b, a));
             }
         }
     }
     for &[c, a, b] in outline {
-        let g = group(c);
-        if g != NONE {
+        if let Some(g) = group(c) {
             boundary.push((g, a, b));
         }
     }

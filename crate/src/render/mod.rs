@@ -201,12 +201,9 @@ struct Base {
     /// The picture's size, the style, the view and the pattern's identity.
     key: Option<(u32, u32, Style, View, u64)>,
     /// Each cell's fill group.
-    groups: Vec<u32>,
+    groups: Vec<Option<u32>>,
     pixels: Vec<u8>,
 }
-
-/// No group: a cell left out of a fill.
-const NONE: u32 = u32::MAX;
 
 impl Renderer {
     /// A renderer with nothing kept yet.
@@ -269,9 +266,9 @@ impl Renderer {
         // below), and this base — background, fills, borders — is kept between frames
         // while the fills are the same.
         let in_place = |c: u32| match place_of_cell(c) {
-            Placement::InPlace => fragment(c),
-            _ if moving => 0,
-            _ => NONE,
+            Placement::InPlace => Some(fragment(c)),
+            _ if moving => Some(0),
+            _ => None,
         };
         let base_key = (width, height, *style, *view, pattern_key);
         let kept = moving && {
@@ -487,11 +484,7 @@ impl Renderer {
 
         // The holes moved bodies leave, with the broken edges round them as cracks.
         fill_groups(&mut boundary, fracture, &outline, |c| {
-            if place_of_cell(c) == Placement::InPlace {
-                NONE
-            } else {
-                0
-            }
+            (place_of_cell(c) != Placement::InPlace).then_some(0)
         });
         let hole_fill = Style {
             main_fill: style.background,
@@ -532,15 +525,9 @@ impl Renderer {
         let any_direct = (1..maps.len() as u32).any(direct_map);
         boundary.clear();
         if any_direct {
-            fill_groups(
-                &mut boundary,
-                fracture,
-                &outline,
-                |c| match direct_of_cell(c) {
-                    None => NONE,
-                    Some(m) => 2 * m + fragment(c),
-                },
-            );
+            fill_groups(&mut boundary, fracture, &outline, |c| {
+                direct_of_cell(c).map(|m| 2 * m + fragment(c))
+            });
         }
         let (mut rings, mut ring_points) = (
             std::mem::take(&mut self.rings),
@@ -579,18 +566,18 @@ impl Renderer {
             .map(|fill| [fill, style.crack].map(premultiplied));
         for m in 1..maps.len() as u32 {
             if cached[m as usize] {
-                if sprites.specks[m as usize] == NONE {
-                    sprites.draw(pixmap, m, &maps[m as usize]);
-                } else {
+                if let Some(cell) = sprites.specks[m as usize] {
                     let role = usize::from(!main[sprites.body_of_map[m as usize] as usize]);
                     self.specks.draw(
                         pixmap,
-                        sprites.specks[m as usize],
+                        cell,
                         &maps[m as usize],
                         pattern,
                         speck_half,
                         speck_colours[role],
                     );
+                } else {
+                    sprites.draw(pixmap, m, &maps[m as usize]);
                 }
                 continue;
             }
@@ -921,7 +908,7 @@ mod tests {
                     .sprites
                     .specks
                     .iter()
-                    .filter(|&&c| c != NONE)
+                    .filter(|c| c.is_some())
                     .count();
                 assert!(
                     specks > fragments.len() / 2,

@@ -8,7 +8,6 @@ use super::specks::SPECK_RADIUS;
 use super::{
     ceil_div, composite, distinct, div255_lanes, floor_i64, gather, mix, over, push_loops,
     push_segment, spread, Affine, Area, BodyShapes, Clip, Lines, Placement, Segment, Style, View,
-    NONE,
 };
 use crate::Fracture;
 
@@ -43,8 +42,8 @@ pub(super) struct Sprites {
     pub(super) body_of_map: Vec<u32>,
     cached: Vec<bool>,
     /// This frame's specks by map: the cell of a moved one-cell body a few pixels wide,
-    /// drawn flat (`Specks::draw`) instead of from a sprite, or `NONE`.
-    pub(super) specks: Vec<u32>,
+    /// drawn flat (`Specks::draw`) instead of from a sprite.
+    pub(super) specks: Vec<Option<u32>>,
     /// Draw every moved body directly (for tests comparing the two ways).
     pub(super) off: bool,
     /// Draw specks from sprites too (for tests of the nearest-texel sampler).
@@ -203,7 +202,7 @@ impl Sprites {
         self.cached.clear();
         self.cached.resize(map_count, false);
         self.specks.clear();
-        self.specks.resize(map_count, NONE);
+        self.specks.resize(map_count, None);
         let mut any_speck = false;
         for m in 1..map_count {
             let b = self.body_of_map[m] as usize;
@@ -218,7 +217,7 @@ impl Sprites {
                 && !self.sampled_specks
             {
                 // (Its cell is found below; it needs no sprite.)
-                (self.cached[m], self.specks[m], any_speck) = (true, 0, true);
+                (self.cached[m], self.specks[m], any_speck) = (true, Some(0), true);
                 continue;
             }
             match &self.by_body[b] {
@@ -230,8 +229,8 @@ impl Sprites {
         if any_speck {
             for c in 0..cell_body.len() as u32 {
                 if let Some(m) = moved_of_cell(c) {
-                    if self.specks[m as usize] != NONE {
-                        self.specks[m as usize] = c;
+                    if self.specks[m as usize].is_some() {
+                        self.specks[m as usize] = Some(c);
                     }
                 }
             }
@@ -290,7 +289,7 @@ impl Sprites {
 
     fn mark_used(&mut self) {
         for (m, &cached) in self.cached.iter().enumerate() {
-            if cached && self.specks[m] == NONE {
+            if cached && self.specks[m].is_none() {
                 self.used[self.body_of_map[m] as usize] = true;
             }
         }
