@@ -2,7 +2,8 @@
 
 use glam::DVec2;
 
-use super::{Affine, View};
+use super::affine::Affine;
+use super::View;
 use crate::Fracture;
 
 /// Where to draw one body: turned by `angle` (radians, counter-clockwise in the y-up

@@ -4,7 +4,9 @@
 use glam::DVec2;
 use tiny_skia::{Color, FillRule, Paint, Path, PathBuilder, Pixmap, Transform};
 
-use super::{Affine, Clip, Style};
+use super::affine::Affine;
+use super::raster::Clip;
+use super::Style;
 use crate::Fracture;
 
 /// The directed boundary segments `(group, from, to)` of the cells' groups (a cell of no

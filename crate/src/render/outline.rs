@@ -2,10 +2,28 @@
 
 use crate::Fracture;
 
+/// The pieces of the outline of the pattern with this identity, kept while it is drawn.
+#[derive(Debug, Default)]
+pub(super) struct OutlinePieces {
+    pattern: Option<u64>,
+    pieces: Vec<[u32; 3]>,
+}
+
+impl OutlinePieces {
+    /// The pieces of the fracture's outline (see `outline_segments`).
+    pub(super) fn of(&mut self, fracture: &Fracture) -> &[[u32; 3]] {
+        let id = fracture.pattern().id();
+        if self.pattern != Some(id) {
+            (self.pattern, self.pieces) = (Some(id), outline_segments(fracture));
+        }
+        &self.pieces
+    }
+}
+
 /// The pieces of the object's outline as `[cell, from, to]` (indices into the pattern's
 /// points), each cell's runs along the outline in its polygon's order.
 #[inline(never)]
-pub(super) fn outline_segments(fracture: &Fracture) -> Vec<[u32; 3]> {
+fn outline_segments(fracture: &Fracture) -> Vec<[u32; 3]> {
     let pattern = fracture.pattern();
     let nodes = pattern.node_count() as u32;
     let mut out = Vec::new();

@@ -3,24 +3,9 @@
 
 use glam::DVec2;
 
-use super::{Affine, Clip, Segment};
-
-/// The kinds of lines, each drawn in a layer of its own (as `kind as usize`, the index of
-/// its layer, from the bottom).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(super) enum LineKind {
-    /// A border between cells that has not cracked.
-    Border,
-    /// A crack, whole or partial.
-    Crack,
-    /// A piece of the object's outline.
-    Outline,
-}
-
-impl LineKind {
-    /// Every kind, bottom layer first.
-    pub(super) const ALL: [LineKind; 3] = [LineKind::Border, LineKind::Crack, LineKind::Outline];
-}
+use super::affine::Affine;
+use super::lines::LineKind;
+use super::raster::{Clip, Segment};
 
 /// A moved body's segment: the map that draws it, its kind and where it lands.
 #[derive(Clone, Copy, Debug)]

@@ -3,7 +3,8 @@
 use glam::DVec2;
 use tiny_skia::Pixmap;
 
-use super::{ceil, floor, paint_run, Affine};
+use super::affine::Affine;
+use super::raster::{ceil, floor, paint_run};
 use crate::Pattern;
 
 /// A moved one-cell body reaching at most this far (pixels) from its centre is a speck,
