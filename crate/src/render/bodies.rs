@@ -31,36 +31,28 @@ impl BodyTransform {
     }
 }
 
-/// A 64-bit mix of `x` (SplitMix64's finaliser), for order-free hashes by wrapping sums.
-pub(super) fn mix(x: u64) -> u64 {
-    let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
-}
-
 /// Each transformed body's centre (of its cells' area) and how far its points reach from
-/// it, kept while its cells stay the same: recomputed only for a body whose cells (their
-/// count and an order-free hash of them) changed since the last frame, or all of them for
-/// another pattern. A body's cells change only when a crack splits it, or after a seek.
+/// it, kept while its cells stay the same: recomputed only for a body whose cells changed
+/// since the last update (a cell of it went to another body or came from one), or all of
+/// them for another pattern. A body's cells change only when a crack splits it, or after a
+/// seek.
 #[derive(Debug, Default)]
 pub(super) struct BodyShapes {
     /// The pattern's identity they were computed for.
     key: Option<u64>,
-    /// Per body: its cells' count and hash, centre and squared radius (a count of zero:
-    /// not computed).
+    /// Each cell's body at the last update.
+    cell_body: Vec<u32>,
+    /// Per body: its cells' count, centre and squared radius, and whether they are those
+    /// of its cells now.
     pub(super) shapes: Vec<BodyShape>,
-    /// Scratch: this frame's count and hash per body, the hashes alone (for the sprites'
-    /// signatures; zero for a body without a transform), the area moments.
-    now: Vec<(u32, u64)>,
-    pub(super) hashes: Vec<u64>,
+    /// Scratch: the area moments.
     moments: Vec<(f64, DVec2)>,
 }
 
 #[derive(Clone, Copy, Debug, Default)]
 pub(super) struct BodyShape {
+    valid: bool,
     pub(super) cells: u32,
-    hash: u64,
     centre: DVec2,
     pub(super) radius2: f64,
 }
@@ -75,41 +67,47 @@ impl BodyShapes {
         chosen: &[bool],
     ) {
         let body_count = chosen.len();
-        if self.key != Some(pattern_key) {
+        if self.key != Some(pattern_key) || self.cell_body.len() != cell_body.len() {
             self.shapes.clear();
             self.key = Some(pattern_key);
-        }
-        self.shapes.resize(body_count, BodyShape::default());
-        self.now.clear();
-        self.now.resize(body_count, (0, 0));
-        for (c, &b) in cell_body.iter().enumerate() {
-            if chosen[b as usize] {
-                let n = &mut self.now[b as usize];
-                *n = (n.0 + 1, n.1.wrapping_add(mix(c as u64)));
+        } else {
+            for (&was, &now) in self.cell_body.iter().zip(cell_body) {
+                if was != now {
+                    for b in [was, now] {
+                        if let Some(shape) = self.shapes.get_mut(b as usize) {
+                            shape.valid = false;
+                        }
+                    }
+                }
             }
         }
-        self.hashes.clear();
-        self.hashes.extend(self.now.iter().map(|n| n.1));
-        let stale = |shapes: &[BodyShape], now: &[(u32, u64)], b: usize| {
-            chosen[b] && (shapes[b].cells, shapes[b].hash) != now[b]
-        };
-        if !(0..body_count).any(|b| stale(&self.shapes, &self.now, b)) {
+        self.cell_body.clear();
+        self.cell_body.extend_from_slice(cell_body);
+        self.shapes.resize(body_count, BodyShape::default());
+        let stale = |shapes: &[BodyShape], b: usize| chosen[b] && !shapes[b].valid;
+        if !(0..body_count).any(|b| stale(&self.shapes, b)) {
             return;
         }
         // The stale bodies' centroids, then how far their points reach from them (summed
-        // over the cells in order, as when every body was computed every frame).
+        // over the cells in order).
         let cells = fracture.pattern().cells();
         self.moments.clear();
         self.moments.resize(body_count, (0.0, DVec2::ZERO));
+        for (b, shape) in self.shapes.iter_mut().enumerate() {
+            if chosen[b] && !shape.valid {
+                shape.cells = 0;
+            }
+        }
         for (cell, &b) in cells.iter().zip(cell_body) {
-            if stale(&self.shapes, &self.now, b as usize) {
+            if stale(&self.shapes, b as usize) {
                 let m = &mut self.moments[b as usize];
                 m.0 += cell.area;
                 m.1 += cell.centroid * cell.area;
+                self.shapes[b as usize].cells += 1;
             }
         }
         for b in 0..body_count {
-            if stale(&self.shapes, &self.now, b) {
+            if stale(&self.shapes, b) {
                 let (area, moment) = self.moments[b];
                 self.shapes[b].centre = if area > 0.0 {
                     moment / area
@@ -121,7 +119,7 @@ impl BodyShapes {
         }
         let points = fracture.pattern().points();
         for (c, &b) in cell_body.iter().enumerate() {
-            if stale(&self.shapes, &self.now, b as usize) {
+            if stale(&self.shapes, b as usize) {
                 let shape = &mut self.shapes[b as usize];
                 for &k in fracture.pattern().polygon(c as u32) {
                     shape.radius2 = shape
@@ -132,7 +130,7 @@ impl BodyShapes {
         }
         for (b, shape) in self.shapes.iter_mut().enumerate() {
             if chosen[b] {
-                (shape.cells, shape.hash) = self.now[b];
+                shape.valid = true;
             }
         }
     }

@@ -10,7 +10,6 @@ mod sprite;
 use tiny_skia::Pixmap;
 
 use super::affine::Affine;
-use super::bodies::{distinct, mix};
 use super::frame::{DrawnFor, Frame};
 use super::specks::SPECK_RADIUS;
 use super::Style;
@@ -44,8 +43,8 @@ impl Shortcuts {
 /// composited where they are now, frame after frame: a moving piece then costs the
 /// pixels it covers, not its fill and line masks each frame. A body with a crack running
 /// in it (a partial edge or a tip) is drawn directly; a sprite is redrawn when its body's
-/// cells, cracks or main/fragment role change (a hash of them), and dropped when its body
-/// is not drawn from it in a frame (at rest, moved off the picture, gone after a seek),
+/// cells, cracks or main/fragment role changed since the frame before, and dropped when
+/// its body is not drawn from it in a frame (at rest, moved off the picture, gone after a seek),
 /// so the sprites held are those of the pieces on the picture. All are dropped when the
 /// picture's size, the style, the view or the pattern changes.
 #[derive(Debug, Default)]
@@ -66,6 +65,17 @@ pub(super) struct Sprites {
     painter: BodyPainter,
     /// The cells of the bodies whose sprites are made this frame, by map.
     cells: Vec<u32>,
+    /// What the sprites held show: the frame before's bodies of the cells, cracked edges
+    /// and main bodies.
+    seen: Seen,
+}
+
+/// A frame's bodies of the cells, cracked edges and main bodies.
+#[derive(Debug, Default)]
+struct Seen {
+    cell_body: Vec<u32>,
+    cracked: Vec<bool>,
+    main: Vec<bool>,
 }
 
 impl Sprites {
@@ -84,6 +94,7 @@ impl Sprites {
             self.by_body.clear();
             self.key = key;
         }
+        self.drop_changed(frame, cracked);
         let bodies = frame.placement.len();
         self.by_body.truncate(bodies);
         self.by_body.resize_with(bodies, || None);
@@ -96,8 +107,7 @@ impl Sprites {
                 self.body_of_map[m as usize] = b as u32;
             }
         }
-        let (mut signature, direct) = self.signatures(frame, cracked);
-        let build = self.choose(frame, &mut signature, &direct, shortcuts);
+        let build = self.choose(frame, shortcuts);
         if !build.is_empty() {
             let start = self.group_cells(frame, &build);
             for &m in &build {
@@ -107,8 +117,7 @@ impl Sprites {
                 let fragment = !frame.main[b as usize];
                 let sprite = self.painter.draw(frame, mine, in_body, cracked, fragment);
                 self.cached[m] = sprite.is_some();
-                self.by_body[b as usize] =
-                    sprite.map(|(at, pixmap)| Sprite::new(signature[m], at, &pixmap));
+                self.by_body[b as usize] = sprite.map(|(at, pixmap)| Sprite::new(at, &pixmap));
             }
         }
         for (m, &cached) in self.cached.iter().enumerate() {
@@ -119,64 +128,77 @@ impl Sprites {
         &self.cached
     }
 
-    /// Each map's signature but for its role (its cells' hash, kept by `BodyShapes`, and
-    /// its cracked edges'), and which maps have a crack running in them: those are drawn
-    /// directly (as is map 0, the view's).
-    fn signatures(&self, frame: &Frame, cracked: &[bool]) -> (Vec<u64>, Vec<bool>) {
-        let map_count = frame.maps.len();
-        let cell_hash = &frame.shapes.hashes;
-        let mut signature: Vec<u64> = (0..map_count)
-            .map(|m| match m {
-                0 => 0,
-                m => cell_hash[self.body_of_map[m] as usize],
-            })
-            .collect();
-        let mut direct = vec![false; map_count];
-        direct[0] = true;
-        let moved_of_cell = |c: u32| frame.place(c).moved();
-        let edges = frame.pattern.edges();
-        for (e, edge) in edges.iter().enumerate() {
-            if cracked.get(e) == Some(&true) {
-                let [m0, m1] = edge.cells.map(moved_of_cell);
-                for m in distinct(m0, m1) {
-                    signature[m as usize] =
-                        signature[m as usize].wrapping_add(mix(e as u64 | 1 << 40));
+    /// Drops the sprites of the bodies that changed since the frame before: that a cell
+    /// of came from or went to, that an edge along or inside cracked in or healed in (after
+    /// a seek), or that became or stopped being the main body.
+    fn drop_changed(&mut self, frame: &Frame, cracked: &[bool]) {
+        let (seen, by_body) = (&mut self.seen, &mut self.by_body);
+        if seen.cell_body.len() != frame.cell_body.len() || seen.cracked.len() != cracked.len() {
+            by_body.clear();
+        } else {
+            let mut drop = |b: u32| {
+                if let Some(sprite) = by_body.get_mut(b as usize) {
+                    *sprite = None;
+                }
+            };
+            for (&was, &now) in seen.cell_body.iter().zip(&frame.cell_body) {
+                if was != now {
+                    drop(was);
+                    drop(now);
+                }
+            }
+            let edges = frame.pattern.edges();
+            for (e, (&was, &now)) in seen.cracked.iter().zip(cracked).enumerate() {
+                if was != now {
+                    for c in edges[e].cells {
+                        drop(frame.cell_body[c as usize]);
+                    }
+                }
+            }
+            for (b, (&was, &now)) in seen.main.iter().zip(&frame.main).enumerate() {
+                if was != now {
+                    drop(b as u32);
                 }
             }
         }
-        for &(e, _) in &frame.partial {
-            for c in edges[e as usize].cells {
-                if let Some(m) = moved_of_cell(c) {
-                    direct[m as usize] = true;
-                }
-            }
-        }
-        (signature, direct)
+        seen.cell_body.clone_from(&frame.cell_body);
+        seen.cracked.clear();
+        seen.cracked.extend_from_slice(cracked);
+        seen.main.clone_from(&frame.main);
     }
 
-    /// Marks the maps drawn as specks and from sprites that are up to date, adds each
-    /// map's role to its signature, and returns the maps whose sprites are to be made.
-    fn choose(
-        &mut self,
-        frame: &Frame,
-        signature: &mut [u64],
-        direct: &[bool],
-        shortcuts: Shortcuts,
-    ) -> Vec<usize> {
+    /// Which maps have a crack running in them: those are drawn line by line (as is map 0,
+    /// the view's).
+    fn cracks_running(frame: &Frame) -> Vec<bool> {
+        let mut running = vec![false; frame.maps.len()];
+        running[0] = true;
+        let edges = frame.pattern.edges();
+        for &(e, _) in &frame.partial {
+            for c in edges[e as usize].cells {
+                if let Some(m) = frame.place(c).moved() {
+                    running[m as usize] = true;
+                }
+            }
+        }
+        running
+    }
+
+    /// Marks the maps drawn as specks and from the sprites held, and returns the maps
+    /// whose sprites are to be made.
+    fn choose(&mut self, frame: &Frame, shortcuts: Shortcuts) -> Vec<usize> {
         let map_count = frame.maps.len();
+        let running = Sprites::cracks_running(frame);
         let mut build = Vec::new();
         self.cached.clear();
         self.cached.resize(map_count, false);
         self.specks.clear();
         self.specks.resize(map_count, None);
         let mut any_speck = false;
-        for m in 1..map_count {
-            let b = self.body_of_map[m] as usize;
-            let signature = &mut signature[m];
-            *signature = signature.wrapping_add(u64::from(frame.main[b]));
-            if direct[m] || !shortcuts.sprites {
+        for (m, &running) in running.iter().enumerate().skip(1) {
+            if running || !shortcuts.sprites {
                 continue;
             }
+            let b = self.body_of_map[m] as usize;
             let shape = &frame.shapes.shapes[b];
             if shape.cells == 1
                 && shape.radius2.sqrt() * frame.view.scale <= SPECK_RADIUS
@@ -186,10 +208,10 @@ impl Sprites {
                 (self.cached[m], self.specks[m], any_speck) = (true, Some(0), true);
                 continue;
             }
-            match &self.by_body[b] {
-                Some(sprite) if sprite.signature == *signature => self.cached[m] = true,
-                _ if build.len() < SPRITES_PER_FRAME => build.push(m),
-                _ => {}
+            if self.by_body[b].is_some() {
+                self.cached[m] = true;
+            } else if build.len() < SPRITES_PER_FRAME {
+                build.push(m);
             }
         }
         if any_speck {

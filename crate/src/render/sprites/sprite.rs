@@ -13,8 +13,6 @@ pub(in crate::render) const NEAREST_TEXELS: i32 = 24;
 /// One body drawn unmoved.
 #[derive(Debug)]
 pub(in crate::render) struct Sprite {
-    /// A hash of the body's cells, the cracked edges along and inside them, and its role.
-    pub(super) signature: u64,
     /// World → the sprite's pixels: the view, moved by whole pixels.
     at: Affine,
     /// Its size in pixels.
@@ -33,7 +31,7 @@ pub(in crate::render) struct Sprite {
 
 impl Sprite {
     /// The sprite of `pixmap`.
-    pub(super) fn new(signature: u64, at: Affine, pixmap: &Pixmap) -> Sprite {
+    pub(super) fn new(at: Affine, pixmap: &Pixmap) -> Sprite {
         let (w, h) = (pixmap.width() as usize, pixmap.height() as usize);
         let mut texels: Vec<u32> = pixmap
             .data()
@@ -67,7 +65,6 @@ impl Sprite {
             (texels, origin, stride) = (cropped, (content[0], content[1]), x1 - x0);
         }
         Sprite {
-            signature,
             at,
             size: (w as u32, h as u32),
             content,
