@@ -7,6 +7,8 @@ mod composite;
 mod lines;
 mod pixel;
 mod round;
+#[cfg(test)]
+mod tests;
 
 pub(crate) use area::Area;
 pub(crate) use clip::Clip;
