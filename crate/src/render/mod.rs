@@ -30,12 +30,11 @@
 //! each as the closed loops of its boundary rather than cell by cell — so its scan
 //! converter sees the bodies' outlines, not every cell's. Everything else — borders,
 //! cracks, the outline, the tips (dots are segments of no length) — is a layer of
-//! anti-aliased lines that this module rasterises straight into an 8-bit coverage mask
-//! (see `Lines`; tiny-skia's own strokes pay its pipeline per tiny span, tens of
-//! milliseconds for a pattern's edges), and the layers are painted two at a time in one
-//! integer pass over the pixels they touch. Moved bodies are filled by an exact-area
-//! scanline accumulator of this module (`Area`) and painted within their own boxes, so
-//! thousands of small pieces in flight cost their pixels, not a tiny-skia span each.
+//! anti-aliased lines that this module rasterises straight into an 8-bit coverage mask,
+//! and the layers are painted two at a time in one integer pass over the pixels they
+//! touch. Moved bodies are filled by an exact-area scanline accumulator and painted within
+//! their own boxes, so thousands of small pieces in flight cost their pixels. (That raster
+//! code, and why it is not tiny-skia's strokes and fills, is `raster`.)
 //! A moved body with no crack running in it is drawn that way once, unmoved, into a small
 //! premultiplied sprite, and each frame only composited under its transform (source-over,
 //! bilinear, or the nearest texel for a sprite at most 24 texels across — the pieces of a
@@ -54,15 +53,14 @@
 //! forward and no body starts moving, and only the partial cracks, the holes' rims and the
 //! moved bodies are drawn anew. Once bodies move, the picture under the cracks —
 //! background, fills (the moved bodies' cells too, under their holes) and borders — is
-//! kept as well, while the fills stay the same. Coverage is combined by
-//! maximum, which does not depend on order, so a kept mask holds exactly the bytes a fresh
-//! one would: frames are identical with or without the cache ([`render`] and
-//! [`render_into`] use a fresh renderer). A renderer holds up to ten masks of the
-//! picture's size (a byte a pixel each) and, once bodies move, a copy of the picture's base
-//! (four bytes a pixel), two `f32` sums a pixel and
-//! the sprites of the moved bodies on the picture (about four bytes a pixel they cover;
-//! a sprite is remade when its body changes and dropped when the body is not drawn from
-//! it, so a long session holds only what is on the picture).
+//! kept as well, while the fills stay the same. Coverage is combined by maximum, which
+//! does not depend on order, so a kept mask holds exactly the bytes a fresh one would:
+//! frames are identical with or without the cache ([`render`] and [`render_into`] use a
+//! fresh renderer). A renderer holds up to ten masks of the picture's size (a byte a pixel
+//! each) and, once bodies move, a copy of the picture's base (four bytes a pixel), two
+//! `f32` sums a pixel and the sprites of the moved bodies on the picture (about four bytes
+//! a pixel they cover; a sprite is remade when its body changes and dropped when the body
+//! is not drawn from it, so a renderer kept for hours holds only what is on the picture).
 //!
 //! **Determinism.** tiny-skia rasterises deterministically (no threads, the same result
 //! on every SIMD level), the world→pixel mapping is plain `f64` multiply and add, the line
@@ -73,20 +71,20 @@
 //! premultiplied alpha. With an opaque background (the default) every pixel is opaque, so
 //! the bytes are also the straight RGBA that a canvas `ImageData` expects.
 
-mod affine;
-mod bodies;
-mod fills;
-mod frame;
-mod lines;
-mod outline;
-mod raster;
-mod renderer;
-mod segments;
-mod sin_cos;
-mod specks;
-mod sprites;
-mod style;
-mod view;
+mod affine; // the world → pixel maps: the view's, a moved body's
+mod bodies; // moved bodies: their transforms, kept shapes and placements
+mod fills; // groups of cells filled: boundaries, loops, tiny-skia's fill of them
+mod frame; // one frame's facts, and what kept drawings are keyed on
+mod lines; // the kinds of lines, and a body's lines by kind
+mod outline; // the outline cut into each cell's pieces
+mod raster; // the raster code: line masks, the area filler, compositing
+mod renderer; // the renderer and its frame's stages
+mod segments; // world segments mapped to pixels and clipped
+mod sin_cos; // a portable sine and cosine
+mod specks; // moved one-cell bodies a few pixels wide, drawn flat
+mod sprites; // moved bodies drawn once and composited under their transforms
+mod style; // colours and line widths
+mod view; // the mapping from the world to a picture
 
 pub use tiny_skia;
 pub use tiny_skia::Pixmap;

@@ -5,10 +5,9 @@ use tiny_skia::Pixmap;
 
 use super::{blend, ceil, floor, spread, Clip};
 
-/// Exact-area coverage of filled loops, for the many small moved pieces (tiny-skia's
-/// fills pay its pipeline per span, which for thousands of small pieces costs tens of
-/// milliseconds): each edge adds the signed area it bounds to the pixels it crosses, and a
-/// running sum along each row gives every pixel's coverage (as font rasterisers do).
+/// Exact-area coverage of filled loops, for the many small moved pieces: each edge adds
+/// the signed area it bounds to the pixels it crosses, and a running sum along each row
+/// gives every pixel's coverage (as font rasterisers do).
 /// Loops that overlap count once. Rows are `width + 2` wide, so edges on the right border
 /// have room.
 #[derive(Debug, Default)]

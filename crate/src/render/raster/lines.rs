@@ -10,13 +10,11 @@ pub(crate) type Segment = [f32; 4];
 /// A layer of anti-aliased lines: an 8-bit coverage mask, the segments it holds and the
 /// box of pixels they touched.
 ///
-/// tiny-skia's hairlines and strokes pay its raster pipeline for every tiny span — tens of
-/// thousands of them for a pattern's edges, measured at 30 ms a 1280×720 frame — so lines
-/// are rasterised here: a pixel's coverage is that of a box filter (one pixel wide, at the
-/// pixel's centre) across a capsule of radius `half` around the segment, and segments
-/// combine by maximum, so round ends join cleanly, meeting lines darken no more than one
-/// line, and the result does not depend on the order segments come in. Only the pixels
-/// within reach of each segment are visited.
+/// A pixel's coverage is that of a box filter one pixel wide, at the pixel's centre,
+/// across the edge of a capsule of radius `half` round the segment (a one-pixel ramp of
+/// the centre's distance from it), and segments combine by maximum, so round ends join
+/// cleanly, meeting lines darken no more than one line, and the result does not depend on
+/// the order segments come in. Only the pixels within reach of each segment are visited.
 #[derive(Debug, Default)]
 pub(crate) struct Lines {
     pub(super) mask: Option<Mask>,
