@@ -1,6 +1,6 @@
 //! Native benchmarks of the core: the samplers at 10k and 100k sites, pattern building,
-//! the first step after a strike, a full shattering, and heap bytes per cell, at 1k, 10k
-//! and 100k cells (square outlines).
+//! the first step after a strike, a full shattering, the body geometry of every fragment
+//! it leaves, and heap bytes per cell, at 1k, 10k and 100k cells (square outlines).
 //!
 //! `cargo bench -p kiretsu --bench core` (criterion prints the times; the memory figures
 //! are printed first).
@@ -8,7 +8,10 @@
 #![allow(missing_docs)] // criterion's macros generate undocumented items
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use kiretsu::{Fracture, Model, Options, Outline, Pattern, Sampler};
+use kiretsu::{
+    Fracture, Frame, Geometry, Model, Options, Outline, Pattern, Polygons, Sampler,
+    DEFAULT_MAX_VERTICES,
+};
 
 const CELL: f64 = 10.0;
 
@@ -124,5 +127,48 @@ fn bench(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, samplers, bench);
+/// Outline rings, convex parts (at the default limit, relative to the centroid) and mass
+/// properties of every fragment of a full shattering, with the buffers kept across
+/// bodies as a game keeps them across frames.
+fn geometry(c: &mut Criterion) {
+    let mut group = c.benchmark_group("geometry/fragments");
+    for &n in &[1_000.0, 10_000.0, 100_000.0] {
+        let mut f = Fracture::new(&square(n), &options(Model::BreakPoints)).unwrap();
+        f.strike(top_centre(n), [0.0, -1.0], None).unwrap();
+        while !f.tips().is_empty() || f.time() < CELL * 2.0 {
+            f.step();
+        }
+        let fragments: Vec<Vec<u32>> = f
+            .bodies()
+            .into_iter()
+            .filter(|b| !b.main)
+            .map(|b| b.cells)
+            .collect();
+        let cells: usize = fragments.iter().map(Vec::len).sum();
+        println!(
+            "geometry: {} cells: {} fragments holding {cells} cells",
+            f.pattern().cells().len(),
+            fragments.len()
+        );
+        let mut geometry = Geometry::new();
+        let (mut rings, mut parts) = (Polygons::new(), Polygons::new());
+        group.bench_with_input(BenchmarkId::from_parameter(n as u64), &n, |b, _| {
+            b.iter(|| {
+                let mut inertia = 0.0;
+                for body in &fragments {
+                    let p = f.pattern();
+                    inertia += geometry.mass_properties(p, body).unwrap().inertia;
+                    geometry.outline(p, body, &mut rings).unwrap();
+                    geometry
+                        .convex_parts(p, body, DEFAULT_MAX_VERTICES, Frame::Centroid, &mut parts)
+                        .unwrap();
+                }
+                inertia
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, samplers, bench, geometry);
 criterion_main!(benches);

@@ -167,6 +167,32 @@ pub enum Error {
         /// How many bytes were asked for.
         bytes: u64,
     },
+    /// A convex-part vertex limit below 3 (no polygon has fewer corners).
+    BadMaxVertices {
+        /// The value given.
+        value: usize,
+    },
+    /// A body's cell list is empty.
+    EmptyBody,
+    /// A cell id that the pattern does not have.
+    NoSuchCell {
+        /// The id given.
+        cell: u32,
+        /// How many cells the pattern has (ids `0..count`).
+        count: usize,
+    },
+    /// A body's cell list names a cell twice.
+    RepeatedCell {
+        /// The cell.
+        cell: u32,
+    },
+    /// A UV rectangle that is not finite or has no area.
+    BadUvRect {
+        /// Its lower corner (x, y) as given.
+        min: [f64; 2],
+        /// Its upper corner.
+        max: [f64; 2],
+    },
 }
 
 impl fmt::Display for Error {
@@ -311,6 +337,26 @@ impl fmt::Display for Error {
                     "not enough memory for {what}: {bytes} bytes were asked for"
                 )
             }
+            Error::BadMaxVertices { value } => {
+                write!(f, "max_vertices must be at least 3, got {value}")
+            }
+            Error::EmptyBody => write!(f, "the body has no cells"),
+            Error::NoSuchCell { cell, count } => write!(
+                f,
+                "cell {cell} does not exist: the pattern has {count} cells (ids 0 to {})",
+                count.saturating_sub(1)
+            ),
+            Error::RepeatedCell { cell } => {
+                write!(f, "cell {cell} is listed twice in the body's cells")
+            }
+            Error::BadUvRect { min, max } => write!(
+                f,
+                "the UV rectangle must be finite with a positive width and height, got ({}, {}) to ({}, {})",
+                Num(min[0]),
+                Num(min[1]),
+                Num(max[0]),
+                Num(max[1])
+            ),
         }
     }
 }

@@ -25,6 +25,7 @@
 mod error;
 mod events;
 mod fracture;
+mod geometry;
 mod grid;
 mod outline;
 mod pattern;
@@ -39,6 +40,7 @@ pub mod wasm;
 pub use error::Error;
 pub use events::{Event, EventIter, EventKind, Events};
 pub use fracture::{BodyInfo, Fracture, Material, Model, Options, StrikeInfo, Tip};
+pub use geometry::{Frame, Geometry, MassProperties, Mesh, Polygons, DEFAULT_MAX_VERTICES};
 pub use outline::{Outline, MIN_EXTENT};
 pub use pattern::{Cell, Edge, Pattern, MAX_CELLS, MAX_GRID};
 pub use rng::Rng;
