@@ -4,10 +4,10 @@
 import { Fracture } from 'kiretsu';
 import type { FractureOptions } from 'kiretsu';
 import { grown } from './arrays';
-import { BodyIndex, Canvas2DRenderer, COLORS, Geometry, SkiaRenderer, countBefore, widthsFor } from './draw';
-import type { Airborne, CrackLog, FragmentRecord, Frame, Mark, Renderer } from './draw';
 import { BODY, Flights, Gravity, M_BODY, M_COS, M_CX, M_CY, M_RADIUS, M_SIN, M_TX, M_TY, MOTION, ROW, rigidOfMotion } from './physics';
-import type { Flight } from './physics';
+import type { Airborne, Flight } from './physics';
+import { BodyIndex, Canvas2DRenderer, COLORS, Geometry, PiecePaths, SkiaRenderer, countBefore, widthsFor } from './render';
+import type { CrackLog, FragmentRecord, Frame, Mark, Renderer } from './render';
 import { DEFAULTS, PRESETS, SLOW_FACTORS, cloneSettings, fromQuery, toQuery } from './settings';
 import type { ModelName, RendererName, Settings, StrikeRecord } from './settings';
 import { SHAPES, bottomAnchors, counterClockwise, shapeOutline } from './shapes';
@@ -155,8 +155,10 @@ export class Playground {
   private dirty = true;
   private frames = 0;
 
+  /** The pieces' paths in the engine's frame (drawn by Canvas 2D, hit-tested by clicks). */
+  private readonly paths = new PiecePaths();
   private readonly renderers: Record<RendererName, Renderer> = {
-    '2d': new Canvas2DRenderer(),
+    '2d': new Canvas2DRenderer(this.paths),
     skia: new SkiaRenderer(),
   };
 
@@ -271,6 +273,7 @@ export class Playground {
     this.settings.t = null;
     this.strikes = [];
     this.flights.clear();
+    this.paths.clear();
     this.flying.length = 0;
     this.log = [];
     this.logged.clear();
@@ -819,12 +822,7 @@ export class Playground {
 
   /** A flight's body as a path in the engine's frame (for hit tests). */
   private flightPath(f: Flight): Path2D {
-    const cells = this.bodies().cells(f.body);
-    if (!f.path || f.pathCells !== cells.length) {
-      f.path = this.geometry?.cellsPath(cells) ?? new Path2D();
-      f.pathCells = cells.length;
-    }
-    return f.path;
+    return this.geometry ? this.paths.cells(this.geometry, f, this.bodies().cells(f.body)) : new Path2D();
   }
 
   private bindPointer(): void {

@@ -4,25 +4,18 @@
 // seeking back puts every piece exactly where it was.
 
 import { grown } from './arrays';
-import type { Airborne } from './draw';
 import { newRigid } from './view';
 import type { Rigid } from './view';
 import type { StrikeRecord } from './settings';
 
 /**
- * A piece in flight. Every one has all these fields from the start (the caches
- * `undefined`; see `newFlight`), so that the engine gives them all one shape: thousands are
- * read every frame.
+ * A piece in flight. Every one has all these fields from the start (see `newFlight`), so
+ * that the engine gives them all one shape: thousands are read every frame.
  */
 export interface Flight {
   body: number;
   /** The cells it broke off with (it may lose some to pieces splitting off later). */
   cells: Uint32Array;
-  /** Drawing caches (in the engine's frame), and the cell counts they were made for. */
-  rimPath?: Path2D | undefined;
-  rimCells?: number | undefined;
-  path?: Path2D | undefined;
-  pathCells?: number | undefined;
   /** World time at which it broke away. */
   birth: number;
   /** Its centre of mass where the engine keeps it (world units). */
@@ -40,20 +33,19 @@ export interface Flight {
 }
 
 /**
- * A flight with its caches empty: every flight made by this one function, fields in one
- * order, its numbers NaN first and then written. (V8 gives an object's fields the
- * representation of the first values stored in them, and a flight's numbers can be whole
- * — a birth time of 8, an angle of 0 — where later ones are fractions: changing a field
- * from whole numbers to doubles drops the code optimised for the old shape, in a strike's
- * first frames, where thousands of flights are read a frame.)
+ * A flight: every flight made by this one function, fields in one order, its numbers NaN
+ * first and then written. (V8 gives an object's fields the representation of the first
+ * values stored in them, and a flight's numbers can be whole — a birth time of 8, an
+ * angle of 0 — where later ones are fractions: changing a field from whole numbers to
+ * doubles drops the code optimised for the old shape, in a strike's first frames, where
+ * thousands of flights are read a frame.)
  */
 function newFlight(
   body: number, cells: Uint32Array, birth: number, cx: number, cy: number,
   px: number, py: number, vx: number, vy: number, angle: number, spin: number, radius: number,
 ): Flight {
   const f: Flight = {
-    body, cells, rimPath: undefined, rimCells: undefined, path: undefined, pathCells: undefined,
-    birth: NaN, cx: NaN, cy: NaN, px: NaN, py: NaN, vx: NaN, vy: NaN, angle: NaN, spin: NaN, radius: NaN,
+    body, cells, birth: NaN, cx: NaN, cy: NaN, px: NaN, py: NaN, vx: NaN, vy: NaN, angle: NaN, spin: NaN, radius: NaN,
   };
   f.birth = birth;
   f.cx = cx;
@@ -68,13 +60,25 @@ function newFlight(
   return f;
 }
 
+/** A fragment in the air this frame. */
+export interface Airborne {
+  flight: Flight;
+  /**
+   * Where it is drawn. For one that has left the canvas, where it left; for one in the
+   * air, written from its row of the frame's motion table (`rigidOfMotion`) by the code
+   * that reads it (the rows are the frame's motions: thousands of pieces, and each object
+   * written costs).
+   */
+  rigid: Rigid;
+}
+
 /** A flight's numbers in a row of `Flights.rows` (`ROW` each). */
 const BIRTH = 0, PX = 1, PY = 2, VX = 3, VY = 4, ANGLE = 5, SPIN = 6, CX = 7, CY = 8, RADIUS = 9, CELLS = 10;
 /** Where a flight's body is in its row of `Flights.rows`, and how many numbers a row has. */
 export const BODY = 11, ROW = 12;
 
 /**
- * A piece's row in a frame's motion table (`MOTION` numbers; see `Frame.motion`): its body,
+ * A piece's row in a frame's motion table (`MOTION` numbers): its body,
  * its motion now (p′ = R·p + t: cos and sin of the angle, the move, the angle), and its
  * flight's constants (radius and centre of mass where the engine keeps it, the cells it
  * broke off with, when).

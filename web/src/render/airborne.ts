@@ -1,0 +1,68 @@
+// The pieces in the air: small ones by hand, large ones as canvas paths with borders and
+// rims.
+
+import { MOTION, rigidOfMotion } from '../physics';
+import type { Airborne } from '../physics';
+import type { Frame } from './frame';
+import type { Points } from './front';
+import type { PiecePaths } from './piece-paths';
+import { SmallPieces } from './small-pieces';
+import { COLORS } from './style';
+
+/** With many pieces in the air, one smaller than this (radius, CSS px) is rasterised by hand. */
+const SMALL_PIECE = 30;
+/** Beyond this many pieces in the air, the small ones are rasterised by hand. */
+const MANY_PIECES = 80;
+
+/** Pieces in the air: small ones by hand, large ones as canvas paths with borders and rims. */
+export class Airborne2D {
+  private readonly small = new SmallPieces();
+  /** This frame's pieces drawn as paths (kept between frames). */
+  private readonly largeList: Airborne[] = [];
+
+  /** `paths`: the pieces' paths, kept between frames (shared with the page's hit tests). */
+  constructor(private readonly paths: PiecePaths) {}
+
+  invalidate(): void {
+    this.small.invalidate();
+  }
+
+  /** Whether the small pieces are rasterised by hand this frame (and the crack tips with them). */
+  static byHand(fr: Frame): boolean {
+    return fr.flying.length > MANY_PIECES;
+  }
+
+  /** Draws the pieces in the air; `tips`: the crack tips, drawn with the small pieces by hand (see `byHand`). */
+  draw(fr: Frame, tips: Points | null): void {
+    if (fr.flying.length === 0) return;
+    const { ctx, view, geometry, dpr } = fr;
+    // A few pieces: all as anti-aliased paths. Many: the small ones by hand.
+    let large = fr.flying;
+    if (Airborne2D.byHand(fr)) {
+      large = this.largeList;
+      this.largeList.length = 0;
+      this.small.drawPieces(fr, fr.flying, SMALL_PIECE * dpr, this.largeList, tips);
+    } else fr.flying.forEach((a, i) => rigidOfMotion(fr.motion, MOTION * i, a.rigid));
+    if (large.length === 0) return;
+    // Each piece's paths are kept in the engine's frame and drawn moved: rebuilt only when
+    // the piece loses cells.
+    const s = view.scale;
+    for (const a of large) {
+      const cells = fr.bodies.cells(a.flight.body);
+      const polygons = this.paths.cells(geometry, a.flight, cells), rim = this.paths.rim(geometry, a.flight, cells);
+      view.apply(ctx, a.rigid);
+      ctx.fillStyle = COLORS.fragment;
+      ctx.fill(rim); // the same area as its cells' polygons, with far fewer edges
+      if (cells.length > 1) {
+        ctx.strokeStyle = COLORS.border;
+        ctx.lineWidth = (0.8 * dpr) / s;
+        ctx.stroke(polygons);
+      }
+      ctx.strokeStyle = COLORS.crack;
+      ctx.lineWidth = Math.min(1.5 * dpr, fr.widths.crack) / s;
+      ctx.lineCap = 'square';
+      ctx.stroke(rim);
+    }
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+  }
+}
