@@ -4,13 +4,22 @@
 import type { Flight } from '../physics';
 import type { Geometry } from './geometry';
 
-/** One body's paths, for the flight and the cell counts they were made for. */
+/** A path, and the cell count it was made for. */
+interface Kept {
+  path: Path2D;
+  cells: number;
+}
+
+/** One body's paths, for the flight they were made for. */
 interface Entry {
   flight: Flight;
-  cells: Path2D | undefined;
-  cellsFor: number;
-  rim: Path2D | undefined;
-  rimFor: number;
+  polygons: Kept | null;
+  rim: Kept | null;
+}
+
+/** `kept` if it was made for `cells` cells, else a new path from `make`. */
+function keptFor(kept: Kept | null, cells: number, make: () => Path2D): Kept {
+  return kept && kept.cells === cells ? kept : { path: make(), cells };
 }
 
 /**
@@ -30,27 +39,19 @@ export class PiecePaths {
   /** The polygons of `cells`, the cells `flight`'s body has now. */
   cells(geometry: Geometry, flight: Flight, cells: Uint32Array): Path2D {
     const e = this.entry(flight);
-    if (!e.cells || e.cellsFor !== cells.length) {
-      e.cells = geometry.cellsPath(cells);
-      e.cellsFor = cells.length;
-    }
-    return e.cells;
+    return (e.polygons = keptFor(e.polygons, cells.length, () => geometry.cellsPath(cells))).path;
   }
 
   /** The boundary of `cells`, the cells `flight`'s body has now (see `Geometry.boundaryPath`). */
   rim(geometry: Geometry, flight: Flight, cells: Uint32Array): Path2D {
     const e = this.entry(flight);
-    if (!e.rim || e.rimFor !== cells.length) {
-      e.rim = geometry.boundaryPath(cells);
-      e.rimFor = cells.length;
-    }
-    return e.rim;
+    return (e.rim = keptFor(e.rim, cells.length, () => geometry.boundaryPath(cells))).path;
   }
 
   private entry(flight: Flight): Entry {
     let e = this.byBody.get(flight.body);
     if (!e || e.flight !== flight) {
-      e = { flight, cells: undefined, cellsFor: -1, rim: undefined, rimFor: -1 };
+      e = { flight, polygons: null, rim: null };
       this.byBody.set(flight.body, e);
     }
     return e;
