@@ -1,6 +1,6 @@
 // The playground's entry: load the wasm package exactly as a game would, then start.
 import init from 'kiretsu';
-import { Playground } from './app';
+import { Playground } from './playground';
 import './style.css';
 
 async function start(): Promise<void> {

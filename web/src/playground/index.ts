@@ -1,0 +1,308 @@
+// The playground: one fracture object on a full-window canvas, the controls around it,
+// and the frame loop (one `step()` of Δd per frame while something moves). Each part owns
+// its state; `Playground` makes them and carries out what one part asks of another.
+//
+// - `scene`: the fracture object and what happens to it; `history`: the page's logs of
+//   strikes, cracks and fragments; `in-flight`: the pieces in the air this frame.
+// - `screen`: the canvas, the stage rectangle and the view that fits the object into it.
+// - `frame-loop`: stepping and drawing once per animation frame, and their timings.
+// - `picture`: the renderers and the `Frame` each draws; `overlay`: what is drawn over it.
+// - `controls`: the panel; `readout`: the readout strip and the timeline.
+// - `input`: the pointer and the keys; `strike`: a strike from the page; `drawing`:
+//   drawing an outline of one's own.
+// - `messages`: the message line; `url`: the address that reproduces the scene; `png`:
+//   the PNG export.
+// - `probe`, `test-hook`: what the end-to-end test and the benchmark watch and drive.
+// - `dom`: small helpers the parts share.
+
+import { DEFAULTS, cloneSettings, fromQuery } from '../settings';
+import type { Settings } from '../settings';
+import type { Pt } from '../shapes';
+import type { Rect } from '../view';
+import { Controls, directionOf } from './controls';
+import type { ControlsHost } from './controls';
+import { DrawingMode } from './drawing';
+import type { DrawingHost } from './drawing';
+import { FrameLoop } from './frame-loop';
+import type { FrameWork } from './frame-loop';
+import { Input } from './input';
+import type { InputHost } from './input';
+import { Messages } from './messages';
+import { drawOverlay } from './overlay';
+import { Picture } from './picture';
+import { exportPng } from './png';
+import { Probe } from './probe';
+import { Readout } from './readout';
+import { Scene } from './scene';
+import { Screen } from './screen';
+import { Striker } from './strike';
+import { installTestHook } from './test-hook';
+import type { HookTarget, PlaygroundState } from './test-hook';
+import { UrlSync } from './url';
+
+export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHost, HookTarget {
+  private readonly screen = new Screen();
+  private readonly probe = new Probe();
+  private readonly messages = new Messages(() => this.drawing.active);
+  private readonly scene: Scene;
+  private readonly loop: FrameLoop;
+  private readonly picture = new Picture(this.probe);
+  private readonly drawing: DrawingMode;
+  private readonly input: Input;
+  private readonly striker: Striker;
+  private readonly controls: Controls;
+  private readonly readout: Readout;
+  private readonly url: UrlSync;
+
+  constructor() {
+    if (window.innerWidth < 760) document.body.classList.add('panel-closed');
+    const parsed = fromQuery(location.search);
+    this.scene = new Scene(parsed.settings, { changed: () => this.redraw(), report: (text) => this.messages.show(text) }, this.probe);
+    this.loop = new FrameLoop(this, this.probe, parsed.settings.autoplay && parsed.settings.t === null);
+    this.drawing = new DrawingMode(this.screen, this.messages, this);
+    this.input = new Input(this.screen, this.drawing, this);
+    this.url = new UrlSync(this.scene, () => this.loop.playing);
+    this.striker = new Striker(this.scene, this.screen, this.picture.paths, this.messages, () => this.url.schedule());
+    this.controls = new Controls(this.scene, this.messages, this.drawing, this);
+    this.readout = new Readout(this.scene, this.loop);
+
+    this.controls.build();
+    this.resize();
+    new ResizeObserver(() => this.resize()).observe(this.screen.canvas);
+    window.addEventListener('resize', () => this.resize());
+
+    const problems = [...parsed.problems];
+    if (!this.rebuild(this.scene.settings, problems)) {
+      const fallback = cloneSettings(DEFAULTS);
+      fallback.renderer = this.scene.settings.renderer;
+      fallback.autoplay = this.scene.settings.autoplay;
+      this.scene.settings = fallback;
+      this.rebuild(fallback, problems);
+    } else {
+      this.scene.restoreStrikes(parsed.settings.strikes, parsed.settings.t, problems);
+    }
+    this.controls.sync();
+    if (problems.length > 0) this.messages.show(problems.join(' · '));
+
+    this.input.bind();
+    installTestHook(this, this.probe);
+    this.loop.start();
+  }
+
+  // ---------------------------------------------------------------- the object and time
+
+  rebuild(s: Settings, problems?: string[]): boolean {
+    const problem = this.scene.build(s);
+    if (problem !== null) {
+      if (problems) problems.push(problem);
+      else this.messages.show(problem);
+      return false;
+    }
+    this.picture.newObject();
+    this.updateView();
+    this.scene.afterTimeChange();
+    this.url.schedule();
+    return true;
+  }
+
+  useOutline(outline: Pt[]): boolean {
+    const s = cloneSettings(this.scene.settings);
+    s.shape = 'custom';
+    s.custom = outline;
+    return this.rebuild(s);
+  }
+
+  reset(): void {
+    this.rebuild(this.scene.settings);
+    this.controls.sync();
+  }
+
+  isPlaying(): boolean {
+    return this.loop.playing;
+  }
+
+  setPlaying(on: boolean): void {
+    this.loop.playing = on;
+    this.redraw();
+    this.controls.syncPlayButton();
+    this.url.schedule();
+  }
+
+  togglePlay(): void {
+    this.setPlaying(!this.loop.playing);
+  }
+
+  stepForward(): void {
+    this.setPlaying(false);
+    this.loop.step();
+  }
+
+  stepBack(): void {
+    this.setPlaying(false);
+    const f = this.scene.fracture;
+    if (f) this.seek(f.time - f.stepSize);
+  }
+
+  seek(time: number): void {
+    if (this.scene.seek(time)) this.url.schedule();
+  }
+
+  strikeAt(px: number, py: number, dx: number, dy: number): void {
+    this.striker.strikeAt(px, py, dx, dy);
+  }
+
+  clickDirection(): [number, number] {
+    return directionOf(this.scene.settings.dir);
+  }
+
+  // ---------------------------------------------------------------- the frame (FrameWork)
+
+  isActive(): boolean {
+    return this.scene.isActive();
+  }
+
+  step(): void {
+    this.scene.step();
+    if (!this.loop.playing) this.url.schedule(); // a paused link holds its time
+  }
+
+  draw(): boolean {
+    const view = this.screen.view;
+    if (!view) return false;
+    const drawn = this.picture.draw(this.scene, this.screen);
+    if (!drawn) return false;
+    const s = this.scene.settings;
+    if (drawn.error !== null) {
+      this.messages.show(drawn.error);
+      if (s.renderer !== '2d') {
+        s.renderer = '2d';
+        this.controls.sync();
+      }
+    }
+    const geometry = this.scene.geometry;
+    drawOverlay(this.screen.ctx, view, this.screen.dpr, {
+      ground: s.anchor && geometry ? geometry.bounds : null,
+      aim: this.input.aim(),
+      draft: this.drawing.draft(),
+    });
+    // Canvas 2D records now and rasterises later; a one-pixel read makes it finish here,
+    // so the measured time is the whole drawing (the test hook turns this on).
+    if (this.probe.flushRaster) this.screen.ctx.getImageData(0, 0, 1, 1);
+    this.readout.drawn();
+    return true;
+  }
+
+  after(stamp: number): void {
+    this.readout.tick(stamp);
+  }
+
+  activeTips(): number {
+    return this.scene.activeTips();
+  }
+
+  flying(): number {
+    return this.scene.air.flying.length;
+  }
+
+  time(): number {
+    return this.scene.fracture?.time ?? 0;
+  }
+
+  redraw(): void {
+    this.loop.dirty = true;
+  }
+
+  // ---------------------------------------------------------------- layout
+
+  private resize(): void {
+    if (this.screen.resize()) this.updateView();
+  }
+
+  private updateView(): void {
+    const geometry = this.scene.geometry;
+    if (!geometry) return;
+    // Whether a piece has left the canvas depends on the canvas.
+    this.scene.flights.forgetLeaving();
+    this.screen.fit(geometry.bounds);
+    this.picture.invalidate();
+    this.redraw();
+  }
+
+  panelToggled(): void {
+    this.updateView();
+  }
+
+  // ---------------------------------------------------------------- link and export
+
+  scheduleUrl(): void {
+    this.url.schedule();
+  }
+
+  copyLink(): void {
+    this.url.write();
+    const url = location.href;
+    navigator.clipboard.writeText(url).then(
+      () => this.messages.show('Link copied: it reproduces this scene.', 'info'),
+      () => this.messages.show(`Copy this link: ${url}`, 'info', 0),
+    );
+  }
+
+  exportPng(): void {
+    const view = this.screen.view;
+    if (!view) return;
+    const name = `kiretsu-${this.scene.settings.shape}-t${Math.round(this.scene.fracture?.time ?? 0)}.png`;
+    exportPng(this.screen.canvas, view.stage, name, () => this.messages.show('Could not make the PNG.'));
+  }
+
+  syncControls(): void {
+    this.controls.sync();
+  }
+
+  // ---------------------------------------------------------------- the test hook (HookTarget)
+
+  stepFrame(): void {
+    this.loop.step();
+    this.loop.draw();
+    this.loop.sample(true, true, 0);
+    this.readout.update();
+  }
+
+  seekFrame(time: number): void {
+    this.seek(time);
+    this.loop.draw();
+    this.readout.update();
+  }
+
+  state(): PlaygroundState {
+    const f = this.scene.fracture, h = this.scene.history, s = this.scene.settings;
+    return {
+      time: f?.time ?? 0,
+      stepSize: f?.stepSize ?? 0,
+      playing: this.loop.playing,
+      active: this.scene.isActive(),
+      cells: f?.cellCount ?? 0,
+      bodies: f?.bodyCount ?? 0,
+      fragments: Math.max(0, (f?.bodyCount ?? 1) - 1),
+      tips: f?.tipCount ?? 0,
+      activeTips: this.scene.activeTips(),
+      strikes: h.strikes.length,
+      maxTime: h.maxTime,
+      renderer: s.renderer,
+      model: s.model,
+      flying: this.scene.air.flying.length,
+      message: this.messages.text,
+      frames: this.loop.frames,
+    };
+  }
+
+  worldToClient(x: number, y: number): [number, number] {
+    const view = this.screen.view;
+    if (!view) return [0, 0];
+    const [px, py] = view.toCanvas(x, y);
+    return this.screen.canvasToClient(px, py);
+  }
+
+  stage(): Rect & { dpr: number } {
+    return { ...(this.screen.view?.stage ?? { x: 0, y: 0, w: 0, h: 0 }), dpr: this.screen.dpr };
+  }
+}

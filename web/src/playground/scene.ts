@@ -1,0 +1,304 @@
+// The object and what happens to it: the engine's fracture object built from the
+// settings, its geometry, the history of strikes, cracks and fragments, the flights of
+// the pieces that broke off and the body of every cell now. Every change of world time
+// goes through here (step, seek, strike, replay), so the page's logs follow the engine's.
+
+import { Fracture } from 'kiretsu';
+import type { FractureOptions } from 'kiretsu';
+import { Flights, Gravity } from '../physics';
+import { BodyIndex, Geometry } from '../render';
+import { cloneSettings } from '../settings';
+import type { Settings, StrikeRecord } from '../settings';
+import { bottomAnchors, counterClockwise, shapeOutline } from '../shapes';
+import type { Pt } from '../shapes';
+import type { View } from '../view';
+import { errorText, fmt } from './dom';
+import { History } from './history';
+import { InFlight } from './in-flight';
+import type { Probe } from './probe';
+
+/** The most cells the playground builds (the engine allows far more; a page should not). */
+const MAX_PLAYGROUND_CELLS = 250_000;
+
+/** What the scene tells the page. */
+export interface SceneEvents {
+  /** What is drawn has changed. */
+  changed(): void;
+  /** Something went wrong that the user should read. */
+  report(text: string): void;
+}
+
+function outlineOf(s: Settings): Pt[] {
+  return s.shape === 'custom' ? counterClockwise(s.custom) : shapeOutline(s.shape);
+}
+
+/** Why `s` would make more cells than the playground allows, or null. */
+function tooManyCells(s: Settings, outline: readonly Pt[]): string | null {
+  if (!(s.cell > 0 && Number.isFinite(s.cell))) return null;
+  let area = 0;
+  for (let i = 0; i < outline.length; i++) {
+    const [x0, y0] = outline[i]!;
+    const [x1, y1] = outline[(i + 1) % outline.length]!;
+    area += (x0 * y1 - x1 * y0) / 2;
+  }
+  const estimate = Math.abs(area) / (0.55 * s.cell * s.cell);
+  if (estimate <= MAX_PLAYGROUND_CELLS) return null;
+  return `cell size ${s.cell} would make about ${Math.round(estimate).toLocaleString('en')} cells; the playground allows ${MAX_PLAYGROUND_CELLS.toLocaleString('en')}`;
+}
+
+export class Scene {
+  /** The scene's description (the object, the material, speed, look; strikes are in `history`). */
+  settings: Settings;
+  fracture: Fracture | null = null;
+  geometry: Geometry | null = null;
+  gravity = new Gravity(1);
+  readonly history = new History();
+  readonly flights = new Flights();
+  /** The pieces in the air this frame. */
+  readonly air = new InFlight();
+  /** The body of every cell now. */
+  owner = new Uint32Array(0);
+  private bodyIndex: BodyIndex | null = null;
+  /** Whether `bodyIndex` is of the cells' bodies now (it is indexed again in place when not). */
+  private bodyIndexFresh = false;
+  /** The crack tips still moving now (asked of the engine once per time and strike). */
+  private tipMemo = { fracture: null as Fracture | null, time: NaN, strikes: null as StrikeRecord[] | null, count: -1, active: 0 };
+
+  constructor(settings: Settings, private readonly events: SceneEvents, private readonly probe: Probe) {
+    this.settings = settings;
+  }
+
+  /** Makes a new fracture object for `s`; on failure says why and keeps the old one. */
+  build(s: Settings): string | null {
+    const outline = outlineOf(s);
+    const tooMany = tooManyCells(s, outline);
+    if (tooMany !== null) return tooMany;
+    const options: FractureOptions = {
+      cellSize: s.cell,
+      seed: s.seed,
+      alpha: s.alpha,
+      beta: s.beta,
+      gamma: s.gamma,
+      model: s.model,
+      step: s.dd * s.slow,
+    };
+    if (s.anchor) options.anchors = bottomAnchors(outline, s.cell);
+    let f: Fracture;
+    try {
+      f = new Fracture(outline, options);
+    } catch (e) {
+      return errorText(e);
+    }
+    this.fracture?.free();
+    this.fracture = f;
+    const geometry = (this.geometry = new Geometry(f));
+    // Its look-up tables are built after this task, not in a strike's first frame.
+    window.setTimeout(() => {
+      if (this.geometry === geometry) geometry.warm();
+    }, 0);
+    this.gravity = new Gravity(geometry.size);
+    this.settings = cloneSettings(s);
+    this.settings.strikes = [];
+    this.settings.t = null;
+    this.flights.clear();
+    this.air.clear();
+    this.history.reset(Math.max(s.alpha, s.beta, s.gamma));
+    this.owner = f.cellBodies().slice();
+    return null;
+  }
+
+  /** Replays the strikes of a link, stepping frame by frame so fragments fly as they did. */
+  restoreStrikes(list: StrikeRecord[], t: number | null, problems: string[]): void {
+    const f = this.fracture;
+    if (!f || list.length === 0) {
+      if (f && t !== null) this.fastForward(t);
+      return;
+    }
+    for (const k of list) {
+      this.fastForward(k.time);
+      try {
+        f.setMaterial(k.alpha, k.beta, k.gamma);
+        f.strike(k.x, k.y, k.dx, k.dy, k.reach);
+        this.history.strike({ ...k, time: f.time });
+      } catch (e) {
+        problems.push(`strike at (${fmt(k.x)}, ${fmt(k.y)}): ${errorText(e)}`);
+      }
+    }
+    this.fastForward(t ?? list[list.length - 1]!.time);
+    this.afterTimeChange();
+    try {
+      f.setMaterial(this.settings.alpha, this.settings.beta, this.settings.gamma);
+    } catch (e) {
+      problems.push(errorText(e));
+    }
+  }
+
+  private fastForward(target: number): void {
+    const f = this.fracture;
+    if (!f) return;
+    const eps = 1e-9 * Math.max(1, target);
+    for (let n = 0; n < 20_000 && f.time + f.stepSize <= target + eps; n++) {
+      f.step();
+      this.afterTimeChange();
+    }
+    if (Math.abs(f.time - target) > eps) {
+      try {
+        f.seek(Math.max(0, target));
+      } catch (e) {
+        this.events.report(errorText(e));
+      }
+      this.afterTimeChange();
+    }
+  }
+
+  /** One step of Δd. */
+  step(): void {
+    const f = this.fracture;
+    if (!f) return;
+    const t0 = this.probe.start();
+    f.step();
+    this.probe.book('engine step()', t0);
+    this.afterTimeChange();
+  }
+
+  /** Moves to world time `time`; says whether the engine could. */
+  seek(time: number): boolean {
+    const f = this.fracture;
+    if (!f) return false;
+    try {
+      f.seek(Math.max(0, time));
+    } catch (e) {
+      this.events.report(errorText(e));
+      return false;
+    }
+    this.afterTimeChange();
+    return true;
+  }
+
+  /**
+   * Strikes world point (x, y) towards (dx, dy) with the settings' material and reach; made
+   * while looking at the past, it starts a new branch. Returns the engine's refusal (then
+   * nothing changed), or null.
+   */
+  strike(x: number, y: number, dx: number, dy: number): string | null {
+    const f = this.fracture;
+    if (!f) return null;
+    const t = f.time;
+    const branching = this.history.branchesAt(t);
+    const reach = this.settings.reach;
+    try {
+      f.setMaterial(this.settings.alpha, this.settings.beta, this.settings.gamma);
+      f.strike(x, y, dx, dy, reach);
+    } catch (e) {
+      return errorText(e);
+    }
+    if (branching) {
+      // A new branch of history: later strikes, fragments and flights are gone.
+      this.flights.dropFrom(t);
+      this.history.cutAt(t);
+    }
+    // As given to the engine, so that a link replays it exactly (the engine normalises).
+    const { alpha, beta, gamma } = this.settings;
+    this.history.strike({ x, y, dx, dy, reach, time: t, alpha, beta, gamma });
+    this.afterTimeChange();
+    return null;
+  }
+
+  /** After any change of world time: events, fragments, flights. */
+  afterTimeChange(): void {
+    const f = this.fracture;
+    const geo = this.geometry;
+    if (!f || !geo) return;
+    const h = this.history;
+    const p0 = this.probe.start();
+    const events = f.drainEvents();
+    this.probe.book('drainEvents()', p0);
+    const t = f.time;
+    if (events.length > 0 || this.activeTips() > 0) h.lastActivity = t;
+    for (const ev of events) {
+      if (ev.kind === 'edge_cracked') {
+        h.crack(ev.edge, ev.time);
+        continue;
+      }
+      if (ev.kind !== 'fragment_detached') continue;
+      h.fragment({ time: ev.time, body: ev.body, cells: ev.cells, centroid: ev.centroid });
+      if (this.flights.get(ev.body)?.birth !== ev.time) this.launch(geo, ev.body, ev.cells, ev.time, ev.centroid);
+      for (let i = 0; i < ev.cells.length; i++) this.owner[ev.cells[i]!] = ev.body;
+    }
+    const p1 = this.probe.start();
+    // Copied into the array the page holds (a view of wasm memory lasts only until the
+    // next call), not into a new one each frame.
+    const owners = f.cellBodies();
+    if (this.owner.length === owners.length) this.owner.set(owners);
+    else this.owner = owners.slice();
+    this.bodyIndexFresh = false;
+    this.probe.book('cellBodies()', p1);
+    h.takeSegments(f.crackSegments(), t);
+    this.events.changed();
+  }
+
+  /** A flight for a fragment that has just broken off: from rest, or carried on by the piece it left. */
+  private launch(geo: Geometry, body: number, cells: Uint32Array, birth: number, centroid: [number, number]): void {
+    const [cx, cy] = centroid;
+    const radius = geo.radius(cells, cx, cy);
+    const first = cells[0];
+    const parentId = first !== undefined ? this.owner[first] : undefined;
+    const parent = parentId !== undefined && parentId !== body ? this.flights.get(parentId) : undefined;
+    const flight =
+      parent && parent.birth < birth
+        ? this.gravity.fromParent(parent, body, cells, birth, cx, cy, radius)
+        : this.gravity.fromRest(body, cells, birth, cx, cy, radius, this.history.strikeBefore(birth));
+    this.flights.set(body, flight);
+  }
+
+  /** Refills the pieces in the air now (none without gravity), for a `w` × `h` canvas. */
+  refreshAir(view: View | null, w: number, h: number): void {
+    const f = this.fracture;
+    if (!this.settings.gravity || !f || !view || this.owner.length === 0) {
+      this.air.clear();
+      return;
+    }
+    this.air.refill(f.time, this.flights, this.gravity, this.bodies(), view, w, h);
+  }
+
+  /** Whether a body is a fragment that has fallen away by now. */
+  falling(body: number): boolean {
+    const fl = this.flights.get(body);
+    return fl !== undefined && this.fracture !== null && fl.birth < this.fracture.time;
+  }
+
+  /** Whether playing should advance time: cracks moving, replays pending or pieces in the air. */
+  isActive(): boolean {
+    const f = this.fracture;
+    if (!f) return false;
+    const t = f.time, h = this.history;
+    if (t < h.maxTime - 1e-9) return true;
+    if (h.strikes.some((k) => k.time > t)) return true;
+    const quiet = 2.5 * this.settings.cell * h.maxFactor + 2 * f.stepSize;
+    if (t - h.lastActivity < quiet) return true;
+    return this.settings.gravity && this.air.flying.length > 0;
+  }
+
+  activeTips(): number {
+    const f = this.fracture, m = this.tipMemo, strikes = this.history.strikes;
+    if (!f) return 0;
+    // (A strike in the past replaces the list, one now grows it.)
+    if (m.fracture !== f || m.time !== f.time || m.strikes !== strikes || m.count !== strikes.length) {
+      m.fracture = f;
+      m.time = f.time;
+      m.strikes = strikes;
+      m.count = strikes.length;
+      m.active = f.activeTipCount;
+    }
+    return m.active;
+  }
+
+  /** The cells of every body now, grouped by body. */
+  bodies(): BodyIndex {
+    const bodies = this.fracture?.bodyCount ?? 1;
+    if (!this.bodyIndex) this.bodyIndex = new BodyIndex(this.owner, bodies);
+    else if (!this.bodyIndexFresh) this.bodyIndex.update(this.owner, bodies);
+    this.bodyIndexFresh = true;
+    return this.bodyIndex;
+  }
+}

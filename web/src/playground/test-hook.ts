@@ -1,0 +1,110 @@
+// What the end-to-end test and the benchmark drive (and a console user may too), as
+// `window.__kiretsu`: it reaches into the playground only through `HookTarget` and the
+// probe, and nothing in the playground depends on it.
+
+import type { ModelName, RendererName } from '../settings';
+import type { Rect } from '../view';
+import type { FrameSample, Probe } from './probe';
+
+export interface PlaygroundState {
+  time: number;
+  stepSize: number;
+  playing: boolean;
+  active: boolean;
+  cells: number;
+  bodies: number;
+  fragments: number;
+  tips: number;
+  activeTips: number;
+  strikes: number;
+  maxTime: number;
+  renderer: RendererName;
+  model: ModelName;
+  flying: number;
+  message: string | null;
+  frames: number;
+}
+
+export interface TestHook {
+  ready: true;
+  pause(): void;
+  play(): void;
+  /** One step of Δd and a redraw, now, whatever the play state (logged as a frame sample). */
+  stepFrame(): PlaygroundState;
+  seek(time: number): PlaygroundState;
+  state(): PlaygroundState;
+  /** Client (CSS) coordinates of a world point, for clicks. */
+  worldToClient(x: number, y: number): [number, number];
+  /** The canvas rectangle holding the object, in canvas pixels. */
+  stage(): Rect & { dpr: number };
+  /** Frame samples since the last call. */
+  samples(): FrameSample[];
+  /** Whether each drawn frame waits for its rasterisation (so render ms is the full cost). */
+  flushRaster(on: boolean): void;
+  /** Starts timing each stage of each frame, or stops and returns ms per frame by stage. */
+  profile(on: boolean): Record<string, number>;
+  /** Calls `cb` after each drawn frame (returns an unsubscribe). */
+  onFrame(cb: (s: PlaygroundState) => void): () => void;
+}
+
+declare global {
+  interface Window {
+    __kiretsu?: TestHook;
+  }
+}
+
+/** What the hook may do to the playground. */
+export interface HookTarget {
+  setPlaying(on: boolean): void;
+  /** One step and a redraw now (a frame sample logged), and the readout. */
+  stepFrame(): void;
+  /** Seeks to `time` and redraws now, and the readout. */
+  seekFrame(time: number): void;
+  state(): PlaygroundState;
+  worldToClient(x: number, y: number): [number, number];
+  stage(): Rect & { dpr: number };
+}
+
+/** Puts the hook on `window.__kiretsu`, over `target` and its `probe`. */
+export function installTestHook(target: HookTarget, probe: Probe): void {
+  const listeners = new Set<(s: PlaygroundState) => void>();
+  probe.onDrawn = () => {
+    if (listeners.size === 0) return;
+    const s = target.state();
+    for (const cb of listeners) cb(s);
+  };
+  window.__kiretsu = {
+    ready: true,
+    pause: () => target.setPlaying(false),
+    play: () => target.setPlaying(true),
+    stepFrame: () => {
+      target.stepFrame();
+      return target.state();
+    },
+    seek: (t) => {
+      target.seekFrame(t);
+      return target.state();
+    },
+    state: () => target.state(),
+    worldToClient: (x, y) => target.worldToClient(x, y),
+    stage: () => target.stage(),
+    samples: () => probe.samples.splice(0, probe.samples.length),
+    flushRaster: (on) => {
+      probe.flushRaster = on;
+    },
+    profile: (on) => {
+      const out: Record<string, number> = {};
+      if (probe.profile && probe.profileFrames > 0) {
+        for (const [k, v] of Object.entries(probe.profile)) out[k] = v / probe.profileFrames;
+        out['frames'] = probe.profileFrames;
+      }
+      probe.profile = on ? {} : null;
+      probe.profileFrames = 0;
+      return out;
+    },
+    onFrame: (cb) => {
+      listeners.add(cb);
+      return () => listeners.delete(cb);
+    },
+  };
+}
