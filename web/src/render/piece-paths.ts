@@ -1,0 +1,59 @@
+// Each piece in the air as paths in the engine's frame, kept between frames by body id:
+// drawn moved by the Canvas 2D renderer, and hit-tested by the page's clicks.
+
+import type { Flight } from '../physics';
+import type { Geometry } from './geometry';
+
+/** A path, and the cell count it was made for. */
+interface Kept {
+  path: Path2D;
+  cells: number;
+}
+
+/** One body's paths, for the flight they were made for. */
+interface Entry {
+  flight: Flight;
+  polygons: Kept | null;
+  rim: Kept | null;
+}
+
+/** `kept` if it was made for `cells` cells, else a new path from `make`. */
+function keptFor(kept: Kept | null, cells: number, make: () => Path2D): Kept {
+  return kept && kept.cells === cells ? kept : { path: make(), cells };
+}
+
+/**
+ * The paths of the pieces in the air, by body. An entry holds for the flight it was made
+ * for (a body launched again in a new branch of history is another flight) and the cell
+ * count it had (a piece only loses cells, to pieces splitting off it); each path is
+ * rebuilt when that changes, and the whole store is emptied with the object it is of.
+ */
+export class PiecePaths {
+  private readonly byBody = new Map<number, Entry>();
+
+  /** Forgets every path (the object was rebuilt). */
+  clear(): void {
+    this.byBody.clear();
+  }
+
+  /** The polygons of `cells`, the cells `flight`'s body has now. */
+  cells(geometry: Geometry, flight: Flight, cells: Uint32Array): Path2D {
+    const e = this.entry(flight);
+    return (e.polygons = keptFor(e.polygons, cells.length, () => geometry.cellsPath(cells))).path;
+  }
+
+  /** The boundary of `cells`, the cells `flight`'s body has now (see `Geometry.boundaryPath`). */
+  rim(geometry: Geometry, flight: Flight, cells: Uint32Array): Path2D {
+    const e = this.entry(flight);
+    return (e.rim = keptFor(e.rim, cells.length, () => geometry.boundaryPath(cells))).path;
+  }
+
+  private entry(flight: Flight): Entry {
+    let e = this.byBody.get(flight.body);
+    if (!e || e.flight !== flight) {
+      e = { flight, polygons: null, rim: null };
+      this.byBody.set(flight.body, e);
+    }
+    return e;
+  }
+}
