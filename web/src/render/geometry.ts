@@ -5,8 +5,13 @@
 import type { Fracture } from 'kiretsu';
 import type { Rigid } from '../view';
 
+/** Identities of geometries, so a drawing kept for one is never mistaken for another's. */
+let made = 0;
+
 /** The static cell geometry, copied out of wasm memory once. */
 export class Geometry {
+  /** Unique among the page's geometries: drawings kept by the renderers are keyed on it. */
+  readonly id = ++made;
   readonly coords: Float64Array;
   readonly offsets: Uint32Array;
   readonly cellCount: number;

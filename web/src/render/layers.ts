@@ -23,7 +23,7 @@ export abstract class Layer {
   /** Empties the layer when `extra` or the view changed; says whether it did. */
   protected fresh(fr: Frame, extra: string): boolean {
     const v = fr.view, st = v.stage;
-    const key = `${st.w}x${st.h}:${v.scale}:${v.ox}:${v.oy}:${fr.geometry.cellCount}:${extra}`;
+    const key = `${st.w}x${st.h}:${v.scale}:${v.ox}:${v.oy}:${fr.geometry.id}:${extra}`;
     if (key === this.key) return false;
     if (this.canvas.width !== st.w || this.canvas.height !== st.h) {
       this.canvas.width = st.w;

@@ -215,7 +215,7 @@ export class Marks {
       else hi = mid;
     }
     const v = fr.view, st = v.stage;
-    const key = `${st.w}x${st.h}:${v.scale}:${v.ox}:${v.oy}:${fr.geometry.cellCount}:${fr.logEpoch}:${fr.gravity ? 1 : 0}:${fr.widths.crack}`;
+    const key = `${st.w}x${st.h}:${v.scale}:${v.ox}:${v.oy}:${fr.geometry.id}:${fr.logEpoch}:${fr.gravity ? 1 : 0}:${fr.widths.crack}`;
     if (key !== this.key || this.upTo > n) {
       this.reset(fr);
       this.key = key;
