@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # `npm run build`: the npm package `kiretsu` in pkg/ — wasm-pack (release, --target web)
-# with wasm-opt from the npm `binaryen` package, then a package.json fit to publish, the
-# README and the files it shows and links to. The wasm build is skipped when pkg/ is newer
-# than every input; the package's files are written every time.
+# with wasm-opt from the npm `binaryen` package, its entry points for Node and for
+# bundlers that do not copy the .wasm (scripts/package/entries.mjs), then a package.json
+# fit to publish, the README and the files it shows and links to. The wasm build is
+# skipped when pkg/ is newer than every input; the package's files are written every time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -11,7 +12,7 @@ root=$PWD
 export PATH="$root/node_modules/.bin:$HOME/.cargo/bin:$PATH"
 export CARGO_TARGET_DIR="$root/target/wasm"   # don't hold the native build's cargo lock
 
-if [[ ! -x node_modules/.bin/wasm-opt ]]; then
+if [[ ! -x node_modules/.bin/wasm-opt || ! -x node_modules/.bin/esbuild ]]; then
   npm install --no-audit --no-fund >&2
 fi
 opt_version=$(wasm-opt --version)
@@ -23,7 +24,7 @@ esac
 stamp=pkg/.build-stamp
 build=yes
 if [[ "${1:-}" != "--force" && -f $stamp && -f pkg/kiretsu_bg.wasm ]]; then
-  inputs=(crate/src crate/Cargo.toml Cargo.toml Cargo.lock .cargo scripts/build-wasm.sh scripts/wasm-guard.js)
+  inputs=(crate/src crate/Cargo.toml Cargo.toml Cargo.lock .cargo scripts/build-wasm.sh scripts/wasm-guard.js scripts/package)
   newer=$(find "${inputs[@]}" -newer "$stamp" -print -quit)
   if [[ -z $newer ]]; then build=no; fi
 fi
@@ -55,6 +56,7 @@ if (classes.length === 0 || !glue.includes('this.__wbg_ptr = 0;')) {
 fs.writeFileSync('pkg/kiretsu.js',
   glue + fs.readFileSync('scripts/wasm-guard.js', 'utf8') + classes.map((c) => `kiretsuGuard(${c});\n`).join(''));
 JS
+  node scripts/package/entries.mjs
   mv "$started" "$stamp"
   raw=$(stat -c %s pkg/kiretsu_bg.wasm)
   gz=$(gzip -9 -c pkg/kiretsu_bg.wasm | wc -c)
@@ -71,7 +73,15 @@ import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 const { shippedFiles } = await import(pathToFileURL(path.resolve('scripts/markdown-links.mjs')).href);
 
-const own = ['kiretsu_bg.wasm', 'kiretsu.js', 'kiretsu.d.ts', 'kiretsu_bg.wasm.d.ts', 'snippets/'];
+const own = ['kiretsu_bg.wasm', 'kiretsu.js', 'kiretsu.d.ts', 'kiretsu_bg.wasm.d.ts', 'snippets/',
+  // scripts/package/entries.mjs
+  'kiretsu-glue.js', 'kiretsu-load.js', 'kiretsu-node.js', 'kiretsu-node.cjs', 'kiretsu-node.d.ts', 'kiretsu-node.d.cts',
+  'kiretsu-inline.js', 'kiretsu-inline.d.ts', 'kiretsu-wasm-base64.js'];
+const absent = own.filter((f) => !fs.existsSync(path.join('pkg', f)));
+if (absent.length > 0) {
+  console.error(`build-wasm: pkg/ lacks ${absent.join(', ')}: run \`npm run build -- --force\``);
+  process.exit(1);
+}
 // The README is the package's page. The project has no public URL to point its pictures
 // and links at, so the files they name ship inside the package at the same relative
 // paths (and what linked pages name in turn); a link to anything else fails the build.
@@ -100,8 +110,18 @@ const pkg = {
   main: './kiretsu.js',
   module: './kiretsu.js',
   types: './kiretsu.d.ts',
+  // Node (and Deno, Bun) read the .wasm from disk; browsers and bundlers fetch it from
+  // next to kiretsu.js (webpack, Vite and Parcel copy it), or take it inlined (`inline`).
   exports: {
-    '.': { types: './kiretsu.d.ts', default: './kiretsu.js' },
+    '.': {
+      node: {
+        import: { types: './kiretsu-node.d.ts', default: './kiretsu-node.js' },
+        require: { types: './kiretsu-node.d.cts', default: './kiretsu-node.cjs' },
+      },
+      types: './kiretsu.d.ts',
+      default: './kiretsu.js',
+    },
+    './inline': { types: './kiretsu-inline.d.ts', default: './kiretsu-inline.js' },
     './kiretsu_bg.wasm': './kiretsu_bg.wasm',
     './package.json': './package.json',
   },

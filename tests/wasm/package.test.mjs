@@ -1,7 +1,8 @@
 // Package consumption: `npm pack` the built pkg/, check that the README inside it shows
 // what it links to, install the tarball into a fresh project, and run a scenario there —
 // in Node (initSync from the .wasm bytes) and in headless Chromium (the project served
-// over HTTP, `kiretsu` mapped by an import map, init()).
+// over HTTP, `kiretsu` mapped by an import map, init()). tests/package/ builds it with
+// each bundler and runs it in Node without arguments to init.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -111,15 +112,28 @@ test('the tarball holds everything the module loads, the files its pages link to
   assert.equal(name, 'kiretsu');
   assert.match(version, /^\d+\.\d+\.\d+/);
   const { linked } = checkPages(join(unpacked, 'package'), packed);
+  // The entries (scripts/package/): browsers', Node's (ES module and CommonJS), inlined.
+  const entries = ['kiretsu.js', 'kiretsu.d.ts', 'kiretsu-node.js', 'kiretsu-node.cjs', 'kiretsu-node.d.ts', 'kiretsu-node.d.cts',
+    'kiretsu-inline.js', 'kiretsu-inline.d.ts', 'kiretsu-wasm-base64.js', 'kiretsu-load.js', 'kiretsu-glue.js'];
   assert.deepEqual(packed, [
-    'README.md', 'kiretsu.d.ts', 'kiretsu.js', 'kiretsu_bg.wasm', 'kiretsu_bg.wasm.d.ts', 'package.json', ...snippets, ...linked,
+    'README.md', ...entries, 'kiretsu_bg.wasm', 'kiretsu_bg.wasm.d.ts', 'package.json', ...snippets, ...linked,
   ].sort());
   const pkg = JSON.parse(readFileSync(join(pkgDir, 'package.json'), 'utf8'));
   assert.equal(pkg.type, 'module');
   assert.equal(pkg.types, './kiretsu.d.ts');
-  assert.deepEqual(pkg.exports['.'], { types: './kiretsu.d.ts', default: './kiretsu.js' });
-  // The glue loads the .wasm next to itself.
+  assert.deepEqual(pkg.exports['.'], {
+    node: {
+      import: { types: './kiretsu-node.d.ts', default: './kiretsu-node.js' },
+      require: { types: './kiretsu-node.d.cts', default: './kiretsu-node.cjs' },
+    },
+    types: './kiretsu.d.ts',
+    default: './kiretsu.js',
+  });
+  assert.deepEqual(pkg.exports['./inline'], { types: './kiretsu-inline.d.ts', default: './kiretsu-inline.js' });
+  // The browsers' entry loads the .wasm next to itself, in the form bundlers recognise;
+  // the glue the others share names no URL of its own.
   assert.match(readFileSync(join(pkgDir, 'kiretsu.js'), 'utf8'), /new URL\('kiretsu_bg\.wasm', import\.meta\.url\)/);
+  assert.doesNotMatch(readFileSync(join(pkgDir, 'kiretsu-glue.js'), 'utf8'), /import\.meta/);
 });
 
 test('installs from the tarball into a fresh project', () => {
