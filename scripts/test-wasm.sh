@@ -7,7 +7,10 @@
 #      the TypeScript declarations, hostile input (Node and Chromium),
 #      native-vs-Node-vs-Chromium determinism, and installing
 #      the packed package into a fresh project (Node and Chromium), the links and pictures
-#      of the README inside it, and the README's JavaScript quick start in Chromium.
+#      of the README inside it, and the README's JavaScript quick start in Chromium;
+#   4. tests/package/: the packed package built by webpack, Vite (build and dev), esbuild
+#      and Rollup, each page in Chromium; Node ES-module and CommonJS scripts; tsc --strict
+#      with moduleResolution bundler and node16 (about 30 s).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -29,3 +32,6 @@ CARGO_TARGET_DIR="$root/target/wasm" wasm-pack test --headless --chrome crate
 
 echo "test-wasm: tests/wasm/*.test.mjs"
 node --test --test-concurrency=1 tests/wasm/
+
+echo "test-wasm: tests/package/ (the package in each bundler, Node and tsc)"
+node --test --test-concurrency=1 tests/package/
