@@ -87,7 +87,7 @@ export default function init(${initDecl[1]}): Promise<InitOutput>;
 ${initSyncOptional}
 `;
 }
-write('kiretsu-node.d.ts', selfLoadingTypes('The `node` export condition of `kiretsu` (Node, Deno, Bun).',
+write('kiretsu-node.d.ts', selfLoadingTypes('The `node` export condition of `kiretsu`.',
   'kiretsu_bg.wasm, read from next to this module'));
 write('kiretsu-inline.d.ts', selfLoadingTypes('`kiretsu/inline`: the .wasm inlined, for bundlers that do not copy it.', 'the bytes inlined in this module'));
 // A CommonJS declaration file may not re-export an ES module's, so the whole of it.

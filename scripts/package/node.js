@@ -1,5 +1,5 @@
-// kiretsu in Node, Deno and Bun (the package's `node` export condition; kiretsu-node.cjs is
-// this file bundled as CommonJS). Node's fetch has no file: URLs, so init() reads
+// kiretsu in Node (the package's `node` export condition; kiretsu-node.cjs is this file
+// bundled as CommonJS). Node's fetch has no file: URLs, so init() reads
 // kiretsu_bg.wasm from next to this file, as initSync() does, when given nothing or a
 // file: URL; anything else goes to the glue's init() as it is.
 import { readFileSync } from 'node:fs';
