@@ -17,95 +17,13 @@ use crate::error::{finite, Error};
 use crate::events::{Event, EventKind, Events, Kind, Log, Record};
 use crate::pattern::Pattern;
 
+/// The model, the material and the options, with their checks.
+mod options;
+
+use options::{anchor_point, check_step};
+pub use options::{Material, Model, Options};
+
 const NONE: u32 = u32::MAX;
-
-/// Which of the paper's two propagation models drives the cracks.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Model {
-    /// Model A, node separation: a node separates once its distance is below the time; an
-    /// edge cracks once both of its nodes have separated.
-    Nodes,
-    /// Model B, break points: crack tips run along edges, branch at nodes and meet.
-    BreakPoints,
-}
-
-/// Directional material parameters (paper eq. 2): the weight factor along the force
-/// (`alpha`), across it (`beta`) and against it (`gamma`). All must be positive.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Material {
-    /// Factor for edges along the force.
-    pub alpha: f64,
-    /// Factor for edges across the force.
-    pub beta: f64,
-    /// Factor for edges against the force.
-    pub gamma: f64,
-}
-
-impl Default for Material {
-    fn default() -> Material {
-        Material {
-            alpha: 1.0,
-            beta: 1.0,
-            gamma: 1.0,
-        }
-    }
-}
-
-impl Material {
-    /// Checks that every parameter is a positive finite number.
-    pub fn validate(&self) -> Result<(), Error> {
-        for (name, value) in [
-            ("alpha", self.alpha),
-            ("beta", self.beta),
-            ("gamma", self.gamma),
-        ] {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(Error::BadMaterial { name, value });
-            }
-        }
-        Ok(())
-    }
-
-    /// The weight factor `C` (paper eq. 2) of an edge whose direction `e` (normalised)
-    /// makes `s = e·f` with the normalised force `f`.
-    pub fn factor(&self, s: f64) -> f64 {
-        if s >= 0.0 {
-            (self.alpha - self.beta) * s + self.beta
-        } else {
-            (self.beta - self.gamma) * s + self.beta
-        }
-    }
-}
-
-/// How a fracture object is made: everything but the outline.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Options {
-    /// Poisson-disk minimum distance between sites.
-    pub cell_size: f64,
-    /// Seed of the site sampler.
-    pub seed: u64,
-    /// Directional material parameters.
-    pub material: Material,
-    /// Propagation model.
-    pub model: Model,
-    /// Δd: how far (in weighted distance) one [`Fracture::step`] advances.
-    pub step: f64,
-    /// Cells containing these points are anchored: the main body is the one holding them.
-    pub anchors: Vec<[f64; 2]>,
-}
-
-impl Default for Options {
-    fn default() -> Options {
-        Options {
-            cell_size: 20.0,
-            seed: 0,
-            material: Material::default(),
-            model: Model::BreakPoints,
-            step: 4.0,
-            anchors: Vec::new(),
-        }
-    }
-}
 
 /// A strike as recorded: where, which way, how far, and when.
 #[derive(Clone, Debug, PartialEq)]
@@ -607,16 +525,7 @@ impl Fracture {
     /// Builds a fracture object from an outline (a simple polygon, either orientation,
     /// concave allowed) and options. Nothing is cracked yet; time is 0.
     pub fn new(outline: &[[f64; 2]], options: &Options) -> Result<Fracture, Error> {
-        options.material.validate()?;
-        if !(options.step.is_finite() && options.step > 0.0) {
-            return Err(Error::BadStep {
-                value: options.step,
-            });
-        }
-        for (i, a) in options.anchors.iter().enumerate() {
-            finite(a[0], || format!("anchor {i} x"))?;
-            finite(a[1], || format!("anchor {i} y"))?;
-        }
+        options.validate()?;
         let outline = crate::outline::Outline::new(outline)?;
         let pattern = Pattern::new(outline, options.cell_size, options.seed)?;
         Fracture::from_pattern(pattern, options)
@@ -626,18 +535,11 @@ impl Fracture {
     /// may be cloned to make several objects). `options.cell_size` and `seed` are ignored.
     pub fn from_pattern(pattern: Pattern, options: &Options) -> Result<Fracture, Error> {
         options.material.validate()?;
-        if !(options.step.is_finite() && options.step > 0.0) {
-            return Err(Error::BadStep {
-                value: options.step,
-            });
-        }
+        check_step(options.step)?;
         let mut anchored = vec![false; pattern.cells().len()];
         let mut anchors = Vec::new();
         for (i, a) in options.anchors.iter().enumerate() {
-            let p = DVec2::new(
-                finite(a[0], || format!("anchor {i} x"))?,
-                finite(a[1], || format!("anchor {i} y"))?,
-            );
+            let p = anchor_point(i, *a)?;
             let c = pattern.cell_at(p).ok_or_else(|| Error::Outside {
                 what: format!("anchor {i}"),
                 x: p.x,
@@ -704,9 +606,7 @@ impl Fracture {
 
     /// Sets Δd for later steps.
     pub fn set_step(&mut self, step: f64) -> Result<(), Error> {
-        if !(step.is_finite() && step > 0.0) {
-            return Err(Error::BadStep { value: step });
-        }
+        check_step(step)?;
         self.base = self.time();
         self.steps = 0;
         self.step = step;

@@ -1,0 +1,124 @@
+//! How a fracture object is made: the propagation model, the material and the options,
+//! and their checks.
+
+use glam::DVec2;
+
+use crate::error::{finite, Error};
+
+/// Which of the paper's two propagation models drives the cracks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Model {
+    /// Model A, node separation: a node separates once its distance is below the time; an
+    /// edge cracks once both of its nodes have separated.
+    Nodes,
+    /// Model B, break points: crack tips run along edges, branch at nodes and meet.
+    BreakPoints,
+}
+
+/// Directional material parameters (paper eq. 2): the weight factor along the force
+/// (`alpha`), across it (`beta`) and against it (`gamma`). All must be positive.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Material {
+    /// Factor for edges along the force.
+    pub alpha: f64,
+    /// Factor for edges across the force.
+    pub beta: f64,
+    /// Factor for edges against the force.
+    pub gamma: f64,
+}
+
+impl Default for Material {
+    fn default() -> Material {
+        Material {
+            alpha: 1.0,
+            beta: 1.0,
+            gamma: 1.0,
+        }
+    }
+}
+
+impl Material {
+    /// Checks that every parameter is a positive finite number.
+    pub fn validate(&self) -> Result<(), Error> {
+        for (name, value) in [
+            ("alpha", self.alpha),
+            ("beta", self.beta),
+            ("gamma", self.gamma),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(Error::BadMaterial { name, value });
+            }
+        }
+        Ok(())
+    }
+
+    /// The weight factor `C` (paper eq. 2) of an edge whose direction `e` (normalised)
+    /// makes `s = e·f` with the normalised force `f`.
+    pub fn factor(&self, s: f64) -> f64 {
+        if s >= 0.0 {
+            (self.alpha - self.beta) * s + self.beta
+        } else {
+            (self.beta - self.gamma) * s + self.beta
+        }
+    }
+}
+
+/// How a fracture object is made: everything but the outline.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Options {
+    /// Poisson-disk minimum distance between sites.
+    pub cell_size: f64,
+    /// Seed of the site sampler.
+    pub seed: u64,
+    /// Directional material parameters.
+    pub material: Material,
+    /// Propagation model.
+    pub model: Model,
+    /// Δd: how far (in weighted distance) one [`Fracture::step`](crate::Fracture::step) advances.
+    pub step: f64,
+    /// Cells containing these points are anchored: the main body is the one holding them.
+    pub anchors: Vec<[f64; 2]>,
+}
+
+impl Default for Options {
+    fn default() -> Options {
+        Options {
+            cell_size: 20.0,
+            seed: 0,
+            material: Material::default(),
+            model: Model::BreakPoints,
+            step: 4.0,
+            anchors: Vec::new(),
+        }
+    }
+}
+
+impl Options {
+    /// Checks everything that needs no pattern: the material, the step and that each
+    /// anchor is a finite point (whether it lies inside needs the pattern).
+    pub(super) fn validate(&self) -> Result<(), Error> {
+        self.material.validate()?;
+        check_step(self.step)?;
+        for (i, &a) in self.anchors.iter().enumerate() {
+            anchor_point(i, a)?;
+        }
+        Ok(())
+    }
+}
+
+/// Checks that Δd is a positive finite number.
+pub(super) fn check_step(step: f64) -> Result<(), Error> {
+    if step.is_finite() && step > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::BadStep { value: step })
+    }
+}
+
+/// Anchor `i` as a point, if both its coordinates are finite.
+pub(super) fn anchor_point(i: usize, a: [f64; 2]) -> Result<DVec2, Error> {
+    Ok(DVec2::new(
+        finite(a[0], || format!("anchor {i} x"))?,
+        finite(a[1], || format!("anchor {i} y"))?,
+    ))
+}
