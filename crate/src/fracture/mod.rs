@@ -17,9 +17,12 @@ use crate::error::{finite, Error};
 use crate::events::{Event, EventKind, Events, Kind, Log, Record};
 use crate::pattern::Pattern;
 
+/// A strike's tentative distances and settled nodes.
+mod distances;
 /// The model, the material and the options, with their checks.
 mod options;
 
+use distances::Distances;
 use options::{anchor_point, check_step};
 pub use options::{Material, Model, Options};
 
@@ -69,122 +72,6 @@ pub struct Tip {
     pub pos: DVec2,
     /// Whether it is still moving (false once it has run out of reach).
     pub moving: bool,
-}
-
-/// The tentative distances of one strike's Dijkstra, and which nodes it has settled
-/// (a settled node reads as −∞, so no relaxation can beat it; its distance lives in the
-/// world's hits). Memory follows the strike's size: a small hash table while it has
-/// touched few nodes, a dense array once it has touched many, nothing once it is done —
-/// so thousands of strikes cost what they touched, not thousands of whole-graph arrays.
-#[derive(Clone, Debug, Default)]
-struct Marks {
-    /// Sparse form: open addressing with linear probing, `EMPTY` keys free; a power of
-    /// two long (or empty).
-    keys: Vec<u32>,
-    vals: Vec<f64>,
-    len: usize,
-    /// Dense form (non-empty once switched): `!bits` of each distance, 0 when unset.
-    dense: Vec<u64>,
-}
-
-const EMPTY: u32 = u32::MAX;
-
-impl Marks {
-    fn slot(&self, n: u32) -> usize {
-        // Fibonacci hashing; the table is small, so locality matters less than spread.
-        let mask = self.keys.len() - 1;
-        (n.wrapping_mul(0x9E37_79B9) as usize >> 7) & mask
-    }
-
-    fn get(&self, n: u32) -> f64 {
-        if !self.dense.is_empty() {
-            return match self.dense[n as usize] {
-                0 => f64::INFINITY,
-                b => f64::from_bits(!b),
-            };
-        }
-        if self.keys.is_empty() {
-            return f64::INFINITY;
-        }
-        let mask = self.keys.len() - 1;
-        let mut i = self.slot(n);
-        loop {
-            match self.keys[i] {
-                k if k == n => return self.vals[i],
-                EMPTY => return f64::INFINITY,
-                _ => i = (i + 1) & mask,
-            }
-        }
-    }
-
-    /// Sets the distance of `n`; `node_count` sizes the dense form when the table grows
-    /// past an eighth of the graph.
-    fn set(&mut self, n: u32, d: f64, node_count: usize) {
-        if !self.dense.is_empty() {
-            self.dense[n as usize] = !d.to_bits();
-            return;
-        }
-        if 2 * (self.len + 1) > self.keys.len() {
-            if 8 * (self.len + 1) > node_count {
-                let mut dense = vec![0u64; node_count];
-                for (&k, &v) in self.keys.iter().zip(&self.vals) {
-                    if k != EMPTY {
-                        dense[k as usize] = !v.to_bits();
-                    }
-                }
-                (self.keys, self.vals, self.len) = (Vec::new(), Vec::new(), 0);
-                self.dense = dense;
-                self.dense[n as usize] = !d.to_bits();
-                return;
-            }
-            self.grow();
-        }
-        let mask = self.keys.len() - 1;
-        let mut i = self.slot(n);
-        loop {
-            match self.keys[i] {
-                k if k == n => break,
-                EMPTY => {
-                    self.keys[i] = n;
-                    self.len += 1;
-                    break;
-                }
-                _ => i = (i + 1) & mask,
-            }
-        }
-        self.vals[i] = d;
-    }
-
-    fn grow(&mut self) {
-        let cap = (self.keys.len() * 2).max(16);
-        let keys = std::mem::replace(&mut self.keys, vec![EMPTY; cap]);
-        let vals = std::mem::replace(&mut self.vals, vec![0.0; cap]);
-        self.len = 0;
-        let mask = cap - 1;
-        for (k, v) in keys.into_iter().zip(vals) {
-            if k != EMPTY {
-                let mut i = self.slot(k);
-                while self.keys[i] != EMPTY {
-                    i = (i + 1) & mask;
-                }
-                self.keys[i] = k;
-                self.vals[i] = v;
-                self.len += 1;
-            }
-        }
-    }
-
-    /// Dense from the start, for a strike that will touch much of the graph anyway.
-    fn dense(node_count: usize) -> Marks {
-        Marks {
-            dense: vec![0; node_count],
-            ..Marks::default()
-        }
-    }
-
-    fn heap_bytes(&self) -> usize {
-        self.keys.capacity() * 4 + self.vals.capacity() * 8 + self.dense.capacity() * 8
-    }
 }
 
 /// A distance or time (never negative) as a heap key: the bits of a non-negative `f64`
@@ -238,7 +125,7 @@ struct Strike {
     material: Material,
     reach: f64,
     /// Empty (and freed) once the strike has nothing left to settle.
-    marks: Marks,
+    distances: Distances,
     heap: BinaryHeap<Reverse<(Key, u32)>>,
 }
 
@@ -717,7 +604,7 @@ impl Fracture {
             material: self.material,
             reach: info.reach.unwrap_or(f64::INFINITY),
             info,
-            marks: Marks::default(),
+            distances: Distances::default(),
             heap: BinaryHeap::new(),
         };
         let root = {
@@ -737,10 +624,10 @@ impl Fracture {
             let whole = self.pattern.outline().area();
             if strike.reach == f64::INFINITY && 8.0 * self.world.bodies[body as usize].area >= whole
             {
-                strike.marks = Marks::dense(self.pattern.node_count());
+                strike.distances = Distances::dense(self.pattern.node_count());
                 self.world.reserve(&self.pattern);
             }
-            strike.marks.set(r, 0.0, self.pattern.node_count());
+            strike.distances.set(r, 0.0, self.pattern.node_count());
             strike.heap.push(Reverse((Key::new(0.0), r)));
             self.world.active.push(id);
         }
@@ -899,7 +786,7 @@ impl Fracture {
         loop {
             let s = &mut self.strikes[k];
             let Some(&Reverse((key, n))) = s.heap.peek() else {
-                s.marks = Marks::default();
+                s.distances = Distances::default();
                 s.heap = BinaryHeap::new();
                 return false;
             };
@@ -909,10 +796,10 @@ impl Fracture {
                 return true;
             }
             s.heap.pop();
-            if s.marks.get(n) == f64::NEG_INFINITY {
+            if s.distances.get(n) == f64::NEG_INFINITY {
                 continue; // settled already
             }
-            s.marks.set(n, f64::NEG_INFINITY, nodes);
+            s.distances.set(n, f64::NEG_INFINITY, nodes);
             let reach = s.reach;
             self.record_hit(k, n, d, at);
             let (lo, hi) = (
@@ -930,7 +817,7 @@ impl Fracture {
                     self.world.open.push(e);
                 }
                 let s = &self.strikes[k];
-                let known = s.marks.get(v);
+                let known = s.distances.get(v);
                 // Back to a node this strike settled, the node model needs no weight (the
                 // crack time is when the later end was reached): skip reading the edge's
                 // geometry. NaN weights relax nothing and are never read.
@@ -943,7 +830,7 @@ impl Fracture {
                 let nd = d + w;
                 let s = &mut self.strikes[k];
                 if nd < known && nd < reach {
-                    s.marks.set(v, nd, nodes);
+                    s.distances.set(v, nd, nodes);
                     s.heap.push(Reverse((Key::new(nd), v)));
                 }
                 let hop = Hop {
@@ -1062,12 +949,13 @@ impl Fracture {
         let start_v = sj.info.time + dv;
         let end_u = sk.info.time + (du + wu).min(sk.reach);
         let end_v = sj.info.time + (dv + wv).min(sj.reach);
-        let mut marks = [start_u, start_v, end_u, end_v];
-        // A sorting network: the marks are finite and ≥ 0, where it orders exactly as
+        // The times where either front starts or stops, when the sum's slope changes.
+        let mut kinks = [start_u, start_v, end_u, end_v];
+        // A sorting network: the kinks are finite and ≥ 0, where it orders exactly as
         // `total_cmp` does, without a sort call.
         for (i, j) in [(0, 1), (2, 3), (0, 2), (1, 3), (1, 2)] {
-            if marks[j] < marks[i] {
-                marks.swap(i, j);
+            if kinks[j] < kinks[i] {
+                kinks.swap(i, j);
             }
         }
         let f = |t: f64| ramp(sk, du, wu, t) + ramp(sj, dv, wv, t);
@@ -1076,7 +964,7 @@ impl Fracture {
         if prev.1 >= 1.0 {
             return Some((lo, ramp(sk, du, wu, lo)));
         }
-        for &m in marks.iter().filter(|&&m| m > lo) {
+        for &m in kinks.iter().filter(|&&m| m > lo) {
             let fm = f(m);
             if fm >= 1.0 {
                 let tau = prev.0 + (1.0 - prev.1) * (m - prev.0) / (fm - prev.1);
@@ -1497,7 +1385,7 @@ impl Fracture {
         let strikes: usize = self
             .strikes
             .iter()
-            .map(|s| s.marks.heap_bytes() + s.heap.capacity() * 16)
+            .map(|s| s.distances.heap_bytes() + s.heap.capacity() * 16)
             .sum::<usize>()
             + self.strikes.capacity() * std::mem::size_of::<Strike>()
             + self.world.active.capacity() * 4;
@@ -1522,8 +1410,6 @@ impl Fracture {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::rng::Rng;
-    use std::collections::HashMap;
 
     #[test]
     fn the_event_view_reads_the_log_every_way_alike() {
@@ -1581,49 +1467,6 @@ mod tests {
                 }
             }
             assert_eq!(fragments + 1, f.body_count(), "{model:?}");
-        }
-    }
-
-    #[test]
-    fn marks_agree_with_a_map_through_the_switch_to_dense() {
-        for nodes in [1, 7, 100, 5000] {
-            let mut marks = Marks::default();
-            let mut model: HashMap<u32, f64> = HashMap::new();
-            let mut rng = Rng::new(nodes as u64);
-            for i in 0..3 * nodes {
-                let n = (rng.next_f64() * nodes as f64) as u32;
-                let d = if i % 5 == 0 {
-                    f64::NEG_INFINITY
-                } else {
-                    (rng.next_f64() * 100.0).floor() // 0 included
-                };
-                marks.set(n, d, nodes);
-                model.insert(n, d);
-                let probe = (rng.next_f64() * nodes as f64) as u32;
-                let want = model.get(&probe).copied().unwrap_or(f64::INFINITY);
-                assert_eq!(
-                    marks.get(probe),
-                    want,
-                    "{nodes} nodes, op {i}, node {probe}"
-                );
-            }
-            for n in 0..nodes as u32 {
-                let want = model.get(&n).copied().unwrap_or(f64::INFINITY);
-                assert_eq!(marks.get(n), want, "{nodes} nodes, node {n}");
-            }
-            let dense = !marks.dense.is_empty();
-            assert_eq!(
-                dense,
-                8 * model.len() > nodes,
-                "{nodes} nodes, {} set",
-                model.len()
-            );
-            if !dense {
-                assert!(
-                    marks.keys.len() <= 4 * model.len().max(8),
-                    "sparse table too big"
-                );
-            }
         }
     }
 }
