@@ -19,10 +19,13 @@ use crate::pattern::Pattern;
 
 /// A strike's tentative distances and settled nodes.
 mod distances;
+/// The crack graph laid out for the Dijkstra.
+mod graph;
 /// The model, the material and the options, with their checks.
 mod options;
 
 use distances::Distances;
+use graph::Graph;
 use options::{anchor_point, check_step};
 pub use options::{Material, Model, Options};
 
@@ -136,78 +139,6 @@ struct Front {
     strike: usize,
     dist: f64,
     weight: f64,
-}
-
-/// One end of an edge seen from a node: the node at the other end and the edge, packed as
-/// `edge << 1 | back` where `back` says the link runs from `nodes[1]` to `nodes[0]`.
-#[derive(Clone, Copy, Debug)]
-struct Link {
-    to: u32,
-    tag: u32,
-}
-
-/// The crack graph laid out for the Dijkstra: each node's links side by side, and each
-/// edge's vector `nodes[1] − nodes[0]` with its length, so relaxing an edge reads one
-/// link and one edge record instead of the edge, both end points and the edge list.
-/// Running an edge backwards negates the vector, which IEEE arithmetic does exactly, so
-/// the weights are bit for bit those computed from the points.
-#[derive(Clone, Debug)]
-struct Graph {
-    starts: Vec<u32>,
-    links: Vec<Link>,
-    /// Per edge: `[dx, dy, length]`.
-    geometry: Vec<[f64; 3]>,
-}
-
-impl Graph {
-    fn new(p: &Pattern) -> Graph {
-        let nn = p.node_count();
-        let mut starts = Vec::with_capacity(nn + 1);
-        let mut links = Vec::with_capacity(2 * p.edges().len());
-        starts.push(0);
-        for n in 0..nn as u32 {
-            for &e in p.node_edges(n) {
-                let [a, b] = p.edges()[e as usize].nodes;
-                let back = a != n;
-                links.push(Link {
-                    to: if back { a } else { b },
-                    tag: e << 1 | back as u32,
-                });
-            }
-            starts.push(links.len() as u32);
-        }
-        let geometry = p
-            .edges()
-            .iter()
-            .map(|e| {
-                let d = p.node(e.nodes[1]) - p.node(e.nodes[0]);
-                [d.x, d.y, e.length]
-            })
-            .collect();
-        Graph {
-            starts,
-            links,
-            geometry,
-        }
-    }
-
-    /// The cosine between edge `e` run forwards (or `back`wards) and `direction`, and the
-    /// edge's length.
-    fn slant(&self, e: u32, back: bool, direction: DVec2) -> (f64, f64) {
-        let [x, y, length] = self.geometry[e as usize];
-        let d = if back {
-            DVec2::new(-x, -y)
-        } else {
-            DVec2::new(x, y)
-        };
-        ((d.dot(direction) / length).clamp(-1.0, 1.0), length)
-    }
-
-    fn heap_bytes(&self) -> usize {
-        self.starts.capacity() * 4
-            + self.links.capacity() * std::mem::size_of::<Link>()
-            + self.geometry.capacity() * 24
-    }
 }
 
 /// Strike `k` relaxing an edge: edge `e` from a node it settled at distance `d` to the
@@ -802,13 +733,9 @@ impl Fracture {
             s.distances.set(n, f64::NEG_INFINITY, nodes);
             let reach = s.reach;
             self.record_hit(k, n, d, at);
-            let (lo, hi) = (
-                self.graph.starts[n as usize] as usize,
-                self.graph.starts[n as usize + 1] as usize,
-            );
-            for i in lo..hi {
-                let Link { to: v, tag } = self.graph.links[i];
-                let (e, back) = (tag >> 1, tag & 1 == 1);
+            for i in self.graph.link_range(n) {
+                let link = self.graph.link(i);
+                let (v, e, back) = (link.to, link.edge(), link.back());
                 if !self.traversable(k, e) {
                     continue;
                 }
