@@ -14,20 +14,25 @@ use std::collections::BinaryHeap;
 use glam::DVec2;
 
 use crate::error::{finite, Error};
-use crate::events::{Event, EventKind, Events, Kind, Log, Record};
+use crate::events::{Event, EventKind, Events, Kind, Record};
 use crate::pattern::Pattern;
 
+/// A set of indices, one bit each.
+mod bit_set;
 /// A strike's tentative distances and settled nodes.
 mod distances;
 /// The crack graph laid out for the Dijkstra.
 mod graph;
 /// The model, the material and the options, with their checks.
 mod options;
+/// What the strikes have done to each node, edge and cell.
+mod world;
 
 use distances::Distances;
 use graph::Graph;
 use options::{anchor_point, check_step};
 pub use options::{Material, Model, Options};
+use world::{Body, EdgeState, Hit, NodeState, World};
 
 const NONE: u32 = u32::MAX;
 
@@ -153,168 +158,6 @@ struct Hop {
     w: f64,
     cos: f64,
     length: f64,
-}
-
-/// A node reached by a strike at a distance (a linked list per node).
-#[derive(Clone, Copy, Debug)]
-struct Hit {
-    strike: u32,
-    dist: f64,
-    next: u32,
-}
-
-/// What the Dijkstra and the queries read of a node, side by side (one cache line).
-#[derive(Clone, Copy, Debug)]
-struct NodeState {
-    /// When it was first reached (∞ until then).
-    reached: f64,
-    /// The strike that reached it first.
-    strike: u32,
-    /// Its latest hit (the head of its list in `World::hits`).
-    hits: u32,
-}
-
-/// An edge's crack state, side by side.
-#[derive(Clone, Copy, Debug)]
-struct EdgeState {
-    /// Best known crack time (final once below the horizon).
-    crack: f64,
-    /// Cracked fraction from `nodes[0]` at the moment of cracking.
-    front: f64,
-}
-
-#[derive(Clone, Debug)]
-struct Body {
-    parent: u32,
-    created: f64,
-    /// When it stopped being the main body (or was born a fragment); ∞ while main.
-    detached: f64,
-    area: f64,
-    anchored: u32,
-}
-
-/// Everything derived from the strikes: reset and replayed when history branches.
-#[derive(Clone, Debug)]
-struct World {
-    /// Per node: when it was first reached, by which strike, and its hits.
-    nodes: Vec<NodeState>,
-    hits: Vec<Hit>,
-    /// Nodes first reached during the current advance.
-    fresh: Vec<u32>,
-    /// Per edge: its best known crack time and front.
-    edges: Vec<EdgeState>,
-    cracked: Vec<u64>,
-    /// Crack-time candidates not yet due (the crack front's width, give or take).
-    pending: Vec<(Key, u32)>,
-    /// Scratch: the candidates due in the current advance.
-    due: Vec<(Key, u32)>,
-    /// Fragments detached at the time of the latest crack, not yet logged.
-    detached: Vec<Record>,
-    /// Edges some strike has reached an end of and that had not cracked by the horizon (at
-    /// the end of each advance the ones that cracked leave; `touched_flag` keeps every
-    /// edge ever reached, so none comes back).
-    open: Vec<u32>,
-    touched_flag: Vec<u64>,
-    /// Union-find over nodes plus one "outside" vertex that all surface nodes start in.
-    uf: Vec<u32>,
-    bodies: Vec<Body>,
-    cell_body: Vec<u32>,
-    log: Log,
-    stamp: Vec<u32>,
-    stamp_gen: u32,
-    /// Scratch queues of the split search, kept to avoid allocating per split.
-    queues: [Vec<u32>; 2],
-    /// Strikes with nodes left to settle, in strike order.
-    active: Vec<u32>,
-}
-
-fn bit(v: &[u64], i: u32) -> bool {
-    v[i as usize / 64] >> (i % 64) & 1 == 1
-}
-fn set_bit(v: &mut [u64], i: u32) {
-    v[i as usize / 64] |= 1 << (i % 64);
-}
-
-impl World {
-    fn new(p: &Pattern, anchored_cells: u32) -> World {
-        let nn = p.node_count();
-        let ne = p.edges().len();
-        let out = nn as u32;
-        let uf = (0..=nn as u32)
-            .map(|n| if n < out && p.is_surface(n) { out } else { n })
-            .collect();
-        World {
-            nodes: vec![
-                NodeState {
-                    reached: f64::INFINITY,
-                    strike: NONE,
-                    hits: NONE,
-                };
-                nn
-            ],
-            hits: Vec::new(),
-            fresh: Vec::new(),
-            edges: vec![
-                EdgeState {
-                    crack: f64::INFINITY,
-                    front: 0.0,
-                };
-                ne
-            ],
-            cracked: vec![0; ne.div_ceil(64)],
-            pending: Vec::new(),
-            due: Vec::new(),
-            detached: Vec::new(),
-            open: Vec::new(),
-            touched_flag: vec![0; ne.div_ceil(64)],
-            uf,
-            bodies: vec![Body {
-                parent: NONE,
-                created: f64::NEG_INFINITY,
-                detached: f64::INFINITY,
-                area: p.cells().iter().map(|c| c.area).sum(),
-                anchored: anchored_cells,
-            }],
-            cell_body: vec![0; p.cells().len()],
-            log: Log::default(),
-            stamp: vec![0; p.cells().len()],
-            stamp_gen: 0,
-            queues: [Vec::new(), Vec::new()],
-            active: Vec::new(),
-        }
-    }
-
-    /// Room for what a shattering of the whole object logs and records (every node
-    /// reached, every edge cracked, every cell a fragment), so the logs grow without
-    /// being copied: a strike of unlimited reach on a large body is heading there.
-    fn reserve(&mut self, p: &Pattern) {
-        fn room<T>(v: &mut Vec<T>, bound: usize) {
-            v.reserve(bound.saturating_sub(v.len()));
-        }
-        let (nodes, edges, cells) = (p.node_count(), p.edges().len(), p.cells().len());
-        room(&mut self.log.records, nodes + edges + cells);
-        room(&mut self.hits, nodes);
-        room(&mut self.open, edges);
-        room(&mut self.bodies, cells + 1);
-    }
-
-    fn find(&mut self, mut x: u32) -> u32 {
-        while self.uf[x as usize] != x {
-            let p = self.uf[x as usize];
-            self.uf[x as usize] = self.uf[p as usize];
-            x = p;
-        }
-        x
-    }
-
-    /// The body cell `c` belonged to at time `t`.
-    fn body_at(&self, c: u32, t: f64) -> u32 {
-        let mut b = self.cell_body[c as usize];
-        while self.bodies[b as usize].created >= t {
-            b = self.bodies[b as usize].parent;
-        }
-        b
-    }
 }
 
 /// A fracture object: a pattern, its material and model, and its crack history.
@@ -651,7 +494,7 @@ impl Fracture {
         // crack them in (time, edge) order; drop superseded ones on the way.
         let mut due = std::mem::take(&mut w.due);
         w.pending.retain(|&(key, e)| {
-            if key.get() != w.edges[e as usize].crack || bit(&w.cracked, e) {
+            if key.get() != w.edges[e as usize].crack || w.cracked.contains(e) {
                 false // a better candidate for the edge exists, or it cracked
             } else if key.get() < t {
                 due.push((key, e));
@@ -663,7 +506,7 @@ impl Fracture {
         due.sort_unstable();
         for &(key, e) in &due {
             let tau = key.get();
-            if bit(&self.world.cracked, e) {
+            if self.world.cracked.contains(e) {
                 continue;
             }
             self.flush_detached(tau);
@@ -676,7 +519,7 @@ impl Fracture {
         self.emit_reached(next_node, f64::INFINITY);
         self.world.fresh.clear();
         let w = &mut self.world;
-        w.open.retain(|&e| !bit(&w.cracked, e));
+        w.open.retain(|&e| !w.cracked.contains(e));
         debug_assert!(self.world.log.records[first_new..]
             .is_sorted_by(|a, b| (a.time, a.tag) < (b.time, b.tag)));
         self.horizon = t;
@@ -739,8 +582,8 @@ impl Fracture {
                 if !self.traversable(k, e) {
                     continue;
                 }
-                if !bit(&self.world.touched_flag, e) {
-                    set_bit(&mut self.world.touched_flag, e);
+                if !self.world.touched.contains(e) {
+                    self.world.touched.insert(e);
                     self.world.open.push(e);
                 }
                 let s = &self.strikes[k];
@@ -811,7 +654,7 @@ impl Fracture {
             cos,
             length,
         } = hop;
-        if bit(&self.world.cracked, e) {
+        if self.world.cracked.contains(e) {
             return;
         }
         let mut h = self.world.nodes[v as usize].hits;
@@ -906,7 +749,7 @@ impl Fracture {
 
     /// Cracks edge `e` at time `tau` and splits its body if the crack closed a loop.
     fn crack(&mut self, e: u32, tau: f64) {
-        set_bit(&mut self.world.cracked, e);
+        self.world.cracked.insert(e);
         let edge = self.pattern.edges()[e as usize];
         let [a, b] = edge.nodes;
         self.world
@@ -924,7 +767,10 @@ impl Fracture {
     /// Whether every edge of cell `c` has cracked (it is a body of one cell).
     fn isolated(&self, c: u32) -> bool {
         let cracked = &self.world.cracked;
-        self.pattern.cell_edges(c).iter().all(|&e| bit(cracked, e))
+        self.pattern
+            .cell_edges(c)
+            .iter()
+            .all(|&e| cracked.contains(e))
     }
 
     /// The crack just made separates cells `c0` and `c1` (planar duality): finds the
@@ -1025,7 +871,7 @@ impl Fracture {
                 let c = queues[s][heads[s]];
                 heads[s] += 1;
                 for &e in self.pattern.cell_edges(c) {
-                    if bit(&w.cracked, e) {
+                    if w.cracked.contains(e) {
                         continue;
                     }
                     let [x, y] = self.pattern.edges()[e as usize].cells;
@@ -1133,7 +979,7 @@ impl Fracture {
     /// When edge `e` cracked, if it has by now.
     pub fn edge_cracked_at(&self, e: u32) -> Option<f64> {
         let t = self.world.edges[e as usize].crack;
-        (t < self.time() && bit(&self.world.cracked, e)).then_some(t)
+        (t < self.time() && self.world.cracked.contains(e)).then_some(t)
     }
 
     /// The cracked fraction of edge `e` from each of its ends: `(1, 1)` for a cracked edge
@@ -1322,7 +1168,8 @@ impl Fracture {
             + w.nodes.capacity() * std::mem::size_of::<NodeState>()
             + w.hits.capacity() * std::mem::size_of::<Hit>()
             + w.edges.capacity() * std::mem::size_of::<EdgeState>()
-            + (w.cracked.capacity() + w.touched_flag.capacity()) * 8
+            + w.cracked.heap_bytes()
+            + w.touched.heap_bytes()
             + (w.pending.capacity() + w.due.capacity()) * 16
             + w.open.capacity() * 4
             + w.uf.capacity() * 4

@@ -1,0 +1,162 @@
+//! Everything derived from the strikes: what each node, edge and cell has come to.
+
+use crate::events::{Log, Record};
+use crate::pattern::Pattern;
+
+use super::bit_set::BitSet;
+use super::{Key, NONE};
+
+/// A node reached by a strike at a distance (a linked list per node).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Hit {
+    pub(super) strike: u32,
+    pub(super) dist: f64,
+    pub(super) next: u32,
+}
+
+/// What the Dijkstra and the queries read of a node, side by side (one cache line).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct NodeState {
+    /// When it was first reached (∞ until then).
+    pub(super) reached: f64,
+    /// The strike that reached it first.
+    pub(super) strike: u32,
+    /// Its latest hit (the head of its list in `World::hits`).
+    pub(super) hits: u32,
+}
+
+/// An edge's crack state, side by side.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct EdgeState {
+    /// Best known crack time (final once below the horizon).
+    pub(super) crack: f64,
+    /// Cracked fraction from `nodes[0]` at the moment of cracking.
+    pub(super) front: f64,
+}
+
+#[derive(Clone, Debug)]
+pub(super) struct Body {
+    pub(super) parent: u32,
+    pub(super) created: f64,
+    /// When it stopped being the main body (or was born a fragment); ∞ while main.
+    pub(super) detached: f64,
+    pub(super) area: f64,
+    pub(super) anchored: u32,
+}
+
+/// Everything derived from the strikes: reset and replayed when history branches.
+#[derive(Clone, Debug)]
+pub(super) struct World {
+    /// Per node: when it was first reached, by which strike, and its hits.
+    pub(super) nodes: Vec<NodeState>,
+    pub(super) hits: Vec<Hit>,
+    /// Nodes first reached during the current advance.
+    pub(super) fresh: Vec<u32>,
+    /// Per edge: its best known crack time and front.
+    pub(super) edges: Vec<EdgeState>,
+    pub(super) cracked: BitSet,
+    /// Crack-time candidates not yet due (the crack front's width, give or take).
+    pub(super) pending: Vec<(Key, u32)>,
+    /// Scratch: the candidates due in the current advance.
+    pub(super) due: Vec<(Key, u32)>,
+    /// Fragments detached at the time of the latest crack, not yet logged.
+    pub(super) detached: Vec<Record>,
+    /// Edges some strike has reached an end of and that had not cracked by the horizon (at
+    /// the end of each advance the ones that cracked leave; `touched` keeps every edge
+    /// ever reached, so none comes back).
+    pub(super) open: Vec<u32>,
+    pub(super) touched: BitSet,
+    /// Union-find over nodes plus one "outside" vertex that all surface nodes start in.
+    pub(super) uf: Vec<u32>,
+    pub(super) bodies: Vec<Body>,
+    pub(super) cell_body: Vec<u32>,
+    pub(super) log: Log,
+    pub(super) stamp: Vec<u32>,
+    pub(super) stamp_gen: u32,
+    /// Scratch queues of the split search, kept to avoid allocating per split.
+    pub(super) queues: [Vec<u32>; 2],
+    /// Strikes with nodes left to settle, in strike order.
+    pub(super) active: Vec<u32>,
+}
+
+impl World {
+    pub(super) fn new(p: &Pattern, anchored_cells: u32) -> World {
+        let nn = p.node_count();
+        let ne = p.edges().len();
+        let out = nn as u32;
+        let uf = (0..=nn as u32)
+            .map(|n| if n < out && p.is_surface(n) { out } else { n })
+            .collect();
+        World {
+            nodes: vec![
+                NodeState {
+                    reached: f64::INFINITY,
+                    strike: NONE,
+                    hits: NONE,
+                };
+                nn
+            ],
+            hits: Vec::new(),
+            fresh: Vec::new(),
+            edges: vec![
+                EdgeState {
+                    crack: f64::INFINITY,
+                    front: 0.0,
+                };
+                ne
+            ],
+            cracked: BitSet::new(ne),
+            pending: Vec::new(),
+            due: Vec::new(),
+            detached: Vec::new(),
+            open: Vec::new(),
+            touched: BitSet::new(ne),
+            uf,
+            bodies: vec![Body {
+                parent: NONE,
+                created: f64::NEG_INFINITY,
+                detached: f64::INFINITY,
+                area: p.cells().iter().map(|c| c.area).sum(),
+                anchored: anchored_cells,
+            }],
+            cell_body: vec![0; p.cells().len()],
+            log: Log::default(),
+            stamp: vec![0; p.cells().len()],
+            stamp_gen: 0,
+            queues: [Vec::new(), Vec::new()],
+            active: Vec::new(),
+        }
+    }
+
+    /// Room for what a shattering of the whole object logs and records (every node
+    /// reached, every edge cracked, every cell a fragment), so the logs grow without
+    /// being copied: a strike of unlimited reach on a large body is heading there.
+    pub(super) fn reserve(&mut self, p: &Pattern) {
+        fn room<T>(v: &mut Vec<T>, bound: usize) {
+            v.reserve(bound.saturating_sub(v.len()));
+        }
+        let (nodes, edges, cells) = (p.node_count(), p.edges().len(), p.cells().len());
+        room(&mut self.log.records, nodes + edges + cells);
+        room(&mut self.hits, nodes);
+        room(&mut self.open, edges);
+        room(&mut self.bodies, cells + 1);
+    }
+
+    pub(super) fn find(&mut self, mut x: u32) -> u32 {
+        while self.uf[x as usize] != x {
+            let p = self.uf[x as usize];
+            self.uf[x as usize] = self.uf[p as usize];
+            x = p;
+        }
+        x
+    }
+
+    /// The body cell `c` belonged to at time `t`.
+    pub(super) fn body_at(&self, c: u32, t: f64) -> u32 {
+        let mut b = self.cell_body[c as usize];
+        while self.bodies[b as usize].created >= t {
+            b = self.bodies[b as usize].parent;
+        }
+        b
+    }
+}
