@@ -34,6 +34,7 @@ mod rng;
 mod sampling;
 pub mod scenario;
 mod trace;
+mod union_find;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 

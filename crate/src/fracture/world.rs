@@ -3,7 +3,10 @@
 use crate::events::{Log, Record};
 use crate::pattern::Pattern;
 
+use crate::union_find::UnionFind;
+
 use super::bit_set::BitSet;
+use super::bodies::Body;
 use super::{Key, NONE};
 
 /// A node reached by a strike at a distance (a linked list per node).
@@ -34,16 +37,6 @@ pub(super) struct EdgeState {
     pub(super) front: f64,
 }
 
-#[derive(Clone, Debug)]
-pub(super) struct Body {
-    pub(super) parent: u32,
-    pub(super) created: f64,
-    /// When it stopped being the main body (or was born a fragment); ∞ while main.
-    pub(super) detached: f64,
-    pub(super) area: f64,
-    pub(super) anchored: u32,
-}
-
 /// Everything derived from the strikes: reset and replayed when history branches.
 #[derive(Clone, Debug)]
 pub(super) struct World {
@@ -66,8 +59,9 @@ pub(super) struct World {
     /// ever reached, so none comes back).
     pub(super) open: Vec<u32>,
     pub(super) touched: BitSet,
-    /// Union-find over nodes plus one "outside" vertex that all surface nodes start in.
-    pub(super) uf: Vec<u32>,
+    /// Which nodes cracked edges join, over the nodes plus one "outside" vertex that all
+    /// surface nodes start joined to.
+    pub(super) joined: UnionFind,
     pub(super) bodies: Vec<Body>,
     pub(super) cell_body: Vec<u32>,
     pub(super) log: Log,
@@ -83,10 +77,11 @@ impl World {
     pub(super) fn new(p: &Pattern, anchored_cells: u32) -> World {
         let nn = p.node_count();
         let ne = p.edges().len();
-        let out = nn as u32;
-        let uf = (0..=nn as u32)
-            .map(|n| if n < out && p.is_surface(n) { out } else { n })
-            .collect();
+        let outside = nn as u32;
+        let mut joined = UnionFind::new(nn + 1);
+        for n in (0..outside).filter(|&n| p.is_surface(n)) {
+            joined.union(n, outside);
+        }
         World {
             nodes: vec![
                 NodeState {
@@ -111,7 +106,7 @@ impl World {
             detached: Vec::new(),
             open: Vec::new(),
             touched: BitSet::new(ne),
-            uf,
+            joined,
             bodies: vec![Body {
                 parent: NONE,
                 created: f64::NEG_INFINITY,
@@ -140,15 +135,6 @@ impl World {
         room(&mut self.hits, nodes);
         room(&mut self.open, edges);
         room(&mut self.bodies, cells + 1);
-    }
-
-    pub(super) fn find(&mut self, mut x: u32) -> u32 {
-        while self.uf[x as usize] != x {
-            let p = self.uf[x as usize];
-            self.uf[x as usize] = self.uf[p as usize];
-            x = p;
-        }
-        x
     }
 
     /// The body cell `c` belonged to at time `t`.
