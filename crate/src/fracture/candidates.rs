@@ -1,7 +1,8 @@
 //! Crack-time candidates: when an edge cracks, from the strikes that reached its ends.
 
+use super::key::Key;
 use super::world::Hit;
-use super::{ramp, Fracture, Key, Model, NONE};
+use super::{ramp, Fracture, Model, NONE};
 
 /// Strike `k` relaxing an edge: edge `e` from a node it settled at distance `d` to the
 /// node `v`, `back`wards or not, `w` its weight that way, `cos` and `length` what it

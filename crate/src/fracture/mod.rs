@@ -23,19 +23,23 @@ mod bit_set;
 mod bodies;
 /// Crack-time candidates, from the strikes that reached an edge's ends.
 mod candidates;
+/// The strikes' lazy Dijkstra.
+mod dijkstra;
 /// A strike's tentative distances and settled nodes.
 mod distances;
 /// The crack graph laid out for the Dijkstra.
 mod graph;
+/// Distances and times as integer heap keys.
+mod key;
 /// The model, the material and the options, with their checks.
 mod options;
 /// What the strikes have done to each node, edge and cell.
 mod world;
 
 use bodies::Body;
-use candidates::Hop;
 use distances::Distances;
 use graph::Graph;
+use key::Key;
 use options::{anchor_point, check_step};
 pub use options::{Material, Model, Options};
 use world::{EdgeState, Hit, NodeState, World};
@@ -86,21 +90,6 @@ pub struct Tip {
     pub pos: DVec2,
     /// Whether it is still moving (false once it has run out of reach).
     pub moving: bool,
-}
-
-/// A distance or time (never negative) as a heap key: the bits of a non-negative `f64`
-/// order like the number, so keys compare as plain integers.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-struct Key(u64);
-
-impl Key {
-    fn new(x: f64) -> Key {
-        debug_assert!(x >= 0.0, "a heap key is never negative: {x}");
-        Key((x + 0.0).to_bits()) // + 0.0 turns −0 into +0
-    }
-    fn get(self) -> f64 {
-        f64::from_bits(self.0)
-    }
 }
 
 /// `d` normalised, also when its length over- or underflows (`[1e300, 1e300]`,
@@ -533,89 +522,6 @@ impl Fracture {
             // detaches the older body, so ids need not arrive in order.
             w.detached.sort_by_key(|r| r.tag);
             w.log.records.append(&mut w.detached);
-        }
-    }
-
-    /// Settles the nodes strike `k` reaches before world time `t`; false once it has
-    /// nothing left to settle ever (its Dijkstra state is freed then).
-    fn settle_strike(&mut self, k: usize, t: f64) -> bool {
-        let nodes = self.pattern.node_count();
-        loop {
-            let s = &mut self.strikes[k];
-            let Some(&Reverse((key, n))) = s.heap.peek() else {
-                s.distances = Distances::default();
-                s.heap = BinaryHeap::new();
-                return false;
-            };
-            let d = key.get();
-            let at = s.info.time + d;
-            if !(at < t && d < s.reach) {
-                return true;
-            }
-            s.heap.pop();
-            if s.distances.get(n) == f64::NEG_INFINITY {
-                continue; // settled already
-            }
-            s.distances.set(n, f64::NEG_INFINITY, nodes);
-            let reach = s.reach;
-            self.record_hit(k, n, d, at);
-            for i in self.graph.link_range(n) {
-                let link = self.graph.link(i);
-                let (v, e, back) = (link.to, link.edge(), link.back());
-                if !self.traversable(k, e) {
-                    continue;
-                }
-                if !self.world.touched.contains(e) {
-                    self.world.touched.insert(e);
-                    self.world.open.push(e);
-                }
-                let s = &self.strikes[k];
-                let known = s.distances.get(v);
-                // Back to a node this strike settled, the node model needs no weight (the
-                // crack time is when the later end was reached): skip reading the edge's
-                // geometry. NaN weights relax nothing and are never read.
-                let (cos, length) = if known == f64::NEG_INFINITY && self.model == Model::Nodes {
-                    (f64::NAN, f64::NAN)
-                } else {
-                    self.graph.slant(e, back, s.info.direction)
-                };
-                let w = length * s.material.factor(cos);
-                let nd = d + w;
-                let s = &mut self.strikes[k];
-                if nd < known && nd < reach {
-                    s.distances.set(v, nd, nodes);
-                    s.heap.push(Reverse((Key::new(nd), v)));
-                }
-                let hop = Hop {
-                    e,
-                    v,
-                    back,
-                    d,
-                    w,
-                    cos,
-                    length,
-                };
-                self.crack_candidates(k, hop);
-            }
-        }
-    }
-
-    fn record_hit(&mut self, k: usize, n: u32, d: f64, at: f64) {
-        let w = &mut self.world;
-        w.hits.push(Hit {
-            strike: k as u32,
-            dist: d,
-            next: w.nodes[n as usize].hits,
-        });
-        w.nodes[n as usize].hits = (w.hits.len() - 1) as u32;
-        if at < w.nodes[n as usize].reached {
-            if w.nodes[n as usize].reached == f64::INFINITY {
-                // Its event is written once every strike has settled this advance, so it
-                // names the earliest strike whatever order the strikes settle in.
-                w.fresh.push(n);
-            }
-            w.nodes[n as usize].reached = at;
-            w.nodes[n as usize].strike = k as u32;
         }
     }
 

@@ -7,7 +7,8 @@ use crate::union_find::UnionFind;
 
 use super::bit_set::BitSet;
 use super::bodies::Body;
-use super::{Key, NONE};
+use super::key::Key;
+use super::NONE;
 
 /// A node reached by a strike at a distance (a linked list per node).
 #[derive(Clone, Copy, Debug)]

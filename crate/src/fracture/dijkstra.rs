@@ -1,0 +1,95 @@
+//! The strikes' lazy Dijkstra: settling only what a strike reaches before a time.
+
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+use super::candidates::Hop;
+use super::distances::Distances;
+use super::key::Key;
+use super::world::Hit;
+use super::{Fracture, Model};
+
+impl Fracture {
+    /// Settles the nodes strike `k` reaches before world time `t`; false once it has
+    /// nothing left to settle ever (its Dijkstra state is freed then).
+    pub(super) fn settle_strike(&mut self, k: usize, t: f64) -> bool {
+        let nodes = self.pattern.node_count();
+        loop {
+            let s = &mut self.strikes[k];
+            let Some(&Reverse((key, n))) = s.heap.peek() else {
+                s.distances = Distances::default();
+                s.heap = BinaryHeap::new();
+                return false;
+            };
+            let d = key.get();
+            let at = s.info.time + d;
+            if !(at < t && d < s.reach) {
+                return true;
+            }
+            s.heap.pop();
+            if s.distances.get(n) == f64::NEG_INFINITY {
+                continue; // settled already
+            }
+            s.distances.set(n, f64::NEG_INFINITY, nodes);
+            let reach = s.reach;
+            self.record_hit(k, n, d, at);
+            for i in self.graph.link_range(n) {
+                let link = self.graph.link(i);
+                let (v, e, back) = (link.to, link.edge(), link.back());
+                if !self.traversable(k, e) {
+                    continue;
+                }
+                if !self.world.touched.contains(e) {
+                    self.world.touched.insert(e);
+                    self.world.open.push(e);
+                }
+                let s = &self.strikes[k];
+                let known = s.distances.get(v);
+                // Back to a node this strike settled, the node model needs no weight (the
+                // crack time is when the later end was reached): skip reading the edge's
+                // geometry. NaN weights relax nothing and are never read.
+                let (cos, length) = if known == f64::NEG_INFINITY && self.model == Model::Nodes {
+                    (f64::NAN, f64::NAN)
+                } else {
+                    self.graph.slant(e, back, s.info.direction)
+                };
+                let w = length * s.material.factor(cos);
+                let nd = d + w;
+                let s = &mut self.strikes[k];
+                if nd < known && nd < reach {
+                    s.distances.set(v, nd, nodes);
+                    s.heap.push(Reverse((Key::new(nd), v)));
+                }
+                let hop = Hop {
+                    e,
+                    v,
+                    back,
+                    d,
+                    w,
+                    cos,
+                    length,
+                };
+                self.crack_candidates(k, hop);
+            }
+        }
+    }
+
+    fn record_hit(&mut self, k: usize, n: u32, d: f64, at: f64) {
+        let w = &mut self.world;
+        w.hits.push(Hit {
+            strike: k as u32,
+            dist: d,
+            next: w.nodes[n as usize].hits,
+        });
+        w.nodes[n as usize].hits = (w.hits.len() - 1) as u32;
+        if at < w.nodes[n as usize].reached {
+            if w.nodes[n as usize].reached == f64::INFINITY {
+                // Its event is written once every strike has settled this advance, so it
+                // names the earliest strike whatever order the strikes settle in.
+                w.fresh.push(n);
+            }
+            w.nodes[n as usize].reached = at;
+            w.nodes[n as usize].strike = k as u32;
+        }
+    }
+}
