@@ -2,7 +2,7 @@
 
 use super::key::Key;
 use super::world::Hit;
-use super::{ramp, Fracture, Model, NONE};
+use super::{Fracture, Model, NONE};
 
 /// Strike `k` relaxing an edge: edge `e` from a node it settled at distance `d` to the
 /// node `v`, `back`wards or not, `w` its weight that way, `cos` and `length` what it
@@ -114,18 +114,18 @@ impl Fracture {
                 kinks.swap(i, j);
             }
         }
-        let f = |t: f64| ramp(sk, du, wu, t) + ramp(sj, dv, wv, t);
+        let f = |t: f64| sk.ramp(du, wu, t) + sj.ramp(dv, wv, t);
         let lo = start_u.max(start_v);
         let mut prev = (lo, f(lo));
         if prev.1 >= 1.0 {
-            return Some((lo, ramp(sk, du, wu, lo)));
+            return Some((lo, sk.ramp(du, wu, lo)));
         }
         for &m in kinks.iter().filter(|&&m| m > lo) {
             let fm = f(m);
             if fm >= 1.0 {
                 let tau = prev.0 + (1.0 - prev.1) * (m - prev.0) / (fm - prev.1);
                 let tau = tau.clamp(prev.0, m);
-                let a = ramp(sk, du, wu, tau);
+                let a = sk.ramp(du, wu, tau);
                 return Some((tau, a.min(1.0)));
             }
             prev = (m, fm);

@@ -8,12 +8,9 @@
 //! costs O(1). Everything computed is stamped with its time, so looking at an earlier
 //! time ([`Fracture::seek`] backwards) is a view, not a recomputation.
 
-use std::cmp::Reverse;
-use std::collections::BinaryHeap;
-
 use glam::DVec2;
 
-use crate::error::{finite, Error};
+use crate::error::Error;
 use crate::events::{Event, EventKind, Events, Kind, Record};
 use crate::pattern::Pattern;
 
@@ -33,36 +30,20 @@ mod graph;
 mod key;
 /// The model, the material and the options, with their checks.
 mod options;
+/// Strikes: landing one, and which edges it may crack.
+mod strike;
 /// What the strikes have done to each node, edge and cell.
 mod world;
 
 use bodies::Body;
-use distances::Distances;
 use graph::Graph;
-use key::Key;
 use options::{anchor_point, check_step};
 pub use options::{Material, Model, Options};
+use strike::Strike;
+pub use strike::StrikeInfo;
 use world::{EdgeState, Hit, NodeState, World};
 
 const NONE: u32 = u32::MAX;
-
-/// A strike as recorded: where, which way, how far, and when.
-#[derive(Clone, Debug, PartialEq)]
-pub struct StrikeInfo {
-    /// Where it landed.
-    pub point: DVec2,
-    /// The force direction, normalised.
-    pub direction: DVec2,
-    /// The largest propagation distance, `None` for unlimited.
-    pub reach: Option<f64>,
-    /// The node nearest to the point within the struck body (`None` for a body without
-    /// inner edges, which a strike cannot crack).
-    pub root: Option<u32>,
-    /// The world time at which it landed.
-    pub time: f64,
-    /// The body it struck.
-    pub body: u32,
-}
 
 /// A body of cells joined across uncracked edges, as of some time.
 #[derive(Clone, Debug, PartialEq)]
@@ -90,46 +71,6 @@ pub struct Tip {
     pub pos: DVec2,
     /// Whether it is still moving (false once it has run out of reach).
     pub moving: bool,
-}
-
-/// `d` normalised, also when its length over- or underflows (`[1e300, 1e300]`,
-/// `[1e-200, 0]`); `None` for a zero or non-finite vector.
-fn unit(d: DVec2) -> Option<DVec2> {
-    if !d.is_finite() {
-        return None;
-    }
-    let len = d.length();
-    if (1e-150..=1e150).contains(&len) {
-        return Some(d / len); // the usual case, unchanged
-    }
-    let m = d.abs().max_element();
-    if m == 0.0 {
-        return None;
-    }
-    let d = d / m; // largest component ±1
-    Some(d / d.length())
-}
-
-/// The front of strike `s` from a node it reached at distance `d`, along an edge of
-/// weight `w`, at world time `t`, as a fraction of the edge.
-fn ramp(s: &Strike, d: f64, w: f64, t: f64) -> f64 {
-    let x = (t - s.info.time).min(s.reach) - d;
-    (x / w).clamp(0.0, 1.0)
-}
-
-/// One strike with its lazy Dijkstra.
-#[derive(Clone, Debug)]
-struct Strike {
-    info: StrikeInfo,
-    /// How many bodies existed when it landed.
-    bodies_then: u32,
-    /// The direction as given, so a replay normalises exactly the same numbers.
-    given_direction: DVec2,
-    material: Material,
-    reach: f64,
-    /// Empty (and freed) once the strike has nothing left to settle.
-    distances: Distances,
-    heap: BinaryHeap<Reverse<(Key, u32)>>,
 }
 
 /// A fracture object: a pattern, its material and model, and its crack history.
@@ -301,86 +242,6 @@ impl Fracture {
         Ok(())
     }
 
-    /// Strikes at `point` with force `direction` and an optional `reach` (the largest
-    /// propagation distance; `None` for unlimited). The strike lands at the current time
-    /// on the body containing the point and cracks only that body.
-    ///
-    /// Errors (and nothing changes) for a non-finite point, a zero or non-finite
-    /// direction, a reach that is NaN or ≤ 0, or a point outside the object.
-    pub fn strike(
-        &mut self,
-        point: [f64; 2],
-        direction: [f64; 2],
-        reach: Option<f64>,
-    ) -> Result<u32, Error> {
-        let p = DVec2::new(
-            finite(point[0], || "strike x".into())?,
-            finite(point[1], || "strike y".into())?,
-        );
-        let d = DVec2::from(direction);
-        let unit = unit(d).ok_or(Error::ZeroDirection)?;
-        if let Some(r) = reach {
-            if r.is_nan() || r <= 0.0 {
-                return Err(Error::BadReach { value: r });
-            }
-        }
-        let cell = self.pattern.cell_at(p).ok_or(Error::Outside {
-            what: "strike".into(),
-            x: p.x,
-            y: p.y,
-        })?;
-        let now = self.time();
-        // Strikes are recorded in time order, so the last is the latest.
-        if self.strikes.last().is_some_and(|s| s.info.time > now) || self.horizon > now {
-            self.replay_until(now);
-        }
-        let body = self.world.body_at(cell, now);
-        let info = StrikeInfo {
-            point: p,
-            direction: unit,
-            reach: reach.filter(|r| r.is_finite()),
-            root: None,
-            time: now,
-            body,
-        };
-        let id = self.strikes.len() as u32;
-        let mut strike = Strike {
-            bodies_then: self.world.bodies.len() as u32,
-            given_direction: d,
-            material: self.material,
-            reach: info.reach.unwrap_or(f64::INFINITY),
-            info,
-            distances: Distances::default(),
-            heap: BinaryHeap::new(),
-        };
-        let root = {
-            let w = &self.world;
-            let pat = &self.pattern;
-            pat.nearest_node(p, |n| {
-                pat.node_edges(n).iter().any(|&e| {
-                    let [a, b] = pat.edges()[e as usize].cells;
-                    w.body_at(a, now) == body && w.body_at(b, now) == body
-                })
-            })
-        };
-        strike.info.root = root;
-        if let Some(r) = root {
-            // Unlimited reach on a body of an eighth of the object or more: it will touch
-            // too many nodes for the sparse table to pay.
-            let whole = self.pattern.outline().area();
-            if strike.reach == f64::INFINITY && 8.0 * self.world.bodies[body as usize].area >= whole
-            {
-                strike.distances = Distances::dense(self.pattern.node_count());
-                self.world.reserve(&self.pattern);
-            }
-            strike.distances.set(r, 0.0, self.pattern.node_count());
-            strike.heap.push(Reverse((Key::new(0.0), r)));
-            self.world.active.push(id);
-        }
-        self.strikes.push(strike);
-        Ok(id)
-    }
-
     /// Resets the derived world and replays the strikes made at or before `t` up to `t`,
     /// discarding later ones (a new branch of history).
     fn replay_until(&mut self, t: f64) {
@@ -405,38 +266,6 @@ impl Fracture {
         self.advance_to(t);
         (self.base, self.steps, self.step, self.material) = (base, steps, step, material);
         self.drained = self.emitted();
-    }
-
-    /// Whether edge `e` lies inside the body strike `k` struck (its cracks stay there).
-    fn traversable(&self, k: usize, e: u32) -> bool {
-        let s = &self.strikes[k];
-        if s.bodies_then == 1 {
-            return true; // struck while the object was whole
-        }
-        let [a, b] = self.pattern.edges()[e as usize].cells;
-        let at = |c: u32| {
-            // Bodies are numbered in creation order: those from `bodies_then` on were
-            // born after the strike, so climb to the one that held the cell then.
-            let mut x = self.world.cell_body[c as usize];
-            while x >= s.bodies_then {
-                x = self.world.bodies[x as usize].parent;
-            }
-            x
-        };
-        at(a) == s.info.body && at(b) == s.info.body
-    }
-
-    /// The directed weight `W_new(u→v)` for strike `k` (paper eq. 1–2).
-    fn weight(&self, k: usize, e: u32, from: u32) -> f64 {
-        let back = self.pattern.edges()[e as usize].nodes[0] != from;
-        self.weight_along(k, e, back)
-    }
-
-    /// The directed weight for strike `k` along edge `e`, forwards or `back`wards.
-    fn weight_along(&self, k: usize, e: u32, back: bool) -> f64 {
-        let s = &self.strikes[k];
-        let (cos, length) = self.graph.slant(e, back, s.info.direction);
-        length * s.material.factor(cos)
     }
 
     /// Computes everything that happens before `t` (no-op if already computed).
@@ -523,12 +352,6 @@ impl Fracture {
             w.detached.sort_by_key(|r| r.tag);
             w.log.records.append(&mut w.detached);
         }
-    }
-
-    /// The front of strike `k` from node `u` (reached at distance `d`) along edge `e`
-    /// at world time `t`, as a fraction of the edge.
-    fn ramp(&self, k: usize, e: u32, u: u32, d: f64, t: f64) -> f64 {
-        ramp(&self.strikes[k], d, self.weight(k, e, u), t)
     }
 
     // ---- Queries: the state at the current time. ----
