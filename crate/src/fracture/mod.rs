@@ -24,6 +24,8 @@ mod candidates;
 mod dijkstra;
 /// A strike's tentative distances and settled nodes.
 mod distances;
+/// Writing the event log in order.
+mod event_log;
 /// The crack graph laid out for the Dijkstra.
 mod graph;
 /// Distances and times as integer heap keys.
@@ -174,34 +176,6 @@ impl Fracture {
         material.validate()?;
         self.material = material;
         Ok(())
-    }
-
-    /// Logs the fresh nodes from `from` on that were reached at or before `tau`; returns
-    /// where it stopped.
-    fn emit_reached(&mut self, from: usize, tau: f64) -> usize {
-        let w = &mut self.world;
-        let mut i = from;
-        while let Some(&n) = w.fresh.get(i) {
-            let time = w.nodes[n as usize].reached;
-            if time > tau {
-                break;
-            }
-            let strike = w.nodes[n as usize].strike;
-            w.log.records.push(Record::new(time, Kind::Node, n, strike));
-            i += 1;
-        }
-        i
-    }
-
-    /// Logs the fragments detached before `tau` (they follow every crack at their time).
-    fn flush_detached(&mut self, tau: f64) {
-        let w = &mut self.world;
-        if w.detached.first().is_some_and(|ev| ev.time < tau) {
-            // In body order: a crack that leaves the split-off side as the main body
-            // detaches the older body, so ids need not arrive in order.
-            w.detached.sort_by_key(|r| r.tag);
-            w.log.records.append(&mut w.detached);
-        }
     }
 
     // ---- Queries: the state at the current time. ----
