@@ -2,14 +2,9 @@
 //!
 //! The log keeps one 16-byte [`Record`] per event (a full shattering logs about six per
 //! cell) and the fragments' cells in one flat list; an [`Event`] is made from its record
-//! only when asked for, through an [`Events`] view.
-
-use std::fmt;
-use std::ops::Range;
+//! only when asked for, through the fracture's [`Events`](crate::Events) view.
 
 use glam::DVec2;
-
-use crate::fracture::Fracture;
 
 /// One thing that happened during propagation, at world time `time`.
 #[derive(Clone, Debug, PartialEq)]
@@ -145,102 +140,3 @@ impl Log {
             + (self.cells.capacity() + self.starts.capacity()) * 4
     }
 }
-
-/// Events of a fracture's log, in time order: a view that makes each [`Event`] when it
-/// is read (from [`Fracture::events`] and [`Fracture::drain_events`]).
-#[derive(Clone)]
-pub struct Events<'a> {
-    fracture: &'a Fracture,
-    range: Range<usize>,
-}
-
-impl<'a> Events<'a> {
-    pub(crate) fn new(fracture: &'a Fracture, range: Range<usize>) -> Events<'a> {
-        Events { fracture, range }
-    }
-    /// How many events.
-    pub fn len(&self) -> usize {
-        self.range.len()
-    }
-    /// Whether there are none.
-    pub fn is_empty(&self) -> bool {
-        self.range.is_empty()
-    }
-    /// The `i`th event, if there are more than `i`.
-    pub fn get(&self, i: usize) -> Option<Event> {
-        (i < self.len()).then(|| self.fracture.logged(self.range.start + i))
-    }
-    /// The last event.
-    pub fn last(&self) -> Option<Event> {
-        self.len().checked_sub(1).and_then(|i| self.get(i))
-    }
-    /// The events from the `i`th on (none if there are `i` or fewer).
-    pub fn since(&self, i: usize) -> Events<'a> {
-        let start = (self.range.start + i).min(self.range.end);
-        Events::new(self.fracture, start..self.range.end)
-    }
-    /// The events in order.
-    pub fn iter(&self) -> EventIter<'a> {
-        EventIter {
-            fracture: self.fracture,
-            range: self.range.clone(),
-        }
-    }
-    /// The events collected.
-    pub fn to_vec(&self) -> Vec<Event> {
-        self.iter().collect()
-    }
-}
-
-impl fmt::Debug for Events<'_> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.debug_list().entries(self.iter()).finish()
-    }
-}
-
-impl<'a> IntoIterator for Events<'a> {
-    type Item = Event;
-    type IntoIter = EventIter<'a>;
-    fn into_iter(self) -> EventIter<'a> {
-        EventIter {
-            fracture: self.fracture,
-            range: self.range,
-        }
-    }
-}
-
-impl<'a> IntoIterator for &Events<'a> {
-    type Item = Event;
-    type IntoIter = EventIter<'a>;
-    fn into_iter(self) -> EventIter<'a> {
-        self.iter()
-    }
-}
-
-/// An iterator over [`Events`].
-#[derive(Clone, Debug)]
-pub struct EventIter<'a> {
-    fracture: &'a Fracture,
-    range: Range<usize>,
-}
-
-impl Iterator for EventIter<'_> {
-    type Item = Event;
-    fn next(&mut self) -> Option<Event> {
-        self.range.next().map(|i| self.fracture.logged(i))
-    }
-    fn size_hint(&self) -> (usize, Option<usize>) {
-        self.range.size_hint()
-    }
-    fn nth(&mut self, n: usize) -> Option<Event> {
-        self.range.nth(n).map(|i| self.fracture.logged(i))
-    }
-}
-
-impl DoubleEndedIterator for EventIter<'_> {
-    fn next_back(&mut self) -> Option<Event> {
-        self.range.next_back().map(|i| self.fracture.logged(i))
-    }
-}
-
-impl ExactSizeIterator for EventIter<'_> {}

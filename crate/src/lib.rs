@@ -39,8 +39,10 @@ mod union_find;
 pub mod wasm;
 
 pub use error::Error;
-pub use events::{Event, EventIter, EventKind, Events};
-pub use fracture::{BodyInfo, Fracture, Material, Model, Options, StrikeInfo, Tip};
+pub use events::{Event, EventKind};
+pub use fracture::{
+    BodyInfo, EventIter, Events, Fracture, Material, Model, Options, StrikeInfo, Tip,
+};
 pub use geometry::{Frame, Geometry, MassProperties, Mesh, Polygons, DEFAULT_MAX_VERTICES};
 pub use outline::{Outline, MIN_EXTENT};
 pub use pattern::{Cell, Edge, Pattern, MAX_CELLS, MAX_GRID};

@@ -11,7 +11,7 @@
 use glam::DVec2;
 
 use crate::error::Error;
-use crate::events::{Event, EventKind, Events, Kind, Record};
+use crate::events::{Kind, Record};
 use crate::pattern::Pattern;
 
 /// A set of indices, one bit each.
@@ -26,6 +26,8 @@ mod dijkstra;
 mod distances;
 /// Writing the event log in order.
 mod event_log;
+/// The log read as events.
+mod event_view;
 /// The crack graph laid out for the Dijkstra.
 mod graph;
 /// Distances and times as integer heap keys.
@@ -40,6 +42,7 @@ mod timeline;
 mod world;
 
 use bodies::Body;
+pub use event_view::{EventIter, Events};
 use graph::Graph;
 use options::{anchor_point, check_step};
 pub use options::{Material, Model, Options};
@@ -179,60 +182,6 @@ impl Fracture {
     }
 
     // ---- Queries: the state at the current time. ----
-
-    /// How many events have happened by now (a prefix of the log).
-    fn emitted(&self) -> usize {
-        let t = self.time();
-        self.world.log.records.partition_point(|r| r.time < t)
-    }
-
-    /// Every event so far, in time order.
-    pub fn events(&self) -> Events<'_> {
-        Events::new(self, 0..self.emitted())
-    }
-
-    /// The events since the last call (after seeking back, events replay when time
-    /// passes them again).
-    pub fn drain_events(&mut self) -> Events<'_> {
-        let end = self.emitted();
-        let start = self.drained.min(end);
-        self.drained = end;
-        Events::new(self, start..end)
-    }
-
-    /// Event `i` of the log, made from its record.
-    pub(crate) fn logged(&self, i: usize) -> Event {
-        let r = self.world.log.records[i];
-        let id = r.id();
-        let kind = match r.kind() {
-            Kind::Node => EventKind::NodeReached {
-                node: id,
-                strike: r.aux,
-                pos: self.pattern.node(id),
-            },
-            Kind::Edge => {
-                let [a, b] = self.pattern.edges()[id as usize].nodes;
-                let (pa, pb) = (self.pattern.node(a), self.pattern.node(b));
-                // The front is final once the edge has cracked.
-                let point = match self.model {
-                    Model::Nodes => (pa + pb) * 0.5,
-                    Model::BreakPoints => pa + (pb - pa) * self.world.edges[id as usize].front,
-                };
-                EventKind::EdgeCracked { edge: id, point }
-            }
-            Kind::Fragment => {
-                let cells = self.world.log.cells(r.aux).to_vec();
-                let (area, centroid) = self.area_centroid(&cells);
-                EventKind::FragmentDetached {
-                    body: id,
-                    cells,
-                    area,
-                    centroid,
-                }
-            }
-        };
-        Event { time: r.time, kind }
-    }
 
     /// When node `n` was first reached, if it has been by now.
     pub fn node_reached_at(&self, n: u32) -> Option<f64> {
@@ -442,69 +391,5 @@ impl Fracture {
             + w.log.heap_bytes()
             + w.detached.capacity() * std::mem::size_of::<Record>()
             + self.anchored.capacity()
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_event_view_reads_the_log_every_way_alike() {
-        let square = [[0.0, 0.0], [300.0, 0.0], [300.0, 300.0], [0.0, 300.0]];
-        for model in [Model::Nodes, Model::BreakPoints] {
-            let options = Options {
-                cell_size: 15.0,
-                model,
-                step: 15.0,
-                ..Options::default()
-            };
-            let mut f = Fracture::new(&square, &options).unwrap();
-            f.strike([150.0, 290.0], [0.0, -1.0], None).unwrap();
-            let mut drained = Vec::new();
-            while f.time() < 800.0 {
-                f.step();
-                drained.extend(f.drain_events());
-            }
-            let all = f.events().to_vec();
-            assert!(all.len() > 1000, "{model:?}: {} events", all.len());
-            assert_eq!(drained, all, "{model:?}: drained in steps");
-            let view = f.events();
-            assert_eq!(view.len(), all.len());
-            assert_eq!(view.last().as_ref(), all.last());
-            assert_eq!(view.get(all.len()), None);
-            for i in [0, 1, all.len() / 3, all.len() - 1] {
-                assert_eq!(view.get(i).as_ref(), Some(&all[i]), "{model:?}: event {i}");
-                assert_eq!(view.since(i).to_vec(), all[i..], "{model:?}: since {i}");
-                assert_eq!(view.iter().nth(i).as_ref(), Some(&all[i]));
-            }
-            assert!(view.since(all.len() + 5).is_empty());
-            let back: Vec<Event> = view.iter().rev().collect();
-            assert!(back.iter().rev().eq(all.iter()), "{model:?}: backwards");
-            // Every kind is there, and the records make the same events as the queries.
-            let mut fragments = 0;
-            for ev in &all {
-                match &ev.kind {
-                    EventKind::NodeReached { node, pos, .. } => {
-                        assert_eq!(f.node_reached_at(*node), Some(ev.time));
-                        assert_eq!(*pos, f.pattern().node(*node));
-                    }
-                    EventKind::EdgeCracked { edge, .. } => {
-                        assert_eq!(f.edge_cracked_at(*edge), Some(ev.time));
-                    }
-                    EventKind::FragmentDetached {
-                        cells,
-                        area,
-                        centroid,
-                        ..
-                    } => {
-                        fragments += 1;
-                        assert!(cells.is_sorted() && !cells.is_empty());
-                        assert_eq!((*area, *centroid), f.area_centroid(cells));
-                    }
-                }
-            }
-            assert_eq!(fragments + 1, f.body_count(), "{model:?}");
-        }
     }
 }
