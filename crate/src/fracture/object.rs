@@ -1,0 +1,144 @@
+//! The fracture object: what it is made of, how it is built, and what it was built with.
+
+use glam::DVec2;
+
+use crate::error::Error;
+use crate::events::Record;
+use crate::pattern::Pattern;
+
+use super::bodies::Body;
+use super::graph::Graph;
+use super::options::{anchor_point, check_step};
+use super::strike::Strike;
+use super::world::{EdgeState, Hit, NodeState, World};
+use super::{Material, Model, Options};
+
+/// A fracture object: a pattern, its material and model, and its crack history.
+#[derive(Clone, Debug)]
+pub struct Fracture {
+    pub(super) pattern: Pattern,
+    pub(super) graph: Graph,
+    pub(super) material: Material,
+    pub(super) model: Model,
+    pub(super) step: f64,
+    pub(super) anchors: Vec<DVec2>,
+    pub(super) anchored: Vec<bool>,
+    pub(super) anchored_cells: u32,
+    /// World time shown: base + steps·Δd, so n steps land exactly on n·Δd.
+    pub(super) base: f64,
+    pub(super) steps: u64,
+    /// Everything before this time has been computed.
+    pub(super) horizon: f64,
+    pub(super) strikes: Vec<Strike>,
+    pub(super) world: World,
+    /// Index into the event log of the first event not yet drained.
+    pub(super) drained: usize,
+}
+
+impl Fracture {
+    /// Builds a fracture object from an outline (a simple polygon, either orientation,
+    /// concave allowed) and options. Nothing is cracked yet; time is 0.
+    pub fn new(outline: &[[f64; 2]], options: &Options) -> Result<Fracture, Error> {
+        options.validate()?;
+        let outline = crate::outline::Outline::new(outline)?;
+        let pattern = Pattern::new(outline, options.cell_size, options.seed)?;
+        Fracture::from_pattern(pattern, options)
+    }
+
+    /// Builds a fracture object over an already built pattern (patterns are immutable and
+    /// may be cloned to make several objects). `options.cell_size` and `seed` are ignored.
+    pub fn from_pattern(pattern: Pattern, options: &Options) -> Result<Fracture, Error> {
+        options.material.validate()?;
+        check_step(options.step)?;
+        let mut anchored = vec![false; pattern.cells().len()];
+        let mut anchors = Vec::new();
+        for (i, a) in options.anchors.iter().enumerate() {
+            let p = anchor_point(i, *a)?;
+            let c = pattern.cell_at(p).ok_or_else(|| Error::Outside {
+                what: format!("anchor {i}"),
+                x: p.x,
+                y: p.y,
+            })?;
+            anchored[c as usize] = true;
+            anchors.push(p);
+        }
+        let anchored_cells = anchored.iter().filter(|&&a| a).count() as u32;
+        let world = World::new(&pattern, anchored_cells);
+        Ok(Fracture {
+            graph: Graph::new(&pattern),
+            pattern,
+            material: options.material,
+            model: options.model,
+            step: options.step,
+            anchors,
+            anchored,
+            anchored_cells,
+            base: 0.0,
+            steps: 0,
+            horizon: 0.0,
+            strikes: Vec::new(),
+            world,
+            drained: 0,
+        })
+    }
+
+    /// The pattern.
+    pub fn pattern(&self) -> &Pattern {
+        &self.pattern
+    }
+    /// The material.
+    pub fn material(&self) -> Material {
+        self.material
+    }
+    /// The propagation model.
+    pub fn model(&self) -> Model {
+        self.model
+    }
+    /// Δd, the distance one [`step`](Self::step) advances.
+    pub fn step_size(&self) -> f64 {
+        self.step
+    }
+    /// The anchor points.
+    pub fn anchors(&self) -> &[DVec2] {
+        &self.anchors
+    }
+    /// Whether cell `c` is anchored.
+    pub fn is_anchored(&self, c: u32) -> bool {
+        self.anchored[c as usize]
+    }
+
+    /// Sets the material for strikes made from now on (earlier strikes keep theirs).
+    pub fn set_material(&mut self, material: Material) -> Result<(), Error> {
+        material.validate()?;
+        self.material = material;
+        Ok(())
+    }
+
+    /// Heap bytes held by the object, pattern included (for the memory benchmark).
+    pub fn heap_bytes(&self) -> usize {
+        let w = &self.world;
+        let strikes: usize = self
+            .strikes
+            .iter()
+            .map(|s| s.distances.heap_bytes() + s.heap.capacity() * 16)
+            .sum::<usize>()
+            + self.strikes.capacity() * std::mem::size_of::<Strike>()
+            + self.world.active.capacity() * 4;
+        self.pattern.heap_bytes()
+            + self.graph.heap_bytes()
+            + strikes
+            + w.nodes.capacity() * std::mem::size_of::<NodeState>()
+            + w.hits.capacity() * std::mem::size_of::<Hit>()
+            + w.edges.capacity() * std::mem::size_of::<EdgeState>()
+            + w.cracked.heap_bytes()
+            + w.touched.heap_bytes()
+            + (w.pending.capacity() + w.due.capacity()) * 16
+            + w.open.capacity() * 4
+            + w.joined.heap_bytes()
+            + w.bodies.capacity() * std::mem::size_of::<Body>()
+            + (w.cell_body.capacity() + w.stamp.capacity()) * 4
+            + w.log.heap_bytes()
+            + w.detached.capacity() * std::mem::size_of::<Record>()
+            + self.anchored.capacity()
+    }
+}
