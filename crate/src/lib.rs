@@ -27,6 +27,7 @@ mod events;
 mod fracture;
 mod geometry;
 mod grid;
+mod nonmax;
 mod outline;
 mod pattern;
 pub mod render;

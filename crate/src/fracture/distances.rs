@@ -1,5 +1,7 @@
 //! A strike's Dijkstra distances: sparse while it is small, dense once it is large.
 
+use crate::nonmax::NonMax;
+
 /// The tentative distances of one strike's Dijkstra, and which nodes it has settled
 /// (a settled node reads as −∞, so no relaxation can beat it; its distance lives in the
 /// world's hits). Memory follows the strike's size: a small hash table while it has
@@ -7,16 +9,14 @@
 /// so thousands of strikes cost what they touched, not thousands of whole-graph arrays.
 #[derive(Clone, Debug, Default)]
 pub(super) struct Distances {
-    /// Sparse form: open addressing with linear probing, `EMPTY` keys free; a power of
+    /// Sparse form: open addressing with linear probing, `None` keys free; a power of
     /// two long (or empty).
-    keys: Vec<u32>,
+    keys: Vec<Option<NonMax>>,
     vals: Vec<f64>,
     len: usize,
     /// Dense form (non-empty once switched): `!bits` of each distance, 0 when unset.
     dense: Vec<u64>,
 }
-
-const EMPTY: u32 = u32::MAX;
 
 impl Distances {
     fn slot(&self, n: u32) -> usize {
@@ -39,15 +39,15 @@ impl Distances {
         let mut i = self.slot(n);
         loop {
             match self.keys[i] {
-                k if k == n => return self.vals[i],
-                EMPTY => return f64::INFINITY,
+                Some(k) if k.get() == n => return self.vals[i],
+                None => return f64::INFINITY,
                 _ => i = (i + 1) & mask,
             }
         }
     }
 
-    /// Sets the distance of `n`; `node_count` sizes the dense form when the table grows
-    /// past an eighth of the graph.
+    /// Sets the distance of node `n` (below `u32::MAX`, as every node id is); `node_count`
+    /// sizes the dense form when the table grows past an eighth of the graph.
     pub(super) fn set(&mut self, n: u32, d: f64, node_count: usize) {
         if !self.dense.is_empty() {
             self.dense[n as usize] = !d.to_bits();
@@ -57,8 +57,8 @@ impl Distances {
             if 8 * (self.len + 1) > node_count {
                 let mut dense = vec![0u64; node_count];
                 for (&k, &v) in self.keys.iter().zip(&self.vals) {
-                    if k != EMPTY {
-                        dense[k as usize] = !v.to_bits();
+                    if let Some(k) = k {
+                        dense[k.get() as usize] = !v.to_bits();
                     }
                 }
                 (self.keys, self.vals, self.len) = (Vec::new(), Vec::new(), 0);
@@ -72,9 +72,9 @@ impl Distances {
         let mut i = self.slot(n);
         loop {
             match self.keys[i] {
-                k if k == n => break,
-                EMPTY => {
-                    self.keys[i] = n;
+                Some(k) if k.get() == n => break,
+                None => {
+                    self.keys[i] = NonMax::new(n);
                     self.len += 1;
                     break;
                 }
@@ -86,17 +86,17 @@ impl Distances {
 
     fn grow(&mut self) {
         let cap = (self.keys.len() * 2).max(16);
-        let keys = std::mem::replace(&mut self.keys, vec![EMPTY; cap]);
+        let keys = std::mem::replace(&mut self.keys, vec![None; cap]);
         let vals = std::mem::replace(&mut self.vals, vec![0.0; cap]);
         self.len = 0;
         let mask = cap - 1;
-        for (k, v) in keys.into_iter().zip(vals) {
-            if k != EMPTY {
-                let mut i = self.slot(k);
-                while self.keys[i] != EMPTY {
+        for (key, v) in keys.into_iter().zip(vals) {
+            if let Some(k) = key {
+                let mut i = self.slot(k.get());
+                while self.keys[i].is_some() {
                     i = (i + 1) & mask;
                 }
-                self.keys[i] = k;
+                self.keys[i] = key;
                 self.vals[i] = v;
                 self.len += 1;
             }
@@ -112,7 +112,9 @@ impl Distances {
     }
 
     pub(super) fn heap_bytes(&self) -> usize {
-        self.keys.capacity() * 4 + self.vals.capacity() * 8 + self.dense.capacity() * 8
+        self.keys.capacity() * std::mem::size_of::<Option<NonMax>>()
+            + self.vals.capacity() * 8
+            + self.dense.capacity() * 8
     }
 }
 
