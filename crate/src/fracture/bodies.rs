@@ -3,14 +3,15 @@
 use glam::DVec2;
 
 use crate::events::{Kind, Record};
+use crate::nonmax::NonMax;
 
 use super::Fracture;
 
 /// A body as recorded: where it came from, when, and what it holds.
 #[derive(Clone, Debug)]
 pub(super) struct Body {
-    /// The body it split off from.
-    pub(super) parent: u32,
+    /// The body it split off from (`None` for the first body, the whole object).
+    pub(super) parent: Option<NonMax>,
     /// When it split off.
     pub(super) created: f64,
     /// When it stopped being the main body (or was born a fragment); ∞ while main.
@@ -89,7 +90,7 @@ impl Fracture {
                 area > rest_area
             };
         w.bodies.push(Body {
-            parent,
+            parent: NonMax::new(parent),
             created: tau,
             detached: if new_is_main { f64::INFINITY } else { tau },
             area,

@@ -1,8 +1,8 @@
 //! Crack-time candidates: when an edge cracks, from the strikes that reached its ends.
 
 use super::key::Key;
-use super::world::Hit;
-use super::{Fracture, Model, NONE};
+use super::world::{Hit, Hits};
+use super::{Fracture, Model};
 
 /// Strike `k` relaxing an edge: edge `e` from a node it settled at distance `d` to the
 /// node `v`, `back`wards or not, `w` its weight that way, `cos` and `length` what it
@@ -43,10 +43,8 @@ impl Fracture {
         if self.world.cracked.contains(e) {
             return;
         }
-        let mut h = self.world.nodes[v as usize].hits;
-        while h != NONE {
-            let Hit { strike, dist, next } = self.world.hits[h as usize];
-            h = next;
+        let hits = Hits::new(&self.world.hits, self.world.nodes[v as usize].hits);
+        for Hit { strike, dist, .. } in hits {
             let j = strike as usize;
             if j != k && !self.traversable(j, e) {
                 continue;

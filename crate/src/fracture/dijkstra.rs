@@ -3,6 +3,8 @@
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
+use crate::nonmax::NonMax;
+
 use super::candidates::Hop;
 use super::distances::Distances;
 use super::key::Key;
@@ -81,7 +83,7 @@ impl Fracture {
             dist: d,
             next: w.nodes[n as usize].hits,
         });
-        w.nodes[n as usize].hits = (w.hits.len() - 1) as u32;
+        w.nodes[n as usize].hits = NonMax::new((w.hits.len() - 1) as u32);
         if at < w.nodes[n as usize].reached {
             if w.nodes[n as usize].reached == f64::INFINITY {
                 // Its event is written once every strike has settled this advance, so it
@@ -89,7 +91,7 @@ impl Fracture {
                 w.fresh.push(n);
             }
             w.nodes[n as usize].reached = at;
-            w.nodes[n as usize].strike = k as u32;
+            w.nodes[n as usize].strike = NonMax::new(k as u32);
         }
     }
 }

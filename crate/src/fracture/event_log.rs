@@ -17,8 +17,12 @@ impl Fracture {
             if time > tau {
                 break;
             }
-            let strike = w.nodes[n as usize].strike;
-            w.log.records.push(Record::new(time, Kind::Node, n, strike));
+            let strike = w.nodes[n as usize]
+                .strike
+                .expect("a node reached has its strike");
+            w.log
+                .records
+                .push(Record::new(time, Kind::Node, n, strike.get()));
             i += 1;
         }
         i

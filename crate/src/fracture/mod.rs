@@ -44,5 +44,3 @@ pub use object::Fracture;
 pub use options::{Material, Model, Options};
 pub use queries::{BodyInfo, Tip};
 pub use strike::StrikeInfo;
-
-const NONE: u32 = u32::MAX;

@@ -5,7 +5,7 @@ use glam::DVec2;
 use crate::events::Kind;
 
 use super::world::Hit;
-use super::{Fracture, Model, StrikeInfo, NONE};
+use super::{Fracture, Model, StrikeInfo};
 
 /// A body of cells joined across uncracked edges, as of some time.
 #[derive(Clone, Debug, PartialEq)]
@@ -75,10 +75,7 @@ impl Fracture {
     fn front_from(&self, e: u32, n: u32) -> f64 {
         let t = self.time();
         let mut best: f64 = 0.0;
-        let mut h = self.world.nodes[n as usize].hits;
-        while h != NONE {
-            let Hit { strike, dist, next } = self.world.hits[h as usize];
-            h = next;
+        for Hit { strike, dist, .. } in self.world.hits_on(n) {
             let k = strike as usize;
             if self.strikes[k].info.time + dist < t && self.traversable(k, e) {
                 best = best.max(self.ramp(k, e, n, dist, t));
@@ -116,10 +113,7 @@ impl Fracture {
     }
 
     fn tip_moving(&self, e: u32, n: u32, t: f64) -> bool {
-        let mut h = self.world.nodes[n as usize].hits;
-        while h != NONE {
-            let Hit { strike, next, .. } = self.world.hits[h as usize];
-            h = next;
+        for Hit { strike, .. } in self.world.hits_on(n) {
             let s = &self.strikes[strike as usize];
             if t - s.info.time < s.reach && self.traversable(strike as usize, e) {
                 return true;

@@ -162,14 +162,11 @@ impl Fracture {
             return true; // struck while the object was whole
         }
         let [a, b] = self.pattern.edges()[e as usize].cells;
+        // Bodies are numbered in creation order: those from `bodies_then` on were born
+        // after the strike, so climb to the one that held the cell then.
         let at = |c: u32| {
-            // Bodies are numbered in creation order: those from `bodies_then` on were
-            // born after the strike, so climb to the one that held the cell then.
-            let mut x = self.world.cell_body[c as usize];
-            while x >= s.bodies_then {
-                x = self.world.bodies[x as usize].parent;
-            }
-            x
+            let w = &self.world;
+            w.ancestor(w.cell_body[c as usize], |b, _| b >= s.bodies_then)
         };
         at(a) == s.info.body && at(b) == s.info.body
     }

@@ -3,19 +3,42 @@
 use crate::events::{Log, Record};
 use crate::pattern::Pattern;
 
+use crate::nonmax::NonMax;
 use crate::union_find::UnionFind;
 
 use super::bit_set::BitSet;
 use super::bodies::Body;
 use super::key::Key;
-use super::NONE;
 
 /// A node reached by a strike at a distance (a linked list per node).
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Hit {
     pub(super) strike: u32,
     pub(super) dist: f64,
-    pub(super) next: u32,
+    /// The node's hit before this one.
+    pub(super) next: Option<NonMax>,
+}
+
+/// The hits on one node, latest first.
+pub(super) struct Hits<'a> {
+    hits: &'a [Hit],
+    next: Option<NonMax>,
+}
+
+impl<'a> Hits<'a> {
+    /// The list in `hits` that starts at `head` (a node's [`NodeState::hits`]).
+    pub(super) fn new(hits: &'a [Hit], head: Option<NonMax>) -> Hits<'a> {
+        Hits { hits, next: head }
+    }
+}
+
+impl Iterator for Hits<'_> {
+    type Item = Hit;
+    fn next(&mut self) -> Option<Hit> {
+        let hit = self.hits[self.next?.get() as usize];
+        self.next = hit.next;
+        Some(hit)
+    }
 }
 
 /// What the Dijkstra and the queries read of a node, side by side (one cache line).
@@ -23,10 +46,10 @@ pub(super) struct Hit {
 pub(super) struct NodeState {
     /// When it was first reached (∞ until then).
     pub(super) reached: f64,
-    /// The strike that reached it first.
-    pub(super) strike: u32,
+    /// The strike that reached it first, once one has.
+    pub(super) strike: Option<NonMax>,
     /// Its latest hit (the head of its list in `World::hits`).
-    pub(super) hits: u32,
+    pub(super) hits: Option<NonMax>,
 }
 
 /// An edge's crack state, side by side.
@@ -87,8 +110,8 @@ impl World {
             nodes: vec![
                 NodeState {
                     reached: f64::INFINITY,
-                    strike: NONE,
-                    hits: NONE,
+                    strike: None,
+                    hits: None,
                 };
                 nn
             ],
@@ -109,7 +132,7 @@ impl World {
             touched: BitSet::new(ne),
             joined,
             bodies: vec![Body {
-                parent: NONE,
+                parent: None,
                 created: f64::NEG_INFINITY,
                 detached: f64::INFINITY,
                 area: p.cells().iter().map(|c| c.area).sum(),
@@ -138,12 +161,25 @@ impl World {
         room(&mut self.bodies, cells + 1);
     }
 
+    /// The hits on node `n`, latest first.
+    pub(super) fn hits_on(&self, n: u32) -> Hits<'_> {
+        Hits::new(&self.hits, self.nodes[n as usize].hits)
+    }
+
     /// The body cell `c` belonged to at time `t`.
     pub(super) fn body_at(&self, c: u32, t: f64) -> u32 {
-        let mut b = self.cell_body[c as usize];
-        while self.bodies[b as usize].created >= t {
-            b = self.bodies[b as usize].parent;
+        self.ancestor(self.cell_body[c as usize], |_, body| body.created >= t)
+    }
+
+    /// Climbs from body `b` to its parent while `up(body, its record)` holds, and stops at
+    /// the first body, which has no parent.
+    pub(super) fn ancestor(&self, mut b: u32, up: impl Fn(u32, &Body) -> bool) -> u32 {
+        loop {
+            let body = &self.bodies[b as usize];
+            match body.parent {
+                Some(parent) if up(b, body) => b = parent.get(),
+                _ => return b,
+            }
         }
-        b
     }
 }
