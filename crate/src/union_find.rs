@@ -26,6 +26,7 @@ impl UnionFind {
     }
 
     /// Joins the sets of `a` and `b`; false if they were one set already.
+    #[inline] // one call per crack, in the timeline's innermost loop
     pub(crate) fn union(&mut self, a: u32, b: u32) -> bool {
         let (ra, rb) = (self.find(a), self.find(b));
         if ra == rb {
