@@ -1,9 +1,8 @@
 //! Everything derived from the strikes: what each node, edge and cell has come to.
 
 use crate::events::{Log, Record};
-use crate::pattern::Pattern;
-
 use crate::nonmax::NonMax;
+use crate::pattern::Pattern;
 use crate::union_find::UnionFind;
 
 use super::bit_set::BitSet;
