@@ -27,6 +27,7 @@ mod events;
 mod fracture;
 mod geometry;
 mod grid;
+mod nonmax;
 mod outline;
 mod pattern;
 pub mod render;
@@ -34,12 +35,15 @@ mod rng;
 mod sampling;
 pub mod scenario;
 mod trace;
+mod union_find;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
 pub use error::Error;
-pub use events::{Event, EventIter, EventKind, Events};
-pub use fracture::{BodyInfo, Fracture, Material, Model, Options, StrikeInfo, Tip};
+pub use events::{Event, EventKind};
+pub use fracture::{
+    BodyInfo, EventIter, Events, Fracture, Material, Model, Options, StrikeInfo, Tip,
+};
 pub use geometry::{Frame, Geometry, MassProperties, Mesh, Polygons, DEFAULT_MAX_VERTICES};
 pub use outline::{Outline, MIN_EXTENT};
 pub use pattern::{Cell, Edge, Pattern, MAX_CELLS, MAX_GRID};
