@@ -6,6 +6,10 @@
 //! share their boundary points exactly and a clipped cell that falls apart into pieces
 //! becomes one cell per piece.
 
+mod csr; // compressed sparse rows: the adjacency lists' layout
+mod node_grid; // the nodes binned on a grid, for nearest-node queries
+mod polygon; // polygons as point indices: containment, area and centroid
+
 use glam::DVec2;
 use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation};
 
@@ -13,6 +17,10 @@ use crate::error::Error;
 use crate::grid::{for_each_tiled, Grid};
 use crate::outline::{Crossing, Outline};
 use crate::sampling::{poisson_disk, SiteGrid};
+
+use csr::csr;
+use node_grid::NodeGrid;
+pub(crate) use polygon::{area_centroid, polygon_contains};
 
 /// The most cells a pattern may have. A cell size that would make more is refused with
 /// [`Error::TooManyCells`] before any work is done. At about 300 bytes a cell the largest
@@ -126,38 +134,6 @@ fn spade_order(sites: &[DVec2]) -> Vec<SiteVertex> {
             id: i,
         })
         .collect()
-}
-
-/// A uniform grid of nodes for nearest-node queries.
-#[derive(Clone, Debug)]
-struct NodeGrid {
-    grid: Grid,
-    starts: Vec<u32>,
-    items: Vec<u32>,
-}
-
-impl NodeGrid {
-    fn new(points: &[DVec2], min: DVec2, max: DVec2, cell: f64) -> NodeGrid {
-        let grid = Grid::square(min, max, cell);
-        let (starts, items) = csr(
-            grid.len(),
-            points
-                .iter()
-                .enumerate()
-                .map(|(i, &p)| (grid.slot(p) as u32, i as u32)),
-        );
-        NodeGrid {
-            grid,
-            starts,
-            items,
-        }
-    }
-
-    /// The nearest point to `p` among those `accept` takes (ties: lowest index).
-    fn nearest(&self, points: &[DVec2], p: DVec2, accept: impl Fn(u32) -> bool) -> Option<u32> {
-        let items = |c: usize| &self.items[self.starts[c] as usize..self.starts[c + 1] as usize];
-        self.grid.nearest(points, p, items, accept)
-    }
 }
 
 fn find(parent: &mut [u32], mut x: u32) -> u32 {
@@ -341,7 +317,7 @@ impl Pattern {
             + (self.poly_starts.capacity() + self.poly.capacity()) * 4
             + (self.node_edge_starts.capacity() + self.node_edges.capacity()) * 4
             + (self.cell_edge_starts.capacity() + self.cell_edges.capacity()) * 4
-            + (self.node_grid.starts.capacity() + self.node_grid.items.capacity()) * 4
+            + self.node_grid.heap_bytes()
             + std::mem::size_of_val(self.outline.points())
     }
 
@@ -385,41 +361,6 @@ impl Pattern {
         }
         Ok(())
     }
-}
-
-/// Even-odd containment of `p` in a polygon given by point indices.
-pub(crate) fn polygon_contains(points: &[DVec2], poly: &[u32], p: DVec2) -> bool {
-    let mut inside = false;
-    let n = poly.len();
-    for i in 0..n {
-        let a = points[poly[i] as usize];
-        let b = points[poly[(i + 1) % n] as usize];
-        if (a.y > p.y) != (b.y > p.y) {
-            let x = a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x);
-            if p.x < x {
-                inside = !inside;
-            }
-        }
-    }
-    inside
-}
-
-/// Area and centroid of a polygon given by point indices, relative to its first point.
-pub(crate) fn area_centroid(points: &[DVec2], poly: &[u32]) -> (f64, DVec2) {
-    let o = points[poly[0] as usize];
-    let mut a2 = 0.0;
-    let mut c = DVec2::ZERO;
-    for i in 1..poly.len().saturating_sub(1) {
-        let p = points[poly[i] as usize] - o;
-        let q = points[poly[i + 1] as usize] - o;
-        let cr = p.x * q.y - p.y * q.x;
-        a2 += cr;
-        c += (p + q) * cr;
-    }
-    if a2 == 0.0 {
-        return (0.0, o);
-    }
-    (a2 * 0.5, o + c / (3.0 * a2))
 }
 
 /// The construction's working state.
@@ -876,24 +817,6 @@ impl Builder {
             node_grid,
         })
     }
-}
-
-/// Compressed rows from (row, value) pairs, values kept in input order within a row.
-fn csr(rows: usize, pairs: impl Iterator<Item = (u32, u32)> + Clone) -> (Vec<u32>, Vec<u32>) {
-    let mut starts = vec![0u32; rows + 1];
-    for (r, _) in pairs.clone() {
-        starts[r as usize + 1] += 1;
-    }
-    for i in 0..rows {
-        starts[i + 1] += starts[i];
-    }
-    let mut items = vec![0u32; starts[rows] as usize];
-    let mut fill = starts.clone();
-    for (r, v) in pairs {
-        items[fill[r as usize] as usize] = v;
-        fill[r as usize] += 1;
-    }
-    (starts, items)
 }
 
 #[cfg(test)]

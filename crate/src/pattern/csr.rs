@@ -1,0 +1,22 @@
+//! Compressed sparse rows: the pattern's adjacency lists, flat.
+
+/// Compressed rows from (row, value) pairs, values kept in input order within a row.
+pub(super) fn csr(
+    rows: usize,
+    pairs: impl Iterator<Item = (u32, u32)> + Clone,
+) -> (Vec<u32>, Vec<u32>) {
+    let mut starts = vec![0u32; rows + 1];
+    for (r, _) in pairs.clone() {
+        starts[r as usize + 1] += 1;
+    }
+    for i in 0..rows {
+        starts[i + 1] += starts[i];
+    }
+    let mut items = vec![0u32; starts[rows] as usize];
+    let mut fill = starts.clone();
+    for (r, v) in pairs {
+        items[fill[r as usize] as usize] = v;
+        fill[r as usize] += 1;
+    }
+    (starts, items)
+}
