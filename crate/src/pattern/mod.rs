@@ -6,9 +6,12 @@
 //! share their boundary points exactly and a clipped cell that falls apart into pieces
 //! becomes one cell per piece.
 
+mod accessors; // what a pattern holds, read as stored
 mod csr; // compressed sparse rows: the adjacency lists' layout
+mod invariants; // the partition and graph invariants, checked
 mod node_grid; // the nodes binned on a grid, for nearest-node queries
 mod polygon; // polygons as point indices: containment, area and centroid
+mod queries; // the cell at a point, the nearest node, an edge's other end
 
 use glam::DVec2;
 use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation};
@@ -177,12 +180,6 @@ enum End {
 }
 
 impl Pattern {
-    /// This pattern's identity: unique among the patterns built by this process (a clone
-    /// shares it, as it shares every cell). Caches of drawn pictures key on it.
-    pub(crate) fn id(&self) -> u64 {
-        self.id
-    }
-
     /// Builds the pattern of `outline` with cell size `cell_size` (the Poisson-disk
     /// minimum distance `r`) from `seed`.
     pub fn new(outline: Outline, cell_size: f64, seed: u64) -> Result<Pattern, Error> {
@@ -211,155 +208,6 @@ impl Pattern {
         }
         let (sites, site_grid) = poisson_disk(&outline, r, seed);
         Builder::new(&outline, &sites, r)?.finish(outline, cell_size, seed, sites, site_grid)
-    }
-
-    /// The outline the pattern fills.
-    pub fn outline(&self) -> &Outline {
-        &self.outline
-    }
-    /// The cell size (Poisson-disk minimum distance).
-    pub fn cell_size(&self) -> f64 {
-        self.cell_size
-    }
-    /// The seed the sites were drawn from.
-    pub fn seed(&self) -> u64 {
-        self.seed
-    }
-    /// The Poisson-disk sites.
-    pub fn sites(&self) -> &[DVec2] {
-        &self.sites
-    }
-    /// The cells, grouped by site (cells of one site are consecutive).
-    pub fn cells(&self) -> &[Cell] {
-        &self.cells
-    }
-    /// The edges of the crack graph.
-    pub fn edges(&self) -> &[Edge] {
-        &self.edges
-    }
-    /// The number of graph nodes.
-    pub fn node_count(&self) -> usize {
-        self.node_count as usize
-    }
-    /// The position of node `n`.
-    pub fn node(&self, n: u32) -> DVec2 {
-        self.points[n as usize]
-    }
-    /// Whether node `n` lies on the outline.
-    pub fn is_surface(&self, n: u32) -> bool {
-        self.surface[n as usize]
-    }
-    /// All polygon points: the nodes (`0..node_count()`), then the outline's corners.
-    pub fn points(&self) -> &[DVec2] {
-        &self.points
-    }
-    /// The polygon of cell `c`, counter-clockwise, as indices into [`points`](Self::points).
-    pub fn polygon(&self, c: u32) -> &[u32] {
-        &self.poly[self.poly_starts[c as usize] as usize..self.poly_starts[c as usize + 1] as usize]
-    }
-    /// All polygons, concatenated, and where each starts (`cells().len() + 1` offsets).
-    pub fn polygons(&self) -> (&[u32], &[u32]) {
-        (&self.poly, &self.poly_starts)
-    }
-    /// The edges incident to node `n`.
-    pub fn node_edges(&self, n: u32) -> &[u32] {
-        &self.node_edges[self.node_edge_starts[n as usize] as usize
-            ..self.node_edge_starts[n as usize + 1] as usize]
-    }
-    /// The edges on the boundary of cell `c`.
-    pub fn cell_edges(&self, c: u32) -> &[u32] {
-        &self.cell_edges[self.cell_edge_starts[c as usize] as usize
-            ..self.cell_edge_starts[c as usize + 1] as usize]
-    }
-    /// The other end of edge `e` seen from node `n`.
-    pub fn other(&self, e: u32, n: u32) -> u32 {
-        let [a, b] = self.edges[e as usize].nodes;
-        if a == n {
-            b
-        } else {
-            a
-        }
-    }
-
-    /// The cell containing `p`, if `p` is inside the object.
-    pub fn cell_at(&self, p: DVec2) -> Option<u32> {
-        if !p.is_finite() || !self.outline.contains(p) {
-            return None;
-        }
-        let site = self.site_grid.nearest(&self.sites, p)?;
-        let range = self.site_cell_starts[site as usize]..self.site_cell_starts[site as usize + 1];
-        let mut fallback = None;
-        for c in range {
-            if polygon_contains(&self.points, self.polygon(c), p) {
-                return Some(c);
-            }
-            fallback.get_or_insert(c);
-        }
-        // On a shared border rounding may miss every piece; the site's cell is right.
-        fallback
-    }
-
-    /// The node nearest to `p` among those `accept` takes.
-    pub fn nearest_node(&self, p: DVec2, accept: impl Fn(u32) -> bool) -> Option<u32> {
-        self.node_grid.nearest(&self.points, p, accept)
-    }
-
-    /// Heap bytes held by the pattern (for the memory benchmark).
-    pub fn heap_bytes(&self) -> usize {
-        use std::mem::size_of;
-        self.sites.capacity() * size_of::<DVec2>()
-            + self.site_grid.slots.capacity() * 4
-            + self.site_cell_starts.capacity() * 4
-            + self.points.capacity() * size_of::<DVec2>()
-            + self.surface.capacity()
-            + self.edges.capacity() * size_of::<Edge>()
-            + self.cells.capacity() * size_of::<Cell>()
-            + (self.poly_starts.capacity() + self.poly.capacity()) * 4
-            + (self.node_edge_starts.capacity() + self.node_edges.capacity()) * 4
-            + (self.cell_edge_starts.capacity() + self.cell_edges.capacity()) * 4
-            + self.node_grid.heap_bytes()
-            + std::mem::size_of_val(self.outline.points())
-    }
-
-    /// Checks the pattern's invariants; returns what is wrong. For tests and fuzzing.
-    pub fn check_invariants(&self) -> Result<(), String> {
-        let total: f64 = self.cells.iter().map(|c| c.area).sum();
-        let rel = (total - self.outline.area()).abs() / self.outline.area();
-        if rel > 1e-9 {
-            return Err(format!(
-                "cell areas sum to {total}, the outline's area is {} (relative error {rel:e})",
-                self.outline.area()
-            ));
-        }
-        for (i, c) in self.cells.iter().enumerate() {
-            if c.area <= 0.0 {
-                return Err(format!("cell {i} has area {}", c.area));
-            }
-        }
-        for (i, e) in self.edges.iter().enumerate() {
-            if e.cells[0] == e.cells[1] {
-                return Err(format!("edge {i} has cell {} on both sides", e.cells[0]));
-            }
-            if e.nodes[0] == e.nodes[1] {
-                return Err(format!("edge {i} is a loop at node {}", e.nodes[0]));
-            }
-            for (side, &c) in e.cells.iter().enumerate() {
-                // The edge runs along the polygon: forwards for the left cell, backwards
-                // for the right one.
-                let (a, b) = if side == 0 {
-                    (e.nodes[0], e.nodes[1])
-                } else {
-                    (e.nodes[1], e.nodes[0])
-                };
-                let poly = self.polygon(c);
-                let found =
-                    (0..poly.len()).any(|k| poly[k] == a && poly[(k + 1) % poly.len()] == b);
-                if !found {
-                    return Err(format!("edge {i} is not on the boundary of cell {c}"));
-                }
-            }
-        }
-        Ok(())
     }
 }
 
