@@ -19,7 +19,7 @@ use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation};
 use crate::error::Error;
 use crate::grid::{for_each_tiled, Grid};
 use crate::outline::{Crossing, Outline};
-use crate::sampling::{poisson_disk, SiteGrid};
+use crate::sampling::{check_size, poisson_disk, SiteGrid};
 
 use csr::csr;
 use node_grid::NodeGrid;
@@ -31,12 +31,9 @@ pub(crate) use polygon::{area_centroid, polygon_contains};
 pub const MAX_CELLS: u64 = 2_000_000;
 
 /// The most squares the sampler's background grid (one per `r/√2` square of the outline's
-/// bounding box) may have: [`Error::GridTooLarge`] beyond.
+/// bounding box) may have: [`Error::GridTooLarge`] beyond. (An outline that fills little
+/// of its bounding box, a long thin diagonal, meets this limit before [`MAX_CELLS`].)
 pub const MAX_GRID: u64 = 16 * MAX_CELLS;
-
-/// Poisson-disk samples per `r²` of area, as measured for Bridson's `k = 30` (used only
-/// to estimate the cell count before sampling).
-const DENSITY: f64 = 0.70;
 
 const NONE: u32 = u32::MAX;
 
@@ -183,29 +180,8 @@ impl Pattern {
     /// Builds the pattern of `outline` with cell size `cell_size` (the Poisson-disk
     /// minimum distance `r`) from `seed`.
     pub fn new(outline: Outline, cell_size: f64, seed: u64) -> Result<Pattern, Error> {
-        if !(cell_size.is_finite() && cell_size > 0.0) {
-            return Err(Error::BadCellSize { value: cell_size });
-        }
+        check_size(&outline, cell_size)?;
         let r = cell_size;
-        let estimated = (outline.area() * DENSITY / (r * r)).ceil();
-        let (min, max) = outline.bounds();
-        let grid_cells = ((max.x - min.x) / r * std::f64::consts::SQRT_2 + 1.0)
-            * ((max.y - min.y) / r * std::f64::consts::SQRT_2 + 1.0);
-        if estimated > MAX_CELLS as f64 {
-            return Err(Error::TooManyCells {
-                estimated: estimated.min(u64::MAX as f64) as u64,
-                limit: MAX_CELLS,
-            });
-        }
-        if grid_cells > MAX_GRID as f64 {
-            // An outline that fills little of its bounding box (a long thin diagonal): the
-            // sampler's background grid covers the box.
-            return Err(Error::GridTooLarge {
-                squares: grid_cells.min(u64::MAX as f64) as u64,
-                limit: MAX_GRID,
-                cells: estimated as u64,
-            });
-        }
         let (sites, site_grid) = poisson_disk(&outline, r, seed);
         Builder::new(&outline, &sites, r)?.finish(outline, cell_size, seed, sites, site_grid)
     }
