@@ -1,0 +1,619 @@
+//! Building a pattern from an outline, a cell size and a seed.
+
+use glam::DVec2;
+use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation};
+
+use super::csr::csr;
+use super::node_grid::NodeGrid;
+use super::{area_centroid, Cell, Edge, Pattern};
+use crate::error::Error;
+use crate::grid::{for_each_tiled, Grid};
+use crate::outline::{Crossing, Outline};
+use crate::sampling::{poisson_disk, SiteGrid};
+
+const NONE: u32 = u32::MAX;
+
+/// Hands out pattern identities: every built pattern gets a number no other pattern of
+/// this process has, so caches keyed on it cannot mistake one pattern for another.
+static NEXT_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+
+/// Samples the sites and builds the pattern over them (the cell size already checked).
+pub(super) fn build(outline: Outline, cell_size: f64, seed: u64) -> Result<Pattern, Error> {
+    let r = cell_size;
+    let (sites, site_grid) = poisson_disk(&outline, r, seed);
+    Builder::new(&outline, &sites, r)?.finish(outline, cell_size, seed, sites, site_grid)
+}
+
+#[derive(Clone, Copy, Debug)]
+struct SiteVertex {
+    pos: Point2<f64>,
+    id: u32,
+}
+
+impl HasPosition for SiteVertex {
+    type Scalar = f64;
+    fn position(&self) -> Point2<f64> {
+        self.pos
+    }
+}
+
+/// The sites as spade vertices, in the order spade's bulk load sorts them into first: by
+/// distance from their mean, farthest first, ties by x then y (spade 2.15's
+/// `bulk_load_distance_fn`, with the mean summed in the same order). Spade recomputes that
+/// key in each comparison, a sixth of the triangulation's instructions at 100k sites;
+/// computed once here, its own sort finds the input sorted and only checks it. Should a
+/// later spade order differently, it sorts as before: the triangulation cannot change.
+fn spade_order(sites: &[DVec2]) -> Vec<SiteVertex> {
+    let sum = sites
+        .iter()
+        .fold((0.0, 0.0), |(x, y), p| (x + p.x, y + p.y));
+    let inv = 1.0 / sites.len() as f64;
+    let centre = DVec2::new(sum.0 * inv, sum.1 * inv);
+    // Distances are not negative, so their bits order them; inverted, farthest first.
+    let mut keyed: Vec<(u64, u32)> = sites
+        .iter()
+        .enumerate()
+        .map(|(i, &p)| {
+            let d = centre - p;
+            (!(d.x * d.x + d.y * d.y).to_bits(), i as u32)
+        })
+        .collect();
+    keyed.sort_unstable_by(|a, b| {
+        a.0.cmp(&b.0).then_with(|| {
+            let (p, q) = (sites[a.1 as usize], sites[b.1 as usize]);
+            p.x.total_cmp(&q.x).then(p.y.total_cmp(&q.y))
+        })
+    });
+    keyed
+        .into_iter()
+        .map(|(_, i)| SiteVertex {
+            pos: Point2::new(sites[i as usize].x, sites[i as usize].y),
+            id: i,
+        })
+        .collect()
+}
+
+fn find(parent: &mut [u32], mut x: u32) -> u32 {
+    while parent[x as usize] != x {
+        let p = parent[x as usize];
+        parent[x as usize] = parent[p as usize];
+        x = p;
+    }
+    x
+}
+
+/// A pseudo-angle of `d` in `[0, 4)`, increasing counter-clockwise from +x; no trigonometry.
+fn pseudo_angle(d: DVec2) -> f64 {
+    let p = d.y / (d.x.abs() + d.y.abs());
+    if d.x < 0.0 {
+        2.0 - p
+    } else if d.y < 0.0 {
+        4.0 + p
+    } else {
+        p
+    }
+}
+
+/// A Voronoi segment before clipping.
+struct Seg {
+    sites: [u32; 2],
+    p: DVec2,
+    q: DVec2,
+    ends: [End; 2],
+}
+
+/// One end of a Voronoi segment before clipping.
+#[derive(Clone, Copy)]
+enum End {
+    /// The circumcentre of a Delaunay face (a Voronoi vertex), by face index.
+    Vertex(u32),
+    /// A point far outside the object, ending an unbounded Voronoi edge.
+    Far,
+    /// The `i`-th crossing with the outline.
+    Crossing(usize),
+}
+
+/// The construction's working state.
+struct Builder {
+    points: Vec<DVec2>,
+    surface: Vec<bool>,
+    /// Graph edges and the site on the left of each direction.
+    edges: Vec<(u32, u32)>,
+    edge_sites: Vec<[u32; 2]>,
+    /// Per outline edge: (parameter, node) of the pieces' ends on it.
+    splits: Vec<Vec<(f64, u32)>>,
+}
+
+impl Builder {
+    fn new(outline: &Outline, sites: &[DVec2], r: f64) -> Result<Builder, Error> {
+        let mut b = Builder {
+            points: Vec::new(),
+            surface: Vec::new(),
+            edges: Vec::new(),
+            edge_sites: Vec::new(),
+            splits: vec![Vec::new(); outline.points().len()],
+        };
+        if sites.len() < 2 {
+            return Ok(b);
+        }
+        let verts = spade_order(sites);
+        let tri: DelaunayTriangulation<SiteVertex> = DelaunayTriangulation::bulk_load(verts)
+            .map_err(|e| Error::NotFinite {
+                what: format!("an outline coordinate (too large to triangulate: {e:?})"),
+            })?;
+        let nf = tri.num_all_faces();
+        let mut cc = vec![DVec2::ZERO; nf];
+        for f in tri.inner_faces() {
+            let c = f.circumcenter();
+            cc[f.fix().index()] = DVec2::new(c.x, c.y);
+        }
+        let (min, max) = outline.bounds();
+        let centre = (min + max) * 0.5;
+        let far = 2.0 * (max - min).length() + r;
+
+        // Voronoi segments, directed along the left normal of their Delaunay edge a→b, so
+        // site a is on the left; kept compactly as (a, b, right face, left face), faces
+        // NONE outside the hull. Near-zero ones (cocircular sites) merge their two ends.
+        let normal = |a: u32, b: u32| {
+            let (pa, pb) = (sites[a as usize], sites[b as usize]);
+            (pb - pa).perp() / (pb - pa).length()
+        };
+        let mut parent: Vec<u32> = (0..nf as u32).collect();
+        let mut segs: Vec<[u32; 4]> = Vec::with_capacity(tri.num_undirected_edges());
+        for e in tri.undirected_edges() {
+            let d = e.as_directed();
+            let (a, b) = (d.from().data().id, d.to().data().id);
+            let face = |f: Option<spade::handles::FaceHandle<'_, _, _, _, _, _>>| {
+                f.map_or(NONE, |f| f.fix().index() as u32)
+            };
+            let left = face(d.face().as_inner());
+            let right = face(d.rev().face().as_inner());
+            if left != NONE && right != NONE {
+                let (p, q) = (cc[right as usize], cc[left as usize]);
+                if (q - p).dot(normal(a, b)) <= 1e-9 * r {
+                    let (x, y) = (find(&mut parent, right), find(&mut parent, left));
+                    parent[x.max(y) as usize] = x.min(y);
+                    continue;
+                }
+            }
+            segs.push([a, b, right, left]);
+        }
+        drop(tri);
+        // Merged Voronoi vertices sit at their representative's circumcentre.
+        for f in 0..nf as u32 {
+            parent[f as usize] = find(&mut parent, f);
+        }
+        let seg = |&[a, b, right, left]: &[u32; 4]| {
+            let n = normal(a, b);
+            let start_far = |from: DVec2| from - n * (far + from.distance(centre));
+            let end_far = |from: DVec2| from + n * (far + from.distance(centre));
+            let vertex = |f: u32| {
+                (
+                    cc[parent[f as usize] as usize],
+                    End::Vertex(parent[f as usize]),
+                )
+            };
+            match (right, left) {
+                (NONE, NONE) => {
+                    let m = (sites[a as usize] + sites[b as usize]) * 0.5;
+                    (start_far(m), end_far(m), [End::Far, End::Far])
+                }
+                (NONE, lf) => {
+                    let (q, end) = vertex(lf);
+                    (start_far(cc[lf as usize]), q, [End::Far, end])
+                }
+                (rf, NONE) => {
+                    let (p, end) = vertex(rf);
+                    (p, end_far(cc[rf as usize]), [end, End::Far])
+                }
+                (rf, lf) => {
+                    let ((p, e0), (q, e1)) = (vertex(rf), vertex(lf));
+                    (p, q, [e0, e1])
+                }
+            }
+        };
+
+        let mut face_node = vec![NONE; nf];
+        let mut xs: Vec<Crossing> = Vec::new();
+        let mut cross_node: Vec<u32> = Vec::new();
+        let mut stops: Vec<(f64, End)> = Vec::new();
+        for sg in &segs {
+            let (p, q, ends) = seg(sg);
+            let s = Seg {
+                sites: [sg[0], sg[1]],
+                p,
+                q,
+                ends,
+            };
+            if !outline.near_boundary(s.p, s.q) {
+                if let [End::Vertex(f), End::Vertex(g)] = s.ends {
+                    if outline.contains((s.p + s.q) * 0.5) {
+                        let u = b.vertex_node(&mut face_node, &cc, f);
+                        let v = b.vertex_node(&mut face_node, &cc, g);
+                        b.push_edge(u, v, s.sites);
+                    }
+                }
+                continue;
+            }
+            outline.crossings(s.p, s.q, &mut xs);
+            xs.sort_by(|x, y| x.t.total_cmp(&y.t).then(x.edge.cmp(&y.edge)));
+            cross_node.clear();
+            cross_node.resize(xs.len(), NONE);
+            stops.clear();
+            stops.push((0.0, s.ends[0]));
+            stops.extend(xs.iter().enumerate().map(|(i, x)| (x.t, End::Crossing(i))));
+            stops.push((1.0, s.ends[1]));
+            let at = |end: End, t: f64| match end {
+                End::Crossing(i) => xs[i].point,
+                _ => s.p + (s.q - s.p) * t,
+            };
+            for w in stops.windows(2) {
+                let ((t0, e0), (t1, e1)) = (w[0], w[1]);
+                let (p0, p1) = (at(e0, t0), at(e1, t1));
+                if p0 == p1 || !outline.contains(s.p + (s.q - s.p) * ((t0 + t1) * 0.5)) {
+                    continue;
+                }
+                let mut node = |end: End, b: &mut Builder| -> Option<u32> {
+                    match end {
+                        End::Vertex(f) => Some(b.vertex_node(&mut face_node, &cc, f)),
+                        End::Far => None,
+                        End::Crossing(i) => {
+                            if cross_node[i] == NONE {
+                                let id = b.add_node(xs[i].point, true);
+                                b.splits[xs[i].edge as usize].push((xs[i].s, id));
+                                cross_node[i] = id;
+                            }
+                            Some(cross_node[i])
+                        }
+                    }
+                };
+                if let (Some(u), Some(v)) = (node(e0, &mut b), node(e1, &mut b)) {
+                    b.push_edge(u, v, s.sites);
+                }
+            }
+        }
+        Ok(b)
+    }
+
+    fn add_node(&mut self, p: DVec2, surface: bool) -> u32 {
+        self.points.push(p);
+        self.surface.push(surface);
+        (self.points.len() - 1) as u32
+    }
+
+    fn vertex_node(&mut self, face_node: &mut [u32], cc: &[DVec2], f: u32) -> u32 {
+        if face_node[f as usize] == NONE {
+            face_node[f as usize] = self.add_node(cc[f as usize], false);
+        }
+        face_node[f as usize]
+    }
+
+    fn push_edge(&mut self, u: u32, v: u32, sites: [u32; 2]) {
+        self.edges.push((u, v));
+        self.edge_sites.push(sites);
+    }
+
+    /// Renumbers the nodes tile by tile over a grid of cell-size squares, and the edges in
+    /// the order of their first node, so that what is near in the plane is near in memory:
+    /// a crack front then walks through memory instead of jumping across it.
+    fn renumber_nodes(&mut self, outline: &Outline, cell: f64) {
+        let n = self.points.len();
+        let (min, max) = outline.bounds();
+        let grid = Grid::square(min, max, cell);
+        // Rank of each grid cell in tile order, then a counting sort of the nodes by it.
+        let mut rank = vec![0u32; grid.len()];
+        let mut next = 0u32;
+        for_each_tiled(grid.nx, grid.ny, |x, y| {
+            rank[y * grid.nx + x] = next;
+            next += 1;
+        });
+        let mut starts = vec![0u32; grid.len() + 1];
+        let keys: Vec<u32> = self
+            .points
+            .iter()
+            .map(|&p| rank[grid.slot_divided(p)])
+            .collect();
+        for &k in &keys {
+            starts[k as usize + 1] += 1;
+        }
+        for i in 0..grid.len() {
+            starts[i + 1] += starts[i];
+        }
+        let mut new_id = vec![0u32; n];
+        for (old, &k) in keys.iter().enumerate() {
+            new_id[old] = starts[k as usize];
+            starts[k as usize] += 1;
+        }
+        let mut points = vec![DVec2::ZERO; n];
+        let mut surface = vec![false; n];
+        for old in 0..n {
+            points[new_id[old] as usize] = self.points[old];
+            surface[new_id[old] as usize] = self.surface[old];
+        }
+        self.points = points;
+        self.surface = surface;
+        for splits in &mut self.splits {
+            for s in splits.iter_mut() {
+                s.1 = new_id[s.1 as usize];
+            }
+        }
+        // Edges by their first node (a stable counting sort keeps the rest in order).
+        let edges: Vec<(u32, u32)> = self
+            .edges
+            .iter()
+            .map(|&(u, v)| (new_id[u as usize], new_id[v as usize]))
+            .collect();
+        let mut starts = vec![0u32; n + 1];
+        for &(u, _) in &edges {
+            starts[u as usize + 1] += 1;
+        }
+        for i in 0..n {
+            starts[i + 1] += starts[i];
+        }
+        let mut order = vec![0u32; edges.len()];
+        for (e, &(u, _)) in edges.iter().enumerate() {
+            order[starts[u as usize] as usize] = e as u32;
+            starts[u as usize] += 1;
+        }
+        self.edges = order.iter().map(|&e| edges[e as usize]).collect();
+        self.edge_sites = order.iter().map(|&e| self.edge_sites[e as usize]).collect();
+    }
+
+    /// Walks the faces of the arrangement and assembles the pattern.
+    fn finish(
+        mut self,
+        outline: Outline,
+        cell_size: f64,
+        seed: u64,
+        sites: Vec<DVec2>,
+        site_grid: SiteGrid,
+    ) -> Result<Pattern, Error> {
+        self.renumber_nodes(&outline, cell_size);
+        let node_count = self.points.len() as u32;
+        let corners = outline.points();
+        let nc = corners.len() as u32;
+        self.points.extend_from_slice(corners);
+        let ne = self.edges.len();
+
+        // Half-edges in twin pairs (2k, 2k+1): graph edges first, then outline pieces.
+        let mut origin: Vec<u32> = Vec::with_capacity(2 * ne + 2 * (nc as usize) + 16);
+        let mut left_site: Vec<u32> = Vec::with_capacity(origin.capacity());
+        for (&(u, v), &[a, b]) in self.edges.iter().zip(&self.edge_sites) {
+            origin.extend([u, v]);
+            left_site.extend([a, b]);
+        }
+        for (i, splits) in self.splits.iter_mut().enumerate() {
+            splits.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+            let mut prev = node_count + i as u32;
+            for &(_, n) in splits.iter() {
+                origin.extend([prev, n]);
+                left_site.extend([NONE, NONE]);
+                prev = n;
+            }
+            origin.extend([prev, node_count + (i as u32 + 1) % nc]);
+            left_site.extend([NONE, NONE]);
+        }
+        let nh = origin.len();
+        let np = self.points.len();
+        let pts = &self.points;
+
+        // Outgoing half-edges of each point, sorted counter-clockwise by (pseudo-angle,
+        // half-edge): a point has ~3, so an insertion sort. The face on the left of a
+        // half-edge then continues with the one just clockwise of its twin around its
+        // end: for the sorted half-edges `s` of a point, next(twin(s[k])) = s[k - 1].
+        let (out_starts, out) = csr(np, origin.iter().enumerate().map(|(h, &o)| (o, h as u32)));
+        let mut next = vec![0u32; nh];
+        let mut keys: Vec<(f64, u32)> = Vec::new();
+        for p in 0..np {
+            let slice = &out[out_starts[p] as usize..out_starts[p + 1] as usize];
+            let o = pts[p];
+            keys.clear();
+            keys.extend(
+                slice
+                    .iter()
+                    .map(|&h| (pseudo_angle(pts[origin[h as usize ^ 1] as usize] - o), h)),
+            );
+            for i in 1..keys.len() {
+                let key = keys[i];
+                let mut j = i;
+                while j > 0
+                    && key
+                        .0
+                        .total_cmp(&keys[j - 1].0)
+                        .then(key.1.cmp(&keys[j - 1].1))
+                        .is_lt()
+                {
+                    keys[j] = keys[j - 1];
+                    j -= 1;
+                }
+                keys[j] = key;
+            }
+            let deg = keys.len();
+            for (k, &(_, h)) in keys.iter().enumerate() {
+                next[h as usize ^ 1] = keys[if k == 0 { deg - 1 } else { k - 1 }].1;
+            }
+        }
+        let next = |h: u32| next[h as usize];
+
+        // Faces: positive area ones are cells; the one outer face runs clockwise.
+        let mut face_of = vec![NONE; nh];
+        let mut faces: Vec<(u32, u32, f64, DVec2)> = Vec::new(); // (site, first he, area, centroid)
+        let mut walk: Vec<u32> = Vec::new();
+        let mut outer = 0;
+        let bad = |what: &str| Error::Pattern {
+            message: format!("{what}; another seed or cell size avoids it"),
+        };
+        for start in 0..nh as u32 {
+            if face_of[start as usize] != NONE {
+                continue;
+            }
+            walk.clear();
+            let mut h = start;
+            let mut site = NONE;
+            loop {
+                if walk.len() > nh || face_of[h as usize] != NONE {
+                    return Err(bad("the Voronoi arrangement is inconsistent"));
+                }
+                face_of[h as usize] = faces.len() as u32;
+                walk.push(origin[h as usize]);
+                if site == NONE {
+                    site = left_site[h as usize];
+                }
+                h = next(h);
+                if h == start {
+                    break;
+                }
+            }
+            let (area, centroid) = area_centroid(pts, &walk);
+            if area <= 0.0 {
+                outer += 1;
+            }
+            faces.push((if site == NONE { 0 } else { site }, start, area, centroid));
+        }
+        if outer != 1 {
+            return Err(bad("the Voronoi arrangement has more than one outer face"));
+        }
+
+        // Cells in site order; the outer face gets no cell.
+        let (_, order) = csr(
+            sites.len().max(1),
+            (0..faces.len() as u32)
+                .filter(|&f| faces[f as usize].2 > 0.0)
+                .map(|f| (faces[f as usize].0, f)),
+        );
+        let mut cell_of_face = vec![NONE; faces.len()];
+        let mut cells = Vec::with_capacity(order.len());
+        let mut poly_starts = Vec::with_capacity(order.len() + 1);
+        let mut poly = Vec::with_capacity(nh / 2 + nc as usize);
+        poly_starts.push(0);
+        for (c, &f) in order.iter().enumerate() {
+            let (site, first, area, centroid) = faces[f as usize];
+            cell_of_face[f as usize] = c as u32;
+            let mut h = first;
+            loop {
+                poly.push(origin[h as usize]);
+                h = next(h);
+                if h == first {
+                    break;
+                }
+            }
+            poly_starts.push(poly.len() as u32);
+            cells.push(Cell {
+                site,
+                area,
+                centroid,
+            });
+        }
+        let mut edges = Vec::with_capacity(ne);
+        for (e, &(u, v)) in self.edges.iter().enumerate() {
+            let cl = cell_of_face[face_of[2 * e] as usize];
+            let cr = cell_of_face[face_of[2 * e + 1] as usize];
+            if cl == NONE || cr == NONE {
+                return Err(bad("a Voronoi edge lies on the outer face"));
+            }
+            edges.push(Edge {
+                nodes: [u, v],
+                cells: [cl, cr],
+                length: pts[u as usize].distance(pts[v as usize]),
+            });
+        }
+        let (node_edge_starts, node_edges) = csr(
+            node_count as usize,
+            edges
+                .iter()
+                .enumerate()
+                .flat_map(|(e, ed)| ed.nodes.map(|n| (n, e as u32))),
+        );
+        let (cell_edge_starts, cell_edges) = csr(
+            cells.len(),
+            edges
+                .iter()
+                .enumerate()
+                .flat_map(|(e, ed)| ed.cells.map(|c| (c, e as u32))),
+        );
+        let mut site_cell_starts = vec![0u32; sites.len() + 1];
+        for c in &cells {
+            site_cell_starts[c.site as usize + 1] += 1;
+        }
+        for i in 0..sites.len() {
+            site_cell_starts[i + 1] += site_cell_starts[i];
+        }
+        let (min, max) = outline.bounds();
+        let node_grid = NodeGrid::new(&self.points[..node_count as usize], min, max, cell_size);
+        let mut surface = self.surface;
+        surface.shrink_to_fit();
+        let mut points = self.points;
+        points.shrink_to_fit();
+        poly.shrink_to_fit();
+        Ok(Pattern {
+            id: NEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
+            outline,
+            cell_size,
+            seed,
+            sites,
+            site_grid,
+            site_cell_starts,
+            points,
+            node_count,
+            surface,
+            edges,
+            cells,
+            poly_starts,
+            poly,
+            node_edge_starts,
+            node_edges,
+            cell_edge_starts,
+            cell_edges,
+            node_grid,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sites_reach_spade_in_its_own_order() {
+        // Sampled sites, then a whole-number grid centred on 0 whose mean is exactly 0:
+        // there distances tie ((3, 4), (4, 3), (5, 0), ...) and the x/y tie-break decides.
+        let o = Outline::new(&[[0.0, 0.0], [80.0, 0.0], [80.0, 50.0], [0.0, 50.0]]).unwrap();
+        let (sampled, _) = crate::sampling::poisson_disk(&o, 4.0, 11);
+        let grid: Vec<DVec2> = (-6..=6)
+            .flat_map(|x| (-6..=6).map(move |y| DVec2::new(x as f64, y as f64)))
+            .collect();
+        check_spade_order(&sampled, 0);
+        check_spade_order(&grid, 50);
+    }
+
+    fn check_spade_order(sites: &[DVec2], min_ties: usize) {
+        let order = spade_order(sites);
+        let mut seen = vec![false; sites.len()];
+        for v in &order {
+            assert!(!std::mem::replace(&mut seen[v.id as usize], true));
+            assert_eq!(
+                (v.pos.x, v.pos.y),
+                (sites[v.id as usize].x, sites[v.id as usize].y)
+            );
+        }
+        assert!(seen.iter().all(|&s| s));
+        // The key spade's bulk load sorts by, written out independently.
+        let n = sites.len() as f64;
+        let mean = sites.iter().fold(DVec2::ZERO, |s, &p| s + p) * (1.0 / n);
+        let key = |v: &SiteVertex| {
+            let d = DVec2::new(mean.x - v.pos.x, mean.y - v.pos.y);
+            (-(d.x * d.x + d.y * d.y), v.pos.x, v.pos.y)
+        };
+        let mut ties = 0;
+        for w in order.windows(2) {
+            assert!(
+                key(&w[0]) < key(&w[1]),
+                "{:?} before {:?}",
+                key(&w[0]),
+                key(&w[1])
+            );
+            ties += usize::from(key(&w[0]).0 == key(&w[1]).0);
+        }
+        assert!(ties >= min_ties, "only {ties} ties");
+    }
+}
