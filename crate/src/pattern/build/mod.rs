@@ -1,7 +1,8 @@
 //! Building a pattern from an outline, a cell size and a seed.
 
+mod voronoi; // the Delaunay triangulation's dual: Voronoi segments and their ends
+
 use glam::DVec2;
-use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation};
 
 use super::csr::csr;
 use super::node_grid::NodeGrid;
@@ -10,6 +11,8 @@ use crate::error::Error;
 use crate::grid::{for_each_tiled, Grid};
 use crate::outline::{Crossing, Outline};
 use crate::sampling::{poisson_disk, SiteGrid};
+
+use voronoi::{End, Voronoi};
 
 const NONE: u32 = u32::MAX;
 
@@ -24,64 +27,6 @@ pub(super) fn build(outline: Outline, cell_size: f64, seed: u64) -> Result<Patte
     Builder::new(&outline, &sites, r)?.finish(outline, cell_size, seed, sites, site_grid)
 }
 
-#[derive(Clone, Copy, Debug)]
-struct SiteVertex {
-    pos: Point2<f64>,
-    id: u32,
-}
-
-impl HasPosition for SiteVertex {
-    type Scalar = f64;
-    fn position(&self) -> Point2<f64> {
-        self.pos
-    }
-}
-
-/// The sites as spade vertices, in the order spade's bulk load sorts them into first: by
-/// distance from their mean, farthest first, ties by x then y (spade 2.15's
-/// `bulk_load_distance_fn`, with the mean summed in the same order). Spade recomputes that
-/// key in each comparison, a sixth of the triangulation's instructions at 100k sites;
-/// computed once here, its own sort finds the input sorted and only checks it. Should a
-/// later spade order differently, it sorts as before: the triangulation cannot change.
-fn spade_order(sites: &[DVec2]) -> Vec<SiteVertex> {
-    let sum = sites
-        .iter()
-        .fold((0.0, 0.0), |(x, y), p| (x + p.x, y + p.y));
-    let inv = 1.0 / sites.len() as f64;
-    let centre = DVec2::new(sum.0 * inv, sum.1 * inv);
-    // Distances are not negative, so their bits order them; inverted, farthest first.
-    let mut keyed: Vec<(u64, u32)> = sites
-        .iter()
-        .enumerate()
-        .map(|(i, &p)| {
-            let d = centre - p;
-            (!(d.x * d.x + d.y * d.y).to_bits(), i as u32)
-        })
-        .collect();
-    keyed.sort_unstable_by(|a, b| {
-        a.0.cmp(&b.0).then_with(|| {
-            let (p, q) = (sites[a.1 as usize], sites[b.1 as usize]);
-            p.x.total_cmp(&q.x).then(p.y.total_cmp(&q.y))
-        })
-    });
-    keyed
-        .into_iter()
-        .map(|(_, i)| SiteVertex {
-            pos: Point2::new(sites[i as usize].x, sites[i as usize].y),
-            id: i,
-        })
-        .collect()
-}
-
-fn find(parent: &mut [u32], mut x: u32) -> u32 {
-    while parent[x as usize] != x {
-        let p = parent[x as usize];
-        parent[x as usize] = parent[p as usize];
-        x = p;
-    }
-    x
-}
-
 /// A pseudo-angle of `d` in `[0, 4)`, increasing counter-clockwise from +x; no trigonometry.
 fn pseudo_angle(d: DVec2) -> f64 {
     let p = d.y / (d.x.abs() + d.y.abs());
@@ -92,25 +37,6 @@ fn pseudo_angle(d: DVec2) -> f64 {
     } else {
         p
     }
-}
-
-/// A Voronoi segment before clipping.
-struct Seg {
-    sites: [u32; 2],
-    p: DVec2,
-    q: DVec2,
-    ends: [End; 2],
-}
-
-/// One end of a Voronoi segment before clipping.
-#[derive(Clone, Copy)]
-enum End {
-    /// The circumcentre of a Delaunay face (a Voronoi vertex), by face index.
-    Vertex(u32),
-    /// A point far outside the object, ending an unbounded Voronoi edge.
-    Far,
-    /// The `i`-th crossing with the outline.
-    Crossing(usize),
 }
 
 /// The construction's working state.
@@ -136,100 +62,17 @@ impl Builder {
         if sites.len() < 2 {
             return Ok(b);
         }
-        let verts = spade_order(sites);
-        let tri: DelaunayTriangulation<SiteVertex> = DelaunayTriangulation::bulk_load(verts)
-            .map_err(|e| Error::NotFinite {
-                what: format!("an outline coordinate (too large to triangulate: {e:?})"),
-            })?;
-        let nf = tri.num_all_faces();
-        let mut cc = vec![DVec2::ZERO; nf];
-        for f in tri.inner_faces() {
-            let c = f.circumcenter();
-            cc[f.fix().index()] = DVec2::new(c.x, c.y);
-        }
-        let (min, max) = outline.bounds();
-        let centre = (min + max) * 0.5;
-        let far = 2.0 * (max - min).length() + r;
-
-        // Voronoi segments, directed along the left normal of their Delaunay edge a→b, so
-        // site a is on the left; kept compactly as (a, b, right face, left face), faces
-        // NONE outside the hull. Near-zero ones (cocircular sites) merge their two ends.
-        let normal = |a: u32, b: u32| {
-            let (pa, pb) = (sites[a as usize], sites[b as usize]);
-            (pb - pa).perp() / (pb - pa).length()
-        };
-        let mut parent: Vec<u32> = (0..nf as u32).collect();
-        let mut segs: Vec<[u32; 4]> = Vec::with_capacity(tri.num_undirected_edges());
-        for e in tri.undirected_edges() {
-            let d = e.as_directed();
-            let (a, b) = (d.from().data().id, d.to().data().id);
-            let face = |f: Option<spade::handles::FaceHandle<'_, _, _, _, _, _>>| {
-                f.map_or(NONE, |f| f.fix().index() as u32)
-            };
-            let left = face(d.face().as_inner());
-            let right = face(d.rev().face().as_inner());
-            if left != NONE && right != NONE {
-                let (p, q) = (cc[right as usize], cc[left as usize]);
-                if (q - p).dot(normal(a, b)) <= 1e-9 * r {
-                    let (x, y) = (find(&mut parent, right), find(&mut parent, left));
-                    parent[x.max(y) as usize] = x.min(y);
-                    continue;
-                }
-            }
-            segs.push([a, b, right, left]);
-        }
-        drop(tri);
-        // Merged Voronoi vertices sit at their representative's circumcentre.
-        for f in 0..nf as u32 {
-            parent[f as usize] = find(&mut parent, f);
-        }
-        let seg = |&[a, b, right, left]: &[u32; 4]| {
-            let n = normal(a, b);
-            let start_far = |from: DVec2| from - n * (far + from.distance(centre));
-            let end_far = |from: DVec2| from + n * (far + from.distance(centre));
-            let vertex = |f: u32| {
-                (
-                    cc[parent[f as usize] as usize],
-                    End::Vertex(parent[f as usize]),
-                )
-            };
-            match (right, left) {
-                (NONE, NONE) => {
-                    let m = (sites[a as usize] + sites[b as usize]) * 0.5;
-                    (start_far(m), end_far(m), [End::Far, End::Far])
-                }
-                (NONE, lf) => {
-                    let (q, end) = vertex(lf);
-                    (start_far(cc[lf as usize]), q, [End::Far, end])
-                }
-                (rf, NONE) => {
-                    let (p, end) = vertex(rf);
-                    (p, end_far(cc[rf as usize]), [end, End::Far])
-                }
-                (rf, lf) => {
-                    let ((p, e0), (q, e1)) = (vertex(rf), vertex(lf));
-                    (p, q, [e0, e1])
-                }
-            }
-        };
-
-        let mut face_node = vec![NONE; nf];
+        let voronoi = Voronoi::new(sites, outline, r)?;
+        let mut face_node = vec![NONE; voronoi.face_count()];
         let mut xs: Vec<Crossing> = Vec::new();
         let mut cross_node: Vec<u32> = Vec::new();
         let mut stops: Vec<(f64, End)> = Vec::new();
-        for sg in &segs {
-            let (p, q, ends) = seg(sg);
-            let s = Seg {
-                sites: [sg[0], sg[1]],
-                p,
-                q,
-                ends,
-            };
+        for s in voronoi.segments() {
             if !outline.near_boundary(s.p, s.q) {
                 if let [End::Vertex(f), End::Vertex(g)] = s.ends {
                     if outline.contains((s.p + s.q) * 0.5) {
-                        let u = b.vertex_node(&mut face_node, &cc, f);
-                        let v = b.vertex_node(&mut face_node, &cc, g);
+                        let u = b.vertex_node(&mut face_node, &voronoi, f);
+                        let v = b.vertex_node(&mut face_node, &voronoi, g);
                         b.push_edge(u, v, s.sites);
                     }
                 }
@@ -255,7 +98,7 @@ impl Builder {
                 }
                 let mut node = |end: End, b: &mut Builder| -> Option<u32> {
                     match end {
-                        End::Vertex(f) => Some(b.vertex_node(&mut face_node, &cc, f)),
+                        End::Vertex(f) => Some(b.vertex_node(&mut face_node, &voronoi, f)),
                         End::Far => None,
                         End::Crossing(i) => {
                             if cross_node[i] == NONE {
@@ -281,9 +124,9 @@ impl Builder {
         (self.points.len() - 1) as u32
     }
 
-    fn vertex_node(&mut self, face_node: &mut [u32], cc: &[DVec2], f: u32) -> u32 {
+    fn vertex_node(&mut self, face_node: &mut [u32], voronoi: &Voronoi, f: u32) -> u32 {
         if face_node[f as usize] == NONE {
-            face_node[f as usize] = self.add_node(cc[f as usize], false);
+            face_node[f as usize] = self.add_node(voronoi.vertex(f), false);
         }
         face_node[f as usize]
     }
@@ -566,54 +409,5 @@ impl Builder {
             cell_edges,
             node_grid,
         })
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn sites_reach_spade_in_its_own_order() {
-        // Sampled sites, then a whole-number grid centred on 0 whose mean is exactly 0:
-        // there distances tie ((3, 4), (4, 3), (5, 0), ...) and the x/y tie-break decides.
-        let o = Outline::new(&[[0.0, 0.0], [80.0, 0.0], [80.0, 50.0], [0.0, 50.0]]).unwrap();
-        let (sampled, _) = crate::sampling::poisson_disk(&o, 4.0, 11);
-        let grid: Vec<DVec2> = (-6..=6)
-            .flat_map(|x| (-6..=6).map(move |y| DVec2::new(x as f64, y as f64)))
-            .collect();
-        check_spade_order(&sampled, 0);
-        check_spade_order(&grid, 50);
-    }
-
-    fn check_spade_order(sites: &[DVec2], min_ties: usize) {
-        let order = spade_order(sites);
-        let mut seen = vec![false; sites.len()];
-        for v in &order {
-            assert!(!std::mem::replace(&mut seen[v.id as usize], true));
-            assert_eq!(
-                (v.pos.x, v.pos.y),
-                (sites[v.id as usize].x, sites[v.id as usize].y)
-            );
-        }
-        assert!(seen.iter().all(|&s| s));
-        // The key spade's bulk load sorts by, written out independently.
-        let n = sites.len() as f64;
-        let mean = sites.iter().fold(DVec2::ZERO, |s, &p| s + p) * (1.0 / n);
-        let key = |v: &SiteVertex| {
-            let d = DVec2::new(mean.x - v.pos.x, mean.y - v.pos.y);
-            (-(d.x * d.x + d.y * d.y), v.pos.x, v.pos.y)
-        };
-        let mut ties = 0;
-        for w in order.windows(2) {
-            assert!(
-                key(&w[0]) < key(&w[1]),
-                "{:?} before {:?}",
-                key(&w[0]),
-                key(&w[1])
-            );
-            ties += usize::from(key(&w[0]).0 == key(&w[1]).0);
-        }
-        assert!(ties >= min_ties, "only {ties} ties");
     }
 }
