@@ -1,5 +1,6 @@
 //! Building a pattern from an outline, a cell size and a seed.
 
+mod clip; // the Voronoi segments cut against the outline: the crack graph
 mod voronoi; // the Delaunay triangulation's dual: Voronoi segments and their ends
 
 use glam::DVec2;
@@ -9,10 +10,11 @@ use super::node_grid::NodeGrid;
 use super::{area_centroid, Cell, Edge, Pattern};
 use crate::error::Error;
 use crate::grid::{for_each_tiled, Grid};
-use crate::outline::{Crossing, Outline};
+use crate::outline::Outline;
 use crate::sampling::{poisson_disk, SiteGrid};
 
-use voronoi::{End, Voronoi};
+use clip::Graph;
+use voronoi::Voronoi;
 
 const NONE: u32 = u32::MAX;
 
@@ -24,7 +26,12 @@ static NEXT_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new
 pub(super) fn build(outline: Outline, cell_size: f64, seed: u64) -> Result<Pattern, Error> {
     let r = cell_size;
     let (sites, site_grid) = poisson_disk(&outline, r, seed);
-    Builder::new(&outline, &sites, r)?.finish(outline, cell_size, seed, sites, site_grid)
+    let graph = if sites.len() < 2 {
+        Graph::empty(&outline)
+    } else {
+        Graph::clip(&outline, &Voronoi::new(&sites, &outline, r)?)
+    };
+    finish(graph, outline, cell_size, seed, sites, site_grid)
 }
 
 /// A pseudo-angle of `d` in `[0, 4)`, increasing counter-clockwise from +x; no trigonometry.
@@ -39,375 +46,280 @@ fn pseudo_angle(d: DVec2) -> f64 {
     }
 }
 
-/// The construction's working state.
-struct Builder {
-    points: Vec<DVec2>,
-    surface: Vec<bool>,
-    /// Graph edges and the site on the left of each direction.
-    edges: Vec<(u32, u32)>,
-    edge_sites: Vec<[u32; 2]>,
-    /// Per outline edge: (parameter, node) of the pieces' ends on it.
-    splits: Vec<Vec<(f64, u32)>>,
+/// Renumbers the nodes tile by tile over a grid of cell-size squares, and the edges in
+/// the order of their first node, so that what is near in the plane is near in memory:
+/// a crack front then walks through memory instead of jumping across it.
+fn renumber_nodes(graph: &mut Graph, outline: &Outline, cell: f64) {
+    let n = graph.points.len();
+    let (min, max) = outline.bounds();
+    let grid = Grid::square(min, max, cell);
+    // Rank of each grid cell in tile order, then a counting sort of the nodes by it.
+    let mut rank = vec![0u32; grid.len()];
+    let mut next = 0u32;
+    for_each_tiled(grid.nx, grid.ny, |x, y| {
+        rank[y * grid.nx + x] = next;
+        next += 1;
+    });
+    let mut starts = vec![0u32; grid.len() + 1];
+    let keys: Vec<u32> = graph
+        .points
+        .iter()
+        .map(|&p| rank[grid.slot_divided(p)])
+        .collect();
+    for &k in &keys {
+        starts[k as usize + 1] += 1;
+    }
+    for i in 0..grid.len() {
+        starts[i + 1] += starts[i];
+    }
+    let mut new_id = vec![0u32; n];
+    for (old, &k) in keys.iter().enumerate() {
+        new_id[old] = starts[k as usize];
+        starts[k as usize] += 1;
+    }
+    let mut points = vec![DVec2::ZERO; n];
+    let mut surface = vec![false; n];
+    for old in 0..n {
+        points[new_id[old] as usize] = graph.points[old];
+        surface[new_id[old] as usize] = graph.surface[old];
+    }
+    graph.points = points;
+    graph.surface = surface;
+    for splits in &mut graph.splits {
+        for s in splits.iter_mut() {
+            s.1 = new_id[s.1 as usize];
+        }
+    }
+    // Edges by their first node (a stable counting sort keeps the rest in order).
+    let edges: Vec<(u32, u32)> = graph
+        .edges
+        .iter()
+        .map(|&(u, v)| (new_id[u as usize], new_id[v as usize]))
+        .collect();
+    let mut starts = vec![0u32; n + 1];
+    for &(u, _) in &edges {
+        starts[u as usize + 1] += 1;
+    }
+    for i in 0..n {
+        starts[i + 1] += starts[i];
+    }
+    let mut order = vec![0u32; edges.len()];
+    for (e, &(u, _)) in edges.iter().enumerate() {
+        order[starts[u as usize] as usize] = e as u32;
+        starts[u as usize] += 1;
+    }
+    graph.edges = order.iter().map(|&e| edges[e as usize]).collect();
+    graph.edge_sites = order
+        .iter()
+        .map(|&e| graph.edge_sites[e as usize])
+        .collect();
 }
 
-impl Builder {
-    fn new(outline: &Outline, sites: &[DVec2], r: f64) -> Result<Builder, Error> {
-        let mut b = Builder {
-            points: Vec::new(),
-            surface: Vec::new(),
-            edges: Vec::new(),
-            edge_sites: Vec::new(),
-            splits: vec![Vec::new(); outline.points().len()],
-        };
-        if sites.len() < 2 {
-            return Ok(b);
-        }
-        let voronoi = Voronoi::new(sites, outline, r)?;
-        let mut face_node = vec![NONE; voronoi.face_count()];
-        let mut xs: Vec<Crossing> = Vec::new();
-        let mut cross_node: Vec<u32> = Vec::new();
-        let mut stops: Vec<(f64, End)> = Vec::new();
-        for s in voronoi.segments() {
-            if !outline.near_boundary(s.p, s.q) {
-                if let [End::Vertex(f), End::Vertex(g)] = s.ends {
-                    if outline.contains((s.p + s.q) * 0.5) {
-                        let u = b.vertex_node(&mut face_node, &voronoi, f);
-                        let v = b.vertex_node(&mut face_node, &voronoi, g);
-                        b.push_edge(u, v, s.sites);
-                    }
-                }
-                continue;
-            }
-            outline.crossings(s.p, s.q, &mut xs);
-            xs.sort_by(|x, y| x.t.total_cmp(&y.t).then(x.edge.cmp(&y.edge)));
-            cross_node.clear();
-            cross_node.resize(xs.len(), NONE);
-            stops.clear();
-            stops.push((0.0, s.ends[0]));
-            stops.extend(xs.iter().enumerate().map(|(i, x)| (x.t, End::Crossing(i))));
-            stops.push((1.0, s.ends[1]));
-            let at = |end: End, t: f64| match end {
-                End::Crossing(i) => xs[i].point,
-                _ => s.p + (s.q - s.p) * t,
-            };
-            for w in stops.windows(2) {
-                let ((t0, e0), (t1, e1)) = (w[0], w[1]);
-                let (p0, p1) = (at(e0, t0), at(e1, t1));
-                if p0 == p1 || !outline.contains(s.p + (s.q - s.p) * ((t0 + t1) * 0.5)) {
-                    continue;
-                }
-                let mut node = |end: End, b: &mut Builder| -> Option<u32> {
-                    match end {
-                        End::Vertex(f) => Some(b.vertex_node(&mut face_node, &voronoi, f)),
-                        End::Far => None,
-                        End::Crossing(i) => {
-                            if cross_node[i] == NONE {
-                                let id = b.add_node(xs[i].point, true);
-                                b.splits[xs[i].edge as usize].push((xs[i].s, id));
-                                cross_node[i] = id;
-                            }
-                            Some(cross_node[i])
-                        }
-                    }
-                };
-                if let (Some(u), Some(v)) = (node(e0, &mut b), node(e1, &mut b)) {
-                    b.push_edge(u, v, s.sites);
-                }
-            }
-        }
-        Ok(b)
+/// Walks the faces of the arrangement and assembles the pattern.
+fn finish(
+    mut graph: Graph,
+    outline: Outline,
+    cell_size: f64,
+    seed: u64,
+    sites: Vec<DVec2>,
+    site_grid: SiteGrid,
+) -> Result<Pattern, Error> {
+    renumber_nodes(&mut graph, &outline, cell_size);
+    let node_count = graph.points.len() as u32;
+    let corners = outline.points();
+    let nc = corners.len() as u32;
+    graph.points.extend_from_slice(corners);
+    let ne = graph.edges.len();
+
+    // Half-edges in twin pairs (2k, 2k+1): graph edges first, then outline pieces.
+    let mut origin: Vec<u32> = Vec::with_capacity(2 * ne + 2 * (nc as usize) + 16);
+    let mut left_site: Vec<u32> = Vec::with_capacity(origin.capacity());
+    for (&(u, v), &[a, b]) in graph.edges.iter().zip(&graph.edge_sites) {
+        origin.extend([u, v]);
+        left_site.extend([a, b]);
     }
-
-    fn add_node(&mut self, p: DVec2, surface: bool) -> u32 {
-        self.points.push(p);
-        self.surface.push(surface);
-        (self.points.len() - 1) as u32
-    }
-
-    fn vertex_node(&mut self, face_node: &mut [u32], voronoi: &Voronoi, f: u32) -> u32 {
-        if face_node[f as usize] == NONE {
-            face_node[f as usize] = self.add_node(voronoi.vertex(f), false);
-        }
-        face_node[f as usize]
-    }
-
-    fn push_edge(&mut self, u: u32, v: u32, sites: [u32; 2]) {
-        self.edges.push((u, v));
-        self.edge_sites.push(sites);
-    }
-
-    /// Renumbers the nodes tile by tile over a grid of cell-size squares, and the edges in
-    /// the order of their first node, so that what is near in the plane is near in memory:
-    /// a crack front then walks through memory instead of jumping across it.
-    fn renumber_nodes(&mut self, outline: &Outline, cell: f64) {
-        let n = self.points.len();
-        let (min, max) = outline.bounds();
-        let grid = Grid::square(min, max, cell);
-        // Rank of each grid cell in tile order, then a counting sort of the nodes by it.
-        let mut rank = vec![0u32; grid.len()];
-        let mut next = 0u32;
-        for_each_tiled(grid.nx, grid.ny, |x, y| {
-            rank[y * grid.nx + x] = next;
-            next += 1;
-        });
-        let mut starts = vec![0u32; grid.len() + 1];
-        let keys: Vec<u32> = self
-            .points
-            .iter()
-            .map(|&p| rank[grid.slot_divided(p)])
-            .collect();
-        for &k in &keys {
-            starts[k as usize + 1] += 1;
-        }
-        for i in 0..grid.len() {
-            starts[i + 1] += starts[i];
-        }
-        let mut new_id = vec![0u32; n];
-        for (old, &k) in keys.iter().enumerate() {
-            new_id[old] = starts[k as usize];
-            starts[k as usize] += 1;
-        }
-        let mut points = vec![DVec2::ZERO; n];
-        let mut surface = vec![false; n];
-        for old in 0..n {
-            points[new_id[old] as usize] = self.points[old];
-            surface[new_id[old] as usize] = self.surface[old];
-        }
-        self.points = points;
-        self.surface = surface;
-        for splits in &mut self.splits {
-            for s in splits.iter_mut() {
-                s.1 = new_id[s.1 as usize];
-            }
-        }
-        // Edges by their first node (a stable counting sort keeps the rest in order).
-        let edges: Vec<(u32, u32)> = self
-            .edges
-            .iter()
-            .map(|&(u, v)| (new_id[u as usize], new_id[v as usize]))
-            .collect();
-        let mut starts = vec![0u32; n + 1];
-        for &(u, _) in &edges {
-            starts[u as usize + 1] += 1;
-        }
-        for i in 0..n {
-            starts[i + 1] += starts[i];
-        }
-        let mut order = vec![0u32; edges.len()];
-        for (e, &(u, _)) in edges.iter().enumerate() {
-            order[starts[u as usize] as usize] = e as u32;
-            starts[u as usize] += 1;
-        }
-        self.edges = order.iter().map(|&e| edges[e as usize]).collect();
-        self.edge_sites = order.iter().map(|&e| self.edge_sites[e as usize]).collect();
-    }
-
-    /// Walks the faces of the arrangement and assembles the pattern.
-    fn finish(
-        mut self,
-        outline: Outline,
-        cell_size: f64,
-        seed: u64,
-        sites: Vec<DVec2>,
-        site_grid: SiteGrid,
-    ) -> Result<Pattern, Error> {
-        self.renumber_nodes(&outline, cell_size);
-        let node_count = self.points.len() as u32;
-        let corners = outline.points();
-        let nc = corners.len() as u32;
-        self.points.extend_from_slice(corners);
-        let ne = self.edges.len();
-
-        // Half-edges in twin pairs (2k, 2k+1): graph edges first, then outline pieces.
-        let mut origin: Vec<u32> = Vec::with_capacity(2 * ne + 2 * (nc as usize) + 16);
-        let mut left_site: Vec<u32> = Vec::with_capacity(origin.capacity());
-        for (&(u, v), &[a, b]) in self.edges.iter().zip(&self.edge_sites) {
-            origin.extend([u, v]);
-            left_site.extend([a, b]);
-        }
-        for (i, splits) in self.splits.iter_mut().enumerate() {
-            splits.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
-            let mut prev = node_count + i as u32;
-            for &(_, n) in splits.iter() {
-                origin.extend([prev, n]);
-                left_site.extend([NONE, NONE]);
-                prev = n;
-            }
-            origin.extend([prev, node_count + (i as u32 + 1) % nc]);
+    for (i, splits) in graph.splits.iter_mut().enumerate() {
+        splits.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+        let mut prev = node_count + i as u32;
+        for &(_, n) in splits.iter() {
+            origin.extend([prev, n]);
             left_site.extend([NONE, NONE]);
+            prev = n;
         }
-        let nh = origin.len();
-        let np = self.points.len();
-        let pts = &self.points;
-
-        // Outgoing half-edges of each point, sorted counter-clockwise by (pseudo-angle,
-        // half-edge): a point has ~3, so an insertion sort. The face on the left of a
-        // half-edge then continues with the one just clockwise of its twin around its
-        // end: for the sorted half-edges `s` of a point, next(twin(s[k])) = s[k - 1].
-        let (out_starts, out) = csr(np, origin.iter().enumerate().map(|(h, &o)| (o, h as u32)));
-        let mut next = vec![0u32; nh];
-        let mut keys: Vec<(f64, u32)> = Vec::new();
-        for p in 0..np {
-            let slice = &out[out_starts[p] as usize..out_starts[p + 1] as usize];
-            let o = pts[p];
-            keys.clear();
-            keys.extend(
-                slice
-                    .iter()
-                    .map(|&h| (pseudo_angle(pts[origin[h as usize ^ 1] as usize] - o), h)),
-            );
-            for i in 1..keys.len() {
-                let key = keys[i];
-                let mut j = i;
-                while j > 0
-                    && key
-                        .0
-                        .total_cmp(&keys[j - 1].0)
-                        .then(key.1.cmp(&keys[j - 1].1))
-                        .is_lt()
-                {
-                    keys[j] = keys[j - 1];
-                    j -= 1;
-                }
-                keys[j] = key;
-            }
-            let deg = keys.len();
-            for (k, &(_, h)) in keys.iter().enumerate() {
-                next[h as usize ^ 1] = keys[if k == 0 { deg - 1 } else { k - 1 }].1;
-            }
-        }
-        let next = |h: u32| next[h as usize];
-
-        // Faces: positive area ones are cells; the one outer face runs clockwise.
-        let mut face_of = vec![NONE; nh];
-        let mut faces: Vec<(u32, u32, f64, DVec2)> = Vec::new(); // (site, first he, area, centroid)
-        let mut walk: Vec<u32> = Vec::new();
-        let mut outer = 0;
-        let bad = |what: &str| Error::Pattern {
-            message: format!("{what}; another seed or cell size avoids it"),
-        };
-        for start in 0..nh as u32 {
-            if face_of[start as usize] != NONE {
-                continue;
-            }
-            walk.clear();
-            let mut h = start;
-            let mut site = NONE;
-            loop {
-                if walk.len() > nh || face_of[h as usize] != NONE {
-                    return Err(bad("the Voronoi arrangement is inconsistent"));
-                }
-                face_of[h as usize] = faces.len() as u32;
-                walk.push(origin[h as usize]);
-                if site == NONE {
-                    site = left_site[h as usize];
-                }
-                h = next(h);
-                if h == start {
-                    break;
-                }
-            }
-            let (area, centroid) = area_centroid(pts, &walk);
-            if area <= 0.0 {
-                outer += 1;
-            }
-            faces.push((if site == NONE { 0 } else { site }, start, area, centroid));
-        }
-        if outer != 1 {
-            return Err(bad("the Voronoi arrangement has more than one outer face"));
-        }
-
-        // Cells in site order; the outer face gets no cell.
-        let (_, order) = csr(
-            sites.len().max(1),
-            (0..faces.len() as u32)
-                .filter(|&f| faces[f as usize].2 > 0.0)
-                .map(|f| (faces[f as usize].0, f)),
-        );
-        let mut cell_of_face = vec![NONE; faces.len()];
-        let mut cells = Vec::with_capacity(order.len());
-        let mut poly_starts = Vec::with_capacity(order.len() + 1);
-        let mut poly = Vec::with_capacity(nh / 2 + nc as usize);
-        poly_starts.push(0);
-        for (c, &f) in order.iter().enumerate() {
-            let (site, first, area, centroid) = faces[f as usize];
-            cell_of_face[f as usize] = c as u32;
-            let mut h = first;
-            loop {
-                poly.push(origin[h as usize]);
-                h = next(h);
-                if h == first {
-                    break;
-                }
-            }
-            poly_starts.push(poly.len() as u32);
-            cells.push(Cell {
-                site,
-                area,
-                centroid,
-            });
-        }
-        let mut edges = Vec::with_capacity(ne);
-        for (e, &(u, v)) in self.edges.iter().enumerate() {
-            let cl = cell_of_face[face_of[2 * e] as usize];
-            let cr = cell_of_face[face_of[2 * e + 1] as usize];
-            if cl == NONE || cr == NONE {
-                return Err(bad("a Voronoi edge lies on the outer face"));
-            }
-            edges.push(Edge {
-                nodes: [u, v],
-                cells: [cl, cr],
-                length: pts[u as usize].distance(pts[v as usize]),
-            });
-        }
-        let (node_edge_starts, node_edges) = csr(
-            node_count as usize,
-            edges
-                .iter()
-                .enumerate()
-                .flat_map(|(e, ed)| ed.nodes.map(|n| (n, e as u32))),
-        );
-        let (cell_edge_starts, cell_edges) = csr(
-            cells.len(),
-            edges
-                .iter()
-                .enumerate()
-                .flat_map(|(e, ed)| ed.cells.map(|c| (c, e as u32))),
-        );
-        let mut site_cell_starts = vec![0u32; sites.len() + 1];
-        for c in &cells {
-            site_cell_starts[c.site as usize + 1] += 1;
-        }
-        for i in 0..sites.len() {
-            site_cell_starts[i + 1] += site_cell_starts[i];
-        }
-        let (min, max) = outline.bounds();
-        let node_grid = NodeGrid::new(&self.points[..node_count as usize], min, max, cell_size);
-        let mut surface = self.surface;
-        surface.shrink_to_fit();
-        let mut points = self.points;
-        points.shrink_to_fit();
-        poly.shrink_to_fit();
-        Ok(Pattern {
-            id: NEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
-            outline,
-            cell_size,
-            seed,
-            sites,
-            site_grid,
-            site_cell_starts,
-            points,
-            node_count,
-            surface,
-            edges,
-            cells,
-            poly_starts,
-            poly,
-            node_edge_starts,
-            node_edges,
-            cell_edge_starts,
-            cell_edges,
-            node_grid,
-        })
+        origin.extend([prev, node_count + (i as u32 + 1) % nc]);
+        left_site.extend([NONE, NONE]);
     }
+    let nh = origin.len();
+    let np = graph.points.len();
+    let pts = &graph.points;
+
+    // Outgoing half-edges of each point, sorted counter-clockwise by (pseudo-angle,
+    // half-edge): a point has ~3, so an insertion sort. The face on the left of a
+    // half-edge then continues with the one just clockwise of its twin around its
+    // end: for the sorted half-edges `s` of a point, next(twin(s[k])) = s[k - 1].
+    let (out_starts, out) = csr(np, origin.iter().enumerate().map(|(h, &o)| (o, h as u32)));
+    let mut next = vec![0u32; nh];
+    let mut keys: Vec<(f64, u32)> = Vec::new();
+    for p in 0..np {
+        let slice = &out[out_starts[p] as usize..out_starts[p + 1] as usize];
+        let o = pts[p];
+        keys.clear();
+        keys.extend(
+            slice
+                .iter()
+                .map(|&h| (pseudo_angle(pts[origin[h as usize ^ 1] as usize] - o), h)),
+        );
+        for i in 1..keys.len() {
+            let key = keys[i];
+            let mut j = i;
+            while j > 0
+                && key
+                    .0
+                    .total_cmp(&keys[j - 1].0)
+                    .then(key.1.cmp(&keys[j - 1].1))
+                    .is_lt()
+            {
+                keys[j] = keys[j - 1];
+                j -= 1;
+            }
+            keys[j] = key;
+        }
+        let deg = keys.len();
+        for (k, &(_, h)) in keys.iter().enumerate() {
+            next[h as usize ^ 1] = keys[if k == 0 { deg - 1 } else { k - 1 }].1;
+        }
+    }
+    let next = |h: u32| next[h as usize];
+
+    // Faces: positive area ones are cells; the one outer face runs clockwise.
+    let mut face_of = vec![NONE; nh];
+    let mut faces: Vec<(u32, u32, f64, DVec2)> = Vec::new(); // (site, first he, area, centroid)
+    let mut walk: Vec<u32> = Vec::new();
+    let mut outer = 0;
+    let bad = |what: &str| Error::Pattern {
+        message: format!("{what}; another seed or cell size avoids it"),
+    };
+    for start in 0..nh as u32 {
+        if face_of[start as usize] != NONE {
+            continue;
+        }
+        walk.clear();
+        let mut h = start;
+        let mut site = NONE;
+        loop {
+            if walk.len() > nh || face_of[h as usize] != NONE {
+                return Err(bad("the Voronoi arrangement is inconsistent"));
+            }
+            face_of[h as usize] = faces.len() as u32;
+            walk.push(origin[h as usize]);
+            if site == NONE {
+                site = left_site[h as usize];
+            }
+            h = next(h);
+            if h == start {
+                break;
+            }
+        }
+        let (area, centroid) = area_centroid(pts, &walk);
+        if area <= 0.0 {
+            outer += 1;
+        }
+        faces.push((if site == NONE { 0 } else { site }, start, area, centroid));
+    }
+    if outer != 1 {
+        return Err(bad("the Voronoi arrangement has more than one outer face"));
+    }
+
+    // Cells in site order; the outer face gets no cell.
+    let (_, order) = csr(
+        sites.len().max(1),
+        (0..faces.len() as u32)
+            .filter(|&f| faces[f as usize].2 > 0.0)
+            .map(|f| (faces[f as usize].0, f)),
+    );
+    let mut cell_of_face = vec![NONE; faces.len()];
+    let mut cells = Vec::with_capacity(order.len());
+    let mut poly_starts = Vec::with_capacity(order.len() + 1);
+    let mut poly = Vec::with_capacity(nh / 2 + nc as usize);
+    poly_starts.push(0);
+    for (c, &f) in order.iter().enumerate() {
+        let (site, first, area, centroid) = faces[f as usize];
+        cell_of_face[f as usize] = c as u32;
+        let mut h = first;
+        loop {
+            poly.push(origin[h as usize]);
+            h = next(h);
+            if h == first {
+                break;
+            }
+        }
+        poly_starts.push(poly.len() as u32);
+        cells.push(Cell {
+            site,
+            area,
+            centroid,
+        });
+    }
+    let mut edges = Vec::with_capacity(ne);
+    for (e, &(u, v)) in graph.edges.iter().enumerate() {
+        let cl = cell_of_face[face_of[2 * e] as usize];
+        let cr = cell_of_face[face_of[2 * e + 1] as usize];
+        if cl == NONE || cr == NONE {
+            return Err(bad("a Voronoi edge lies on the outer face"));
+        }
+        edges.push(Edge {
+            nodes: [u, v],
+            cells: [cl, cr],
+            length: pts[u as usize].distance(pts[v as usize]),
+        });
+    }
+    let (node_edge_starts, node_edges) = csr(
+        node_count as usize,
+        edges
+            .iter()
+            .enumerate()
+            .flat_map(|(e, ed)| ed.nodes.map(|n| (n, e as u32))),
+    );
+    let (cell_edge_starts, cell_edges) = csr(
+        cells.len(),
+        edges
+            .iter()
+            .enumerate()
+            .flat_map(|(e, ed)| ed.cells.map(|c| (c, e as u32))),
+    );
+    let mut site_cell_starts = vec![0u32; sites.len() + 1];
+    for c in &cells {
+        site_cell_starts[c.site as usize + 1] += 1;
+    }
+    for i in 0..sites.len() {
+        site_cell_starts[i + 1] += site_cell_starts[i];
+    }
+    let (min, max) = outline.bounds();
+    let node_grid = NodeGrid::new(&graph.points[..node_count as usize], min, max, cell_size);
+    let mut surface = graph.surface;
+    surface.shrink_to_fit();
+    let mut points = graph.points;
+    points.shrink_to_fit();
+    poly.shrink_to_fit();
+    Ok(Pattern {
+        id: NEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
+        outline,
+        cell_size,
+        seed,
+        sites,
+        site_grid,
+        site_cell_starts,
+        points,
+        node_count,
+        surface,
+        edges,
+        cells,
+        poly_starts,
+        poly,
+        node_edge_starts,
+        node_edges,
+        cell_edge_starts,
+        cell_edges,
+        node_grid,
+    })
 }

@@ -1,0 +1,138 @@
+//! The Voronoi segments cut against the outline: the pieces inside are the crack graph's
+//! edges, their ends its nodes — Voronoi vertices inside, and surface nodes where a
+//! segment crosses the outline.
+
+use glam::DVec2;
+
+use super::voronoi::{End, Seg, Voronoi};
+use super::NONE;
+use crate::outline::{Crossing, Outline};
+
+/// The crack graph as clipping leaves it, numbered in the order it was found.
+pub(super) struct Graph {
+    pub points: Vec<DVec2>,
+    pub surface: Vec<bool>,
+    /// Edges, and the sites on the left of each direction.
+    pub edges: Vec<(u32, u32)>,
+    pub edge_sites: Vec<[u32; 2]>,
+    /// Per outline edge: (parameter, node) of the surface nodes on it.
+    pub splits: Vec<Vec<(f64, u32)>>,
+}
+
+/// What clipping reuses from one segment to the next.
+struct Scratch {
+    /// The node made at each Voronoi vertex, NONE until it is made.
+    vertex_node: Vec<u32>,
+    /// The segment's crossings with the outline, in order along it, and the node made at
+    /// each (NONE until it is made).
+    crossings: Vec<Crossing>,
+    crossing_node: Vec<u32>,
+    /// The segment's ends and crossings, with their parameters along it.
+    stops: Vec<(f64, End)>,
+}
+
+impl Graph {
+    /// No nodes, no edges: the graph of a pattern with a single site.
+    pub fn empty(outline: &Outline) -> Graph {
+        Graph {
+            points: Vec::new(),
+            surface: Vec::new(),
+            edges: Vec::new(),
+            edge_sites: Vec::new(),
+            splits: vec![Vec::new(); outline.points().len()],
+        }
+    }
+
+    /// The pieces of `voronoi`'s segments inside `outline`.
+    pub fn clip(outline: &Outline, voronoi: &Voronoi) -> Graph {
+        let mut graph = Graph::empty(outline);
+        let mut scratch = Scratch {
+            vertex_node: vec![NONE; voronoi.face_count()],
+            crossings: Vec::new(),
+            crossing_node: Vec::new(),
+            stops: Vec::new(),
+        };
+        for s in voronoi.segments() {
+            if !outline.near_boundary(s.p, s.q) {
+                // Wholly inside or wholly outside.
+                if let [End::Vertex(f), End::Vertex(g)] = s.ends {
+                    if outline.contains((s.p + s.q) * 0.5) {
+                        let u = graph.vertex_node(&mut scratch.vertex_node, voronoi, f);
+                        let v = graph.vertex_node(&mut scratch.vertex_node, voronoi, g);
+                        graph.push_edge(u, v, s.sites);
+                    }
+                }
+                continue;
+            }
+            graph.cut(outline, voronoi, &s, &mut scratch);
+        }
+        graph
+    }
+
+    /// Adds the pieces of `s` inside `outline`, between its crossings with it.
+    fn cut(&mut self, outline: &Outline, voronoi: &Voronoi, s: &Seg, scratch: &mut Scratch) {
+        let Scratch {
+            vertex_node,
+            crossings: xs,
+            crossing_node,
+            stops,
+        } = scratch;
+        outline.crossings(s.p, s.q, xs);
+        xs.sort_by(|x, y| x.t.total_cmp(&y.t).then(x.edge.cmp(&y.edge)));
+        crossing_node.clear();
+        crossing_node.resize(xs.len(), NONE);
+        stops.clear();
+        stops.push((0.0, s.ends[0]));
+        stops.extend(xs.iter().enumerate().map(|(i, x)| (x.t, End::Crossing(i))));
+        stops.push((1.0, s.ends[1]));
+        let at = |end: End, t: f64| match end {
+            End::Crossing(i) => xs[i].point,
+            _ => s.p + (s.q - s.p) * t,
+        };
+        for w in stops.windows(2) {
+            let ((t0, e0), (t1, e1)) = (w[0], w[1]);
+            let (p0, p1) = (at(e0, t0), at(e1, t1));
+            if p0 == p1 || !outline.contains(s.p + (s.q - s.p) * ((t0 + t1) * 0.5)) {
+                continue;
+            }
+            let mut node = |end: End, g: &mut Graph| match end {
+                End::Vertex(f) => Some(g.vertex_node(vertex_node, voronoi, f)),
+                End::Far => None,
+                End::Crossing(i) => Some(g.crossing_node(crossing_node, xs, i)),
+            };
+            if let (Some(u), Some(v)) = (node(e0, self), node(e1, self)) {
+                self.push_edge(u, v, s.sites);
+            }
+        }
+    }
+
+    fn add_node(&mut self, p: DVec2, surface: bool) -> u32 {
+        self.points.push(p);
+        self.surface.push(surface);
+        (self.points.len() - 1) as u32
+    }
+
+    /// The node at Voronoi vertex `f`, made on first use.
+    fn vertex_node(&mut self, made: &mut [u32], voronoi: &Voronoi, f: u32) -> u32 {
+        if made[f as usize] == NONE {
+            made[f as usize] = self.add_node(voronoi.vertex(f), false);
+        }
+        made[f as usize]
+    }
+
+    /// The surface node at crossing `i`, made on first use and noted on its outline edge.
+    fn crossing_node(&mut self, made: &mut [u32], crossings: &[Crossing], i: usize) -> u32 {
+        if made[i] == NONE {
+            let x = &crossings[i];
+            let id = self.add_node(x.point, true);
+            self.splits[x.edge as usize].push((x.s, id));
+            made[i] = id;
+        }
+        made[i]
+    }
+
+    fn push_edge(&mut self, u: u32, v: u32, sites: [u32; 2]) {
+        self.edges.push((u, v));
+        self.edge_sites.push(sites);
+    }
+}
