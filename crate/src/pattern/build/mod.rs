@@ -1,19 +1,20 @@
 //! Building a pattern from an outline, a cell size and a seed.
 
 mod clip; // the Voronoi segments cut against the outline: the crack graph
+mod renumber; // nodes tile by tile, edges by their first node
 mod voronoi; // the Delaunay triangulation's dual: Voronoi segments and their ends
 
 use glam::DVec2;
 
-use super::csr::csr;
+use super::csr::{csr, row_starts};
 use super::node_grid::NodeGrid;
 use super::{area_centroid, Cell, Edge, Pattern};
 use crate::error::Error;
-use crate::grid::{for_each_tiled, Grid};
 use crate::outline::Outline;
 use crate::sampling::{poisson_disk, SiteGrid};
 
 use clip::Graph;
+use renumber::renumber;
 use voronoi::Voronoi;
 
 const NONE: u32 = u32::MAX;
@@ -46,75 +47,6 @@ fn pseudo_angle(d: DVec2) -> f64 {
     }
 }
 
-/// Renumbers the nodes tile by tile over a grid of cell-size squares, and the edges in
-/// the order of their first node, so that what is near in the plane is near in memory:
-/// a crack front then walks through memory instead of jumping across it.
-fn renumber_nodes(graph: &mut Graph, outline: &Outline, cell: f64) {
-    let n = graph.points.len();
-    let (min, max) = outline.bounds();
-    let grid = Grid::square(min, max, cell);
-    // Rank of each grid cell in tile order, then a counting sort of the nodes by it.
-    let mut rank = vec![0u32; grid.len()];
-    let mut next = 0u32;
-    for_each_tiled(grid.nx, grid.ny, |x, y| {
-        rank[y * grid.nx + x] = next;
-        next += 1;
-    });
-    let mut starts = vec![0u32; grid.len() + 1];
-    let keys: Vec<u32> = graph
-        .points
-        .iter()
-        .map(|&p| rank[grid.slot_divided(p)])
-        .collect();
-    for &k in &keys {
-        starts[k as usize + 1] += 1;
-    }
-    for i in 0..grid.len() {
-        starts[i + 1] += starts[i];
-    }
-    let mut new_id = vec![0u32; n];
-    for (old, &k) in keys.iter().enumerate() {
-        new_id[old] = starts[k as usize];
-        starts[k as usize] += 1;
-    }
-    let mut points = vec![DVec2::ZERO; n];
-    let mut surface = vec![false; n];
-    for old in 0..n {
-        points[new_id[old] as usize] = graph.points[old];
-        surface[new_id[old] as usize] = graph.surface[old];
-    }
-    graph.points = points;
-    graph.surface = surface;
-    for splits in &mut graph.splits {
-        for s in splits.iter_mut() {
-            s.1 = new_id[s.1 as usize];
-        }
-    }
-    // Edges by their first node (a stable counting sort keeps the rest in order).
-    let edges: Vec<(u32, u32)> = graph
-        .edges
-        .iter()
-        .map(|&(u, v)| (new_id[u as usize], new_id[v as usize]))
-        .collect();
-    let mut starts = vec![0u32; n + 1];
-    for &(u, _) in &edges {
-        starts[u as usize + 1] += 1;
-    }
-    for i in 0..n {
-        starts[i + 1] += starts[i];
-    }
-    let mut order = vec![0u32; edges.len()];
-    for (e, &(u, _)) in edges.iter().enumerate() {
-        order[starts[u as usize] as usize] = e as u32;
-        starts[u as usize] += 1;
-    }
-    graph.edges = order.iter().map(|&e| edges[e as usize]).collect();
-    graph.edge_sites = order
-        .iter()
-        .map(|&e| graph.edge_sites[e as usize])
-        .collect();
-}
-
 /// Walks the faces of the arrangement and assembles the pattern.
 fn finish(
     mut graph: Graph,
@@ -124,7 +56,7 @@ fn finish(
     sites: Vec<DVec2>,
     site_grid: SiteGrid,
 ) -> Result<Pattern, Error> {
-    renumber_nodes(&mut graph, &outline, cell_size);
+    renumber(&mut graph, &outline, cell_size);
     let node_count = graph.points.len() as u32;
     let corners = outline.points();
     let nc = corners.len() as u32;
@@ -287,13 +219,7 @@ fn finish(
             .enumerate()
             .flat_map(|(e, ed)| ed.cells.map(|c| (c, e as u32))),
     );
-    let mut site_cell_starts = vec![0u32; sites.len() + 1];
-    for c in &cells {
-        site_cell_starts[c.site as usize + 1] += 1;
-    }
-    for i in 0..sites.len() {
-        site_cell_starts[i + 1] += site_cell_starts[i];
-    }
+    let site_cell_starts = row_starts(sites.len(), cells.iter().map(|c| c.site));
     let (min, max) = outline.bounds();
     let node_grid = NodeGrid::new(&graph.points[..node_count as usize], min, max, cell_size);
     let mut surface = graph.surface;
