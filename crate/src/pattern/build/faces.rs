@@ -1,0 +1,180 @@
+//! The planar arrangement "crack graph edges + the outline split at the surface nodes" as
+//! half-edges, and its faces: every face of positive area is a cell, the one outer face
+//! runs clockwise.
+
+use glam::DVec2;
+
+use super::clip::Graph;
+use super::{arrangement_error, NONE};
+use crate::error::Error;
+use crate::pattern::area_centroid;
+use crate::pattern::csr::csr;
+
+/// The arrangement's half-edges in twin pairs (2k, 2k+1): the graph's edges first (2e
+/// runs along edge e, 2e + 1 back), then the outline's pieces.
+pub(super) struct HalfEdges {
+    /// The point each half-edge starts at.
+    pub origin: Vec<u32>,
+    /// The site on the left of each half-edge, NONE along the outline.
+    left_site: Vec<u32>,
+    /// The half-edge after each one around the face on its left.
+    pub next: Vec<u32>,
+}
+
+/// A face of the arrangement.
+#[derive(Clone, Copy)]
+pub(super) struct Face {
+    /// The site on the left of its first graph half-edge (0 if it has none).
+    pub site: u32,
+    /// A half-edge of its boundary, where its walk starts.
+    pub first: u32,
+    pub area: f64,
+    pub centroid: DVec2,
+}
+
+/// The faces, and the face on the left of each half-edge.
+pub(super) struct Faces {
+    pub faces: Vec<Face>,
+    pub face_of: Vec<u32>,
+}
+
+impl HalfEdges {
+    /// The half-edges of `graph`, whose `points` are its `node_count` nodes followed by the
+    /// outline's corners. Sorts each outline edge's surface nodes along it.
+    pub fn new(graph: &mut Graph, node_count: u32) -> HalfEdges {
+        let nc = graph.splits.len() as u32;
+        let ne = graph.edges.len();
+        let mut origin: Vec<u32> = Vec::with_capacity(2 * ne + 2 * (nc as usize) + 16);
+        let mut left_site: Vec<u32> = Vec::with_capacity(origin.capacity());
+        for (&(u, v), &[a, b]) in graph.edges.iter().zip(&graph.edge_sites) {
+            origin.extend([u, v]);
+            left_site.extend([a, b]);
+        }
+        for (i, splits) in graph.splits.iter_mut().enumerate() {
+            splits.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+            let mut prev = node_count + i as u32;
+            for &(_, n) in splits.iter() {
+                origin.extend([prev, n]);
+                left_site.extend([NONE, NONE]);
+                prev = n;
+            }
+            origin.extend([prev, node_count + (i as u32 + 1) % nc]);
+            left_site.extend([NONE, NONE]);
+        }
+        let next = successors(&graph.points, &origin);
+        HalfEdges {
+            origin,
+            left_site,
+            next,
+        }
+    }
+
+    /// The number of half-edges.
+    pub fn len(&self) -> usize {
+        self.origin.len()
+    }
+}
+
+/// The successor of each half-edge around the face on its left. The outgoing half-edges
+/// of each point are sorted counter-clockwise by (pseudo-angle, half-edge): a point has
+/// ~3, so an insertion sort. The face on the left of a half-edge then continues with the
+/// one just clockwise of its twin around its end: for the sorted half-edges `s` of a
+/// point, next(twin(s[k])) = s[k - 1].
+fn successors(points: &[DVec2], origin: &[u32]) -> Vec<u32> {
+    let np = points.len();
+    let (out_starts, out) = csr(np, origin.iter().enumerate().map(|(h, &o)| (o, h as u32)));
+    let mut next = vec![0u32; origin.len()];
+    let mut keys: Vec<(f64, u32)> = Vec::new();
+    for p in 0..np {
+        let slice = &out[out_starts[p] as usize..out_starts[p + 1] as usize];
+        let o = points[p];
+        keys.clear();
+        keys.extend(
+            slice
+                .iter()
+                .map(|&h| (pseudo_angle(points[origin[h as usize ^ 1] as usize] - o), h)),
+        );
+        for i in 1..keys.len() {
+            let key = keys[i];
+            let mut j = i;
+            while j > 0
+                && key
+                    .0
+                    .total_cmp(&keys[j - 1].0)
+                    .then(key.1.cmp(&keys[j - 1].1))
+                    .is_lt()
+            {
+                keys[j] = keys[j - 1];
+                j -= 1;
+            }
+            keys[j] = key;
+        }
+        let deg = keys.len();
+        for (k, &(_, h)) in keys.iter().enumerate() {
+            next[h as usize ^ 1] = keys[if k == 0 { deg - 1 } else { k - 1 }].1;
+        }
+    }
+    next
+}
+
+/// A pseudo-angle of `d` in `[0, 4)`, increasing counter-clockwise from +x; no trigonometry.
+fn pseudo_angle(d: DVec2) -> f64 {
+    let p = d.y / (d.x.abs() + d.y.abs());
+    if d.x < 0.0 {
+        2.0 - p
+    } else if d.y < 0.0 {
+        4.0 + p
+    } else {
+        p
+    }
+}
+
+impl Faces {
+    /// Walks every face of the arrangement once. Errors if the walks do not close up or
+    /// there is not exactly one outer face (rounding in a degenerate arrangement).
+    pub fn walk(half: &HalfEdges, points: &[DVec2]) -> Result<Faces, Error> {
+        let nh = half.len();
+        let mut face_of = vec![NONE; nh];
+        let mut faces: Vec<Face> = Vec::new();
+        let mut walk: Vec<u32> = Vec::new();
+        let mut outer = 0;
+        for start in 0..nh as u32 {
+            if face_of[start as usize] != NONE {
+                continue;
+            }
+            walk.clear();
+            let mut h = start;
+            let mut site = NONE;
+            loop {
+                if walk.len() > nh || face_of[h as usize] != NONE {
+                    return Err(arrangement_error("the Voronoi arrangement is inconsistent"));
+                }
+                face_of[h as usize] = faces.len() as u32;
+                walk.push(half.origin[h as usize]);
+                if site == NONE {
+                    site = half.left_site[h as usize];
+                }
+                h = half.next[h as usize];
+                if h == start {
+                    break;
+                }
+            }
+            let (area, centroid) = area_centroid(points, &walk);
+            if area <= 0.0 {
+                outer += 1;
+            }
+            faces.push(Face {
+                site: if site == NONE { 0 } else { site },
+                first: start,
+                area,
+                centroid,
+            });
+        }
+        if outer != 1 {
+            return Err(arrangement_error(
+                "the Voronoi arrangement has more than one outer face",
+            ));
+        }
+        Ok(Faces { faces, face_of })
+    }
+}
