@@ -1,0 +1,90 @@
+//! The arrangement's faces as the pattern's cells, and each crack-graph edge's two cells.
+
+use super::clip::Graph;
+use super::faces::{Face, HalfEdges};
+use super::{arrangement_error, NONE};
+use crate::error::Error;
+use crate::pattern::csr::csr;
+use crate::pattern::{Cell, Edge};
+
+/// The cells with their polygons.
+pub(super) struct Cells {
+    pub cells: Vec<Cell>,
+    /// The polygons, concatenated, and where each starts (`cells.len() + 1` offsets).
+    pub poly: Vec<u32>,
+    pub poly_starts: Vec<u32>,
+    /// The cell of each face, NONE for the outer face.
+    pub cell_of_face: Vec<u32>,
+}
+
+impl Cells {
+    /// The faces of positive area as cells, in site order (a site's pieces in face
+    /// order); `corner_count` is the outline's.
+    pub fn new(faces: &[Face], half: &HalfEdges, site_count: usize, corner_count: usize) -> Cells {
+        let (_, order) = csr(
+            site_count.max(1),
+            (0..faces.len() as u32)
+                .filter(|&f| faces[f as usize].area > 0.0)
+                .map(|f| (faces[f as usize].site, f)),
+        );
+        let mut cell_of_face = vec![NONE; faces.len()];
+        let mut cells = Vec::with_capacity(order.len());
+        let mut poly_starts = Vec::with_capacity(order.len() + 1);
+        let mut poly = Vec::with_capacity(half.len() / 2 + corner_count);
+        poly_starts.push(0);
+        for (c, &f) in order.iter().enumerate() {
+            let Face {
+                site,
+                first,
+                area,
+                centroid,
+            } = faces[f as usize];
+            cell_of_face[f as usize] = c as u32;
+            let mut h = first;
+            loop {
+                poly.push(half.origin[h as usize]);
+                h = half.next[h as usize];
+                if h == first {
+                    break;
+                }
+            }
+            poly_starts.push(poly.len() as u32);
+            cells.push(Cell {
+                site,
+                area,
+                centroid,
+            });
+        }
+        poly.shrink_to_fit();
+        Cells {
+            cells,
+            poly,
+            poly_starts,
+            cell_of_face,
+        }
+    }
+}
+
+/// The graph's edges with the cells on their left and right (half-edges 2e and 2e + 1).
+/// Errors if one lies on the outer face.
+pub(super) fn edges(
+    graph: &Graph,
+    face_of: &[u32],
+    cell_of_face: &[u32],
+) -> Result<Vec<Edge>, Error> {
+    let pts = &graph.points;
+    let mut edges = Vec::with_capacity(graph.edges.len());
+    for (e, &(u, v)) in graph.edges.iter().enumerate() {
+        let cl = cell_of_face[face_of[2 * e] as usize];
+        let cr = cell_of_face[face_of[2 * e + 1] as usize];
+        if cl == NONE || cr == NONE {
+            return Err(arrangement_error("a Voronoi edge lies on the outer face"));
+        }
+        edges.push(Edge {
+            nodes: [u, v],
+            cells: [cl, cr],
+            length: pts[u as usize].distance(pts[v as usize]),
+        });
+    }
+    Ok(edges)
+}
