@@ -5,7 +5,6 @@
 use glam::DVec2;
 use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation};
 
-use super::NONE;
 use crate::error::Error;
 use crate::outline::Outline;
 
@@ -29,6 +28,18 @@ pub(super) enum End {
     Crossing(usize),
 }
 
+/// A Delaunay edge a→b and the faces on either side of it. Its Voronoi segment runs
+/// along the edge's left normal, from the right face's circumcentre to the left face's,
+/// so site a is on the segment's left.
+#[derive(Clone, Copy)]
+struct DelaunayEdge {
+    sites: [u32; 2],
+    /// The faces on the right and on the left, by spade's index; `None` outside the hull
+    /// (the segment is unbounded on that side).
+    right: Option<u32>,
+    left: Option<u32>,
+}
+
 /// The Voronoi diagram of at least two sites.
 pub(super) struct Voronoi<'a> {
     sites: &'a [DVec2],
@@ -37,9 +48,8 @@ pub(super) struct Voronoi<'a> {
     /// Each face's representative: near-coincident Voronoi vertices (cocircular sites) are
     /// merged into the lowest face index among them.
     merged: Vec<u32>,
-    /// The kept Delaunay edges as (a, b, right face, left face), faces NONE outside the
-    /// hull; the segment runs along the left normal of a→b, so site a is on its left.
-    edges: Vec<[u32; 4]>,
+    /// The Delaunay edges whose segments are kept.
+    edges: Vec<DelaunayEdge>,
     /// Where unbounded segments are cut: this far beyond the outline's box.
     centre: DVec2,
     far: f64,
@@ -73,11 +83,11 @@ impl<'a> Voronoi<'a> {
             let d = e.as_directed();
             let (a, b) = (d.from().data().id, d.to().data().id);
             let face = |f: Option<spade::handles::FaceHandle<'_, _, _, _, _, _>>| {
-                f.map_or(NONE, |f| f.fix().index() as u32)
+                f.map(|f| f.fix().index() as u32)
             };
             let left = face(d.face().as_inner());
             let right = face(d.rev().face().as_inner());
-            if left != NONE && right != NONE {
+            if let (Some(right), Some(left)) = (right, left) {
                 let (p, q) = (
                     v.circumcentres[right as usize],
                     v.circumcentres[left as usize],
@@ -88,7 +98,11 @@ impl<'a> Voronoi<'a> {
                     continue;
                 }
             }
-            v.edges.push([a, b, right, left]);
+            v.edges.push(DelaunayEdge {
+                sites: [a, b],
+                right,
+                left,
+            });
         }
         drop(tri);
         // Merged Voronoi vertices sit at their representative's circumcentre.
@@ -119,7 +133,8 @@ impl<'a> Voronoi<'a> {
         (pb - pa).perp() / (pb - pa).length()
     }
 
-    fn segment(&self, [a, b, right, left]: [u32; 4]) -> Seg {
+    fn segment(&self, edge: DelaunayEdge) -> Seg {
+        let [a, b] = edge.sites;
         let cc = &self.circumcentres;
         let n = self.normal(a, b);
         let start_far = |from: DVec2| from - n * (self.far + from.distance(self.centre));
@@ -128,26 +143,26 @@ impl<'a> Voronoi<'a> {
             let m = self.merged[f as usize];
             (cc[m as usize], End::Vertex(m))
         };
-        let (p, q, ends) = match (right, left) {
-            (NONE, NONE) => {
+        let (p, q, ends) = match (edge.right, edge.left) {
+            (None, None) => {
                 let m = (self.sites[a as usize] + self.sites[b as usize]) * 0.5;
                 (start_far(m), end_far(m), [End::Far, End::Far])
             }
-            (NONE, lf) => {
+            (None, Some(lf)) => {
                 let (q, end) = vertex(lf);
                 (start_far(cc[lf as usize]), q, [End::Far, end])
             }
-            (rf, NONE) => {
+            (Some(rf), None) => {
                 let (p, end) = vertex(rf);
                 (p, end_far(cc[rf as usize]), [end, End::Far])
             }
-            (rf, lf) => {
+            (Some(rf), Some(lf)) => {
                 let ((p, e0), (q, e1)) = (vertex(rf), vertex(lf));
                 (p, q, [e0, e1])
             }
         };
         Seg {
-            sites: [a, b],
+            sites: edge.sites,
             p,
             q,
             ends,
