@@ -5,7 +5,6 @@
 use glam::DVec2;
 
 use super::voronoi::{End, Seg, Voronoi};
-use super::NONE;
 use crate::outline::{Crossing, Outline};
 
 /// The crack graph as clipping leaves it, numbered in the order it was found.
@@ -21,12 +20,12 @@ pub(super) struct Graph {
 
 /// What clipping reuses from one segment to the next.
 struct Scratch {
-    /// The node made at each Voronoi vertex, NONE until it is made.
-    vertex_node: Vec<u32>,
+    /// The node made at each Voronoi vertex, once made.
+    vertex_node: Vec<Option<u32>>,
     /// The segment's crossings with the outline, in order along it, and the node made at
-    /// each (NONE until it is made).
+    /// each, once made.
     crossings: Vec<Crossing>,
-    crossing_node: Vec<u32>,
+    crossing_node: Vec<Option<u32>>,
     /// The segment's ends and crossings, with their parameters along it.
     stops: Vec<(f64, End)>,
 }
@@ -47,7 +46,7 @@ impl Graph {
     pub fn clip(outline: &Outline, voronoi: &Voronoi) -> Graph {
         let mut graph = Graph::empty(outline);
         let mut scratch = Scratch {
-            vertex_node: vec![NONE; voronoi.face_count()],
+            vertex_node: vec![None; voronoi.face_count()],
             crossings: Vec::new(),
             crossing_node: Vec::new(),
             stops: Vec::new(),
@@ -80,7 +79,7 @@ impl Graph {
         outline.crossings(s.p, s.q, xs);
         xs.sort_by(|x, y| x.t.total_cmp(&y.t).then(x.edge.cmp(&y.edge)));
         crossing_node.clear();
-        crossing_node.resize(xs.len(), NONE);
+        crossing_node.resize(xs.len(), None);
         stops.clear();
         stops.push((0.0, s.ends[0]));
         stops.extend(xs.iter().enumerate().map(|(i, x)| (x.t, End::Crossing(i))));
@@ -113,22 +112,18 @@ impl Graph {
     }
 
     /// The node at Voronoi vertex `f`, made on first use.
-    fn vertex_node(&mut self, made: &mut [u32], voronoi: &Voronoi, f: u32) -> u32 {
-        if made[f as usize] == NONE {
-            made[f as usize] = self.add_node(voronoi.vertex(f), false);
-        }
-        made[f as usize]
+    fn vertex_node(&mut self, made: &mut [Option<u32>], voronoi: &Voronoi, f: u32) -> u32 {
+        *made[f as usize].get_or_insert_with(|| self.add_node(voronoi.vertex(f), false))
     }
 
     /// The surface node at crossing `i`, made on first use and noted on its outline edge.
-    fn crossing_node(&mut self, made: &mut [u32], crossings: &[Crossing], i: usize) -> u32 {
-        if made[i] == NONE {
+    fn crossing_node(&mut self, made: &mut [Option<u32>], crossings: &[Crossing], i: usize) -> u32 {
+        *made[i].get_or_insert_with(|| {
             let x = &crossings[i];
             let id = self.add_node(x.point, true);
             self.splits[x.edge as usize].push((x.s, id));
-            made[i] = id;
-        }
-        made[i]
+            id
+        })
     }
 
     fn push_edge(&mut self, u: u32, v: u32, sites: [u32; 2]) {
