@@ -1,8 +1,8 @@
 //! The arrangement's faces as the pattern's cells, and each crack-graph edge's two cells.
 
+use super::arrangement_error;
 use super::clip::Graph;
 use super::faces::{Face, HalfEdges};
-use super::{arrangement_error, NONE};
 use crate::error::Error;
 use crate::pattern::csr::csr;
 use crate::pattern::{Cell, Edge};
@@ -13,8 +13,8 @@ pub(super) struct Cells {
     /// The polygons, concatenated, and where each starts (`cells.len() + 1` offsets).
     pub poly: Vec<u32>,
     pub poly_starts: Vec<u32>,
-    /// The cell of each face, NONE for the outer face.
-    pub cell_of_face: Vec<u32>,
+    /// The cell of each face; the outer face has none.
+    pub cell_of_face: Vec<Option<u32>>,
 }
 
 impl Cells {
@@ -27,7 +27,7 @@ impl Cells {
                 .filter(|&f| faces[f as usize].area > 0.0)
                 .map(|f| (faces[f as usize].site, f)),
         );
-        let mut cell_of_face = vec![NONE; faces.len()];
+        let mut cell_of_face = vec![None; faces.len()];
         let mut cells = Vec::with_capacity(order.len());
         let mut poly_starts = Vec::with_capacity(order.len() + 1);
         let mut poly = Vec::with_capacity(half.len() / 2 + corner_count);
@@ -39,7 +39,7 @@ impl Cells {
                 area,
                 centroid,
             } = faces[f as usize];
-            cell_of_face[f as usize] = c as u32;
+            cell_of_face[f as usize] = Some(c as u32);
             let mut h = first;
             loop {
                 poly.push(half.origin[h as usize]);
@@ -69,17 +69,16 @@ impl Cells {
 /// Errors if one lies on the outer face.
 pub(super) fn edges(
     graph: &Graph,
-    face_of: &[u32],
-    cell_of_face: &[u32],
+    face_of: &[Option<u32>],
+    cell_of_face: &[Option<u32>],
 ) -> Result<Vec<Edge>, Error> {
     let pts = &graph.points;
+    let cell = |h: usize| face_of[h].and_then(|f| cell_of_face[f as usize]);
     let mut edges = Vec::with_capacity(graph.edges.len());
     for (e, &(u, v)) in graph.edges.iter().enumerate() {
-        let cl = cell_of_face[face_of[2 * e] as usize];
-        let cr = cell_of_face[face_of[2 * e + 1] as usize];
-        if cl == NONE || cr == NONE {
+        let (Some(cl), Some(cr)) = (cell(2 * e), cell(2 * e + 1)) else {
             return Err(arrangement_error("a Voronoi edge lies on the outer face"));
-        }
+        };
         edges.push(Edge {
             nodes: [u, v],
             cells: [cl, cr],

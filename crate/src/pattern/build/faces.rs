@@ -4,8 +4,8 @@
 
 use glam::DVec2;
 
+use super::arrangement_error;
 use super::clip::Graph;
-use super::{arrangement_error, NONE};
 use crate::error::Error;
 use crate::pattern::area_centroid;
 use crate::pattern::csr::csr;
@@ -15,8 +15,6 @@ use crate::pattern::csr::csr;
 pub(super) struct HalfEdges {
     /// The point each half-edge starts at.
     pub origin: Vec<u32>,
-    /// The site on the left of each half-edge, NONE along the outline.
-    left_site: Vec<u32>,
     /// The half-edge after each one around the face on its left.
     pub next: Vec<u32>,
 }
@@ -24,7 +22,8 @@ pub(super) struct HalfEdges {
 /// A face of the arrangement.
 #[derive(Clone, Copy)]
 pub(super) struct Face {
-    /// The site on the left of its first graph half-edge (0 if it has none).
+    /// The site on the left of its first half-edge along the graph; 0 for a face with no
+    /// graph edge (the whole outline, the one cell of a single site).
     pub site: u32,
     /// A half-edge of its boundary, where its walk starts.
     pub first: u32,
@@ -32,10 +31,11 @@ pub(super) struct Face {
     pub centroid: DVec2,
 }
 
-/// The faces, and the face on the left of each half-edge.
+/// The faces, and the face on the left of each half-edge (every half-edge has one once
+/// the walk succeeds).
 pub(super) struct Faces {
     pub faces: Vec<Face>,
-    pub face_of: Vec<u32>,
+    pub face_of: Vec<Option<u32>>,
 }
 
 impl HalfEdges {
@@ -45,28 +45,20 @@ impl HalfEdges {
         let nc = graph.splits.len() as u32;
         let ne = graph.edges.len();
         let mut origin: Vec<u32> = Vec::with_capacity(2 * ne + 2 * (nc as usize) + 16);
-        let mut left_site: Vec<u32> = Vec::with_capacity(origin.capacity());
-        for (&(u, v), &[a, b]) in graph.edges.iter().zip(&graph.edge_sites) {
+        for &(u, v) in &graph.edges {
             origin.extend([u, v]);
-            left_site.extend([a, b]);
         }
         for (i, splits) in graph.splits.iter_mut().enumerate() {
             splits.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
             let mut prev = node_count + i as u32;
             for &(_, n) in splits.iter() {
                 origin.extend([prev, n]);
-                left_site.extend([NONE, NONE]);
                 prev = n;
             }
             origin.extend([prev, node_count + (i as u32 + 1) % nc]);
-            left_site.extend([NONE, NONE]);
         }
         let next = successors(&graph.points, &origin);
-        HalfEdges {
-            origin,
-            left_site,
-            next,
-        }
+        HalfEdges { origin, next }
     }
 
     /// The number of half-edges.
@@ -130,41 +122,47 @@ fn pseudo_angle(d: DVec2) -> f64 {
 }
 
 impl Faces {
-    /// Walks every face of the arrangement once. Errors if the walks do not close up or
-    /// there is not exactly one outer face (rounding in a degenerate arrangement).
-    pub fn walk(half: &HalfEdges, points: &[DVec2]) -> Result<Faces, Error> {
+    /// Walks every face of the arrangement of `graph` once. Errors if the walks do not
+    /// close up or there is not exactly one outer face (rounding in a degenerate
+    /// arrangement).
+    pub fn walk(half: &HalfEdges, graph: &Graph) -> Result<Faces, Error> {
         let nh = half.len();
-        let mut face_of = vec![NONE; nh];
+        // Half-edges 2e and 2e + 1 run along graph edge e; the rest along the outline.
+        let left_site = |h: u32| {
+            graph
+                .edge_sites
+                .get(h as usize / 2)
+                .map(|s| s[h as usize & 1])
+        };
+        let mut face_of = vec![None; nh];
         let mut faces: Vec<Face> = Vec::new();
         let mut walk: Vec<u32> = Vec::new();
         let mut outer = 0;
         for start in 0..nh as u32 {
-            if face_of[start as usize] != NONE {
+            if face_of[start as usize].is_some() {
                 continue;
             }
             walk.clear();
             let mut h = start;
-            let mut site = NONE;
+            let mut site = None;
             loop {
-                if walk.len() > nh || face_of[h as usize] != NONE {
+                if walk.len() > nh || face_of[h as usize].is_some() {
                     return Err(arrangement_error("the Voronoi arrangement is inconsistent"));
                 }
-                face_of[h as usize] = faces.len() as u32;
+                face_of[h as usize] = Some(faces.len() as u32);
                 walk.push(half.origin[h as usize]);
-                if site == NONE {
-                    site = half.left_site[h as usize];
-                }
+                site = site.or_else(|| left_site(h));
                 h = half.next[h as usize];
                 if h == start {
                     break;
                 }
             }
-            let (area, centroid) = area_centroid(points, &walk);
+            let (area, centroid) = area_centroid(&graph.points, &walk);
             if area <= 0.0 {
                 outer += 1;
             }
             faces.push(Face {
-                site: if site == NONE { 0 } else { site },
+                site: site.unwrap_or(0),
                 first: start,
                 area,
                 centroid,

@@ -23,8 +23,6 @@ use faces::{Faces, HalfEdges};
 use renumber::renumber;
 use voronoi::Voronoi;
 
-const NONE: u32 = u32::MAX;
-
 /// Hands out pattern identities: every built pattern gets a number no other pattern of
 /// this process has, so caches keyed on it cannot mistake one pattern for another.
 static NEXT_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
@@ -42,7 +40,7 @@ pub(super) fn build(outline: Outline, cell_size: f64, seed: u64) -> Result<Patte
     let node_count = graph.points.len() as u32;
     graph.points.extend_from_slice(outline.points());
     let half = HalfEdges::new(&mut graph, node_count);
-    let Faces { faces, face_of } = Faces::walk(&half, &graph.points)?;
+    let Faces { faces, face_of } = Faces::walk(&half, &graph)?;
     let Cells {
         cells,
         poly,
