@@ -50,7 +50,8 @@ pub(super) struct Voronoi<'a> {
     merged: Vec<u32>,
     /// The Delaunay edges whose segments are kept.
     edges: Vec<DelaunayEdge>,
-    /// Where unbounded segments are cut: this far beyond the outline's box.
+    /// An unbounded segment ends `far` plus its finite end's distance from `centre` (the
+    /// outline box's centre) away from that end: well outside the object.
     centre: DVec2,
     far: f64,
 }
@@ -170,6 +171,7 @@ impl<'a> Voronoi<'a> {
     }
 }
 
+/// The representative of `x` in the union-find forest `parent`, halving the path.
 fn find(parent: &mut [u32], mut x: u32) -> u32 {
     while parent[x as usize] != x {
         let p = parent[x as usize];
@@ -179,6 +181,7 @@ fn find(parent: &mut [u32], mut x: u32) -> u32 {
     x
 }
 
+/// A site as spade stores it: its position and its index among the sites.
 #[derive(Clone, Copy, Debug)]
 struct SiteVertex {
     pos: Point2<f64>,
