@@ -23,16 +23,20 @@
 //! memory detaches every view of it. Fetch them again every frame; copy (`.slice()`) what
 //! must live longer.
 
+mod glue; // core errors and bad JS values as thrown JS `Error`s; why no panic reaches JS
+
 use js_sys::{
     Array, ArrayBuffer, Float64Array, Reflect, Uint32Array, Uint8Array, Uint8ClampedArray,
 };
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
-use crate::error::{Error, Num};
+use crate::error::Num;
 use crate::events::EventKind;
 use crate::fracture::{self, Material, Model, Options};
 use crate::render::{BodyTransform, Pixmap, Renderer, Style, View};
+
+use glue::{bad, js_error};
 
 #[wasm_bindgen(typescript_custom_section)]
 const TYPES: &'static str = r#"
@@ -185,14 +189,6 @@ pub struct Fracture {
     transforms: Vec<BodyTransform>,
     /// Rows given in any other array, copied here.
     copied_rows: Vec<f64>,
-}
-
-fn js_error(e: Error) -> JsError {
-    JsError::new(&e.to_string())
-}
-
-fn bad(message: String) -> JsError {
-    JsError::new(&message)
 }
 
 /// A short description of a JS value for error messages. It runs none of the caller's
