@@ -24,6 +24,7 @@
 //! must live longer.
 
 mod glue; // core errors and bad JS values as thrown JS `Error`s; why no panic reaches JS
+mod js; // the JS functions imported: inline helpers, and standard ones that may throw
 
 use js_sys::{
     Array, ArrayBuffer, Float64Array, Reflect, Uint32Array, Uint8Array, Uint8ClampedArray,
@@ -37,6 +38,7 @@ use crate::fracture::{self, Material, Model, Options};
 use crate::render::{BodyTransform, Pixmap, Renderer, Style, View};
 
 use glue::{bad, js_error};
+use js::{is_array, kiretsu_bodies, kiretsu_copy_f64, kiretsu_events, kiretsu_views, object_keys};
 
 #[wasm_bindgen(typescript_custom_section)]
 const TYPES: &'static str = r#"
@@ -78,68 +80,6 @@ export interface BodyInfo {
   detachedAt: number | null;
 }
 "#;
-
-// Events and bodies are built into JS objects by JS itself, from flat numbers the wrapper
-// writes (one call instead of a property set per field): 8 numbers per item.
-#[wasm_bindgen(inline_js = r#"
-export function kiretsu_events(num, cells) {
-  const out = new Array(num.length >>> 3);
-  for (let i = 0, k = 0; k < num.length; i++, k += 8) {
-    const time = num[k + 1];
-    if (num[k] === 0) {
-      out[i] = { kind: 'node_reached', time, node: num[k + 2], strike: num[k + 3], pos: [num[k + 4], num[k + 5]] };
-    } else if (num[k] === 1) {
-      out[i] = { kind: 'edge_cracked', time, edge: num[k + 2], point: [num[k + 4], num[k + 5]] };
-    } else {
-      out[i] = { kind: 'fragment_detached', time, body: num[k + 2], cells: cells.slice(num[k + 6], num[k + 7]),
-        area: num[k + 3], centroid: [num[k + 4], num[k + 5]] };
-    }
-  }
-  return out;
-}
-export function kiretsu_copy_f64(v) {
-  return new Float64Array(v);
-}
-export function kiretsu_views(v, memory, ptr, len) {
-  return v.buffer === memory.buffer && v.byteOffset === ptr && v.length === len;
-}
-export function kiretsu_bodies(num, cells) {
-  const out = new Array(num.length >>> 3);
-  for (let i = 0, k = 0; k < num.length; i++, k += 8) {
-    out[i] = { cells: cells.slice(num[k + 6], num[k + 7]), area: num[k], centroid: [num[k + 1], num[k + 2]],
-      main: num[k + 3] === 1, detachedAt: num[k + 3] === 1 ? null : num[k + 4] };
-  }
-  return out;
-}
-"#)]
-extern "C" {
-    /// `new Float64Array(v)`: a plain copy of a typed array, so reading it runs nothing of
-    /// the caller's (a Proxy of one or a subclass with its own getters fails here, caught).
-    #[wasm_bindgen(catch)]
-    fn kiretsu_copy_f64(v: &JsValue) -> Result<Float64Array, JsValue>;
-    /// Whether typed array `v` views `len` numbers at byte `ptr` of `memory` (its getters
-    /// may be a Proxy's or a subclass's: a throw is caught).
-    #[wasm_bindgen(catch)]
-    fn kiretsu_views(v: &JsValue, memory: &JsValue, ptr: u32, len: u32) -> Result<bool, JsValue>;
-    /// `KiretsuEvent`s from 8 numbers each (kind 0/1/2, time, id, strike or area, x, y,
-    /// start and end in `cells`); `cells` are the fragments' cells.
-    fn kiretsu_events(num: &[f64], cells: &[u32]) -> Array;
-    /// `BodyInfo`s from 8 numbers each (area, centroid x, y, main 1/0, detached time, -,
-    /// start and end in `cells`).
-    fn kiretsu_bodies(num: &[f64], cells: &[u32]) -> Array;
-}
-
-// Standard functions that throw for some values (a revoked Proxy, a trap that throws),
-// imported with `catch` (see the module docs).
-#[wasm_bindgen]
-extern "C" {
-    /// `Array.isArray(v)`.
-    #[wasm_bindgen(catch, js_namespace = Array, js_name = isArray)]
-    fn is_array(v: &JsValue) -> Result<bool, JsValue>;
-    /// `Object.keys(v)`.
-    #[wasm_bindgen(catch, js_namespace = Object, js_name = keys)]
-    fn object_keys(v: &JsValue) -> Result<Array, JsValue>;
-}
 
 /// The largest picture [`Fracture::render`] makes, in pixels (an 8K screen's worth).
 const MAX_PIXELS: u64 = 1 << 25;
