@@ -25,10 +25,9 @@
 
 mod glue; // core errors and bad JS values as thrown JS `Error`s; why no panic reaches JS
 mod js; // the JS functions imported: inline helpers, and standard ones that may throw
+mod read; // the caller's values read without a throw reaching wasm: numbers, points
 
-use js_sys::{
-    Array, ArrayBuffer, Float64Array, Reflect, Uint32Array, Uint8Array, Uint8ClampedArray,
-};
+use js_sys::{Array, Float64Array, Uint32Array, Uint8Array, Uint8ClampedArray};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
@@ -39,6 +38,7 @@ use crate::render::{BodyTransform, Pixmap, Renderer, Style, View};
 
 use glue::{bad, js_error};
 use js::{is_array, kiretsu_bodies, kiretsu_copy_f64, kiretsu_events, kiretsu_views, object_keys};
+use read::{describe, expect_number, points, read, reason};
 
 #[wasm_bindgen(typescript_custom_section)]
 const TYPES: &'static str = r#"
@@ -84,11 +84,6 @@ export interface BodyInfo {
 /// The largest picture [`Fracture::render`] makes, in pixels (an 8K screen's worth).
 const MAX_PIXELS: u64 = 1 << 25;
 
-/// The most points an outline or the anchors may have from JS: far beyond any real
-/// outline, and it keeps a `length` of 2³² − 1 (a sparse array, a Proxy) from asking for
-/// more memory than wasm has.
-const MAX_POINTS: u32 = 1 << 24;
-
 /// The largest seed a JS number holds exactly.
 const MAX_SEED: f64 = 9_007_199_254_740_992.0;
 
@@ -129,123 +124,6 @@ pub struct Fracture {
     transforms: Vec<BodyTransform>,
     /// Rows given in any other array, copied here.
     copied_rows: Vec<f64>,
-}
-
-/// A short description of a JS value for error messages. It runs none of the caller's
-/// code (no getters, no Proxy traps), so it cannot throw.
-fn describe(v: &JsValue) -> String {
-    if let Some(s) = v.as_string() {
-        format!("{s:?}")
-    } else if let Some(x) = v.as_f64() {
-        Num(x).to_string()
-    } else if let Some(b) = v.as_bool() {
-        b.to_string()
-    } else if v.is_undefined() {
-        "undefined".into()
-    } else if v.is_null() {
-        "null".into()
-    } else if is_array(v).unwrap_or(false) {
-        "an array".into()
-    } else if ArrayBuffer::is_view(v) {
-        "a typed array".into()
-    } else {
-        match v.js_typeof().as_string().as_deref() {
-            Some("bigint") => "a bigint".into(),
-            Some("symbol") => "a symbol".into(),
-            Some("function") => "a function".into(),
-            _ => "an object".into(),
-        }
-    }
-}
-
-/// Why reading a value failed: the thrown `Error`'s message, or the thrown value.
-fn reason(thrown: &JsValue) -> String {
-    Reflect::get(thrown, &JsValue::from_str("message"))
-        .ok()
-        .and_then(|m| m.as_string())
-        .unwrap_or_else(|| describe(thrown))
-}
-
-/// `v[key]`, or an error "cannot read WHAT: REASON" if that throws.
-fn read(v: &JsValue, key: &JsValue, what: impl FnOnce() -> String) -> Result<JsValue, JsError> {
-    Reflect::get(v, key).map_err(|e| bad(format!("cannot read {}: {}", what(), reason(&e))))
-}
-
-/// `v.length` of a value known to be an array (a Proxy's trap may throw or lie).
-fn length(v: &JsValue, what: impl FnOnce() -> String) -> Result<u32, JsError> {
-    let n = read(v, &JsValue::from_str("length"), what)?;
-    Ok(n.as_f64().map_or(0, |n| n as u32))
-}
-
-/// A number argument: anything else (a string, `null`, `undefined`, an object) is an error
-/// naming `what`, where JS would have converted it silently.
-fn expect_number(v: &JsValue, what: impl FnOnce() -> String) -> Result<f64, JsError> {
-    v.as_f64()
-        .ok_or_else(|| bad(format!("{} must be a number, got {}", what(), describe(v))))
-}
-
-/// Refuses more than [`MAX_POINTS`] points.
-fn too_many(what: &str, n: u32) -> Result<(), JsError> {
-    if n > MAX_POINTS {
-        return Err(bad(format!(
-            "the {what} must have at most {MAX_POINTS} points, got {n}"
-        )));
-    }
-    Ok(())
-}
-
-/// Points from a `Float64Array` of flat x,y pairs or an array of `[x, y]` pairs. `what`
-/// names the whole ("outline"), `item` one point ("outline point", "anchor").
-fn points(v: &JsValue, what: &str, item: &str) -> Result<Vec<[f64; 2]>, JsError> {
-    if v.is_instance_of::<Float64Array>() {
-        let copy = kiretsu_copy_f64(v)
-            .map_err(|e| bad(format!("cannot read the {what}: {}", reason(&e))))?;
-        too_many(what, copy.length() / 2)?;
-        let flat = copy.to_vec();
-        if flat.len() % 2 != 0 {
-            return Err(bad(format!(
-                "the {what} must hold x,y pairs, but its Float64Array has an odd length {}",
-                flat.len()
-            )));
-        }
-        return Ok(flat.chunks_exact(2).map(|p| [p[0], p[1]]).collect());
-    }
-    let array = is_array(v).map_err(|e| bad(format!("cannot read the {what}: {}", reason(&e))))?;
-    if !array {
-        return Err(bad(format!(
-            "the {what} must be a Float64Array or an array of [x, y] pairs, got {}",
-            describe(v)
-        )));
-    }
-    let n = length(v, || format!("the {what}"))?;
-    too_many(what, n)?;
-    let mut out = Vec::new();
-    for i in 0..n {
-        let p = read(v, &i.into(), || format!("{item} {i}"))?;
-        let pair = is_array(&p).unwrap_or(false);
-        let len = if pair {
-            length(&p, || format!("{item} {i}"))?
-        } else {
-            0
-        };
-        if len != 2 {
-            let got = if pair {
-                format!("an array of {len}")
-            } else {
-                describe(&p)
-            };
-            return Err(bad(format!(
-                "{item} {i} must be an [x, y] pair of numbers, got {got}"
-            )));
-        }
-        let x = read(&p, &0.into(), || format!("{item} {i}"))?;
-        let y = read(&p, &1.into(), || format!("{item} {i}"))?;
-        out.push([
-            expect_number(&x, || format!("{item} {i} x"))?,
-            expect_number(&y, || format!("{item} {i} y"))?,
-        ]);
-    }
-    Ok(out)
 }
 
 /// The known fields of `FractureOptions`.
