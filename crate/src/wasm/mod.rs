@@ -25,7 +25,9 @@
 
 mod glue; // core errors and bad JS values as thrown JS `Error`s; why no panic reaches JS
 mod js; // the JS functions imported: inline helpers, and standard ones that may throw
+mod options; // `FractureOptions` read from a JS object
 mod read; // the caller's values read without a throw reaching wasm: numbers, points
+mod types; // the TypeScript types of the JS objects taken and returned
 
 use js_sys::{Array, Float64Array, Uint32Array, Uint8Array, Uint8ClampedArray};
 use wasm_bindgen::prelude::*;
@@ -33,59 +35,16 @@ use wasm_bindgen::JsCast;
 
 use crate::error::Num;
 use crate::events::EventKind;
-use crate::fracture::{self, Material, Model, Options};
+use crate::fracture::{self, Material};
 use crate::render::{BodyTransform, Pixmap, Renderer, Style, View};
 
 use glue::{bad, js_error};
-use js::{is_array, kiretsu_bodies, kiretsu_copy_f64, kiretsu_events, kiretsu_views, object_keys};
-use read::{describe, expect_number, points, read, reason};
-
-#[wasm_bindgen(typescript_custom_section)]
-const TYPES: &'static str = r#"
-/** How a `Fracture` is made; every field is optional. Unknown fields are an error. */
-export interface FractureOptions {
-  /** Poisson-disk minimum distance between sites (world units), default 20. */
-  cellSize?: number;
-  /** Seed of the site sampler: an integer from 0 to 2^53, default 0. */
-  seed?: number;
-  /** Weight factor along the force, default 1. */
-  alpha?: number;
-  /** Weight factor across the force, default 1. */
-  beta?: number;
-  /** Weight factor against the force, default 1. */
-  gamma?: number;
-  /** Model A (`'nodes'`, node separation) or model B (`'breakpoints'`, the default). */
-  model?: 'nodes' | 'breakpoints';
-  /** Δd: the weighted distance one `step()` advances, default 4. */
-  step?: number;
-  /** Cells containing these points are anchored (flat x,y pairs or `[x, y]` pairs). */
-  anchors?: Float64Array | [number, number][];
-}
-
-/** Something that happened, at world time `time`. */
-export type KiretsuEvent =
-  | { kind: 'node_reached'; time: number; node: number; strike: number; pos: [number, number] }
-  | { kind: 'edge_cracked'; time: number; edge: number; point: [number, number] }
-  | { kind: 'fragment_detached'; time: number; body: number; cells: Uint32Array; area: number; centroid: [number, number] };
-
-/** A body of cells joined across uncracked edges. */
-export interface BodyInfo {
-  /** Its cells, in increasing order. */
-  cells: Uint32Array;
-  area: number;
-  centroid: [number, number];
-  /** Whether it is the main body (the paper's green object). */
-  main: boolean;
-  /** When it broke away; `null` while it is the main body. */
-  detachedAt: number | null;
-}
-"#;
+use js::{kiretsu_bodies, kiretsu_copy_f64, kiretsu_events, kiretsu_views};
+use options::options;
+use read::{describe, expect_number, points, reason};
 
 /// The largest picture [`Fracture::render`] makes, in pixels (an 8K screen's worth).
 const MAX_PIXELS: u64 = 1 << 25;
-
-/// The largest seed a JS number holds exactly.
-const MAX_SEED: f64 = 9_007_199_254_740_992.0;
 
 /// A fracture object: an outline cut into a Voronoi pattern, struck, cracking over time.
 ///
@@ -124,83 +83,6 @@ pub struct Fracture {
     transforms: Vec<BodyTransform>,
     /// Rows given in any other array, copied here.
     copied_rows: Vec<f64>,
-}
-
-/// The known fields of `FractureOptions`.
-const OPTION_FIELDS: [&str; 8] = [
-    "cellSize", "seed", "alpha", "beta", "gamma", "model", "step", "anchors",
-];
-
-/// Reads a `FractureOptions` object (`undefined` or `null` for all defaults).
-fn options(v: &JsValue) -> Result<Options, JsError> {
-    let mut o = Options::default();
-    if v.is_undefined() || v.is_null() {
-        return Ok(o);
-    }
-    let unreadable = |e: JsValue| bad(format!("cannot read the options: {}", reason(&e)));
-    if !v.is_object() || is_array(v).map_err(unreadable)? {
-        return Err(bad(format!(
-            "the options must be an object, got {}",
-            describe(v)
-        )));
-    }
-    for key in object_keys(v).map_err(unreadable)?.iter() {
-        let key = key.as_string().unwrap_or_default();
-        if !OPTION_FIELDS.contains(&key.as_str()) {
-            return Err(bad(format!(
-                "unknown option {key:?} (known: {})",
-                OPTION_FIELDS.join(", ")
-            )));
-        }
-    }
-    let field = |name: &str| -> Result<Option<JsValue>, JsError> {
-        let value = read(v, &JsValue::from_str(name), || format!("option {name}"))?;
-        Ok((!value.is_undefined()).then_some(value))
-    };
-    let number = |name: &str| -> Result<Option<f64>, JsError> {
-        field(name)?
-            .map(|value| expect_number(&value, || format!("option {name}")))
-            .transpose()
-    };
-    if let Some(x) = number("cellSize")? {
-        o.cell_size = x;
-    }
-    if let Some(x) = number("seed")? {
-        if !(x.fract() == 0.0 && (0.0..=MAX_SEED).contains(&x)) {
-            return Err(bad(format!(
-                "option seed must be an integer from 0 to 2^53, got {x}"
-            )));
-        }
-        o.seed = x as u64;
-    }
-    if let Some(x) = number("alpha")? {
-        o.material.alpha = x;
-    }
-    if let Some(x) = number("beta")? {
-        o.material.beta = x;
-    }
-    if let Some(x) = number("gamma")? {
-        o.material.gamma = x;
-    }
-    if let Some(x) = number("step")? {
-        o.step = x;
-    }
-    if let Some(m) = field("model")? {
-        o.model = match m.as_string().as_deref() {
-            Some("nodes") => Model::Nodes,
-            Some("breakpoints") => Model::BreakPoints,
-            _ => {
-                return Err(bad(format!(
-                    "option model must be 'nodes' or 'breakpoints', got {}",
-                    describe(&m)
-                )))
-            }
-        };
-    }
-    if let Some(a) = field("anchors")? {
-        o.anchors = points(&a, "anchors", "anchor")?;
-    }
-    Ok(o)
 }
 
 /// A typed-array view of `buf` in wasm memory.

@@ -1,0 +1,45 @@
+//! The TypeScript types of the plain JS objects the bindings take and return, added to
+//! the generated `.d.ts` as they are written here.
+
+use wasm_bindgen::prelude::*;
+
+#[wasm_bindgen(typescript_custom_section)]
+const TYPES: &'static str = r#"
+/** How a `Fracture` is made; every field is optional. Unknown fields are an error. */
+export interface FractureOptions {
+  /** Poisson-disk minimum distance between sites (world units), default 20. */
+  cellSize?: number;
+  /** Seed of the site sampler: an integer from 0 to 2^53, default 0. */
+  seed?: number;
+  /** Weight factor along the force, default 1. */
+  alpha?: number;
+  /** Weight factor across the force, default 1. */
+  beta?: number;
+  /** Weight factor against the force, default 1. */
+  gamma?: number;
+  /** Model A (`'nodes'`, node separation) or model B (`'breakpoints'`, the default). */
+  model?: 'nodes' | 'breakpoints';
+  /** Δd: the weighted distance one `step()` advances, default 4. */
+  step?: number;
+  /** Cells containing these points are anchored (flat x,y pairs or `[x, y]` pairs). */
+  anchors?: Float64Array | [number, number][];
+}
+
+/** Something that happened, at world time `time`. */
+export type KiretsuEvent =
+  | { kind: 'node_reached'; time: number; node: number; strike: number; pos: [number, number] }
+  | { kind: 'edge_cracked'; time: number; edge: number; point: [number, number] }
+  | { kind: 'fragment_detached'; time: number; body: number; cells: Uint32Array; area: number; centroid: [number, number] };
+
+/** A body of cells joined across uncracked edges. */
+export interface BodyInfo {
+  /** Its cells, in increasing order. */
+  cells: Uint32Array;
+  area: number;
+  centroid: [number, number];
+  /** Whether it is the main body (the paper's green object). */
+  main: boolean;
+  /** When it broke away; `null` while it is the main body. */
+  detachedAt: number | null;
+}
+"#;
