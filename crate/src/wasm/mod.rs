@@ -27,26 +27,22 @@ mod glue; // core errors and bad JS values as thrown JS `Error`s; why no panic r
 mod js; // the JS functions imported: inline helpers, and standard ones that may throw
 mod options; // `FractureOptions` read from a JS object
 mod read; // the caller's values read without a throw reaching wasm: numbers, points
+mod render; // `render` and `transformBuffer`: the kept picture and the moved bodies
 mod types; // the TypeScript types of the JS objects taken and returned
 mod views; // zero-copy typed-array views into wasm memory
 
-use js_sys::{Array, Float64Array, Uint32Array, Uint8Array, Uint8ClampedArray};
+use js_sys::{Array, Float64Array, Uint32Array, Uint8Array};
 use wasm_bindgen::prelude::*;
-use wasm_bindgen::JsCast;
 
-use crate::error::Num;
 use crate::events::EventKind;
 use crate::fracture::{self, Material};
-use crate::render::{BodyTransform, Pixmap, Renderer, Style, View};
 
 use glue::{bad, js_error};
-use js::{kiretsu_bodies, kiretsu_copy_f64, kiretsu_events, kiretsu_views};
+use js::{kiretsu_bodies, kiretsu_events};
 use options::options;
-use read::{describe, expect_number, points, reason};
-use views::{view_clamped, view_f64, view_u32, view_u8};
-
-/// The largest picture [`Fracture::render`] makes, in pixels (an 8K screen's worth).
-const MAX_PIXELS: u64 = 1 << 25;
+use read::{describe, expect_number, points};
+use render::Picture;
+use views::{view_f64, view_u32, view_u8};
 
 /// A fracture object: an outline cut into a Voronoi pattern, struck, cracking over time.
 ///
@@ -75,16 +71,8 @@ pub struct Fracture {
     /// Scratch for events and bodies handed to JS as flat numbers.
     items: Vec<f64>,
     item_cells: Vec<u32>,
-    /// The picture `render` draws into, and the renderer that keeps its masks between
-    /// frames (both made anew when the size changes).
-    pixmap: Option<Pixmap>,
-    renderer: Renderer,
-    /// `render`'s transforms: the rows as JS gives them (`transformBuffer` views them),
-    /// and as the renderer takes them.
-    transform_rows: Vec<f64>,
-    transforms: Vec<BodyTransform>,
-    /// Rows given in any other array, copied here.
-    copied_rows: Vec<f64>,
+    /// What `render` draws into and with.
+    picture: Picture,
 }
 
 impl Fracture {
@@ -136,14 +124,6 @@ impl Fracture {
         self.whole_events = 0;
     }
 
-    /// Whether `v` is a view of exactly `transform_rows` (made by `transformBuffer` and
-    /// still attached: a view detached by grown memory has no buffer of wasm memory).
-    fn views_transform_buffer(&self, v: &JsValue) -> Result<bool, JsValue> {
-        let rows = &self.transform_rows;
-        let (ptr, len) = (rows.as_ptr() as usize as u32, rows.len() as u32);
-        kiretsu_views(v, &wasm_bindgen::memory(), ptr, len)
-    }
-
     fn fill_cells(&mut self) {
         if !self.cell_offsets.is_empty() {
             return;
@@ -184,11 +164,7 @@ impl Fracture {
             tips: Vec::new(),
             items: Vec::new(),
             item_cells: Vec::new(),
-            pixmap: None,
-            renderer: Renderer::new(),
-            transform_rows: Vec::new(),
-            transforms: Vec::new(),
-            copied_rows: Vec::new(),
+            picture: Picture::new(),
         })
     }
 
@@ -496,118 +472,4 @@ impl Fracture {
     pub fn state_json(&self) -> String {
         crate::scenario::state_json(&self.inner)
     }
-
-    /// Draws the current state (green main body, yellow fragments, dark cracks, tips as
-    /// dots), the outline fitted into `width × height` pixels, y flipped. `transforms`
-    /// moves bodies: rows of `body, dx, dy, angle` (turned by `angle` radians
-    /// counter-clockwise about the body's centroid, then moved by `(dx, dy)`, world units);
-    /// a body without a row stays in place. A `Float64Array` from `transformBuffer` is read
-    /// in place; any other is copied once into that buffer (no allocation per frame).
-    /// Returns RGBA bytes (opaque, so straight alpha as `ImageData` wants) as a zero-copy
-    /// view, valid until the next call that can allocate. Throws, drawing nothing, for a
-    /// bad size or a bad row.
-    pub fn render(
-        &mut self,
-        width: u32,
-        height: u32,
-        #[wasm_bindgen(unchecked_optional_param_type = "Float64Array | null")] transforms: Option<
-            JsValue,
-        >,
-    ) -> Result<Uint8ClampedArray, JsError> {
-        if width == 0 || height == 0 || u64::from(width) * u64::from(height) > MAX_PIXELS {
-            return Err(bad(format!(
-                "the picture must be 1 to {MAX_PIXELS} pixels, got {width}×{height}"
-            )));
-        }
-        let cannot = |e: JsValue| bad(format!("cannot read the transforms: {}", reason(&e)));
-        let rows: &[f64] = match transforms.filter(|v| !v.is_undefined() && !v.is_null()) {
-            None => &[],
-            Some(v) if !v.is_instance_of::<Float64Array>() => {
-                return Err(bad(format!(
-                    "the transforms must be a Float64Array of rows (body, dx, dy, angle), got {}",
-                    describe(&v)
-                )))
-            }
-            Some(v) if self.views_transform_buffer(&v).map_err(cannot)? => &self.transform_rows,
-            Some(v) => {
-                let copy = kiretsu_copy_f64(&v).map_err(cannot)?;
-                self.copied_rows.resize(copy.length() as usize, 0.0);
-                copy.copy_to(&mut self.copied_rows);
-                &self.copied_rows
-            }
-        };
-        body_transforms(rows, self.inner.body_count(), &mut self.transforms)?;
-        let reuse = matches!(&self.pixmap, Some(p) if p.width() == width && p.height() == height);
-        if !reuse {
-            self.pixmap = None; // free the old picture before making the new one
-            self.pixmap = Pixmap::new(width, height);
-            self.renderer = Renderer::new();
-        }
-        let Some(pixmap) = self.pixmap.as_mut() else {
-            return Err(bad(format!("cannot make a {width}×{height} picture")));
-        };
-        let view = View::of(&self.inner, width, height);
-        self.renderer.render_into(
-            pixmap,
-            &self.inner,
-            &Style::default(),
-            &view,
-            &self.transforms,
-        );
-        Ok(view_clamped(pixmap.data()))
-    }
-
-    /// A buffer for `rows` rows of `body, dx, dy, angle` (zeroed when it grows; rows kept
-    /// otherwise) to fill and hand to `render`, which then reads it in place. A zero-copy
-    /// view, valid until the next call that can allocate.
-    #[wasm_bindgen(js_name = transformBuffer)]
-    pub fn transform_buffer(&mut self, rows: u32) -> Result<Float64Array, JsError> {
-        if rows as usize > MAX_TRANSFORMS {
-            return Err(bad(format!(
-                "a transform buffer holds at most {MAX_TRANSFORMS} rows, asked for {rows}"
-            )));
-        }
-        self.transform_rows.resize(4 * rows as usize, 0.0);
-        Ok(view_f64(&self.transform_rows))
-    }
-}
-
-/// The most rows `transformBuffer` makes (a body per cell of the largest pattern).
-const MAX_TRANSFORMS: usize = crate::MAX_CELLS as usize;
-
-/// Reads `body, dx, dy, angle` rows into `out`, or says which row is bad (leaving `out`
-/// to be refilled by the next call).
-fn body_transforms(
-    rows: &[f64],
-    body_count: usize,
-    out: &mut Vec<BodyTransform>,
-) -> Result<(), JsError> {
-    out.clear();
-    if !rows.len().is_multiple_of(4) {
-        return Err(bad(format!(
-            "transforms must be rows of 4 numbers (body, dx, dy, angle), but the array has {} numbers",
-            rows.len()
-        )));
-    }
-    for (i, row) in rows.chunks_exact(4).enumerate() {
-        let [body, dx, dy, angle] = [row[0], row[1], row[2], row[3]];
-        if !(body.fract() == 0.0 && body >= 0.0 && body < body_count as f64) {
-            out.clear();
-            return Err(bad(format!(
-                "transform {i}: body must be a body id from 0 to {}, got {body}",
-                body_count.saturating_sub(1)
-            )));
-        }
-        for (name, v) in [("dx", dx), ("dy", dy), ("angle", angle)] {
-            if !v.is_finite() {
-                out.clear();
-                return Err(bad(format!(
-                    "transform {i} (body {body}): {name} must be a finite number, got {}",
-                    Num(v)
-                )));
-            }
-        }
-        out.push(BodyTransform::new(body as u32, [dx, dy], angle));
-    }
-    Ok(())
 }
