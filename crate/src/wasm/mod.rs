@@ -23,6 +23,7 @@
 //! memory detaches every view of it. Fetch them again every frame; copy (`.slice()`) what
 //! must live longer.
 
+mod events; // `drainEvents` and `bodies`: items handed to JS as flat numbers
 mod glue; // core errors and bad JS values as thrown JS `Error`s; why no panic reaches JS
 mod js; // the JS functions imported: inline helpers, and standard ones that may throw
 mod options; // `FractureOptions` read from a JS object
@@ -31,14 +32,14 @@ mod render; // `render` and `transformBuffer`: the kept picture and the moved bo
 mod types; // the TypeScript types of the JS objects taken and returned
 mod views; // zero-copy typed-array views into wasm memory
 
-use js_sys::{Array, Float64Array, Uint32Array, Uint8Array};
+use js_sys::{Float64Array, Uint32Array, Uint8Array};
 use wasm_bindgen::prelude::*;
 
 use crate::events::EventKind;
 use crate::fracture::{self, Material};
 
+use events::Items;
 use glue::{bad, js_error};
-use js::{kiretsu_bodies, kiretsu_events};
 use options::options;
 use read::{describe, expect_number, points};
 use render::Picture;
@@ -68,9 +69,8 @@ pub struct Fracture {
     whole_len: usize,
     whole_events: usize,
     tips: Vec<f64>,
-    /// Scratch for events and bodies handed to JS as flat numbers.
-    items: Vec<f64>,
-    item_cells: Vec<u32>,
+    /// Events and bodies on their way to JS.
+    items: Items,
     /// What `render` draws into and with.
     picture: Picture,
 }
@@ -162,8 +162,7 @@ impl Fracture {
             whole_len: 0,
             whole_events: 0,
             tips: Vec::new(),
-            items: Vec::new(),
-            item_cells: Vec::new(),
+            items: Items::default(),
             picture: Picture::new(),
         })
     }
@@ -394,77 +393,6 @@ impl Fracture {
                 .extend([t.pos.x, t.pos.y, if t.moving { 1.0 } else { 0.0 }]);
         }
         view_f64(&self.tips)
-    }
-
-    /// Every body now, by id (copies).
-    #[wasm_bindgen(unchecked_return_type = "BodyInfo[]")]
-    pub fn bodies(&mut self) -> Array {
-        self.items.clear();
-        self.item_cells.clear();
-        for b in self.inner.bodies() {
-            let start = self.item_cells.len() as f64;
-            self.item_cells.extend_from_slice(&b.cells);
-            let end = self.item_cells.len() as f64;
-            let main = if b.main { 1.0 } else { 0.0 };
-            let detached = b.detached_at.unwrap_or(f64::NAN);
-            self.items.extend([
-                b.area,
-                b.centroid.x,
-                b.centroid.y,
-                main,
-                detached,
-                0.0,
-                start,
-                end,
-            ]);
-        }
-        kiretsu_bodies(&self.items, &self.item_cells)
-    }
-
-    /// The events since the last call, in time order (after seeking back they replay as
-    /// time passes them again).
-    #[wasm_bindgen(js_name = drainEvents, unchecked_return_type = "KiretsuEvent[]")]
-    pub fn drain_events(&mut self) -> Array {
-        self.items.clear();
-        self.item_cells.clear();
-        for ev in self.inner.drain_events() {
-            let item = match &ev.kind {
-                EventKind::NodeReached { node, strike, pos } => [
-                    0.0,
-                    ev.time,
-                    (*node).into(),
-                    (*strike).into(),
-                    pos.x,
-                    pos.y,
-                    0.0,
-                    0.0,
-                ],
-                EventKind::EdgeCracked { edge, point } => [
-                    1.0,
-                    ev.time,
-                    (*edge).into(),
-                    0.0,
-                    point.x,
-                    point.y,
-                    0.0,
-                    0.0,
-                ],
-                EventKind::FragmentDetached {
-                    body,
-                    cells,
-                    area,
-                    centroid,
-                } => {
-                    let start = self.item_cells.len() as f64;
-                    self.item_cells.extend_from_slice(cells);
-                    let end = self.item_cells.len() as f64;
-                    let id = (*body).into();
-                    [2.0, ev.time, id, *area, centroid.x, centroid.y, start, end]
-                }
-            };
-            self.items.extend(item);
-        }
-        kiretsu_events(&self.items, &self.item_cells)
     }
 
     /// The state as JSON, byte for byte what `kiretsu simulate` writes.
