@@ -23,6 +23,7 @@
 //! memory detaches every view of it. Fetch them again every frame; copy (`.slice()`) what
 //! must live longer.
 
+mod cracks; // `crackSegments` and `tips`: the crack front, whole cracks kept between frames
 mod events; // `drainEvents` and `bodies`: items handed to JS as flat numbers
 mod glue; // core errors and bad JS values as thrown JS `Error`s; why no panic reaches JS
 mod js; // the JS functions imported: inline helpers, and standard ones that may throw
@@ -35,9 +36,9 @@ mod views; // zero-copy typed-array views into wasm memory
 use js_sys::{Float64Array, Uint32Array, Uint8Array};
 use wasm_bindgen::prelude::*;
 
-use crate::events::EventKind;
 use crate::fracture::{self, Material};
 
+use cracks::Cracks;
 use events::Items;
 use glue::{bad, js_error};
 use options::options;
@@ -63,12 +64,8 @@ pub struct Fracture {
     /// Per-frame buffers, refilled by each call.
     cell_bodies: Vec<u32>,
     body_main: Vec<u8>,
-    /// Crack segments: the whole cracked edges (the first `whole_len` numbers, from the
-    /// first `whole_events` events of the log, kept between frames), then the partial ones.
-    segments: Vec<f64>,
-    whole_len: usize,
-    whole_events: usize,
-    tips: Vec<f64>,
+    /// The buffers the crack views look into.
+    cracks: Cracks,
     /// Events and bodies on their way to JS.
     items: Items,
     /// What `render` draws into and with.
@@ -89,7 +86,7 @@ impl Fracture {
             .inner
             .strike([x, y], [dx, dy], reach)
             .map_err(js_error)?;
-        self.forget_cracks();
+        self.cracks.forget();
         Ok(id)
     }
 
@@ -101,7 +98,7 @@ impl Fracture {
     /// [`js_seek`](Self::js_seek) with a typed argument.
     pub fn seek(&mut self, time: f64) -> Result<(), JsError> {
         self.inner.seek(time).map_err(js_error)?;
-        self.forget_cracks();
+        self.cracks.forget();
         Ok(())
     }
 
@@ -115,13 +112,6 @@ impl Fracture {
         self.inner
             .set_material(Material { alpha, beta, gamma })
             .map_err(js_error)
-    }
-
-    /// Drops the kept whole-crack segments (after a strike or a seek, either of which may
-    /// rewrite the history they came from).
-    fn forget_cracks(&mut self) {
-        self.whole_len = 0;
-        self.whole_events = 0;
     }
 
     fn fill_cells(&mut self) {
@@ -158,10 +148,7 @@ impl Fracture {
             cell_offsets: Vec::new(),
             cell_bodies: Vec::new(),
             body_main: Vec::new(),
-            segments: Vec::new(),
-            whole_len: 0,
-            whole_events: 0,
-            tips: Vec::new(),
+            cracks: Cracks::default(),
             items: Items::default(),
             picture: Picture::new(),
         })
@@ -349,50 +336,6 @@ impl Fracture {
         self.body_main
             .extend((0..n).map(|b| u8::from(self.inner.is_main(b))));
         view_u8(&self.body_main)
-    }
-
-    /// The cracks now, `x0, y0, x1, y1` per segment: whole cracked edges first, then the
-    /// partial ones from a node to its tip. Zero-copy view, valid until the next call that
-    /// can allocate.
-    #[wasm_bindgen(js_name = crackSegments)]
-    pub fn crack_segments(&mut self) -> Float64Array {
-        if self.inner.events().len() < self.whole_events {
-            self.forget_cracks();
-        }
-        let p = self.inner.pattern();
-        let events = self.inner.events();
-        // Whole cracks only accumulate while time moves forward: append the new ones.
-        self.segments.truncate(self.whole_len);
-        for ev in events.since(self.whole_events) {
-            if let EventKind::EdgeCracked { edge, .. } = ev.kind {
-                let [a, b] = p.edges()[edge as usize].nodes.map(|n| p.node(n));
-                self.segments.extend([a.x, a.y, b.x, b.y]);
-            }
-        }
-        self.whole_events = events.len();
-        self.whole_len = self.segments.len();
-        for (e, front) in self.inner.partial_edges() {
-            let nodes = p.edges()[e as usize].nodes;
-            for i in 0..2 {
-                if front[i] > 0.0 {
-                    let a = p.node(nodes[i]);
-                    let b = a + (p.node(nodes[1 - i]) - a) * front[i];
-                    self.segments.extend([a.x, a.y, b.x, b.y]);
-                }
-            }
-        }
-        view_f64(&self.segments)
-    }
-
-    /// The crack tips now, `x, y, moving` (1 or 0) per tip. Zero-copy view, valid until
-    /// the next call that can allocate.
-    pub fn tips(&mut self) -> Float64Array {
-        self.tips.clear();
-        for t in self.inner.tips() {
-            self.tips
-                .extend([t.pos.x, t.pos.y, if t.moving { 1.0 } else { 0.0 }]);
-        }
-        view_f64(&self.tips)
     }
 
     /// The state as JSON, byte for byte what `kiretsu simulate` writes.
