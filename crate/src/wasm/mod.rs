@@ -23,28 +23,29 @@
 //! memory detaches every view of it. Fetch them again every frame; copy (`.slice()`) what
 //! must live longer.
 
+mod cells; // the cells' polygons and bodies as zero-copy views
 mod cracks; // `crackSegments` and `tips`: the crack front, whole cracks kept between frames
 mod events; // `drainEvents` and `bodies`: items handed to JS as flat numbers
 mod glue; // core errors and bad JS values as thrown JS `Error`s; why no panic reaches JS
 mod js; // the JS functions imported: inline helpers, and standard ones that may throw
 mod options; // `FractureOptions` read from a JS object
+mod queries; // counts, the outline, the state JSON: numbers and copies
 mod read; // the caller's values read without a throw reaching wasm: numbers, points
 mod render; // `render` and `transformBuffer`: the kept picture and the moved bodies
 mod types; // the TypeScript types of the JS objects taken and returned
 mod views; // zero-copy typed-array views into wasm memory
 
-use js_sys::{Float64Array, Uint32Array, Uint8Array};
 use wasm_bindgen::prelude::*;
 
 use crate::fracture::{self, Material};
 
+use cells::CellViews;
 use cracks::Cracks;
 use events::Items;
 use glue::{bad, js_error};
 use options::options;
 use read::{describe, expect_number, points};
 use render::Picture;
-use views::{view_f64, view_u32, view_u8};
 
 /// A fracture object: an outline cut into a Voronoi pattern, struck, cracking over time.
 ///
@@ -58,12 +59,8 @@ use views::{view_f64, view_u32, view_u8};
 #[wasm_bindgen]
 pub struct Fracture {
     inner: fracture::Fracture,
-    /// Static cell geometry, filled on first use.
-    cell_coords: Vec<f64>,
-    cell_offsets: Vec<u32>,
-    /// Per-frame buffers, refilled by each call.
-    cell_bodies: Vec<u32>,
-    body_main: Vec<u8>,
+    /// The buffers the cell views look into.
+    cells: CellViews,
     /// The buffers the crack views look into.
     cracks: Cracks,
     /// Events and bodies on their way to JS.
@@ -113,20 +110,6 @@ impl Fracture {
             .set_material(Material { alpha, beta, gamma })
             .map_err(js_error)
     }
-
-    fn fill_cells(&mut self) {
-        if !self.cell_offsets.is_empty() {
-            return;
-        }
-        let p = self.inner.pattern();
-        let (poly, starts) = p.polygons();
-        let points = p.points();
-        self.cell_coords = poly
-            .iter()
-            .flat_map(|&k| [points[k as usize].x, points[k as usize].y])
-            .collect();
-        self.cell_offsets = starts.to_vec();
-    }
 }
 
 #[wasm_bindgen]
@@ -144,10 +127,7 @@ impl Fracture {
         let inner = fracture::Fracture::new(&outline, &options).map_err(js_error)?;
         Ok(Fracture {
             inner,
-            cell_coords: Vec::new(),
-            cell_offsets: Vec::new(),
-            cell_bodies: Vec::new(),
-            body_main: Vec::new(),
+            cells: CellViews::default(),
             cracks: Cracks::default(),
             items: Items::default(),
             picture: Picture::new(),
@@ -243,104 +223,5 @@ impl Fracture {
             expect_number(&beta, || "beta".into())?,
             expect_number(&gamma, || "gamma".into())?,
         )
-    }
-
-    /// The number of cells.
-    #[wasm_bindgen(getter, js_name = cellCount)]
-    pub fn cell_count(&self) -> u32 {
-        self.inner.pattern().cells().len() as u32
-    }
-
-    /// The number of graph nodes.
-    #[wasm_bindgen(getter, js_name = nodeCount)]
-    pub fn node_count(&self) -> u32 {
-        self.inner.pattern().node_count() as u32
-    }
-
-    /// The number of graph edges.
-    #[wasm_bindgen(getter, js_name = edgeCount)]
-    pub fn edge_count(&self) -> u32 {
-        self.inner.pattern().edges().len() as u32
-    }
-
-    /// The number of bodies now (ids `0..bodyCount`).
-    #[wasm_bindgen(getter, js_name = bodyCount)]
-    pub fn body_count(&self) -> u32 {
-        self.inner.body_count() as u32
-    }
-
-    /// The number of crack tips now.
-    #[wasm_bindgen(getter, js_name = tipCount)]
-    pub fn tip_count(&self) -> u32 {
-        self.inner.tips().len() as u32
-    }
-
-    /// The number of crack tips still moving now.
-    #[wasm_bindgen(getter, js_name = activeTipCount)]
-    pub fn active_tip_count(&self) -> u32 {
-        self.inner.tips().iter().filter(|t| t.moving).count() as u32
-    }
-
-    /// `[minX, minY, maxX, maxY]` of the outline (a copy).
-    pub fn bounds(&self) -> Float64Array {
-        let (min, max) = self.inner.pattern().outline().bounds();
-        Float64Array::from(&[min.x, min.y, max.x, max.y][..])
-    }
-
-    /// The outline's points, flat x,y, counter-clockwise (a copy).
-    pub fn outline(&self) -> Float64Array {
-        let flat: Vec<f64> = self
-            .inner
-            .pattern()
-            .outline()
-            .points()
-            .iter()
-            .flat_map(|p| [p.x, p.y])
-            .collect();
-        Float64Array::from(&flat[..])
-    }
-
-    /// Every cell polygon (counter-clockwise), concatenated as flat x,y. Static, but a
-    /// zero-copy view: valid until the next call that can allocate.
-    #[wasm_bindgen(js_name = cellCoords)]
-    pub fn cell_coords(&mut self) -> Float64Array {
-        self.fill_cells();
-        view_f64(&self.cell_coords)
-    }
-
-    /// `cellCount + 1` offsets into `cellCoords`, counted in points (x,y pairs): cell `c`
-    /// is points `offsets[c]..offsets[c+1]`. A zero-copy view like `cellCoords`.
-    #[wasm_bindgen(js_name = cellOffsets)]
-    pub fn cell_offsets(&mut self) -> Uint32Array {
-        self.fill_cells();
-        view_u32(&self.cell_offsets)
-    }
-
-    /// The body id of every cell now. Zero-copy view, valid until the next call that can
-    /// allocate.
-    #[wasm_bindgen(js_name = cellBodies)]
-    pub fn cell_bodies(&mut self) -> Uint32Array {
-        let n = self.inner.pattern().cells().len() as u32;
-        self.cell_bodies.clear();
-        self.cell_bodies
-            .extend((0..n).map(|c| self.inner.cell_body(c)));
-        view_u32(&self.cell_bodies)
-    }
-
-    /// Per body: 1 if it is the main body now, else 0. Zero-copy view, valid until the
-    /// next call that can allocate.
-    #[wasm_bindgen(js_name = bodyMain)]
-    pub fn body_main(&mut self) -> Uint8Array {
-        let n = self.inner.body_count() as u32;
-        self.body_main.clear();
-        self.body_main
-            .extend((0..n).map(|b| u8::from(self.inner.is_main(b))));
-        view_u8(&self.body_main)
-    }
-
-    /// The state as JSON, byte for byte what `kiretsu simulate` writes.
-    #[wasm_bindgen(js_name = stateJson)]
-    pub fn state_json(&self) -> String {
-        crate::scenario::state_json(&self.inner)
     }
 }

@@ -1,0 +1,71 @@
+//! The numbers and copies: counts of the pattern and of the state now, the outline, the
+//! state as JSON.
+
+use js_sys::Float64Array;
+use wasm_bindgen::prelude::*;
+
+use super::Fracture;
+
+#[wasm_bindgen]
+impl Fracture {
+    /// The number of cells.
+    #[wasm_bindgen(getter, js_name = cellCount)]
+    pub fn cell_count(&self) -> u32 {
+        self.inner.pattern().cells().len() as u32
+    }
+
+    /// The number of graph nodes.
+    #[wasm_bindgen(getter, js_name = nodeCount)]
+    pub fn node_count(&self) -> u32 {
+        self.inner.pattern().node_count() as u32
+    }
+
+    /// The number of graph edges.
+    #[wasm_bindgen(getter, js_name = edgeCount)]
+    pub fn edge_count(&self) -> u32 {
+        self.inner.pattern().edges().len() as u32
+    }
+
+    /// The number of bodies now (ids `0..bodyCount`).
+    #[wasm_bindgen(getter, js_name = bodyCount)]
+    pub fn body_count(&self) -> u32 {
+        self.inner.body_count() as u32
+    }
+
+    /// The number of crack tips now.
+    #[wasm_bindgen(getter, js_name = tipCount)]
+    pub fn tip_count(&self) -> u32 {
+        self.inner.tips().len() as u32
+    }
+
+    /// The number of crack tips still moving now.
+    #[wasm_bindgen(getter, js_name = activeTipCount)]
+    pub fn active_tip_count(&self) -> u32 {
+        self.inner.tips().iter().filter(|t| t.moving).count() as u32
+    }
+
+    /// `[minX, minY, maxX, maxY]` of the outline (a copy).
+    pub fn bounds(&self) -> Float64Array {
+        let (min, max) = self.inner.pattern().outline().bounds();
+        Float64Array::from(&[min.x, min.y, max.x, max.y][..])
+    }
+
+    /// The outline's points, flat x,y, counter-clockwise (a copy).
+    pub fn outline(&self) -> Float64Array {
+        let flat: Vec<f64> = self
+            .inner
+            .pattern()
+            .outline()
+            .points()
+            .iter()
+            .flat_map(|p| [p.x, p.y])
+            .collect();
+        Float64Array::from(&flat[..])
+    }
+
+    /// The state as JSON, byte for byte what `kiretsu simulate` writes.
+    #[wasm_bindgen(js_name = stateJson)]
+    pub fn state_json(&self) -> String {
+        crate::scenario::state_json(&self.inner)
+    }
+}
