@@ -1,9 +1,7 @@
-//! Errors handed to JavaScript. A call into the bindings returns `Result<_, JsError>`:
-//! its `Err` becomes a thrown JS `Error` with the message, after the call has changed
-//! nothing. Panics are kept out rather than caught (a panic in wasm aborts the instance,
-//! and every later call on the object fails with "recursive use of an object detected"):
-//! every JS value is checked before it reaches the core, and the core returns errors for
-//! bad input instead of panicking.
+//! Errors handed to JavaScript: a call returns `Result<_, JsError>`, and its `Err` becomes
+//! a thrown JS `Error` with the message. Panics are kept out rather than caught (a panic
+//! aborts the instance): JS values are checked before they reach the core, and the core
+//! returns errors for bad input instead of panicking.
 
 use wasm_bindgen::prelude::*;
 

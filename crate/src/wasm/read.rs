@@ -1,7 +1,6 @@
-//! Reading the caller's JS values. A read that can run the caller's code or fail (a
-//! getter, a Proxy trap, a revoked Proxy) goes through `Reflect` or an import marked
-//! `catch`, so it becomes an error naming what was read instead of a throw unwinding
-//! through wasm. Numbers must be numbers: JS would turn `null` into 0 and `"5"` into 5.
+//! Reading the caller's JS values so that no throw unwinds through wasm (see the module
+//! docs): reads that can run the caller's code go through `Reflect` or an import marked
+//! `catch`, and numbers must be numbers.
 
 use js_sys::{ArrayBuffer, Float64Array, Reflect};
 use wasm_bindgen::prelude::*;
