@@ -71,7 +71,7 @@ impl HalfEdges {
 /// of each point are sorted counter-clockwise by (pseudo-angle, half-edge): a point has
 /// ~3, so an insertion sort. The face on the left of a half-edge then continues with the
 /// one just clockwise of its twin around its end: for the sorted half-edges `s` of a
-/// point, next(twin(s[k])) = s[k - 1].
+/// point, `next(twin(s[k])) = s[k - 1]`.
 fn successors(points: &[DVec2], origin: &[u32]) -> Vec<u32> {
     let np = points.len();
     let (out_starts, out) = csr(np, origin.iter().enumerate().map(|(h, &o)| (o, h as u32)));
