@@ -2,7 +2,7 @@
 //! measurements as the wasm benchmark, made with the core directly, printed as one JSON
 //! line, so one run shows wasm beside native. `cargo run --release --example wasm_peer`.
 //!
-//! The per-frame queries do what `src/wasm.rs` does for JS: fill reused buffers with the
+//! The per-frame queries do what `src/wasm/` does for JS: fill reused buffers with the
 //! body of each cell, the main flags, the crack segments and the tips, and drain the events.
 
 use std::time::Instant;
@@ -117,7 +117,7 @@ fn frames() -> (Vec<f64>, Vec<f64>, Fracture, usize, usize) {
         bodies.extend((0..p.cells().len() as u32).map(|c| f.cell_body(c)));
         main.clear();
         main.extend((0..f.body_count() as u32).map(|b| u8::from(f.is_main(b))));
-        // Whole cracks accumulate: append those of the new events (as src/wasm.rs does).
+        // Whole cracks accumulate: append those of the new events (as src/wasm/cracks.rs does).
         segments.truncate(whole_len);
         for ev in f.events().since(whole_events) {
             if let EventKind::EdgeCracked { edge, .. } = ev.kind {

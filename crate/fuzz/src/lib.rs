@@ -30,7 +30,7 @@ pub fn small_enough(outline: &[[f64; 2]], cell_size: f64) -> bool {
     }
     let (min, max) = o.bounds();
     let r = cell_size;
-    // The core's own estimate (pattern.rs): 0.70 sites per r² of area, and the sampler's
+    // The core's own estimate (sampling): 0.70 sites per r² of area, and the sampler's
     // background grid of cell r/√2 over the bounding box.
     let cells = o.area() * 0.70 / (r * r);
     let grid = ((max.x - min.x) / r * std::f64::consts::SQRT_2 + 1.0)
