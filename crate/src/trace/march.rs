@@ -19,7 +19,7 @@ use super::bitmap::{shifted, Solid};
 use crate::error::Error;
 
 /// No crossing.
-pub(super) const NONE: u32 = u32::MAX;
+const NO_CROSSING: u32 = u32::MAX;
 
 /// The crossings of one image. Ids `0..h_starts[last]` are those on horizontal edges in
 /// raster order (sample row by sample row, left to right), the rest those on vertical
@@ -169,13 +169,13 @@ pub(super) fn march(
     };
     let total = solid.crossings() as usize;
     let mut points = filled(total, DVec2::ZERO)?;
-    let mut next = filled(total, NONE)?;
+    let mut next = filled(total, NO_CROSSING)?;
     let mut vertical = solid.h_starts[height + 2];
     for cy in 0..=height {
         let (a, b) = (solid.row(cy), solid.row(cy + 1));
         let mut top = solid.h_starts[cy];
         let mut bottom = solid.h_starts[cy + 1];
-        let mut left = NONE;
+        let mut left = NO_CROSSING;
         for w in 0..solid.stride {
             // Bit k of these: the corners of cell 64w + k.
             let (tl, tr) = (a[w], shifted(a, w));
@@ -187,7 +187,7 @@ pub(super) fn march(
                 let cx = 64 * w + k as usize;
                 let bit = |x: u64| ((x >> k) & 1) as usize;
                 let case = bit(bl) | bit(br) << 1 | bit(tr) << 2 | bit(tl) << 3;
-                let mut ids = [NONE; 4];
+                let mut ids = [NO_CROSSING; 4];
                 if bit(tl) != bit(bl) {
                     ids[3] = left;
                 }

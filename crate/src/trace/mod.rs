@@ -156,7 +156,7 @@ fn islands(rings: &[rings::Ring]) -> Vec<Island> {
                 rings: vec![r],
                 area: ring.area,
             });
-        } else if let Ok(i) = outer_ids.binary_search(&ring.parent) {
+        } else if let Some(Ok(i)) = ring.parent.map(|p| outer_ids.binary_search(&p)) {
             // A hole's outer ring encloses more than the hole, so it is no speck.
             islands[i].rings.push(r);
             islands[i].area += ring.area;

@@ -13,7 +13,7 @@ use std::ops::Range;
 
 use glam::DVec2;
 
-use super::march::{Crossings, NONE};
+use super::march::Crossings;
 
 /// A traced ring that is not a speck.
 pub(super) struct Ring {
@@ -24,8 +24,8 @@ pub(super) struct Ring {
     /// Its signed area: positive for an island's outer ring (counter-clockwise),
     /// negative for a hole.
     pub area: f64,
-    /// The number of the ring immediately around it, or [`NONE`].
-    pub parent: u32,
+    /// The number of the ring immediately around it, if any.
+    pub parent: Option<u32>,
 }
 
 /// The image's rings, specks dropped.
@@ -39,8 +39,13 @@ pub(super) struct Traced {
 /// Marks a crossing whose ring is known (its `next` then holds the ring's number).
 const SEEN: u32 = 1 << 31;
 
-/// Marks a hole in the per-ring record of the ring around it.
-const HOLE: u32 = 1 << 31;
+/// What placing a ring needs to know of every ring before it, specks included.
+#[derive(Clone, Copy)]
+struct Nesting {
+    /// The number of the ring immediately around it, if any.
+    parent: Option<u32>,
+    hole: bool,
+}
 
 fn cross(a: DVec2, b: DVec2) -> f64 {
     a.x * b.y - a.y * b.x
@@ -56,8 +61,7 @@ pub(super) fn rings(crossings: Crossings, min_area: f64) -> Traced {
         h_starts,
     } = crossings;
     let horizontal = h_starts[h_starts.len() - 1] as usize;
-    // Per ring: the number of the ring around it (NONE's low bits when none), HOLE if a hole.
-    let mut nesting: Vec<u32> = Vec::new();
+    let mut nesting: Vec<Nesting> = Vec::new();
     let mut traced = Traced {
         points: Vec::new(),
         rings: Vec::new(),
@@ -88,18 +92,20 @@ pub(super) fn rings(crossings: Crossings, min_area: f64) -> Traced {
         }
         let hole = twice_area < 0.0;
         let parent = if first > h_starts[row] as usize {
+            // The nearest crossing to the left is on a ring around this one, or on a
+            // sibling (same orientation), whose parent is this one's too.
             let left = next[first - 1] & !SEEN;
             let record = nesting[left as usize];
-            if (record & HOLE != 0) == hole {
-                record & !HOLE
+            if record.hole == hole {
+                record.parent
             } else {
-                left
+                Some(left)
             }
         } else {
-            NONE & !HOLE
+            None
         };
-        debug_assert!(!hole || parent != NONE & !HOLE, "a hole lies inside a ring");
-        nesting.push(parent | if hole { HOLE } else { 0 });
+        debug_assert!(!hole || parent.is_some(), "a hole lies inside a ring");
+        nesting.push(Nesting { parent, hole });
         let area = 0.5 * twice_area;
         if area.abs() < min_area {
             traced.points.truncate(start);
@@ -108,7 +114,7 @@ pub(super) fn rings(crossings: Crossings, min_area: f64) -> Traced {
                 id,
                 points: start..traced.points.len(),
                 area,
-                parent: if parent == NONE & !HOLE { NONE } else { parent },
+                parent,
             });
         }
     }
@@ -148,7 +154,7 @@ mod tests {
         );
         // Frame (0), the block top right (1), the frame's hole (2), the island in it (3),
         // the dot (4).
-        let summary: Vec<(u32, bool, u32)> = t
+        let summary: Vec<(u32, bool, Option<u32>)> = t
             .rings
             .iter()
             .map(|r| (r.id, r.area < 0.0, r.parent))
@@ -156,11 +162,11 @@ mod tests {
         assert_eq!(
             summary,
             [
-                (0, false, NONE),
-                (1, false, NONE),
-                (2, true, 0),
-                (3, false, 2),
-                (4, false, NONE)
+                (0, false, None),
+                (1, false, None),
+                (2, true, Some(0)),
+                (3, false, Some(2)),
+                (4, false, None)
             ]
         );
         // Opaque blocks meet the level halfway between centres: pixel edges, with the
