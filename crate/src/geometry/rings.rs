@@ -16,7 +16,8 @@ use super::stamps::StampMap;
 use super::turn::{clean, Keep, Points};
 use super::Body;
 
-const NONE: u32 = u32::MAX;
+/// In `next`: no further half-edge leaves the point.
+const LAST: u32 = u32::MAX;
 
 /// Working memory of the ring tracing, kept between bodies.
 #[derive(Clone, Debug, Default)]
@@ -104,7 +105,7 @@ impl RingScratch {
         self.heads.reset(point_count);
         self.next.clear();
         for (h, &[from, _]) in self.half.iter().enumerate() {
-            self.next.push(self.heads.get(from).unwrap_or(NONE));
+            self.next.push(self.heads.get(from).unwrap_or(LAST));
             self.heads.insert(from, h as u32);
         }
         self.used.clear();
@@ -114,7 +115,7 @@ impl RingScratch {
     /// An unwalked half-edge leaving `point`, marked walked.
     fn take(&mut self, point: u32) -> Option<u32> {
         loop {
-            let h = self.heads.get(point).filter(|&h| h != NONE)?;
+            let h = self.heads.get(point).filter(|&h| h != LAST)?;
             self.heads.insert(point, self.next[h as usize]);
             if !self.used[h as usize] {
                 self.used[h as usize] = true;

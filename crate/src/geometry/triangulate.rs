@@ -8,8 +8,6 @@ use glam::DVec2;
 
 use super::turn::{Points, Tolerance, Turn};
 
-const NONE: u32 = u32::MAX;
-
 /// Where a diagonal of the triangulation lies: triangle `with` has the side `x → y`,
 /// triangle `against` the side `y → x` (indices among the triangles of one call).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -34,7 +32,7 @@ pub(super) struct Triangulator {
     turn: Vec<Turn>,
     ear: Vec<bool>,
     /// Per remaining side `v → next[v]`: the triangle already cut off across it, if any.
-    owner: Vec<u32>,
+    owner: Vec<Option<u32>>,
 }
 
 impl Triangulator {
@@ -76,7 +74,7 @@ impl Triangulator {
             .extend((0..n as u32).map(|i| (i + n as u32 - 1) % n as u32));
         self.next.extend((0..n as u32).map(|i| (i + 1) % n as u32));
         self.owner.clear();
-        self.owner.resize(n, NONE);
+        self.owner.resize(n, None);
         self.ear.clear();
         self.ear.resize(n, false);
         for i in 0..n as u32 {
@@ -94,7 +92,7 @@ impl Triangulator {
             self.note_sides(poly, t, [u, v], diagonals);
             self.next[u as usize] = w;
             self.prev[w as usize] = u;
-            self.owner[u as usize] = t;
+            self.owner[u as usize] = Some(t);
             remaining -= 1;
             if start == v {
                 start = w;
@@ -126,8 +124,7 @@ impl Triangulator {
         diagonals: &mut Vec<Diagonal>,
     ) {
         for k in corners {
-            let other = self.owner[k as usize];
-            if other != NONE {
+            if let Some(other) = self.owner[k as usize] {
                 diagonals.push(Diagonal {
                     with: t,
                     against: other,
