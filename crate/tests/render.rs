@@ -17,55 +17,13 @@ mod scenes;
 use glam::DVec2;
 use kiretsu::render::{render, render_into, BodyTransform, Pixmap, Renderer, Style, View};
 use kiretsu::Fracture;
-use scenes::{frames, golden_path, Scene, SCENES};
-
-fn bless() -> bool {
-    std::env::var_os("KIRETSU_BLESS").is_some_and(|v| v != "0" && !v.is_empty())
-}
+use scenes::{bless, check_goldens, differing_pixels, frames, Scene, SCENES};
 
 /// Renders every moment of `scene` and compares each with its golden image.
 fn check_scene(name: &str) {
     let scene = SCENES.iter().find(|s| s.name == name).expect("a scene");
-    let mut failures = Vec::new();
-    for (moment, _, pixmap) in frames(scene, &Style::default()) {
-        let path = golden_path(scene.name, &moment);
-        if bless() {
-            std::fs::create_dir_all(path.parent().unwrap()).unwrap();
-            pixmap.save_png(&path).expect("writing a golden");
-            continue;
-        }
-        let Ok(golden) = Pixmap::load_png(&path) else {
-            failures.push(format!(
-                "{}: missing (run with KIRETSU_BLESS=1 to create it)",
-                path.display()
-            ));
-            continue;
-        };
-        let differing = differing_pixels(&golden, &pixmap);
-        if differing != 0 {
-            let out = scenes::root().join("target/render-diff");
-            std::fs::create_dir_all(&out).unwrap();
-            let drawn = out.join(format!("{}_{moment}.png", scene.name));
-            pixmap.save_png(&drawn).unwrap();
-            failures.push(format!(
-                "{}: {differing} pixels differ (drawn: {})",
-                path.display(),
-                drawn.display()
-            ));
-        }
-    }
-    assert!(failures.is_empty(), "{}", failures.join("\n"));
-}
-
-fn differing_pixels(a: &Pixmap, b: &Pixmap) -> usize {
-    if (a.width(), a.height()) != (b.width(), b.height()) {
-        return (a.width() * a.height()).max(b.width() * b.height()) as usize;
-    }
-    a.pixels()
-        .iter()
-        .zip(b.pixels())
-        .filter(|(p, q)| p != q)
-        .count()
+    let frames = frames(scene, &Style::default());
+    check_goldens(scene.name, frames.into_iter().map(|(m, _, p)| (m, p)));
 }
 
 #[test]

@@ -111,6 +111,58 @@ pub fn scenario(name: &str) -> Scenario {
     Scenario::from_json(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
+/// Whether the goldens are to be rewritten from the pictures drawn (`KIRETSU_BLESS=1`).
+pub fn bless() -> bool {
+    std::env::var_os("KIRETSU_BLESS").is_some_and(|v| v != "0" && !v.is_empty())
+}
+
+/// How many pixels differ between two pictures (all of them when their sizes differ).
+pub fn differing_pixels(a: &Pixmap, b: &Pixmap) -> usize {
+    if (a.width(), a.height()) != (b.width(), b.height()) {
+        return (a.width() * a.height()).max(b.width() * b.height()) as usize;
+    }
+    a.pixels()
+        .iter()
+        .zip(b.pixels())
+        .filter(|(p, q)| p != q)
+        .count()
+}
+
+/// Compares each `(moment, picture)` of scene `name` with its golden image, pixel for
+/// pixel, or with [`bless`] writes it there. A picture that differs is written to
+/// `target/render-diff/` for a look; panics naming every golden missing or differing.
+pub fn check_goldens(name: &str, frames: impl IntoIterator<Item = (String, Pixmap)>) {
+    let mut failures = Vec::new();
+    for (moment, pixmap) in frames {
+        let path = golden_path(name, &moment);
+        if bless() {
+            std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+            pixmap.save_png(&path).expect("writing a golden");
+            continue;
+        }
+        let Ok(golden) = Pixmap::load_png(&path) else {
+            failures.push(format!(
+                "{}: missing (run with KIRETSU_BLESS=1 to create it)",
+                path.display()
+            ));
+            continue;
+        };
+        let differing = differing_pixels(&golden, &pixmap);
+        if differing != 0 {
+            let out = root().join("target/render-diff");
+            std::fs::create_dir_all(&out).unwrap();
+            let drawn = out.join(format!("{name}_{moment}.png"));
+            pixmap.save_png(&drawn).unwrap();
+            failures.push(format!(
+                "{}: {differing} pixels differ (drawn: {})",
+                path.display(),
+                drawn.display()
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
 /// The object of scene `name` after all its actions.
 pub fn last_state(name: &str) -> Fracture {
     scenario(name).run().expect("the scenario runs")
