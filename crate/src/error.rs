@@ -193,6 +193,23 @@ pub enum Error {
         /// Its upper corner.
         max: [f64; 2],
     },
+    /// A texture's image with a side of no pixel, or longer than the limit
+    /// ([`MAX_TEXTURE_SIDE`](crate::render::MAX_TEXTURE_SIDE)).
+    TextureSize {
+        /// Its width in pixels.
+        width: u32,
+        /// Its height in pixels.
+        height: u32,
+        /// The longest side taken.
+        limit: u32,
+    },
+    /// A texture rectangle that is not finite or has no area.
+    BadTextureRect {
+        /// Its lower corner (x, y) as given.
+        min: [f64; 2],
+        /// Its upper corner.
+        max: [f64; 2],
+    },
 }
 
 impl fmt::Display for Error {
@@ -357,6 +374,22 @@ impl fmt::Display for Error {
                 Num(max[0]),
                 Num(max[1])
             ),
+            Error::TextureSize {
+                width,
+                height,
+                limit,
+            } => write!(
+                f,
+                "the texture's image is {width}×{height} pixels: each side must be 1 to {limit} pixels"
+            ),
+            Error::BadTextureRect { min, max } => {
+                let [x0, y0, x1, y1] = [min[0], min[1], max[0], max[1]].map(Num);
+                write!(
+                    f,
+                    "the texture rectangle must be finite with a positive width and height, \
+                     got ({x0}, {y0}) to ({x1}, {y1})"
+                )
+            }
         }
     }
 }

@@ -13,6 +13,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 mod scenes;
+mod textured;
 
 use glam::DVec2;
 use kiretsu::render::{render, render_into, BodyTransform, Pixmap, Renderer, Style, View};
@@ -59,6 +60,9 @@ fn every_golden_belongs_to_a_scene() {
         for (moment, _, _) in frames(scene, &Style::default()) {
             expected.insert(format!("{}_{moment}.png", scene.name));
         }
+    }
+    for (time, _) in textured::frames(&Style::textured()) {
+        expected.insert(format!("texture_{}.png", scenes::moment_name(time)));
     }
     let mut stale = Vec::new();
     for entry in std::fs::read_dir(&dir).expect("tests/golden") {

@@ -6,7 +6,6 @@ use tiny_skia::{Color, FillRule, Paint, Path, PathBuilder, Pixmap, Transform};
 
 use super::affine::Affine;
 use super::raster::Clip;
-use super::Style;
 use crate::Fracture;
 
 /// The directed boundary segments `(group, from, to)` of the cells' groups (a cell of no
@@ -39,8 +38,8 @@ pub(super) fn fill_groups(
     }
 }
 
-/// Fills the groups' loops (group `2·map + fragment`): the main body's in `main_fill`,
-/// the fragments' in `fragment_fill`.
+/// Fills the groups' loops (group `2·map + fragment`): the main body's with the first
+/// paint, the fragments' with the second.
 #[inline(never)]
 pub(super) fn fill_loops(
     pixmap: &mut Pixmap,
@@ -48,7 +47,7 @@ pub(super) fn fill_loops(
     maps: &[Affine],
     points: &[DVec2],
     clip: &Clip,
-    style: &Style,
+    [main_paint, fragment_paint]: [&Paint; 2],
 ) {
     if boundary.is_empty() {
         return;
@@ -67,8 +66,8 @@ pub(super) fn fill_loops(
         pb.close();
     });
     let [main_fill, fragment_fill] = paths;
-    fill(pixmap, main_fill, style.main_fill);
-    fill(pixmap, fragment_fill, style.fragment_fill);
+    fill(pixmap, main_fill, main_paint);
+    fill(pixmap, fragment_fill, fragment_paint);
 }
 
 /// Chains directed boundary segments `(group, from, to)` into closed loops and hands each,
@@ -122,22 +121,17 @@ pub(super) fn color([r, g, b, a]: [u8; 4]) -> Color {
     Color::from_rgba8(r, g, b, a)
 }
 
-fn paint(rgba: [u8; 4]) -> Paint<'static> {
+/// An anti-aliased paint of one colour.
+pub(super) fn flat_paint(rgba: [u8; 4]) -> Paint<'static> {
     let mut paint = Paint::default();
     paint.set_color(color(rgba));
     paint.anti_alias = true;
     paint
 }
 
-fn fill(pixmap: &mut Pixmap, pb: PathBuilder, rgba: [u8; 4]) {
+fn fill(pixmap: &mut Pixmap, pb: PathBuilder, paint: &Paint) {
     if let Some(path) = finish(pb) {
-        pixmap.fill_path(
-            &path,
-            &paint(rgba),
-            FillRule::Winding,
-            Transform::identity(),
-            None,
-        );
+        pixmap.fill_path(&path, paint, FillRule::Winding, Transform::identity(), None);
     }
 }
 

@@ -5,6 +5,7 @@ use super::affine::Affine;
 use super::bodies::{body_maps, BodyShapes, BodyTransform, Placement};
 use super::outline::OutlinePieces;
 use super::raster::Clip;
+use super::texture::{Laid, Texture, TextureKey};
 use super::{Style, View};
 use crate::{Fracture, Pattern};
 
@@ -21,6 +22,14 @@ pub(super) struct DrawnFor<S> {
 
 /// What a kept layer of lines was drawn for: the lines' width.
 pub(super) type LayerKey = DrawnFor<f32>;
+
+/// What a kept picture of the pieces depends on besides the geometry: the style, and the
+/// texture laid on them, if any.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Look {
+    style: Style,
+    texture: Option<TextureKey>,
+}
 
 /// What one frame draws.
 pub(super) struct Frame<'a> {
@@ -50,11 +59,13 @@ pub(super) struct Frame<'a> {
     /// By map: whether the moved body is drawn from its sprite or as a speck rather than
     /// line by line (empty at rest).
     pub(super) from_sprite: Vec<bool>,
+    /// The texture laid on the pieces instead of the flat fills, if any.
+    pub(super) laid: Option<Laid<'a>>,
 }
 
 impl<'a> Frame<'a> {
     /// The frame of `fracture` drawn into a `width × height` picture, its bodies moved by
-    /// `transforms` (bringing the kept shapes and outline pieces up to date).
+    /// `transforms` (bringing the kept shapes and outline pieces up to date), untextured.
     pub(super) fn new(
         fracture: &'a Fracture,
         style: &'a Style,
@@ -73,6 +84,7 @@ impl<'a> Frame<'a> {
             .cell_border_width
             .max(style.crack_width)
             .max(style.outline_width)
+            .max(style.rim_width)
             .max(2.0 * style.tip_radius) as f64;
         let (maps, placement) = body_maps(
             shapes,
@@ -102,6 +114,17 @@ impl<'a> Frame<'a> {
             partial: fracture.partial_edges(),
             shapes,
             from_sprite: Vec::new(),
+            laid: None,
+        }
+    }
+
+    /// The frame with `texture` laid on the pieces (on the object's bounds unless it has a
+    /// rectangle of its own).
+    pub(super) fn textured(self, texture: Option<&'a Texture>) -> Frame<'a> {
+        let bounds = self.pattern.outline().bounds();
+        Frame {
+            laid: texture.map(|t| Laid::new(t, bounds)),
+            ..self
         }
     }
 
@@ -123,6 +146,14 @@ impl<'a> Frame<'a> {
     /// The map of a body at `p` that is moved and drawn line by line.
     pub(super) fn direct(&self, p: Placement) -> Option<u32> {
         p.moved().filter(|&m| self.direct_map(m))
+    }
+
+    /// What the pieces look like in this frame besides their geometry.
+    pub(super) fn look(&self) -> Look {
+        Look {
+            style: *self.style,
+            texture: self.laid.map(|laid| laid.key),
+        }
     }
 
     /// What a drawing that depends on `style` is made for in this frame.

@@ -5,6 +5,7 @@ use tiny_skia::Pixmap;
 
 use super::affine::Affine;
 use super::raster::{ceil, floor, paint_run};
+use super::texture::CellColours;
 use crate::Pattern;
 
 /// A moved one-cell body reaching at most this far (pixels) from its centre is a speck,
@@ -16,6 +17,8 @@ pub(super) const SPECK_RADIUS: f64 = 6.0;
 /// Draws specks, with the scratch of one.
 #[derive(Debug, Default)]
 pub(super) struct Specks {
+    /// With a texture, the colour of a speck: the image's mean under its cell.
+    pub(super) colours: CellColours,
     /// The speck's points on the picture, and its sides bounding x from above and from
     /// below.
     ring: Vec<DVec2>,

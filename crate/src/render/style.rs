@@ -26,11 +26,17 @@ pub struct Style {
     pub tip: [u8; 4],
     /// Radius of the crack tips' dots.
     pub tip_radius: f32,
+    /// Colour of the rim drawn inside a piece along each edge where it broke off (not
+    /// along the object's outline): its cross-section, over the fill (a translucent dark
+    /// one shades the texture under it).
+    pub rim: [u8; 4],
+    /// Width of the rims, inward from the broken edge.
+    pub rim_width: f32,
 }
 
 impl Default for Style {
     /// The paper's colours on a light paper-white background: a green main body, yellow
-    /// fragments, faint dark cell borders, near-black cracks and red tips.
+    /// fragments, faint dark cell borders, near-black cracks and red tips; no rims.
     fn default() -> Style {
         Style {
             background: [246, 244, 238, 255],
@@ -44,6 +50,21 @@ impl Default for Style {
             crack_width: 1.8,
             tip: [214, 38, 38, 255],
             tip_radius: 2.4,
+            rim: [16, 10, 6, 120],
+            rim_width: 0.0,
+        }
+    }
+}
+
+impl Style {
+    /// A style for a texture ([`Renderer::set_texture`](super::Renderer::set_texture)):
+    /// the default's, without the cell borders (the pattern is not seen until it cracks)
+    /// and with rims 3 pixels wide along the broken edges.
+    pub fn textured() -> Style {
+        Style {
+            cell_border_width: 0.0,
+            rim_width: 3.0,
+            ..Style::default()
         }
     }
 }

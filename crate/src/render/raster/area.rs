@@ -18,6 +18,8 @@ pub(crate) struct Area {
     /// The box written: `x0..x1 × y0..y1`.
     written: Option<[usize; 4]>,
     ring: Vec<DVec2>,
+    /// A row's coverage, for `paint_rows`.
+    cover: Vec<u8>,
 }
 
 impl Area {
@@ -118,15 +120,57 @@ impl Area {
 
     /// Paints `rgba` through the coverage and zeroes the sums for the next use.
     pub(crate) fn paint(&mut self, pixmap: &mut Pixmap, [r, g, b, a]: [u8; 4]) {
-        let Some([x0, y0, x1, y1]) = self.written.take() else {
-            return;
-        };
-        let x1 = x1.min(self.width + 2);
+        let colour = spread(u32::from_le_bytes([r, g, b, 255]));
+        self.paint_with(pixmap, |_, _, p, c| blend(p, c, a as u32, colour));
+    }
+
+    /// The box written since the last paint (columns within the rows' sums), taken, when
+    /// `pixmap` is the area's size; else none, and the sums zeroed.
+    fn take_box(&mut self, pixmap: &Pixmap) -> Option<[usize; 4]> {
+        let [x0, y0, x1, y1] = self.written.take()?;
         if (pixmap.width() as usize, pixmap.height() as usize) != (self.width, self.height) {
             self.acc.fill(0.0);
-            return;
+            return None;
         }
-        let colour = spread(u32::from_le_bytes([r, g, b, 255]));
+        Some([x0, y0, x1.min(self.width + 2), y1])
+    }
+
+    /// Paints through the coverage row by row: `row(x0, y, coverage, pixels)` gets each row
+    /// of the box written, from column `x0`, its coverage and its pixels (RGBA, as many),
+    /// and the sums are zeroed for the next use.
+    pub(crate) fn paint_rows(
+        &mut self,
+        pixmap: &mut Pixmap,
+        mut row: impl FnMut(usize, usize, &[u8], &mut [u8]),
+    ) {
+        let Some([x0, y0, x1, y1]) = self.take_box(pixmap) else {
+            return;
+        };
+        let (w, stride) = (self.width, self.width + 2);
+        let columns = x0..x1.min(w).max(x0);
+        let data = pixmap.data_mut();
+        let cover = &mut self.cover;
+        cover.clear();
+        cover.resize(x1 - x0, 0);
+        for y in y0..y1 {
+            let sums = &mut self.acc[y * stride + x0..y * stride + x1];
+            let mut sum = 0.0f32;
+            for (v, c) in sums.iter_mut().zip(cover.iter_mut()) {
+                sum += *v;
+                *v = 0.0;
+                *c = coverage(sum);
+            }
+            let pixels = &mut data[4 * (y * w + columns.start)..4 * (y * w + columns.end)];
+            row(x0, y, &cover[..columns.len()], pixels);
+        }
+    }
+
+    /// Paints through the coverage, each covered pixel `p` at `(x, y)` becoming
+    /// `colour(x, y, p, coverage)`, and zeroes the sums for the next use.
+    fn paint_with(&mut self, pixmap: &mut Pixmap, colour: impl Fn(usize, usize, u32, u8) -> u32) {
+        let Some([x0, y0, x1, y1]) = self.take_box(pixmap) else {
+            return;
+        };
         let (w, stride) = (self.width, self.width + 2);
         let data = pixmap.data_mut();
         for y in y0..y1 {
@@ -142,20 +186,20 @@ impl Area {
                 if x >= w {
                     continue;
                 }
-                let cover = sum.abs();
-                let cover = if cover > 1.0 { 1.0 } else { cover };
-                let c = (cover * 255.0 + 0.5) as u8;
+                let c = coverage(sum);
                 if c != 0 {
                     let p = &mut px[4 * x..4 * x + 4];
-                    let q = blend(
-                        u32::from_le_bytes([p[0], p[1], p[2], p[3]]),
-                        c,
-                        a as u32,
-                        colour,
-                    );
+                    let q = colour(x, y, u32::from_le_bytes([p[0], p[1], p[2], p[3]]), c);
                     p.copy_from_slice(&q.to_le_bytes());
                 }
             }
         }
     }
+}
+
+/// A pixel's coverage from its running sum of signed areas, in 255ths.
+fn coverage(sum: f32) -> u8 {
+    let cover = sum.abs();
+    let cover = if cover > 1.0 { 1.0 } else { cover };
+    (cover * 255.0 + 0.5) as u8
 }

@@ -26,6 +26,6 @@ pub(crate) use clip::Clip;
 pub(crate) use composite::composite;
 pub(crate) use lines::{Lines, Segment};
 pub(crate) use pixel::{
-    blend, div255, div255_lanes, gather, over, paint_run, premultiplied, spread,
+    blend, div255, div255_lanes, gather, over, paint_run, premultiplied, scaled, spread,
 };
 pub(crate) use round::{ceil, ceil_div, floor, floor_i64};

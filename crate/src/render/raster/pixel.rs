@@ -8,9 +8,9 @@ pub(crate) fn premultiplied([r, g, b, a]: [u8; 4]) -> u32 {
 }
 
 /// The premultiplied `src` source-over the premultiplied pixel `p`, without a branch: a
-/// clear `src` keeps `p` exactly (`scale_pairs(p, 255)` is `p`), an opaque one replaces it.
+/// clear `src` keeps `p` exactly (`scaled(p, 255)` is `p`), an opaque one replaces it.
 pub(crate) fn over(src: u32, p: u32) -> u32 {
-    src + scale_pairs(p, 255 - (src >> 24))
+    src + scaled(p, 255 - (src >> 24))
 }
 
 /// Paints the premultiplied `colour` source-over on every pixel of `run`.
@@ -45,7 +45,7 @@ pub(crate) fn gather(p: u64) -> u32 {
 
 /// Each byte of `p` times `k / 255` (`k ≤ 255`), rounded to nearest — [`div255`] of each
 /// channel, two channels at a time in 16-bit lanes of a `u32`.
-fn scale_pairs(p: u32, k: u32) -> u32 {
+pub(crate) fn scaled(p: u32, k: u32) -> u32 {
     const PAIRS: u32 = 0x00FF_00FF;
     let scale = |lanes: u32| {
         let x = lanes * k + 0x0080_0080;

@@ -1,10 +1,10 @@
-//! The lines of the bodies in place — cell borders, cracks, the outline — and the tips,
-//! each a layer kept between frames while it is drawn the same.
+//! The lines of the bodies in place — rims, cell borders, cracks, the outline — and the
+//! tips, each a layer kept between frames while it is drawn the same.
 
 use super::scratch::Scratch;
 use crate::render::bodies::{distinct, Placement};
 use crate::render::frame::{Frame, LayerKey};
-use crate::render::lines::LineKind;
+use crate::render::lines::{rim_inward, LineKind};
 use crate::render::raster::Lines;
 use crate::render::segments::{push_segment, push_tagged};
 use crate::render::Style;
@@ -29,6 +29,11 @@ pub(super) struct InPlace {
     outline: Lines,
     /// The tips' dots.
     tips: Lines,
+    /// The rims of the pieces in place along their broken edges, what they were drawn for,
+    /// and per edge which of its sides they hold (bit `k` for its cell `k`).
+    rims: Lines,
+    rims_of: Option<LayerKey>,
+    rims_held: Vec<u8>,
 }
 
 impl InPlace {
@@ -52,7 +57,7 @@ impl InPlace {
 
     /// Gathers the cracks: whole ones in the order they cracked, then this frame's partial
     /// ones from each end node to its front. Those in place go to the cracks' layer, those
-    /// between a cell in place and a moved one to the holes' rims too, and those of moved
+    /// between a cell in place and a moved one to the cracks round the holes too, and those of moved
     /// bodies drawn line by line to the tagged lines.
     pub(super) fn gather_cracks(&mut self, frame: &Frame, scratch: &mut Scratch) {
         let drawn = frame.style.crack_width > 0.0;
@@ -61,7 +66,7 @@ impl InPlace {
         }
         let Scratch {
             segments: fixed,
-            rims,
+            hole_cracks,
             cracked_edges,
             tagged,
             ..
@@ -94,7 +99,7 @@ impl InPlace {
                 push_segment(fixed, clip, &maps[0], a, b);
             }
             if in0 != in1 {
-                push_segment(rims, clip, &maps[0], a, b);
+                push_segment(hole_cracks, clip, &maps[0], a, b);
             }
             for m in distinct(frame.direct(p0), frame.direct(p1)) {
                 push_tagged(tagged, m, LineKind::Crack, clip, maps, a, b);
@@ -163,6 +168,67 @@ impl InPlace {
             .keep(frame.width, frame.height, width / 2.0, fixed);
     }
 
+    /// Gathers the rims along the broken edges (those between two bodies), each side's
+    /// offset into its cell: the sides in place to the rims' layer, which only grows while
+    /// the sides it holds stay broken and in place (time moving forward, no piece starting
+    /// to move); those of moved bodies drawn line by line to the tagged lines. (Bodies drawn
+    /// from sprites have their rims in the sprites.)
+    pub(super) fn gather_rims(&mut self, frame: &Frame, scratch: &mut Scratch) {
+        let width = frame.style.rim_width;
+        let drawn = width > 0.0;
+        if !drawn {
+            return;
+        }
+        let Scratch {
+            segments: fixed,
+            tagged,
+            rim_sides: sides,
+            ..
+        } = scratch;
+        let (points, edges) = (frame.pattern.points(), frame.pattern.edges());
+        let (clip, maps, body) = (&frame.clip, &frame.maps[..], &frame.cell_body);
+        let broken = |cells: [u32; 2]| body[cells[0] as usize] != body[cells[1] as usize];
+        sides.clear();
+        sides.extend(edges.iter().map(|edge| {
+            let in_place = edge.cells.map(|c| frame.place(c) == Placement::InPlace);
+            if broken(edge.cells) {
+                u8::from(in_place[0]) | u8::from(in_place[1]) << 1
+            } else {
+                0
+            }
+        }));
+        let key = frame.drawn_for(width);
+        let held = &self.rims_held;
+        let grow = self.rims_of == Some(key)
+            && held.len() == sides.len()
+            && held.iter().zip(sides.iter()).all(|(&h, &s)| h & !s == 0);
+        if !grow {
+            self.rims.reset(frame.width, frame.height, width / 2.0);
+        }
+        fixed.clear();
+        for (e, edge) in edges.iter().enumerate() {
+            if !broken(edge.cells) {
+                continue;
+            }
+            let [a, b] = edge.nodes.map(|n| points[n as usize]);
+            let left = rim_inward(a, b, frame.style, frame.view);
+            let new = if grow { sides[e] & !held[e] } else { sides[e] };
+            for (k, (c, off)) in [(edge.cells[0], left), (edge.cells[1], -left)]
+                .into_iter()
+                .enumerate()
+            {
+                if new >> k & 1 == 1 {
+                    push_segment(fixed, clip, &maps[0], a + off, b + off);
+                } else if let Some(m) = frame.direct(frame.place(c)) {
+                    push_tagged(tagged, m, LineKind::Rim, clip, maps, a + off, b + off);
+                }
+            }
+        }
+        self.rims.add(fixed);
+        std::mem::swap(&mut self.rims_held, sides);
+        self.rims_of = Some(key);
+    }
+
     /// Gathers the tips, as dots (segments of no length), where their bodies are drawn.
     pub(super) fn gather_tips(&mut self, frame: &Frame, scratch: &mut Scratch) {
         let radius = frame.style.tip_radius;
@@ -194,6 +260,11 @@ impl InPlace {
     /// The outline's layer.
     pub(super) fn outline(&self, style: &Style) -> Option<(&Lines, [u8; 4])> {
         LineKind::Outline.layer(&self.outline, style)
+    }
+
+    /// The rims' layer.
+    pub(super) fn rims(&self, style: &Style) -> Option<(&Lines, [u8; 4])> {
+        LineKind::Rim.layer(&self.rims, style)
     }
 
     /// The tips' layer.

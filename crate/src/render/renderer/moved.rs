@@ -11,6 +11,7 @@ use crate::render::raster::{premultiplied, Area};
 use crate::render::segments::push_tagged;
 use crate::render::specks::Specks;
 use crate::render::sprites::Sprites;
+use crate::render::texture::paint_texture;
 
 /// What drawing the moved bodies line by line works in.
 #[derive(Debug, Default)]
@@ -22,7 +23,8 @@ pub(super) struct Moved {
 
 impl Moved {
     /// Draws the moved bodies one after another in the order of their ids (later over
-    /// earlier): fill, borders of the edges that have not cracked, cracks, outline. A body
+    /// earlier): fill (or the texture), rims, borders of the edges that have not cracked,
+    /// cracks, outline. A body
     /// with no crack running in it is drawn from its sprite (made for this frame if it had
     /// none or it changed) or as a speck; the others line by line.
     pub(super) fn draw(
@@ -48,7 +50,13 @@ impl Moved {
             if !frame.direct_map(m) {
                 if let Some(cell) = sprites.specks[m as usize] {
                     let role = usize::from(!frame.main[sprites.body_of_map[m as usize] as usize]);
-                    let colours = speck_colours[role];
+                    let colours = match &frame.laid {
+                        Some(laid) => {
+                            let mean = specks.colours.of(laid, frame.pattern, cell);
+                            [mean, speck_colours[role][1]]
+                        }
+                        None => speck_colours[role],
+                    };
                     specks.draw(pixmap, cell, to_pixel, frame.pattern, speck_half, colours);
                 } else {
                     sprites.draw(pixmap, m, to_pixel);
@@ -59,9 +67,13 @@ impl Moved {
                 self.areas[(g % 2) as usize].add(&scratch.ring_points[start..end]);
                 r += 1;
             }
-            let [main_area, fragment_area] = &mut self.areas;
-            main_area.paint(pixmap, style.main_fill);
-            fragment_area.paint(pixmap, style.fragment_fill);
+            let fills = [style.main_fill, style.fragment_fill];
+            for (area, fill) in self.areas.iter_mut().zip(fills) {
+                match &frame.laid {
+                    Some(laid) => paint_texture(area, pixmap, laid, to_pixel),
+                    None => area.paint(pixmap, fill),
+                }
+            }
             self.lines.reset(frame.width, frame.height, style);
             let first = t;
             while scratch.tagged.get(t).is_some_and(|x| x.map == m) {

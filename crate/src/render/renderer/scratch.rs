@@ -3,7 +3,7 @@
 use glam::DVec2;
 
 use crate::render::frame::Frame;
-use crate::render::raster::Segment;
+use crate::render::raster::{Area, Segment};
 use crate::render::segments::Tagged;
 
 /// A frame's working lists. A stage clears what it fills, except those the frame's start
@@ -12,8 +12,8 @@ use crate::render::segments::Tagged;
 pub(super) struct Scratch {
     /// The segments of the layer being gathered.
     pub(super) segments: Vec<Segment>,
-    /// The holes' rims: cracks between a cell in place and a moved one.
-    pub(super) rims: Vec<Segment>,
+    /// The cracks round the holes: between a cell in place and a moved one.
+    pub(super) hole_cracks: Vec<Segment>,
     /// The directed boundary of a fill, `(group, from, to)`.
     pub(super) boundary: Vec<(u32, u32, u32)>,
     /// The edges cracked by now (none when cracks are not drawn), in the order they
@@ -25,13 +25,17 @@ pub(super) struct Scratch {
     /// Those bodies' fills' loops as `(group, start, end)` in `ring_points`.
     pub(super) rings: Vec<(u32, usize, usize)>,
     pub(super) ring_points: Vec<DVec2>,
+    /// Per edge, which of its sides have a rim in place (bit `k` for its cell `k`).
+    pub(super) rim_sides: Vec<u8>,
+    /// The coverage of the outline, with a texture.
+    pub(super) area: Area,
 }
 
 impl Scratch {
-    /// Starts a frame: finds the cracked edges, and empties the rims and the moved
-    /// bodies' lines, which the stages fill in turn.
+    /// Starts a frame: finds the cracked edges, and empties the cracks round the holes and
+    /// the moved bodies' lines, which the stages fill in turn.
     pub(super) fn start(&mut self, frame: &Frame) {
-        self.rims.clear();
+        self.hole_cracks.clear();
         self.tagged.clear();
         self.cracked_edges.clear();
         if frame.style.crack_width > 0.0 {

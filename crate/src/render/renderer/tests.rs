@@ -432,3 +432,53 @@ fn a_sprite_is_redrawn_when_its_body_cracks_further_and_dropped_when_it_leaves()
     kept.render_into(&mut pixmap, &f, &style, &view, &away);
     assert_eq!(kept.sprites.by_body.iter().flatten().count(), 0);
 }
+
+#[test]
+fn textured_pieces_from_sprites_and_specks_match_the_direct_drawing() {
+    // A smooth image (a ramp each way) on the shattered slab, rims along the broken
+    // edges, every fragment moved by whole pixels: drawn from sprites (and specks) and
+    // line by line, the pictures agree.
+    let (f, fragments) = shattered(9.0, 120.0);
+    let style = Style::textured();
+    let view = View::of(&f, 640, 360);
+    let (w, h) = (96, 48);
+    let rgba: Vec<u8> = (0..w * h)
+        .flat_map(|k| [(k % w * 2) as u8, (k / w * 5) as u8, 90, 255])
+        .collect();
+    let texture = crate::render::Texture::new(&rgba, w, h).unwrap();
+    let moved: Vec<BodyTransform> = fragments
+        .iter()
+        .enumerate()
+        .map(|(i, &b)| scattered(&view, b, i, 0.0))
+        .collect();
+    let mut ways = both_ways(640, 360);
+    let (sprites, direct, a, b) = &mut ways;
+    for drawer in [&mut *sprites, &mut *direct] {
+        drawer.renderer.set_texture(Some(texture.clone()));
+    }
+    for _ in 0..2 {
+        sprites.render_into(a, &f, &style, &view, &moved);
+        direct.render_into(b, &f, &style, &view, &moved);
+        let (worst, pixels) = difference(a, b);
+        assert!(worst <= 2, "a channel differs by {worst} ({pixels} pixels)");
+    }
+    assert_eq!(
+        sprites.held(),
+        fragments.len(),
+        "a sprite per moved fragment"
+    );
+    // Turned, resampled: a pixel differs by more than a quarter of the range only along
+    // the pieces' edges.
+    let turned: Vec<BodyTransform> = moved
+        .iter()
+        .map(|t| BodyTransform { angle: 0.4, ..*t })
+        .collect();
+    sprites.render_into(a, &f, &style, &view, &turned);
+    direct.render_into(b, &f, &style, &view, &turned);
+    let mut still = Pixmap::new(640, 360).unwrap();
+    let mut fresh = Renderer::new();
+    fresh.set_texture(Some(texture));
+    fresh.render_into(&mut still, &f, &style, &view, &[]);
+    let (pixels, changed) = (differ(a, b, 64).1, differ(&still, b, 64).1);
+    assert!(pixels < changed / 10, "{pixels} pixels differ of {changed}");
+}

@@ -10,13 +10,12 @@ mod sprite;
 use tiny_skia::Pixmap;
 
 use super::affine::Affine;
-use super::frame::{DrawnFor, Frame};
+use super::frame::{DrawnFor, Frame, Look};
 use super::specks::SPECK_RADIUS;
-use super::Style;
 use body::BodyPainter;
-pub(super) use sprite::Sprite;
 #[cfg(test)]
 pub(super) use sprite::NEAREST_TEXELS;
+pub(super) use sprite::{span, Sprite};
 
 /// The most sprites made in one frame: a shattering detaches thousands of pieces at once,
 /// and those beyond it are drawn directly until a later frame makes theirs.
@@ -46,11 +45,11 @@ impl Shortcuts {
 /// cells, cracks or main/fragment role changed since the frame before, and dropped when
 /// its body is not drawn from it in a frame (at rest, moved off the picture, gone after a seek),
 /// so the sprites held are those of the pieces on the picture. All are dropped when the
-/// picture's size, the style, the view or the pattern changes.
+/// picture's size, the style, the texture, the view or the pattern changes.
 #[derive(Debug, Default)]
 pub(super) struct Sprites {
     /// What the sprites were drawn for.
-    key: Option<DrawnFor<Style>>,
+    key: Option<DrawnFor<Look>>,
     /// Body id → its sprite.
     pub(super) by_body: Vec<Option<Sprite>>,
     /// Whether each body's sprite was drawn from this frame.
@@ -89,7 +88,7 @@ impl Sprites {
         cracked: &[bool],
         shortcuts: Shortcuts,
     ) -> &[bool] {
-        let key = Some(frame.drawn_for(*frame.style));
+        let key = Some(frame.drawn_for(frame.look()));
         if self.key != key {
             self.by_body.clear();
             self.key = key;

@@ -191,7 +191,7 @@ fn nearest([cx0, cy0, cx1, cy1]: [i32; 4]) -> bool {
 
 /// The pixels `k0..k1` of a row of `n` whose sample lands inside: for each of the two
 /// coordinates `(start, step, lo, hi)`, `lo ≤ start + k·step < hi`.
-fn span(n: i64, coordinates: [(i64, i64, i64, i64); 2]) -> (i64, i64) {
+pub(in crate::render) fn span(n: i64, coordinates: [(i64, i64, i64, i64); 2]) -> (i64, i64) {
     let (mut k0, mut k1) = (0i64, n);
     for (start, step, lo, hi) in coordinates {
         let (first, last) = match step.signum() {
