@@ -2,7 +2,7 @@
 //! its propagation (break-point model: thousands of cracks, partial cracks, tips and
 //! fragments on screen):
 //!
-//! - `cold`: one frame from nothing (`render_into`, a fresh renderer: every border and
+//! - `cold`: one frame from nothing (a fresh renderer: every border and
 //!   crack rasterised);
 //! - `frames`: a [`Renderer`] drawing successive states one step apart, as a game loop
 //!   does (the borders' coverage kept, the cracks' grown by the new ones);
@@ -16,6 +16,11 @@
 //!   kept renderer draws the one-cell specks flat and composites the other pieces'
 //!   sprites; the frames that make them are not timed).
 //!
+//! Each case runs three times, side by side: with the default style's flat fills;
+//! (`_textured`) with a 1024 × 512 brick texture (the golden test's, `tests/textured/`)
+//! laid on the object instead; and (`_textured_rims`) with rims 3 pixels wide along the
+//! broken edges too — the default style otherwise, so each does all the one before does.
+//!
 //! `cargo bench -p kiretsu --bench render` (a short run:
 //! `cargo bench -p kiretsu --bench render -- --sample-size 10`).
 #![allow(missing_docs)] // criterion's macros generate undocumented items
@@ -23,8 +28,11 @@
 use std::time::{Duration, Instant};
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use kiretsu::render::{render_into, BodyTransform, Pixmap, Renderer, Style, View};
+use kiretsu::render::{BodyTransform, Pixmap, Renderer, Style, Texture, View};
 use kiretsu::{Fracture, Model, Options};
+
+#[path = "../tests/textured/mod.rs"]
+mod textured;
 
 const CELL: f64 = 10.0;
 const WIDTH: u32 = 1280;
@@ -96,9 +104,30 @@ fn falling(f: &Fracture, frame: u32) -> Vec<BodyTransform> {
         .collect()
 }
 
+/// The ways a case is drawn: its name's suffix, the style and the texture.
+fn looks() -> [(&'static str, Style, Option<Texture>); 3] {
+    let (w, h) = (1024, 512);
+    let bricks = Texture::new(&textured::bricks(w, h), w, h).unwrap();
+    let rims = Style {
+        rim_width: 3.0,
+        ..Style::default()
+    };
+    [
+        ("", Style::default(), None),
+        ("_textured", Style::default(), Some(bricks.clone())),
+        ("_textured_rims", rims, Some(bricks)),
+    ]
+}
+
+/// A renderer drawing with `texture`.
+fn renderer(texture: &Option<Texture>) -> Renderer {
+    let mut r = Renderer::new();
+    r.set_texture(texture.clone());
+    r
+}
+
 fn bench(c: &mut Criterion) {
     let f = mid_propagation();
-    let style = Style::default();
     let view = View::of(&f, WIDTH, HEIGHT);
     println!(
         "render: {WIDTH}×{HEIGHT}, {} cells, {} edges, {} cracked, {} partial, {} tips, {} bodies, t = {}",
@@ -118,44 +147,8 @@ fn bench(c: &mut Criterion) {
     }
     let mut pixmap = Pixmap::new(WIDTH, HEIGHT).unwrap();
     let mut group = c.benchmark_group("render_1280x720_10k_cells");
-    group.bench_function("cold", |b| {
-        b.iter(|| render_into(&mut pixmap, &f, &style, &view, &[]))
-    });
-    group.bench_function("frames", |b| {
-        b.iter_custom(|iters| {
-            let mut r = Renderer::new();
-            let mut total = Duration::ZERO;
-            let mut k = FRAMES;
-            for _ in 0..iters {
-                if k == FRAMES {
-                    // Start the sequence again from a renderer that drew its first state.
-                    r.render_into(&mut pixmap, &states[0], &style, &view, &[]);
-                    k = 1;
-                }
-                let start = Instant::now();
-                r.render_into(&mut pixmap, &states[k], &style, &view, &[]);
-                total += start.elapsed();
-                k += 1;
-            }
-            total
-        })
-    });
-    group.bench_function("frames_fragments_moving", |b| {
-        b.iter_custom(|iters| {
-            let mut r = Renderer::new();
-            r.render_into(&mut pixmap, &f, &style, &view, &moving(&f, 0));
-            let mut total = Duration::ZERO;
-            for i in 0..iters {
-                let transforms = moving(&f, i as u32 + 1);
-                let start = Instant::now();
-                r.render_into(&mut pixmap, &f, &style, &view, &transforms);
-                total += start.elapsed();
-            }
-            total
-        })
-    });
     let shattered = shattering(4000);
-    let view = View::of(&shattered, WIDTH, HEIGHT);
+    let shattered_view = View::of(&shattered, WIDTH, HEIGHT);
     println!(
         "shattered_falling: {} cells, {} bodies, {} partial edges, {} tips",
         shattered.pattern().cells().len(),
@@ -163,31 +156,65 @@ fn bench(c: &mut Criterion) {
         shattered.partial_edges().len(),
         shattered.tips().len(),
     );
-    // The renderer is kept over all samples, and the frames that make its sprites are not
-    // timed (it makes a few hundred a frame; the playground's pieces break off a few dozen
-    // a frame, so it keeps up there).
-    let mut r = Renderer::new();
-    for i in 0..20 {
-        r.render_into(
-            &mut pixmap,
-            &shattered,
-            &style,
-            &view,
-            &falling(&shattered, i),
-        );
+    for (suffix, style, texture) in looks() {
+        group.bench_function(format!("cold{suffix}"), |b| {
+            b.iter(|| renderer(&texture).render_into(&mut pixmap, &f, &style, &view, &[]))
+        });
+        group.bench_function(format!("frames{suffix}"), |b| {
+            b.iter_custom(|iters| {
+                let mut r = renderer(&texture);
+                let mut total = Duration::ZERO;
+                let mut k = FRAMES;
+                for _ in 0..iters {
+                    if k == FRAMES {
+                        // Start the sequence again from a renderer that drew its first state.
+                        r.render_into(&mut pixmap, &states[0], &style, &view, &[]);
+                        k = 1;
+                    }
+                    let start = Instant::now();
+                    r.render_into(&mut pixmap, &states[k], &style, &view, &[]);
+                    total += start.elapsed();
+                    k += 1;
+                }
+                total
+            })
+        });
+        group.bench_function(format!("frames_fragments_moving{suffix}"), |b| {
+            b.iter_custom(|iters| {
+                let mut r = renderer(&texture);
+                r.render_into(&mut pixmap, &f, &style, &view, &moving(&f, 0));
+                let mut total = Duration::ZERO;
+                for i in 0..iters {
+                    let transforms = moving(&f, i as u32 + 1);
+                    let start = Instant::now();
+                    r.render_into(&mut pixmap, &f, &style, &view, &transforms);
+                    total += start.elapsed();
+                }
+                total
+            })
+        });
+        // The renderer is kept over all samples, and the frames that make its sprites (and,
+        // textured, work out its specks' colours) are not timed (it makes a few hundred a
+        // frame; the playground's pieces break off a few dozen a frame, so it keeps up
+        // there).
+        let mut r = renderer(&texture);
+        let (s, sv) = (&shattered, &shattered_view);
+        for i in 0..20 {
+            r.render_into(&mut pixmap, s, &style, sv, &falling(s, i));
+        }
+        group.bench_function(format!("shattered_falling{suffix}"), |b| {
+            b.iter_custom(|iters| {
+                let mut total = Duration::ZERO;
+                for i in 0..iters {
+                    let transforms = falling(s, i as u32 % 20 + 1);
+                    let start = Instant::now();
+                    r.render_into(&mut pixmap, s, &style, sv, &transforms);
+                    total += start.elapsed();
+                }
+                total
+            })
+        });
     }
-    group.bench_function("shattered_falling", |b| {
-        b.iter_custom(|iters| {
-            let mut total = Duration::ZERO;
-            for i in 0..iters {
-                let transforms = falling(&shattered, i as u32 % 20 + 1);
-                let start = Instant::now();
-                r.render_into(&mut pixmap, &shattered, &style, &view, &transforms);
-                total += start.elapsed();
-            }
-            total
-        })
-    });
     group.finish();
 }
 
