@@ -1,7 +1,11 @@
 //! The same picture in wasm: golden scenes rendered in headless Chromium
 //! (`wasm-pack test --headless --chrome crate`) must equal the native golden PNGs
-//! (`tests/golden/`, written by `crate/tests/render.rs`) pixel for pixel.
+//! (`tests/golden/`, written by `crate/tests/render.rs` and, for the textured scene,
+//! `crate/tests/render_texture.rs`) pixel for pixel.
 #![cfg(target_arch = "wasm32")]
+
+mod scenes;
+mod textured;
 
 use kiretsu::render::{render, Pixmap, Style, View};
 use kiretsu::scenario::{Action, Scenario};
@@ -22,6 +26,11 @@ fn check(scenario: &str, width: u32, height: u32, goldens: &[(&str, &[u8])]) {
             frames.push(render(&f, &Style::default(), &view, &[]).expect("pixmap"));
         }
     }
+    compare(&frames, width, height, goldens);
+}
+
+/// Compares `frames` (in order) with `goldens`, each `width × height`.
+fn compare(frames: &[Pixmap], width: u32, height: u32, goldens: &[(&str, &[u8])]) {
     assert_eq!(frames.len(), goldens.len());
     for (pixmap, (name, png)) in frames.iter().zip(goldens) {
         let golden = Pixmap::decode_png(png).expect("a golden PNG");
@@ -91,4 +100,33 @@ fn two_strikes_render_as_natively() {
             ),
         ],
     );
+}
+
+#[wasm_bindgen_test]
+fn the_textured_shattering_renders_as_natively() {
+    let goldens: [(&str, &[u8]); 4] = [
+        (
+            "texture_t040",
+            include_bytes!("../../tests/golden/texture_t040.png"),
+        ),
+        (
+            "texture_t080",
+            include_bytes!("../../tests/golden/texture_t080.png"),
+        ),
+        (
+            "texture_t140",
+            include_bytes!("../../tests/golden/texture_t140.png"),
+        ),
+        (
+            "texture_t240",
+            include_bytes!("../../tests/golden/texture_t240.png"),
+        ),
+    ];
+    let (moments, frames): (Vec<String>, Vec<Pixmap>) = textured::frames(&Style::textured())
+        .into_iter()
+        .map(|(time, pixmap)| (format!("texture_{}", scenes::moment_name(time)), pixmap))
+        .unzip();
+    let names: Vec<&str> = goldens.iter().map(|(name, _)| *name).collect();
+    assert_eq!(moments, names, "the goldens of the scene's moments");
+    compare(&frames, textured::WIDTH, textured::HEIGHT, &goldens);
 }
