@@ -186,6 +186,13 @@ pub enum Error {
         /// The cell.
         cell: u32,
     },
+    /// A body id that the object does not have now.
+    NoSuchBody {
+        /// The id given.
+        body: u32,
+        /// How many bodies there are now (ids `0..count`).
+        count: usize,
+    },
     /// A UV rectangle that is not finite or has no area.
     BadUvRect {
         /// Its lower corner (x, y) as given.
@@ -349,6 +356,14 @@ impl fmt::Display for Error {
             Error::RepeatedCell { cell } => {
                 write!(f, "cell {cell} is listed twice in the body's cells")
             }
+            Error::NoSuchBody { body, count } => match count {
+                1 => write!(f, "body {body} does not exist: there is 1 body now (id 0)"),
+                _ => write!(
+                    f,
+                    "body {body} does not exist: there are {count} bodies now (ids 0 to {})",
+                    count.saturating_sub(1)
+                ),
+            },
             Error::BadUvRect { min, max } => write!(
                 f,
                 "the UV rectangle must be finite with a positive width and height, got ({}, {}) to ({}, {})",

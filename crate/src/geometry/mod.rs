@@ -24,6 +24,7 @@
 //! # Ok::<(), kiretsu::Error>(())
 //! ```
 
+mod bodies;
 mod mass;
 mod mesh;
 mod parts;
@@ -63,7 +64,9 @@ pub enum Frame {
 /// patterns). Every method validates its input first: on an error nothing is written.
 ///
 /// The cells of a body may come in any order; each may appear only once. They need not
-/// be connected (a set that falls apart gives one outer ring per piece).
+/// be connected (a set that falls apart gives one outer ring per piece). The `body_`
+/// methods take a body of a [`Fracture`](crate::Fracture) by id instead, and find its
+/// cells.
 ///
 /// It remembers a few facts about each cell of the last pattern it worked on (which cells
 /// are convex, their moments), so one `Geometry` per pattern is cheapest; switching
@@ -73,6 +76,7 @@ pub struct Geometry {
     /// The cells of the body being worked on, each mapped to its position in the list
     /// (bodies of several cells only).
     body: StampMap,
+    bodies: bodies::BodyFinder,
     shapes: shapes::CellShapes,
     rings: rings::RingScratch,
     parts: parts::PartScratch,

@@ -9,6 +9,7 @@
 #[path = "../common/mod.rs"]
 mod common;
 
+mod bodies;
 mod checks;
 mod oracle;
 mod shapes;
