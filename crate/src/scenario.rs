@@ -4,12 +4,31 @@
 //! everything the engine knows after them. Ids in the state are array indices and times
 //! are world time in weighted distance. Numbers are written by `serde_json` (shortest
 //! round-trip form), so the same state gives the same bytes on every platform.
+//!
+//! Each of the state's `bodies` (indexed by body id) is what a physics engine needs to
+//! take the body over, in world coordinates (the outline's, y up):
+//!
+//! - `cells`: its cells, in increasing order;
+//! - `area`, `centroid` (`[x, y]`) and `inertia`: its mass properties at unit density —
+//!   `inertia` is the polar second moment of area about the centroid (Ixx + Iyy), what a
+//!   2D engine calls angular inertia; scale it by the density, as the area;
+//! - `main` (whether it is the main body) and `detached_at` (when it broke away, `null`
+//!   for the main body);
+//! - `outline`: its boundary rings, the outer ring counter-clockwise first, then any rings
+//!   around holes, clockwise (their signed areas sum to `area`);
+//! - `parts`: convex polygons covering it exactly without overlap, counter-clockwise, at
+//!   most [`DEFAULT_MAX_VERTICES`](crate::DEFAULT_MAX_VERTICES) corners each.
+//!
+//! A ring or part is a list of `[x, y]` points whose last point joins the first (none is
+//! repeated). They are [`Geometry`](crate::Geometry)'s outline, convex parts (in
+//! [`Frame::World`](crate::Frame::World)) and mass properties of the body's cells.
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
 use crate::events::EventKind;
-use crate::fracture::{Fracture, Material, Model, Options};
+use crate::fracture::{BodyInfo, Fracture, Material, Model, Options};
+use crate::geometry::{Frame, Geometry, Polygons, DEFAULT_MAX_VERTICES};
 
 /// A scenario file: how to build an object and what to do with it.
 #[derive(Clone, Debug, PartialEq, Deserialize, Serialize)]
@@ -232,17 +251,26 @@ pub struct TipState {
     pub pos: [f64; 2],
 }
 
-/// A body in the state.
+/// A body in the state (the fields are described in the [module docs](self)).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct BodyState {
-    /// Its cells.
+    /// Its cells, in increasing order.
     pub cells: Vec<u32>,
     /// Its area.
     pub area: f64,
+    /// Its centroid.
+    pub centroid: [f64; 2],
+    /// Its polar second moment of area about the centroid (unit density).
+    pub inertia: f64,
     /// Whether it is the main body.
     pub main: bool,
     /// When it detached, for fragments.
     pub detached_at: Option<f64>,
+    /// Its boundary rings: the outer ring counter-clockwise first, then holes, clockwise.
+    pub outline: Vec<Vec<[f64; 2]>>,
+    /// Convex polygons covering it, counter-clockwise, at most
+    /// [`DEFAULT_MAX_VERTICES`] corners each.
+    pub parts: Vec<Vec<[f64; 2]>>,
 }
 
 /// A strike in the state.
@@ -347,15 +375,12 @@ impl State {
                 pos: t.pos.into(),
             })
             .collect();
+        let mut geometry = Geometry::new();
+        let mut polygons = Polygons::new();
         let bodies = f
             .bodies()
             .into_iter()
-            .map(|b| BodyState {
-                cells: b.cells,
-                area: b.area,
-                main: b.main,
-                detached_at: b.detached_at,
-            })
+            .map(|b| body_state(&mut geometry, &mut polygons, f, b))
             .collect();
         let strikes = f
             .strikes()
@@ -412,6 +437,37 @@ impl State {
     /// The state as compact JSON text.
     pub fn to_json(&self) -> String {
         serde_json::to_string(self).expect("a state always serialises")
+    }
+}
+
+/// A body of `f` in the state, with its geometry.
+fn body_state(
+    geometry: &mut Geometry,
+    polygons: &mut Polygons,
+    f: &Fracture,
+    b: BodyInfo,
+) -> BodyState {
+    // A body's cells are never empty, out of range or repeated, which is all the geometry
+    // checks.
+    const VALID: &str = "a body's cells are a valid body";
+    let p = f.pattern();
+    let mass = geometry.mass_properties(p, &b.cells).expect(VALID);
+    let lists = |polygons: &Polygons| polygons.iter().map(<[_]>::to_vec).collect();
+    geometry.outline(p, &b.cells, polygons).expect(VALID);
+    let outline = lists(polygons);
+    let max = DEFAULT_MAX_VERTICES;
+    geometry
+        .convex_parts(p, &b.cells, max, Frame::World, polygons)
+        .expect(VALID);
+    BodyState {
+        area: b.area,
+        centroid: b.centroid.into(),
+        inertia: mass.inertia,
+        main: b.main,
+        detached_at: b.detached_at,
+        outline,
+        parts: lists(polygons),
+        cells: b.cells,
     }
 }
 
