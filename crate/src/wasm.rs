@@ -33,6 +33,7 @@ use crate::error::{Error, Num};
 use crate::events::EventKind;
 use crate::fracture::{self, Material, Model, Options};
 use crate::render::{BodyTransform, Pixmap, Renderer, Style, View};
+mod geometry;
 
 #[wasm_bindgen(typescript_custom_section)]
 const TYPES: &'static str = r#"

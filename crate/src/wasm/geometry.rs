@@ -1,0 +1,314 @@
+//! Body geometry for JavaScript: `bodyOutline`, `convexParts`, `massProperties` and `mesh`
+//! on the `Fracture` class, over the core's [`Geometry`] `body_` methods.
+//!
+//! Unlike the per-frame views, these return **fresh typed arrays** (copies made by the JS
+//! glue): a game keeps a fragment's colliders and mesh for as long as the fragment lives,
+//! so they must never be detached by a later call nor change under it.
+//!
+//! The working memory (a [`Geometry`] and the output buffers) is one per module instance,
+//! shared by every `Fracture`: wasm runs one call at a time, the `Geometry` re-checks which
+//! pattern and which state it is given on every call, and what it remembers of one
+//! object's cells is only a cost, never a wrong answer, for another. It keeps the size of
+//! the largest object used.
+
+use std::cell::RefCell;
+
+use glam::DVec2;
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+
+use super::{bad, describe, expect_number, js_error, kiretsu_copy_f64, length, read, reason};
+use super::{is_array, Fracture};
+use crate::error::Num;
+use crate::{Frame, Geometry, Mesh, Polygons, DEFAULT_MAX_VERTICES};
+
+#[wasm_bindgen(typescript_custom_section)]
+const TYPES: &'static str = r#"
+/**
+ * Polygons in flat arrays: polygon `i` is the points `offsets[i] .. offsets[i + 1]`, i.e.
+ * `coords[2 * offsets[i] .. 2 * offsets[i + 1]]` as `x0, y0, x1, y1, …`. `offsets` has one
+ * entry more than there are polygons, the first 0 (as `cellOffsets`). A polygon's last
+ * point joins its first; none is repeated. Fresh copies: they never detach.
+ */
+export interface Polygons {
+  coords: Float64Array;
+  offsets: Uint32Array;
+}
+
+/** A body's mass properties at unit density (scale `area` and `inertia` by a density). */
+export interface MassProperties {
+  /** The area: the mass at unit density. */
+  area: number;
+  /** The centroid, the centre of mass (world coordinates). */
+  centroid: [number, number];
+  /**
+   * The polar second moment of area about the centroid (Ixx + Iyy): the moment of inertia
+   * about an axis through the centroid, what a 2D physics engine calls angular inertia.
+   */
+  inertia: number;
+}
+
+/**
+ * Triangles of one or more bodies, for WebGL, a PixiJS `Mesh` or a three.js
+ * `BufferGeometry`. Vertex `k` is at `positions[2k], positions[2k + 1]` (world
+ * coordinates) with texture coordinates `uvs[2k], uvs[2k + 1]`; `indices` holds three
+ * vertex indices per triangle, counter-clockwise (y up), counted from the start of the
+ * whole mesh. Body `bodies[i]` owns the indices `ranges[2i] .. ranges[2i] + ranges[2i + 1]`
+ * (first index, index count) and vertices of its own (none is shared between bodies, so
+ * each can move on its own). UVs map the rectangle asked for onto [0, 1]²: `u` grows with
+ * x, `v` is 0 at the rectangle's top (largest y) and 1 at its bottom, so an image (top row
+ * first) appears upright. Fresh copies: they never detach.
+ */
+export interface BodyMesh {
+  positions: Float64Array;
+  uvs: Float32Array;
+  indices: Uint32Array;
+  /** Per body, in the order of `bodies`: its first index and its index count. */
+  ranges: Uint32Array;
+  /** The body ids, in mesh order. */
+  bodies: Uint32Array;
+}
+"#;
+
+// The outputs are handed over as one object each, built by JS from views of the buffers;
+// `slice()` copies each view out of wasm memory.
+#[wasm_bindgen(inline_js = r#"
+export function kiretsu_polygons(coords, offsets) {
+  return { coords: coords.slice(), offsets: offsets.slice() };
+}
+export function kiretsu_mass(area, x, y, inertia) {
+  return { area, centroid: [x, y], inertia };
+}
+export function kiretsu_mesh(positions, uvs, indices, ranges, bodies) {
+  return { positions: positions.slice(), uvs: uvs.slice(), indices: indices.slice(),
+    ranges: ranges.slice(), bodies: bodies.slice() };
+}
+"#)]
+extern "C" {
+    /// A `Polygons` object holding copies of `coords` and `offsets`.
+    fn kiretsu_polygons(coords: &[f64], offsets: &[u32]) -> JsValue;
+    /// A `MassProperties` object.
+    fn kiretsu_mass(area: f64, x: f64, y: f64, inertia: f64) -> JsValue;
+    /// A `BodyMesh` object holding copies of the arrays.
+    fn kiretsu_mesh(
+        positions: &[f64],
+        uvs: &[f32],
+        indices: &[u32],
+        ranges: &[u32],
+        bodies: &[u32],
+    ) -> JsValue;
+}
+
+/// The working memory of every geometry call.
+#[derive(Default)]
+struct Scratch {
+    geometry: Geometry,
+    polygons: Polygons,
+    mesh: Mesh,
+    /// The mesh's UVs as `f32`, its ranges and its body ids, as `BodyMesh` has them.
+    uvs: Vec<f32>,
+    ranges: Vec<u32>,
+    ids: Vec<u32>,
+}
+
+thread_local! {
+    static SCRATCH: RefCell<Scratch> = RefCell::default();
+}
+
+/// Runs `op` with the working memory.
+fn with_scratch<R>(op: impl FnOnce(&mut Scratch) -> Result<R, JsError>) -> Result<R, JsError> {
+    SCRATCH.with(|s| match s.try_borrow_mut() {
+        Ok(mut s) => op(&mut s),
+        // A geometry call cannot run inside another (nothing in one calls back into JS).
+        Err(_) => Err(bad("the body geometry is already being computed".into())),
+    })
+}
+
+/// A body id: a JS number that is an integer `u32`. Whether the object has it is the
+/// core's to say.
+fn body_id(v: &JsValue) -> Result<u32, JsError> {
+    let x = expect_number(v, || "the body id".into())?;
+    if !(x.fract() == 0.0 && (0.0..=f64::from(u32::MAX)).contains(&x)) {
+        return Err(bad(format!(
+            "the body id must be an integer from 0 to 2^32 − 1, got {}",
+            Num(x)
+        )));
+    }
+    Ok(x as u32)
+}
+
+/// `maxVertices`: an integer ≥ 3, [`DEFAULT_MAX_VERTICES`] when absent.
+fn max_vertices(v: Option<JsValue>) -> Result<usize, JsError> {
+    let Some(v) = v else {
+        return Ok(DEFAULT_MAX_VERTICES);
+    };
+    let x = expect_number(&v, || "maxVertices".into())?;
+    if !(x.fract() == 0.0 && x >= 3.0) {
+        return Err(bad(format!(
+            "maxVertices must be an integer ≥ 3, got {}",
+            Num(x)
+        )));
+    }
+    Ok(x as usize) // beyond usize: no limit, which is what it asks for
+}
+
+/// The frame of convex parts: `'world'` (when absent) or `'centroid'`.
+fn frame(v: Option<JsValue>) -> Result<Frame, JsError> {
+    let Some(v) = v else {
+        return Ok(Frame::World);
+    };
+    match v.as_string().as_deref() {
+        Some("world") => Ok(Frame::World),
+        Some("centroid") => Ok(Frame::Centroid),
+        _ => Err(bad(format!(
+            "the frame must be 'world' or 'centroid', got {}",
+            describe(&v)
+        ))),
+    }
+}
+
+/// The UV rectangle `[minX, minY, maxX, maxY]` (an array or a `Float64Array`, as `bounds()`
+/// gives it); `None` when absent. Whether it is finite and has an area is the core's to say.
+fn uv_rect(v: Option<JsValue>) -> Result<Option<(DVec2, DVec2)>, JsError> {
+    let Some(v) = v else {
+        return Ok(None);
+    };
+    let cannot = |e: JsValue| bad(format!("cannot read the UV rectangle: {}", reason(&e)));
+    let numbers: Vec<f64> = if v.is_instance_of::<js_sys::Float64Array>() {
+        kiretsu_copy_f64(&v).map_err(cannot)?.to_vec()
+    } else if is_array(&v).map_err(cannot)? {
+        let n = length(&v, || "the UV rectangle".into())?;
+        if n != 4 {
+            return Err(not_a_rect(&format!("an array of {n}")));
+        }
+        let mut out = Vec::with_capacity(4);
+        for (i, name) in ["minX", "minY", "maxX", "maxY"].into_iter().enumerate() {
+            let x = read(&v, &(i as u32).into(), || {
+                format!("the UV rectangle's {name}")
+            })?;
+            out.push(expect_number(&x, || format!("the UV rectangle's {name}"))?);
+        }
+        out
+    } else {
+        return Err(not_a_rect(&describe(&v)));
+    };
+    let &[min_x, min_y, max_x, max_y] = numbers.as_slice() else {
+        return Err(not_a_rect(&format!("a Float64Array of {}", numbers.len())));
+    };
+    Ok(Some((DVec2::new(min_x, min_y), DVec2::new(max_x, max_y))))
+}
+
+fn not_a_rect(got: &str) -> JsError {
+    bad(format!(
+        "the UV rectangle must be [minX, minY, maxX, maxY], got {got}"
+    ))
+}
+
+#[wasm_bindgen]
+impl Fracture {
+    /// The boundary of body `body` (an id of `cellBodies()` / `bodies()`) now, as rings in
+    /// world coordinates: the outer ring counter-clockwise first, then any rings around
+    /// holes, clockwise, so their signed areas sum to the body's area. Each ring is a
+    /// simple polygon without flat vertices (rings may touch where the boundary pinches).
+    /// Fresh copies. Throws for a body id the object does not have.
+    #[wasm_bindgen(js_name = bodyOutline, unchecked_return_type = "Polygons")]
+    pub fn js_body_outline(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] body: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let body = body_id(&body)?;
+        with_scratch(|s| {
+            s.geometry
+                .body_outline(&self.inner, body, &mut s.polygons)
+                .map_err(js_error)?;
+            Ok(kiretsu_polygons(s.polygons.coords(), &s.polygons.offsets))
+        })
+    }
+
+    /// Body `body` now as convex polygons of at most `maxVertices` corners (an integer ≥ 3,
+    /// default 8: what Box2D and planck.js take), counter-clockwise and strictly convex,
+    /// covering the body exactly without overlap: neighbouring cells merged while the
+    /// union stays convex and within the limit, non-convex cells split. In world
+    /// coordinates (`frame` `'world'`, the default) or relative to the body's centroid
+    /// (`'centroid'`: a rigid body placed at `massProperties(body).centroid` takes them as
+    /// they are). For Rapier's `ColliderDesc.convexPolyline` (one collider per part) or
+    /// matter.js `Bodies.fromVertices`, with no hull or decomposition step. Fresh copies.
+    /// Throws for a bad `maxVertices` or `frame`, or a body id the object does not have.
+    #[wasm_bindgen(js_name = convexParts, unchecked_return_type = "Polygons")]
+    pub fn js_convex_parts(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] body: JsValue,
+        #[wasm_bindgen(js_name = maxVertices, unchecked_optional_param_type = "number")]
+        max_vertices: Option<JsValue>,
+        #[wasm_bindgen(unchecked_optional_param_type = "'world' | 'centroid'")] frame: Option<
+            JsValue,
+        >,
+    ) -> Result<JsValue, JsError> {
+        let body = body_id(&body)?;
+        let max = self::max_vertices(max_vertices)?;
+        let frame = self::frame(frame)?;
+        with_scratch(|s| {
+            s.geometry
+                .body_convex_parts(&self.inner, body, max, frame, &mut s.polygons)
+                .map_err(js_error)?;
+            Ok(kiretsu_polygons(s.polygons.coords(), &s.polygons.offsets))
+        })
+    }
+
+    /// The area, centroid and polar second moment of area of body `body` now, at unit
+    /// density; `area` and `centroid` are exactly those of `bodies()`. Throws for a body id
+    /// the object does not have.
+    #[wasm_bindgen(js_name = massProperties, unchecked_return_type = "MassProperties")]
+    pub fn js_mass_properties(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] body: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let body = body_id(&body)?;
+        with_scratch(|s| {
+            let m = s
+                .geometry
+                .body_mass_properties(&self.inner, body)
+                .map_err(js_error)?;
+            Ok(kiretsu_mass(m.area, m.centroid.x, m.centroid.y, m.inertia))
+        })
+    }
+
+    /// The triangles of body `body` now, or of every body (in id order) when it is omitted,
+    /// with UVs mapping `uvRect` (`[minX, minY, maxX, maxY]`, as `bounds()` gives it;
+    /// default: the object's bounds) onto [0, 1]². Fresh copies. Throws for a body id the
+    /// object does not have, or a UV rectangle that is not 4 finite numbers with
+    /// `minX < maxX` and `minY < maxY`.
+    #[wasm_bindgen(js_name = mesh, unchecked_return_type = "BodyMesh")]
+    pub fn js_mesh(
+        &self,
+        #[wasm_bindgen(unchecked_optional_param_type = "number")] body: Option<JsValue>,
+        #[wasm_bindgen(
+            js_name = uvRect,
+            unchecked_optional_param_type = "[number, number, number, number] | Float64Array"
+        )]
+        uv_rect: Option<JsValue>,
+    ) -> Result<JsValue, JsError> {
+        let body = body.as_ref().map(body_id).transpose()?;
+        let rect = self::uv_rect(uv_rect)?;
+        with_scratch(|s| {
+            s.geometry
+                .body_mesh(&self.inner, body, rect, &mut s.mesh)
+                .map_err(js_error)?;
+            let m = &s.mesh;
+            s.uvs.clear();
+            s.uvs.extend(m.uvs.as_flattened().iter().map(|&x| x as f32));
+            s.ranges.clear();
+            s.ranges
+                .extend(m.index_offsets.windows(2).flat_map(|w| [w[0], w[1] - w[0]]));
+            s.ids.clear();
+            match body {
+                Some(b) => s.ids.push(b),
+                None => s.ids.extend(0..m.body_count() as u32),
+            }
+            let positions = m.positions.as_flattened();
+            Ok(kiretsu_mesh(
+                positions, &s.uvs, &m.indices, &s.ranges, &s.ids,
+            ))
+        })
+    }
+}
