@@ -19,8 +19,11 @@ mod common;
 
 use common::kiretsu;
 
+use glam::DVec2;
 use kiretsu::scenario::state_json;
-use kiretsu::{Fracture, Material, Model, Options, Outline, Sampler};
+use kiretsu::{
+    Fracture, Frame, Geometry, Material, Mesh, Model, Options, Outline, Polygons, Sampler,
+};
 
 /// One call into the API, with its arguments.
 #[derive(Clone, Debug)]
@@ -39,6 +42,14 @@ enum Call {
     SetStep(f64),
     /// `set_material(material)` on [`object`].
     SetMaterial(Material),
+    /// `Geometry::body_outline` of a body of [`object`].
+    BodyOutline(u32),
+    /// `Geometry::body_mass_properties` of a body of [`object`].
+    BodyMass(u32),
+    /// `Geometry::body_convex_parts(body, max_vertices, Frame::World)` on [`object`].
+    BodyParts(u32, usize),
+    /// `Geometry::body_mesh(body, uv_rect)` on [`object`].
+    BodyMesh(Option<u32>, Option<(DVec2, DVec2)>),
 }
 
 /// The expected outcome: the exact error text, or [`VALID`].
@@ -100,6 +111,13 @@ fn apply(f: &mut Fracture, call: &Call) -> Result<(), kiretsu::Error> {
         Call::Seek(t) => f.seek(t),
         Call::SetStep(s) => f.set_step(s),
         Call::SetMaterial(m) => f.set_material(m),
+        Call::BodyOutline(b) => Geometry::new().body_outline(f, b, &mut Polygons::new()),
+        Call::BodyMass(b) => Geometry::new().body_mass_properties(f, b).map(|_| ()),
+        Call::BodyParts(b, max) => {
+            let mut parts = Polygons::new();
+            Geometry::new().body_convex_parts(f, b, max, Frame::World, &mut parts)
+        }
+        Call::BodyMesh(b, rect) => Geometry::new().body_mesh(f, b, rect, &mut Mesh::new()),
     }
 }
 
@@ -926,6 +944,70 @@ fn many_steps_at_once_equal_single_steps() {
     assert!(state_json(&a) == state_json(&b));
 }
 
+// ---- Body geometry by body id ----
+
+/// The object has one body at the time it is looked at.
+const ONE_BODY: &str = "body 1 does not exist: there is 1 body now (id 0)";
+
+#[test]
+fn body_outline_of_a_body_that_does_not_exist() {
+    check(Call::BodyOutline(1), ONE_BODY);
+}
+
+#[test]
+fn body_mass_of_the_largest_body_id() {
+    check(
+        Call::BodyMass(u32::MAX),
+        "body 4294967295 does not exist: there is 1 body now (id 0)",
+    );
+}
+
+#[test]
+fn body_parts_of_a_body_that_does_not_exist() {
+    check(Call::BodyParts(1, 8), ONE_BODY);
+}
+
+#[test]
+fn body_parts_below_three_vertices() {
+    check(
+        Call::BodyParts(0, 2),
+        "max_vertices must be at least 3, got 2",
+    );
+    check(
+        Call::BodyParts(7, 0),
+        "max_vertices must be at least 3, got 0",
+    );
+}
+
+#[test]
+fn body_mesh_of_a_body_that_does_not_exist() {
+    check(Call::BodyMesh(Some(1), None), ONE_BODY);
+}
+
+#[test]
+fn body_mesh_with_a_bad_uv_rectangle() {
+    let rect = |a: [f64; 2], b: [f64; 2]| Some((DVec2::from(a), DVec2::from(b)));
+    check(
+        Call::BodyMesh(None, rect([0.0, 0.0], [0.0, 10.0])),
+        "the UV rectangle must be finite with a positive width and height, got (0, 0) to (0, 10)",
+    );
+    check(
+        Call::BodyMesh(Some(0), rect([0.0, NAN], [10.0, 10.0])),
+        "the UV rectangle must be finite with a positive width and height, got (0, NaN) to (10, 10)",
+    );
+    check(
+        Call::BodyMesh(None, rect([0.0, 5.0], [INF, 1.0])),
+        "the UV rectangle must be finite with a positive width and height, got (0, 5) to (∞, 1)",
+    );
+}
+
+#[test]
+fn body_geometry_of_every_body_is_accepted() {
+    check(Call::BodyOutline(0), VALID);
+    check(Call::BodyParts(0, 3), VALID);
+    check(Call::BodyMesh(None, None), VALID);
+}
+
 // ---- Many bad calls in a row change nothing ----
 
 #[test]
@@ -938,6 +1020,8 @@ fn a_barrage_of_bad_calls_changes_nothing() {
         Call::Propagate(NAN),
         Call::SetStep(-0.0),
         Call::SetMaterial(material(NAN, NAN, NAN)),
+        Call::BodyParts(5, 1),
+        Call::BodyMesh(Some(9), None),
     ];
     let mut f = object();
     let before = state_json(&f);

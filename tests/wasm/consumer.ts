@@ -2,7 +2,7 @@
 // `tsc --noEmit --strict`. The `@ts-expect-error` lines prove the types are precise: each
 // must be rejected (tsc fails if one is accepted, as it would be with `any`).
 import init, { Fracture, initSync } from 'kiretsu';
-import type { BodyInfo, FractureOptions, KiretsuEvent, InitOutput } from 'kiretsu';
+import type { BodyInfo, BodyMesh, FractureOptions, KiretsuEvent, InitOutput, MassProperties, Polygons } from 'kiretsu';
 
 declare const canvas: { width: number; height: number };
 declare function draw(image: { data: Uint8ClampedArray; width: number; height: number }): void;
@@ -60,6 +60,23 @@ export async function main(bytes: Uint8Array): Promise<void> {
     const time: number = ev.time;
     void time;
   }
+  // Body geometry for a physics engine and a renderer: fresh typed arrays.
+  const ring: Polygons = f.bodyOutline(0);
+  const ringArrays: [Float64Array, Uint32Array] = [ring.coords, ring.offsets];
+  const parts: Polygons = f.convexParts(0, 8, 'centroid');
+  f.convexParts(0);
+  f.convexParts(0, 4);
+  f.convexParts(0, undefined, 'world');
+  const mass: MassProperties = f.massProperties(0);
+  const [mx, my]: [number, number] = mass.centroid;
+  const inertia: number = mass.inertia + mass.area;
+  const mesh: BodyMesh = f.mesh();
+  f.mesh(0);
+  f.mesh(undefined, [0, 0, 400, 200]);
+  f.mesh(0, f.bounds());
+  const meshArrays: [Float64Array, Float32Array, Uint32Array, Uint32Array, Uint32Array] =
+    [mesh.positions, mesh.uvs, mesh.indices, mesh.ranges, mesh.bodies];
+  void [ringArrays, parts, mx, my, inertia, meshArrays];
   const json: string = f.stateJson();
   const pixels: Uint8ClampedArray = f.render(canvas.width, canvas.height);
   draw({ data: pixels, width: canvas.width, height: canvas.height });
@@ -94,6 +111,15 @@ export async function main(bytes: Uint8Array): Promise<void> {
   if (events[0]?.kind === 'edge_crack') void wrong;
   // @ts-expect-error: transforms are flat rows in a Float64Array, not objects
   f.render(10, 10, [{ body: 1, dx: 0, dy: 0, angle: 0 }]);
+  // @ts-expect-error: the frame is one of two names
+  f.convexParts(0, 8, 'local');
+  // @ts-expect-error: a body id is a number
+  f.massProperties('0');
+  // @ts-expect-error: a UV rectangle is 4 numbers
+  f.mesh(0, [0, 0, 1]);
+  // @ts-expect-error: UVs are 32-bit floats
+  const wideUvs: Float64Array = mesh.uvs;
+  void wideUvs;
   // @ts-expect-error: detachedAt may be null
   const d: number = bodies[0].detachedAt;
   void d;

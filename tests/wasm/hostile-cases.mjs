@@ -114,6 +114,11 @@ const PIXELS = (got) => `the picture must be 1 to 33554432 pixels, got ${got}`;
 const AWAY = ' (a method taken off its object?)';
 const ROWS = (n) => `transforms must be rows of 4 numbers (body, dx, dy, angle), but the array has ${n} numbers`;
 const NOT_ROWS = (got) => `the transforms must be a Float64Array of rows (body, dx, dy, angle), got ${got}`;
+const NO_BODY = (body) => `body ${body} does not exist: there is 1 body now (id 0)`;
+const BODY_ID = (got) => `the body id must be an integer from 0 to 2^32 − 1, got ${got}`;
+const MAX_VERTICES = (got) => `maxVertices must be an integer ≥ 3, got ${got}`;
+const UV_RECT = (got) => `the UV rectangle must be finite with a positive width and height, got ${got}`;
+const NOT_RECT = (got) => `the UV rectangle must be [minX, minY, maxX, maxY], got ${got}`;
 
 /** Calls on the object of object(): [name, (f, Fracture) => call, expect]. */
 export const CALLS = [
@@ -202,6 +207,42 @@ export const CALLS = [
   ['render transforms: an empty Float64Array draws nothing moved', (f) => f.render(40, 20, new Float64Array(0)), { like: (g) => g.render(40, 20) }],
   ['transformBuffer of 2³¹ rows', (f) => f.transformBuffer(2 ** 31), 'a transform buffer holds at most 2000000 rows, asked for 2147483648'],
   ['transformBuffer of −1 rows (JS: 2³² − 1)', (f) => f.transformBuffer(-1), 'a transform buffer holds at most 2000000 rows, asked for 4294967295'],
+  // Body geometry: the body id.
+  ['bodyOutline of a body that does not exist', (f) => f.bodyOutline(1), NO_BODY(1)],
+  ['bodyOutline of body −1', (f) => f.bodyOutline(-1), BODY_ID('-1')],
+  ['bodyOutline of body 0.5', (f) => f.bodyOutline(0.5), BODY_ID('0.5')],
+  ['bodyOutline of body NaN', (f) => f.bodyOutline(NaN), BODY_ID('NaN')],
+  ['bodyOutline of body 2³²', (f) => f.bodyOutline(2 ** 32), BODY_ID('4294967296')],
+  ['bodyOutline with no body', (f) => f.bodyOutline(), 'the body id must be a number, got undefined'],
+  ['massProperties of a body that does not exist', (f) => f.massProperties(2 ** 32 - 1), NO_BODY(4294967295)],
+  ['massProperties of a string body', (f) => f.massProperties('0'), 'the body id must be a number, got "0"'],
+  ['massProperties of body null (JS: 0)', (f) => f.massProperties(null), 'the body id must be a number, got null'],
+  // Body geometry: convex parts.
+  ['convexParts of a body that does not exist', (f) => f.convexParts(3, 8, 'centroid'), NO_BODY(3)],
+  ['convexParts with maxVertices 2', (f) => f.convexParts(0, 2), MAX_VERTICES('2')],
+  ['convexParts with maxVertices 0', (f) => f.convexParts(0, 0), MAX_VERTICES('0')],
+  ['convexParts with maxVertices 3.5', (f) => f.convexParts(0, 3.5), MAX_VERTICES('3.5')],
+  ['convexParts with maxVertices NaN', (f) => f.convexParts(0, NaN), MAX_VERTICES('NaN')],
+  ['convexParts with maxVertices ∞', (f) => f.convexParts(0, Infinity), MAX_VERTICES('∞')],
+  ['convexParts with a string maxVertices', (f) => f.convexParts(0, '8'), 'maxVertices must be a number, got "8"'],
+  ['convexParts: maxVertices is checked before the body', (f) => f.convexParts(9, 1), MAX_VERTICES('1')],
+  ['convexParts with an unknown frame', (f) => f.convexParts(0, 8, 'local'), `the frame must be 'world' or 'centroid', got "local"`],
+  ['convexParts with a frame that is a number', (f) => f.convexParts(0, 8, 1), `the frame must be 'world' or 'centroid', got 1`],
+  // Body geometry: meshes.
+  ['mesh of a body that does not exist', (f) => f.mesh(1), NO_BODY(1)],
+  ['mesh of body −1', (f) => f.mesh(-1), BODY_ID('-1')],
+  ['mesh of a string body', (f) => f.mesh('all'), 'the body id must be a number, got "all"'],
+  ['mesh with an empty UV rectangle', (f) => f.mesh(0, [0, 0, 0, 10]), UV_RECT('(0, 0) to (0, 10)')],
+  ['mesh with an upside-down UV rectangle', (f) => f.mesh(undefined, [0, 5, 10, 1]), UV_RECT('(0, 5) to (10, 1)')],
+  ['mesh with a NaN in the UV rectangle', (f) => f.mesh(0, [0, NaN, 10, 10]), UV_RECT('(0, NaN) to (10, 10)')],
+  ['mesh with an ∞ UV rectangle', (f) => f.mesh(0, new Float64Array([-Infinity, 0, 10, 10])), UV_RECT('(-∞, 0) to (10, 10)')],
+  ['mesh with a UV rectangle of 3 numbers', (f) => f.mesh(0, [0, 0, 10]), NOT_RECT('an array of 3')],
+  ['mesh with a Float64Array UV rectangle of 5', (f) => f.mesh(0, new Float64Array(5)), NOT_RECT('a Float64Array of 5')],
+  ['mesh with a string UV rectangle', (f) => f.mesh(0, 'all'), NOT_RECT('"all"')],
+  ['mesh with an object UV rectangle', (f) => f.mesh(0, { minX: 0, minY: 0, maxX: 1, maxY: 1 }), NOT_RECT('an object')],
+  ['mesh with a string in the UV rectangle', (f) => f.mesh(0, [0, 0, '10', 10]), `the UV rectangle's maxX must be a number, got "10"`],
+  ['mesh with a UV rectangle whose getter throws', (f) => f.mesh(0, Object.defineProperty([0, 0, 1, 1], 1, { get: boom })), `cannot read the UV rectangle's minY: boom`],
+  ['mesh with a revoked Proxy UV rectangle', (f) => f.mesh(0, revoked()), "cannot read the UV rectangle: Cannot perform 'IsArray' on a proxy that has been revoked"],
   // Members used without their object.
   ['a method taken off its object', (f) => { const { step } = f; step(); }, `kiretsu: Fracture.step() called on undefined${AWAY}`],
   ['a method called on another object', (f, Fracture) => Fracture.prototype.seek.call({}, 1), `kiretsu: Fracture.seek() called on something that is not a Fracture${AWAY}`],

@@ -18,7 +18,8 @@ const twin = useIt(object(Fracture));
 test('the table covers every JS entry point that takes input', () => {
   assert.ok(BUILD.length >= 60 && CALLS.length >= 55);
   const called = CALLS.map(([name]) => name.split(' ')[0]);
-  for (const m of ['strike', 'seek', 'propagate', 'stepSize', 'setMaterial', 'render']) {
+  for (const m of ['strike', 'seek', 'propagate', 'stepSize', 'setMaterial', 'render', 'bodyOutline', 'convexParts',
+    'massProperties', 'mesh']) {
     assert.ok(called.includes(m), m);
   }
   assert.equal(new Set([...BUILD, ...CALLS].map(([name]) => name)).size, BUILD.length + CALLS.length, 'unique names');

@@ -18,7 +18,7 @@ test('the declarations have no `any`', () => {
   }
 });
 
-test('the declarations name the contract: FractureOptions, KiretsuEvent, BodyInfo, Symbol.dispose', () => {
+test('the declarations name the contract: FractureOptions, KiretsuEvent, BodyInfo, body geometry, Symbol.dispose', () => {
   const dts = readFileSync(join(pkgDir, 'kiretsu.d.ts'), 'utf8');
   for (const want of [
     'export interface FractureOptions', 'export type KiretsuEvent', 'export interface BodyInfo',
@@ -29,6 +29,11 @@ test('the declarations name the contract: FractureOptions, KiretsuEvent, BodyInf
     'transformBuffer(rows: number): Float64Array;', 'stepSize: number;',
     'readonly time: number;', 'readonly cellCount: number;',
     'export function initSync(', 'export default function',
+    'export interface Polygons', 'export interface MassProperties', 'export interface BodyMesh',
+    'bodyOutline(body: number): Polygons;',
+    "convexParts(body: number, maxVertices?: number, frame?: 'world' | 'centroid'): Polygons;",
+    'massProperties(body: number): MassProperties;',
+    'mesh(body?: number, uvRect?: [number, number, number, number] | Float64Array): BodyMesh;',
   ]) {
     assert.ok(dts.includes(want), `missing: ${want}`);
   }
