@@ -19,7 +19,7 @@ use crate::{Error, Fracture};
 pub(super) struct BodyFinder {
     /// Per body id, a cell that was in it when the seeds were last taken.
     seeds: Vec<u32>,
-    /// The cells looked at by the current search.
+    /// The cells of the body reached by the current search.
     seen: StampMap,
     /// The cells of the body found last, in increasing order.
     cells: Vec<u32>,
@@ -32,41 +32,50 @@ pub(super) struct BodyFinder {
 impl BodyFinder {
     /// Fills `cells` with the cells of `body` of `f` now, in increasing order.
     fn find(&mut self, f: &Fracture, body: u32) -> Result<(), Error> {
-        let count = f.body_count();
-        if body as usize >= count {
-            return Err(Error::NoSuchBody { body, count });
-        }
+        // A cell in the body proves the body exists; only without one is the count read.
         let seed = match self.seeds.get(body as usize) {
             Some(&c) if is_cell_of(f, c, body) => c,
             _ => {
+                let count = f.body_count();
+                if body as usize >= count {
+                    return Err(Error::NoSuchBody { body, count });
+                }
                 self.take_seeds(f);
                 self.seeds[body as usize]
             }
         };
-        let p = f.pattern();
         self.cells.clear();
-        self.seen.reset(p.cells().len());
-        if is_cell_of(f, seed, body) {
-            self.cells.push(seed);
-            self.seen.insert(seed, 0);
+        if !is_cell_of(f, seed, body) {
+            // Every body keeps at least one cell; this only names it if that ever fails.
+            return Err(Error::EmptyBody);
         }
+        self.cells.push(seed);
+        let p = f.pattern();
+        let in_body = |c: u32, e: u32| {
+            let [a, b] = p.edges()[e as usize].cells;
+            let other = if a == c { b } else { a };
+            (f.cell_body(other) == body).then_some(other)
+        };
+        // Most fragments are one cell: no neighbour in the body, no search.
+        if p.cell_edges(seed)
+            .iter()
+            .all(|&e| in_body(seed, e).is_none())
+        {
+            return Ok(());
+        }
+        self.seen.reset(p.cells().len());
+        self.seen.insert(seed, 0);
         let mut next = 0;
         while let Some(&c) = self.cells.get(next) {
             next += 1;
             for &e in p.cell_edges(c) {
-                let [a, b] = p.edges()[e as usize].cells;
-                let other = if a == c { b } else { a };
-                if !self.seen.contains(other) {
-                    self.seen.insert(other, 0);
-                    if f.cell_body(other) == body {
+                if let Some(other) = in_body(c, e) {
+                    if !self.seen.contains(other) {
+                        self.seen.insert(other, 0);
                         self.cells.push(other);
                     }
                 }
             }
-        }
-        if self.cells.is_empty() {
-            // Every body keeps at least one cell; this only names it if that ever fails.
-            return Err(Error::EmptyBody);
         }
         self.cells.sort_unstable();
         Ok(())
