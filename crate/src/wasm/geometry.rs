@@ -1,8 +1,8 @@
 //! Body geometry for JavaScript: `bodyOutline`, `convexParts`, `massProperties` and `mesh`
 //! on the `Fracture` class, over the core's [`Geometry`] `body_` methods.
 //!
-//! Unlike the per-frame views, these return **fresh typed arrays** (copies made by the JS
-//! glue): a game keeps a fragment's colliders and mesh for as long as the fragment lives,
+//! Unlike the per-frame views, these return **fresh typed arrays** (copied out of wasm
+//! memory by the JS below): a game keeps a fragment's colliders and mesh for as long as the fragment lives,
 //! so they must never be detached by a later call nor change under it.
 //!
 //! The working memory (a [`Geometry`] and the output buffers) is one per module instance,
@@ -70,38 +70,91 @@ export interface BodyMesh {
 }
 "#;
 
-// The outputs are handed over as one object each, built by JS from views of the buffers;
-// `slice()` copies each view out of wasm memory.
+// The outputs are handed over as one object each, built by JS, which copies each array out
+// of wasm memory into a new typed array (given as its byte address and length). Reading
+// through views of the memory kept between calls and filling arrays of the exact size
+// takes about half the time of `slice()` on a fresh view, which makes two arrays each.
 #[wasm_bindgen(inline_js = r#"
-export function kiretsu_polygons(coords, offsets) {
-  return { coords: coords.slice(), offsets: offsets.slice() };
+let views = null;
+function memoryViews(memory) {
+  if (views === null || views.buffer !== memory.buffer) {
+    const buffer = memory.buffer;
+    views = { buffer, f64: new Float64Array(buffer), f32: new Float32Array(buffer), u32: new Uint32Array(buffer) };
+  }
+  return views;
+}
+function copyF64(from, at, n) {
+  const out = new Float64Array(n);
+  if (n > 32) out.set(from.subarray(at, at + n)); else for (let i = 0; i < n; i++) out[i] = from[at + i];
+  return out;
+}
+function copyF32(from, at, n) {
+  const out = new Float32Array(n);
+  if (n > 32) out.set(from.subarray(at, at + n)); else for (let i = 0; i < n; i++) out[i] = from[at + i];
+  return out;
+}
+function copyU32(from, at, n) {
+  const out = new Uint32Array(n);
+  if (n > 32) out.set(from.subarray(at, at + n)); else for (let i = 0; i < n; i++) out[i] = from[at + i];
+  return out;
+}
+export function kiretsu_polygons(memory, coords, coordCount, offsets, offsetCount) {
+  const v = memoryViews(memory);
+  return { coords: copyF64(v.f64, coords >>> 3, coordCount), offsets: copyU32(v.u32, offsets >>> 2, offsetCount) };
 }
 export function kiretsu_mass(area, x, y, inertia) {
   return { area, centroid: [x, y], inertia };
 }
-export function kiretsu_mesh(positions, uvs, indices, ranges, bodies) {
-  return { positions: positions.slice(), uvs: uvs.slice(), indices: indices.slice(),
-    ranges: ranges.slice(), bodies: bodies.slice() };
+export function kiretsu_mesh(memory, positions, positionCount, uvs, uvCount, indices, indexCount, ranges, rangeCount,
+  bodies, bodyCount) {
+  const v = memoryViews(memory);
+  return {
+    positions: copyF64(v.f64, positions >>> 3, positionCount), uvs: copyF32(v.f32, uvs >>> 2, uvCount),
+    indices: copyU32(v.u32, indices >>> 2, indexCount), ranges: copyU32(v.u32, ranges >>> 2, rangeCount),
+    bodies: copyU32(v.u32, bodies >>> 2, bodyCount),
+  };
 }
 "#)]
 extern "C" {
-    /// A `Polygons` object holding copies of `coords` and `offsets`.
-    fn kiretsu_polygons(coords: &[f64], offsets: &[u32]) -> JsValue;
+    /// A `Polygons` object holding copies of the `f64` coordinates and `u32` offsets at
+    /// the given byte addresses of `memory`.
+    fn kiretsu_polygons(
+        memory: &JsValue,
+        coords: u32,
+        coord_count: u32,
+        offsets: u32,
+        offset_count: u32,
+    ) -> JsValue;
     /// A `MassProperties` object.
     fn kiretsu_mass(area: f64, x: f64, y: f64, inertia: f64) -> JsValue;
-    /// A `BodyMesh` object holding copies of the arrays.
+    /// A `BodyMesh` object holding copies of the arrays at the given byte addresses of
+    /// `memory` (positions `f64`, UVs `f32`, the rest `u32`).
+    #[allow(clippy::too_many_arguments)]
     fn kiretsu_mesh(
-        positions: &[f64],
-        uvs: &[f32],
-        indices: &[u32],
-        ranges: &[u32],
-        bodies: &[u32],
+        memory: &JsValue,
+        positions: u32,
+        position_count: u32,
+        uvs: u32,
+        uv_count: u32,
+        indices: u32,
+        index_count: u32,
+        ranges: u32,
+        range_count: u32,
+        bodies: u32,
+        body_count: u32,
     ) -> JsValue;
+}
+
+/// The byte address in wasm memory and the length of `items`, for the JS that copies them.
+fn place<T>(items: &[T]) -> (u32, u32) {
+    (items.as_ptr() as usize as u32, items.len() as u32)
 }
 
 /// The working memory of every geometry call.
 #[derive(Default)]
 struct Scratch {
+    /// The module's memory, as JS sees it (taken on first use).
+    memory: Option<JsValue>,
     geometry: Geometry,
     polygons: Polygons,
     mesh: Mesh,
@@ -109,6 +162,16 @@ struct Scratch {
     uvs: Vec<f32>,
     ranges: Vec<u32>,
     ids: Vec<u32>,
+}
+
+impl Scratch {
+    /// A `Polygons` object holding copies of `self.polygons`.
+    fn polygons_to_js(&mut self) -> JsValue {
+        let memory = self.memory.get_or_insert_with(wasm_bindgen::memory);
+        let (coords, coord_count) = place(self.polygons.coords());
+        let (offsets, offset_count) = place(&self.polygons.offsets);
+        kiretsu_polygons(memory, coords, coord_count, offsets, offset_count)
+    }
 }
 
 thread_local! {
@@ -221,7 +284,7 @@ impl Fracture {
             s.geometry
                 .body_outline(&self.inner, body, &mut s.polygons)
                 .map_err(js_error)?;
-            Ok(kiretsu_polygons(s.polygons.coords(), &s.polygons.offsets))
+            Ok(s.polygons_to_js())
         })
     }
 
@@ -251,7 +314,7 @@ impl Fracture {
             s.geometry
                 .body_convex_parts(&self.inner, body, max, frame, &mut s.polygons)
                 .map_err(js_error)?;
-            Ok(kiretsu_polygons(s.polygons.coords(), &s.polygons.offsets))
+            Ok(s.polygons_to_js())
         })
     }
 
@@ -305,9 +368,24 @@ impl Fracture {
                 Some(b) => s.ids.push(b),
                 None => s.ids.extend(0..m.body_count() as u32),
             }
-            let positions = m.positions.as_flattened();
+            let memory = s.memory.get_or_insert_with(wasm_bindgen::memory);
+            let (positions, position_count) = place(m.positions.as_flattened());
+            let (uvs, uv_count) = place(&s.uvs);
+            let (indices, index_count) = place(&m.indices);
+            let (ranges, range_count) = place(&s.ranges);
+            let (ids, id_count) = place(&s.ids);
             Ok(kiretsu_mesh(
-                positions, &s.uvs, &m.indices, &s.ranges, &s.ids,
+                memory,
+                positions,
+                position_count,
+                uvs,
+                uv_count,
+                indices,
+                index_count,
+                ranges,
+                range_count,
+                ids,
+                id_count,
             ))
         })
     }
