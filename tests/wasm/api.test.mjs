@@ -92,8 +92,13 @@ test('no input makes a panic reach JS (seeded fuzz of every method)', () => {
   const junk = [NaN, Infinity, -Infinity, -1, 0, 1e308, -1e-308, 2 ** 32, 'x', null, undefined, {}, [], [1], 3.5];
   const pick = () => (rand() < 0.5 ? junk[Math.floor(rand() * junk.length)] : rand() * 500 - 50);
   const f = slab();
+  const body = () => (rand() < 0.7 ? Math.floor(rand() * f.bodyCount * 1.2) : pick());
+  const frame = () => (rand() < 0.6 ? ['world', 'centroid', 'local'][Math.floor(rand() * 3)] : pick());
   const calls = [
     () => f.strike(pick(), pick(), pick(), pick(), rand() < 0.5 ? pick() : undefined),
+    () => f.bodyOutline(body()), () => f.massProperties(body()),
+    () => f.convexParts(body(), rand() < 0.5 ? Math.floor(rand() * 12) : pick(), frame()),
+    () => f.mesh(rand() < 0.3 ? undefined : body(), rand() < 0.5 ? [pick(), pick(), pick(), pick()] : pick()),
     () => f.propagate(pick()),
     () => f.seek(rand() < 0.7 ? rand() * 300 : pick()),
     () => f.setMaterial(pick(), pick(), pick()),
