@@ -11,7 +11,7 @@
 use glam::DVec2;
 
 use super::stamps::StampMap;
-use super::{Frame, Geometry, MassProperties, Mesh, Polygons};
+use super::{check_max_vertices, Frame, Geometry, MassProperties, Mesh, Polygons};
 use crate::{Error, Fracture};
 
 /// What finding bodies keeps between calls.
@@ -163,11 +163,7 @@ impl Geometry {
         frame: Frame,
         out: &mut Polygons,
     ) -> Result<(), Error> {
-        if max_vertices < 3 {
-            return Err(Error::BadMaxVertices {
-                value: max_vertices,
-            });
-        }
+        check_max_vertices(max_vertices)?; // before the body: as the method by cells
         self.with_body(fracture, body, |g, cells| {
             g.convex_parts(fracture.pattern(), cells, max_vertices, frame, out)
         })

@@ -144,11 +144,7 @@ impl Geometry {
         frame: Frame,
         out: &mut Polygons,
     ) -> Result<(), Error> {
-        if max_vertices < 3 {
-            return Err(Error::BadMaxVertices {
-                value: max_vertices,
-            });
-        }
+        check_max_vertices(max_vertices)?;
         self.check_body(pattern, cells)?;
         let origin = match frame {
             Frame::World => DVec2::ZERO,
@@ -251,6 +247,16 @@ impl Geometry {
         }
         Ok(())
     }
+}
+
+/// Refuses a convex-part vertex limit below 3.
+fn check_max_vertices(max_vertices: usize) -> Result<(), Error> {
+    if max_vertices < 3 {
+        return Err(Error::BadMaxVertices {
+            value: max_vertices,
+        });
+    }
+    Ok(())
 }
 
 /// A body whose cells have been checked, with what the algorithms read of it.
