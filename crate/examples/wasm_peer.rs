@@ -4,10 +4,12 @@
 //!
 //! The per-frame queries do what `src/wasm.rs` does for JS: fill reused buffers with the
 //! body of each cell, the main flags, the crack segments and the tips, and drain the events.
+//! The body geometry of every fragment is what `src/wasm/geometry.rs` computes for
+//! `massProperties`, `bodyOutline` and `convexParts` (without the copies into JS).
 
 use std::time::Instant;
 
-use kiretsu::{EventKind, Fracture, Model, Options};
+use kiretsu::{EventKind, Fracture, Frame, Geometry, Model, Options, Polygons};
 
 const CELL: f64 = 10.0;
 
@@ -66,6 +68,7 @@ fn main() {
     // of a busy machine (as tests/wasm/bench-run.mjs does).
     let mut runs: Vec<Run> = Vec::new();
     let (mut cells, mut segment_count, mut events, mut body_count) = (0, 0, 0, 0);
+    let mut shattered = None;
     for _ in 0..5 {
         let (frames, queries, f, n_segments, n_events) = frames();
         cells = f.pattern().cells().len();
@@ -73,7 +76,9 @@ fn main() {
         segment_count = n_segments;
         events = n_events;
         runs.push((frames, queries));
+        shattered = Some(f);
     }
+    let geometry = shattered.map_or_else(String::new, |f| geometry(&f));
     let min_over = |pick: fn(&Run) -> &Vec<f64>| -> Vec<f64> {
         (0..pick(&runs[0]).len())
             .map(|i| {
@@ -86,7 +91,7 @@ fn main() {
     let frames = min_over(|r| &r.0);
     let queries = min_over(|r| &r.1);
     println!(
-        r#"{{"build100k":{{"cells":{cells100k},{}}},"frame10k":{{"cells":{},"crackSegments":{},"events":{events},"bodies":{},"runs":5,{}}},"queries10k":{{{}}}}}"#,
+        r#"{{"build100k":{{"cells":{cells100k},{}}},"frame10k":{{"cells":{},"crackSegments":{},"events":{events},"bodies":{},"runs":5,{}}},"queries10k":{{{}}},"geometry10k":{{{geometry}}}}}"#,
         stats(&builds),
         cells,
         segment_count,
@@ -94,6 +99,28 @@ fn main() {
         stats(&frames),
         stats(&queries),
     )
+}
+
+/// The body geometry of every fragment of `f`, as the wasm benchmark asks it, with one kept
+/// workspace: the fastest of 7 rounds, as JSON fields.
+fn geometry(f: &Fracture) -> String {
+    let fragments: Vec<u32> = (0..f.body_count() as u32)
+        .filter(|&b| !f.is_main(b))
+        .collect();
+    let mut g = Geometry::new();
+    let (mut ring, mut parts) = (Polygons::new(), Polygons::new());
+    let mut best = f64::INFINITY;
+    for _ in 0..7 {
+        let t = Instant::now();
+        for &b in &fragments {
+            g.body_mass_properties(f, b).expect("a body");
+            g.body_outline(f, b, &mut ring).expect("a body");
+            g.body_convex_parts(f, b, 8, Frame::Centroid, &mut parts)
+                .expect("a body");
+        }
+        best = best.min(ms(t));
+    }
+    format!(r#""fragments":{},"runs":7,"total":{best}"#, fragments.len())
 }
 
 /// One run of frames at 10k cells: the strike, then step + queries until the tips stop.

@@ -14,7 +14,7 @@ const stats = (xs) => {
 };
 
 /** Runs every measurement with the `kiretsu` module; times in milliseconds. */
-export function run({ Fracture }, { buildRuns = 5, frameCells = 10_000, frameRuns = 5 } = {}) {
+export function run({ Fracture }, { buildRuns = 5, frameCells = 10_000, frameRuns = 5, geometryRuns = 7 } = {}) {
   const now = () => performance.now();
   // 1. Building a 100k-cell object (sampling, Voronoi, clipping, graph, timeline).
   const builds = [];
@@ -78,6 +78,39 @@ export function run({ Fracture }, { buildRuns = 5, frameCells = 10_000, frameRun
     }
     f.free();
   }
+  // 4. Body geometry of every fragment of the shattering (mass properties, outline, convex
+  //    parts at the default limit relative to the centroid: what a physics engine takes),
+  //    one call of each per fragment; the fastest of `geometryRuns` rounds, in total and
+  //    per kind of call.
+  let geometry;
+  {
+    const f = new Fracture(square(frameCells), options);
+    const s = side(frameCells);
+    f.strike(s / 2, s - 1, 0, -1);
+    for (let i = 0; i < 10_000 && !(f.tipCount === 0 && f.time > 2 * CELL); i++) f.step();
+    const main = f.bodyMain();
+    const fragments = [];
+    for (let b = 0; b < main.length; b++) if (!main[b]) fragments.push(b);
+    const best = { total: Infinity, mass: Infinity, outline: Infinity, parts: Infinity };
+    const time = (key, fn) => {
+      const t0 = now();
+      for (const b of fragments) fn(b);
+      best[key] = Math.min(best[key], now() - t0);
+    };
+    let corners = 0;
+    for (let r = 0; r < geometryRuns; r++) {
+      time('total', (b) => {
+        const m = f.massProperties(b), ring = f.bodyOutline(b), parts = f.convexParts(b, 8, 'centroid');
+        corners += parts.offsets[parts.offsets.length - 1] + ring.offsets.length + (m.area > 0 ? 0 : NaN);
+      });
+      time('mass', (b) => f.massProperties(b));
+      time('outline', (b) => f.bodyOutline(b));
+      time('parts', (b) => f.convexParts(b, 8, 'centroid'));
+    }
+    if (!(corners > 0)) throw new Error('bad geometry');
+    geometry = { cells: f.cellCount, fragments: fragments.length, runs: geometryRuns, ...best };
+    f.free();
+  }
   const minOver = (key) => runs[0][key].map((_, i) => Math.min(...runs.map((r) => r[key][i])));
   const result = {
     build100k: { cells: cells100k, ...stats(builds) },
@@ -85,6 +118,7 @@ export function run({ Fracture }, { buildRuns = 5, frameCells = 10_000, frameRun
     queries10k: stats(minOver('queries')),
     frame10kRaw: stats(runs.flatMap((r) => r.frames)),
     render10k: { width: 960, height: 540, ...stats(renders) },
+    geometry10k: geometry,
   };
   return result;
 }

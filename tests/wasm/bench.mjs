@@ -37,7 +37,10 @@ const nativeAfter = nativeRun();
 let native = null;
 if (nativeBefore && nativeAfter) {
   const better = (key, by) => (nativeBefore[key][by] <= nativeAfter[key][by] ? nativeBefore : nativeAfter)[key];
-  native = { build100k: better('build100k', 'min'), frame10k: better('frame10k', 'mean'), queries10k: better('queries10k', 'mean') };
+  native = {
+    build100k: better('build100k', 'min'), frame10k: better('frame10k', 'mean'), queries10k: better('queries10k', 'mean'),
+    geometry10k: better('geometry10k', 'total'),
+  };
 }
 
 const report = { chromium, node, native };
@@ -51,5 +54,9 @@ console.log(`  frame at ${c.frame10k.cells} cells (step + cellBodies, bodyMain, 
   `mean ${ms(c.frame10k.mean)}, p95 ${ms(c.frame10k.p95)}, max ${ms(c.frame10k.max)}; queries alone mean ${ms(c.queries10k.mean)}, p95 ${ms(c.queries10k.p95)}` +
   (native ? `; native frame mean ${ms(native.frame10k.mean)}, p95 ${ms(native.frame10k.p95)}` : ''));
 console.log(`  render(960, 540) at ${c.frame10k.cells} cells, each frame of a run: mean ${ms(c.render10k.mean)}, p95 ${ms(c.render10k.p95)}`);
+const g = c.geometry10k;
+console.log(`  body geometry of every fragment at ${g.cells} cells (${g.fragments} fragments; massProperties, bodyOutline, ` +
+  `convexParts(b, 8, 'centroid') each), fastest of ${g.runs}: ${ms(g.total)} in total (alone: mass ${ms(g.mass)}, ` +
+  `outline ${ms(g.outline)}, parts ${ms(g.parts)})` + (native ? `; native ${ms(native.geometry10k.total)}` : ''));
 console.log(`  (raw, all runs: frame mean ${ms(c.frame10kRaw.mean)}, p95 ${ms(c.frame10kRaw.p95)}, max ${ms(c.frame10kRaw.max)})`);
 console.log(`  (Node ${process.version}: build min ${ms(node.build100k.min)}, frame mean ${ms(node.frame10k.mean)}, p95 ${ms(node.frame10k.p95)})`);
