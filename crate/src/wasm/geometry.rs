@@ -28,7 +28,8 @@ const TYPES: &'static str = r#"
  * Polygons in flat arrays: polygon `i` is the points `offsets[i] .. offsets[i + 1]`, i.e.
  * `coords[2 * offsets[i] .. 2 * offsets[i + 1]]` as `x0, y0, x1, y1, …`. `offsets` has one
  * entry more than there are polygons, the first 0 (as `cellOffsets`). A polygon's last
- * point joins its first; none is repeated. Fresh copies: they never detach.
+ * point joins its first; none is repeated. Fresh copies, made for each call: they never
+ * detach and share no memory with wasm or with other results.
  */
 export interface Polygons {
   coords: Float64Array;
@@ -57,7 +58,8 @@ export interface MassProperties {
  * (first index, index count) and vertices of its own (none is shared between bodies, so
  * each can move on its own). UVs map the rectangle asked for onto [0, 1]²: `u` grows with
  * x, `v` is 0 at the rectangle's top (largest y) and 1 at its bottom, so an image (top row
- * first) appears upright. Fresh copies: they never detach.
+ * first) appears upright. Fresh copies, made for each call: they never detach and share
+ * no memory with wasm or with other results.
  */
 export interface BodyMesh {
   positions: Float64Array;
