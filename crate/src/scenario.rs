@@ -17,11 +17,11 @@
 //! - `outline`: its boundary rings, the outer ring counter-clockwise first, then any rings
 //!   around holes, clockwise (their signed areas sum to `area`);
 //! - `parts`: convex polygons covering it exactly without overlap, counter-clockwise, at
-//!   most [`DEFAULT_MAX_VERTICES`](crate::DEFAULT_MAX_VERTICES) corners each.
+//!   most [`DEFAULT_MAX_VERTICES`] corners each.
 //!
 //! A ring or part is a list of `[x, y]` points whose last point joins the first (none is
-//! repeated). They are [`Geometry`](crate::Geometry)'s outline, convex parts (in
-//! [`Frame::World`](crate::Frame::World)) and mass properties of the body's cells.
+//! repeated). They are [`Geometry`]'s outline, convex parts (in
+//! [`Frame::World`]) and mass properties of the body's cells.
 
 use serde::{Deserialize, Serialize};
 
