@@ -26,6 +26,7 @@
 mod cells; // the cells' polygons and bodies as zero-copy views
 mod cracks; // `crackSegments` and `tips`: the crack front, whole cracks kept between frames
 mod events; // `drainEvents` and `bodies`: items handed to JS as flat numbers
+mod geometry; // `bodyOutline`, `convexParts`, `massProperties`, `mesh`: body geometry as fresh arrays
 mod fracture; // the exported `Fracture` class: made from JS values, struck, moved in time
 mod glue; // core errors and bad JS values as thrown JS `Error`s; why no panic reaches JS
 mod js; // the JS functions imported: inline helpers, and standard ones that may throw
