@@ -12,6 +12,9 @@ cargo fmt --all -- --check
 step "clippy (native and wasm32), warnings denied"
 cargo clippy --workspace --all-targets -- -D warnings
 CARGO_TARGET_DIR=target/wasm cargo clippy -p kiretsu --lib --target wasm32-unknown-unknown -- -D warnings
+step "clippy without the renderer (the core: --no-default-features), native and wasm32"
+cargo clippy -p kiretsu --all-targets --no-default-features -- -D warnings
+CARGO_TARGET_DIR=target/wasm cargo clippy -p kiretsu --lib --target wasm32-unknown-unknown --no-default-features -- -D warnings
 step "rustdoc, warnings denied"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 step "no fused multiply-add in the engine (cross-platform determinism)"
@@ -21,6 +24,8 @@ if grep -rn "mul_add" crate/src; then
 fi
 step "cargo test (unit, integration, property, CLI, golden images, doctests)"
 cargo test --workspace
+step "cargo test without the renderer (the core: --no-default-features)"
+cargo test -p kiretsu --no-default-features
 step "sampler statistics at full size (release): the darts sampler against Bridson's"
 KIRETSU_STATS_HEAVY=1 cargo test --release -p kiretsu --test sampler_stats
 step "JavaScript peer (web/bench/peer)"

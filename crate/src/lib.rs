@@ -30,6 +30,7 @@ mod grid;
 mod nonmax;
 mod outline;
 mod pattern;
+#[cfg(feature = "render")]
 pub mod render;
 mod rng;
 mod sampling;
@@ -51,7 +52,8 @@ pub use rng::Rng;
 pub use sampling::Sampler;
 pub use trace::{islands_from_alpha, outline_from_alpha, Rings, MAX_TRACE_PIXELS, MIN_TRACE_AREA};
 
-/// The README's Rust example is compiled and run as a doctest, so it stays true.
-#[cfg(doctest)]
+/// The README's Rust example is compiled and run as a doctest, so it stays true (it draws
+/// with the renderer).
+#[cfg(all(doctest, feature = "render"))]
 #[doc = include_str!("../../README.md")]
 struct ReadmeDoctests;

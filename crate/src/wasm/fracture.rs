@@ -10,6 +10,7 @@ use super::events::Items;
 use super::glue::{bad, js_error};
 use super::options::options;
 use super::read::{describe, expect_number, points};
+#[cfg(feature = "render")]
 use super::render::Picture;
 use crate::fracture::{self, Material};
 
@@ -32,6 +33,7 @@ pub struct Fracture {
     /// Events and bodies on their way to JS.
     pub(super) items: Items,
     /// What `render` draws into and with.
+    #[cfg(feature = "render")]
     pub(super) picture: Picture,
 }
 
@@ -96,6 +98,7 @@ impl Fracture {
             cells: CellViews::default(),
             cracks: Cracks::default(),
             items: Items::default(),
+            #[cfg(feature = "render")]
             picture: Picture::new(),
         })
     }

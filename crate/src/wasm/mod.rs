@@ -32,6 +32,7 @@ mod js; // the JS functions imported: inline helpers, and standard ones that may
 mod options; // `FractureOptions` read from a JS object
 mod queries; // counts, the outline, the state JSON: numbers and copies
 mod read; // the caller's values read without a throw reaching wasm: numbers, points
+#[cfg(feature = "render")]
 mod render; // `render` and `transformBuffer`: the kept picture and the moved bodies
 mod types; // the TypeScript types of the JS objects taken and returned
 mod views; // zero-copy typed-array views into wasm memory

@@ -1,7 +1,7 @@
 //! Zero-copy typed-array views of buffers in wasm memory, and the rule that makes them
 //! sound: a view is valid until the next call that can allocate.
 
-use js_sys::{Float64Array, Uint32Array, Uint8Array, Uint8ClampedArray};
+use js_sys::{Float64Array, Uint32Array, Uint8Array};
 
 /// A typed-array view of `buf` in wasm memory.
 ///
@@ -38,9 +38,10 @@ pub(super) fn view_u8(buf: &[u8]) -> Uint8Array {
 /// Like [`view_f64`], for clamped bytes (what `ImageData` takes). js-sys's own
 /// `Uint8ClampedArray::view` hands back a plain `Uint8Array`, so this re-types a `u8` view
 /// over the same bytes (no copy).
-pub(super) fn view_clamped(buf: &[u8]) -> Uint8ClampedArray {
+#[cfg(feature = "render")]
+pub(super) fn view_clamped(buf: &[u8]) -> js_sys::Uint8ClampedArray {
     let bytes = view_u8(buf);
-    Uint8ClampedArray::new_with_byte_offset_and_length(
+    js_sys::Uint8ClampedArray::new_with_byte_offset_and_length(
         &bytes.buffer(),
         bytes.byte_offset(),
         bytes.length(),
