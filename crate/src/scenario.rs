@@ -411,7 +411,9 @@ impl State {
 
     /// The state as compact JSON text.
     pub fn to_json(&self) -> String {
-        serde_json::to_string(self).expect("a state always serialises")
+        // Not `expect`: formatting the error would pull serde_json's error messages and
+        // `Debug` into the wasm for a failure that cannot happen.
+        serde_json::to_string(self).unwrap_or_else(|_| unreachable!("a state always serialises"))
     }
 }
 

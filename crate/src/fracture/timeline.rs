@@ -95,8 +95,10 @@ impl Fracture {
             self.base = info.time;
             self.steps = 0;
             self.material = m;
+            // Not `expect`: that would format the error with `Debug`, whose derived code
+            // (every variant's name and fields) would then be in the wasm.
             self.strike(info.point.into(), dir.into(), info.reach)
-                .expect("a recorded strike replays");
+                .unwrap_or_else(|_| unreachable!("a recorded strike replays"));
         }
         self.advance_to(t);
         (self.base, self.steps, self.step, self.material) = (base, steps, step, material);
