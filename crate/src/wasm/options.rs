@@ -5,7 +5,7 @@ use wasm_bindgen::prelude::*;
 
 use super::glue::bad;
 use super::js::{is_array, object_keys};
-use super::read::{describe, expect_number, points, read, reason};
+use super::read::{describe, expect_number, points, quoted, read, reason};
 use crate::fracture::{Model, Options};
 
 /// The largest seed a JS number holds exactly.
@@ -33,7 +33,8 @@ pub(super) fn options(v: &JsValue) -> Result<Options, JsError> {
         let key = key.as_string().unwrap_or_default();
         if !OPTION_FIELDS.contains(&key.as_str()) {
             return Err(bad(format!(
-                "unknown option {key:?} (known: {})",
+                "unknown option {} (known: {})",
+                quoted(&key),
                 OPTION_FIELDS.join(", ")
             )));
         }

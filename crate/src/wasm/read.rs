@@ -19,7 +19,7 @@ const MAX_POINTS: u32 = 1 << 24;
 /// code (no getters, no Proxy traps), so it cannot throw.
 pub(super) fn describe(v: &JsValue) -> String {
     if let Some(s) = v.as_string() {
-        format!("{s:?}")
+        quoted(&s)
     } else if let Some(x) = v.as_f64() {
         Num(x).to_string()
     } else if let Some(b) = v.as_bool() {
@@ -40,6 +40,13 @@ pub(super) fn describe(v: &JsValue) -> String {
             _ => "an object".into(),
         }
     }
+}
+
+/// `s` in double quotes, escaped as JSON escapes it: with serde_json's escaper, which the
+/// state JSON needs anyway (Rust's `{:?}` would bring its own and Unicode's tables of
+/// printable characters, about 3.5 KB of the gzipped wasm).
+pub(super) fn quoted(s: &str) -> String {
+    serde_json::to_string(s).unwrap_or_else(|_| unreachable!("a string always serialises"))
 }
 
 /// Why reading a value failed: the thrown `Error`'s message, or the thrown value.
