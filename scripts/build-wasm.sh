@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # `npm run build`: the npm package `kiretsu` in pkg/ — wasm-pack (release, --target web)
-# with wasm-opt from the npm `binaryen` package, its entry points for Node and for
-# bundlers that do not copy the .wasm (scripts/package/entries.mjs), then a package.json
-# fit to publish, the README and the files it shows and links to. The wasm build is
-# skipped when pkg/ is newer than every input; the package's files are written every time.
+# with wasm-opt from the npm `binaryen` package, twice: the whole crate in pkg/ (`kiretsu`)
+# and the crate without the renderer in pkg/core/ (`kiretsu/core`); each with its entry
+# points for Node and for bundlers that do not copy the .wasm (scripts/package/entries.mjs);
+# then a package.json fit to publish, the README and the files it shows and links to. The
+# wasm builds are skipped when pkg/ is newer than every input; the package's files are
+# written every time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -23,46 +25,60 @@ esac
 
 stamp=pkg/.build-stamp
 build=yes
-if [[ "${1:-}" != "--force" && -f $stamp && -f pkg/kiretsu_bg.wasm ]]; then
+if [[ "${1:-}" != "--force" && -f $stamp && -f pkg/kiretsu_bg.wasm && -f pkg/core/kiretsu_bg.wasm ]]; then
   inputs=(crate/src crate/Cargo.toml Cargo.toml Cargo.lock .cargo scripts/build-wasm.sh scripts/wasm-guard.js scripts/package)
   newer=$(find "${inputs[@]}" -newer "$stamp" -print -quit)
   if [[ -z $newer ]]; then build=no; fi
 fi
 
-if [[ $build == yes ]]; then
-  # The stamp takes the time the build starts, so a source edited during the build is
-  # seen as newer next time.
-  mkdir -p pkg
-  started=$(mktemp pkg/.build-started.XXXXXX)
-  trap 'rm -f "$started"' EXIT
-  rm -rf pkg/snippets   # snippet folders are named by hash: drop stale ones
-  wasm-pack build crate --release --target web --out-dir ../pkg --out-name kiretsu --no-pack
+# One build of the crate into DIR (cargo's extra arguments after it): wasm-pack, the glue
+# made to guard freed objects, the entry points (scripts/package/entries.mjs) for the
+# package subpath ENTRY.
+build_into() {
+  local dir=$1 entry=$2
+  shift 2
+  rm -rf "$dir/snippets"   # snippet folders are named by hash: drop stale ones
+  wasm-pack build crate --release --target web --out-dir "../$dir" --out-name kiretsu --no-pack "$@"
 
-  node - <<'JS'
+  node - "$dir" <<'JS'
 const fs = require('fs');
-fs.rmSync('pkg/.gitignore', { force: true });
+const dir = process.argv[2];
+fs.rmSync(`${dir}/.gitignore`, { force: true });
 // The raw wasm exports in InitOutput pass externrefs, typed `any` by wasm-bindgen; nobody
 // calls them directly, and `unknown` keeps the package free of `any`.
-for (const f of ['pkg/kiretsu.d.ts', 'pkg/kiretsu_bg.wasm.d.ts']) {
+for (const f of [`${dir}/kiretsu.d.ts`, `${dir}/kiretsu_bg.wasm.d.ts`]) {
   fs.writeFileSync(f, fs.readFileSync(f, 'utf8').replace(/(:\s*|=>\s*)any\b/g, '$1unknown'));
 }
 // Calls after free() throw an Error naming the class and member (scripts/wasm-guard.js),
 // for every exported class. It relies on wasm-bindgen keeping the pointer in __wbg_ptr.
-const glue = fs.readFileSync('pkg/kiretsu.js', 'utf8');
+const glue = fs.readFileSync(`${dir}/kiretsu.js`, 'utf8');
 const classes = [...glue.matchAll(/^export class (\w+) \{/gm)].map((m) => m[1]);
 if (classes.length === 0 || !glue.includes('this.__wbg_ptr = 0;')) {
   throw new Error('build-wasm: the wasm-bindgen glue no longer looks as scripts/wasm-guard.js expects');
 }
-fs.writeFileSync('pkg/kiretsu.js',
+fs.writeFileSync(`${dir}/kiretsu.js`,
   glue + fs.readFileSync('scripts/wasm-guard.js', 'utf8') + classes.map((c) => `kiretsuGuard(${c});\n`).join(''));
 JS
-  node scripts/package/entries.mjs
+  node scripts/package/entries.mjs "$dir" "$entry"
+  local raw gz
+  raw=$(stat -c %s "$dir/kiretsu_bg.wasm")
+  gz=$(gzip -9 -c "$dir/kiretsu_bg.wasm" | wc -c)
+  echo "build-wasm: $dir/kiretsu_bg.wasm ($entry) $raw bytes, $gz gzipped ($opt_version)"
+}
+
+if [[ $build == yes ]]; then
+  # The stamp takes the time the build starts, so a source edited during the build is
+  # seen as newer next time.
+  mkdir -p pkg/core
+  started=$(mktemp pkg/.build-started.XXXXXX)
+  trap 'rm -f "$started"' EXIT
+  # `kiretsu`: everything, the renderer included. `kiretsu/core`: without the renderer
+  # (no tiny-skia), for games that draw with their own.
+  build_into pkg kiretsu
+  build_into pkg/core kiretsu/core --no-default-features
   mv "$started" "$stamp"
-  raw=$(stat -c %s pkg/kiretsu_bg.wasm)
-  gz=$(gzip -9 -c pkg/kiretsu_bg.wasm | wc -c)
-  echo "build-wasm: pkg/kiretsu_bg.wasm $raw bytes, $gz gzipped ($opt_version)"
 else
-  echo "build-wasm: pkg/kiretsu_bg.wasm is up to date"
+  echo "build-wasm: pkg/kiretsu_bg.wasm and pkg/core/kiretsu_bg.wasm are up to date"
 fi
 
 # Every time (it is quick, and the README or its pictures may have changed): package.json,
@@ -73,10 +89,12 @@ import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 const { shippedFiles } = await import(pathToFileURL(path.resolve('scripts/markdown-links.mjs')).href);
 
-const own = ['kiretsu_bg.wasm', 'kiretsu.js', 'kiretsu.d.ts', 'kiretsu_bg.wasm.d.ts', 'snippets/',
+// Each build's files: `kiretsu` in the package's root, `kiretsu/core` in core/.
+const build = ['kiretsu_bg.wasm', 'kiretsu.js', 'kiretsu.d.ts', 'kiretsu_bg.wasm.d.ts', 'snippets/',
   // scripts/package/entries.mjs
   'kiretsu-glue.js', 'kiretsu-load.js', 'kiretsu-node.js', 'kiretsu-node.cjs', 'kiretsu-node.d.ts', 'kiretsu-node.d.cts',
   'kiretsu-inline.js', 'kiretsu-inline.d.ts', 'kiretsu-wasm-base64.js'];
+const own = [...build, ...build.map((f) => `core/${f}`)];
 const absent = own.filter((f) => !fs.existsSync(path.join('pkg', f)));
 if (absent.length > 0) {
   console.error(`build-wasm: pkg/ lacks ${absent.join(', ')}: run \`npm run build -- --force\``);
@@ -99,6 +117,21 @@ for (const f of shipped) {
   fs.copyFileSync(f, path.join('pkg', f));
 }
 
+/** The export conditions of the build whose files are in `dir`, at the same subpath. */
+function buildExports(dir) {
+  return {
+    [dir]: {
+      node: {
+        import: { types: `${dir}/kiretsu-node.d.ts`, default: `${dir}/kiretsu-node.js` },
+        require: { types: `${dir}/kiretsu-node.d.cts`, default: `${dir}/kiretsu-node.cjs` },
+      },
+      types: `${dir}/kiretsu.d.ts`,
+      default: `${dir}/kiretsu.js`,
+    },
+    [`${dir}/inline`]: { types: `${dir}/kiretsu-inline.d.ts`, default: `${dir}/kiretsu-inline.js` },
+    [`${dir}/kiretsu_bg.wasm`]: `${dir}/kiretsu_bg.wasm`,
+  };
+}
 const crate = fs.readFileSync('crate/Cargo.toml', 'utf8');
 const version = /^version\s*=\s*"([^"]+)"/m.exec(crate)[1];
 const pkg = {
@@ -112,17 +145,10 @@ const pkg = {
   types: './kiretsu.d.ts',
   // Node (and Deno, Bun) read the .wasm from disk; browsers and bundlers fetch it from
   // next to kiretsu.js (webpack, Vite and Parcel copy it), or take it inlined (`inline`).
+  // `kiretsu/core` is the same without the renderer.
   exports: {
-    '.': {
-      node: {
-        import: { types: './kiretsu-node.d.ts', default: './kiretsu-node.js' },
-        require: { types: './kiretsu-node.d.cts', default: './kiretsu-node.cjs' },
-      },
-      types: './kiretsu.d.ts',
-      default: './kiretsu.js',
-    },
-    './inline': { types: './kiretsu-inline.d.ts', default: './kiretsu-inline.js' },
-    './kiretsu_bg.wasm': './kiretsu_bg.wasm',
+    ...buildExports('.'),
+    ...buildExports('./core'),
     './package.json': './package.json',
   },
   files: [...own, ...shipped],

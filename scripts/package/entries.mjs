@@ -1,7 +1,9 @@
-// Called by scripts/build-wasm.sh after wasm-pack, from the repository's root. Turns pkg/'s
-// wasm-bindgen glue (kiretsu.js) into kiretsu-glue.js, which every entry point shares and
-// which knows no place to load the .wasm from; writes the entry points, each of which
-// does; and makes the declarations type-check without the `dom` lib or skipLibCheck.
+// Called by scripts/build-wasm.sh after each wasm-pack build, from the repository's root,
+// as `node scripts/package/entries.mjs DIR ENTRY`: the build in DIR (pkg/, pkg/core/) is
+// the package's subpath ENTRY (`kiretsu`, `kiretsu/core`). Turns DIR's wasm-bindgen glue
+// (kiretsu.js) into kiretsu-glue.js, which every entry point shares and which knows no
+// place to load the .wasm from; writes the entry points, each of which does; and makes
+// the declarations type-check without the `dom` lib or skipLibCheck.
 //   kiretsu.js                                 browsers, bundlers that copy kiretsu_bg.wasm: fetches it
 //   kiretsu-node.js / .cjs / .d.ts / .d.cts    Node (ESM and CommonJS): reads the file
 //   kiretsu-inline.js / .d.ts                  the .wasm inlined as base64 (kiretsu-wasm-base64.js)
@@ -10,8 +12,14 @@ import fs from 'node:fs';
 import { build } from 'esbuild';
 
 const here = 'scripts/package';
+const [dir, entry] = process.argv.slice(2);
+if (dir === undefined || !/^kiretsu(\/\w+)?$/.test(entry ?? '')) {
+  throw new Error('usage: node scripts/package/entries.mjs DIR ENTRY (kiretsu or kiretsu/SUBPATH)');
+}
 const read = (f) => fs.readFileSync(f, 'utf8');
-const write = (f, text) => fs.writeFileSync(`pkg/${f}`, text);
+const write = (f, text) => fs.writeFileSync(`${dir}/${f}`, text);
+/** A file of ours whose messages name the inlined entry, naming this build's. */
+const ours = (f) => read(`${here}/${f}`).replaceAll("'kiretsu/inline'", `'${entry}/inline'`);
 const fail = (why) => {
   throw new Error(`scripts/package/entries.mjs: ${why}; the wasm-bindgen output no longer looks as expected`);
 };
@@ -19,14 +27,14 @@ const fail = (why) => {
 // ---- The glue. Its init() fetches through wasm-fetch.js, whose errors name the README's
 // "Bundlers" section, and has no default URL: `import.meta.url` would tie every entry to
 // the file's place, which only kiretsu.js (the browsers') relies on.
-let glue = read('pkg/kiretsu.js');
+let glue = read(`${dir}/kiretsu.js`);
 const glueDefault = "module_or_path = new URL('kiretsu_bg.wasm', import.meta.url);";
 const glueFetch = 'module_or_path = fetch(module_or_path);';
 for (const line of [glueDefault, glueFetch]) if (glue.split(line).length !== 2) fail(`the glue has no single \`${line}\``);
-glue = glue.replace(glueDefault, "throw new Error('kiretsu: kiretsu-glue.js loads no .wasm of its own; import kiretsu');")
+glue = glue.replace(glueDefault, `throw new Error('kiretsu: kiretsu-glue.js loads no .wasm of its own; import ${entry}');`)
   .replace(glueFetch, 'module_or_path = kiretsuFetchWasm(module_or_path);');
 if (glue.includes('import.meta')) fail('the glue still names import.meta');
-write('kiretsu-glue.js', glue + read(`${here}/wasm-fetch.js`));
+write('kiretsu-glue.js', glue + ours('wasm-fetch.js'));
 
 // ---- Declarations without the `dom` lib. wasm-bindgen's name DOM and WebAssembly types
 // (`RequestInfo`, `Response`, `BufferSource`, `WebAssembly.Module`, ...) that a Node or
@@ -59,11 +67,11 @@ function portable(dts, file) {
   if (replaced === 0) fail(`${file} names no DOM or WebAssembly type`);
   return portableTypes + body;
 }
-for (const f of ['kiretsu.d.ts', 'kiretsu_bg.wasm.d.ts']) write(f, portable(read(`pkg/${f}`), f));
+for (const f of ['kiretsu.d.ts', 'kiretsu_bg.wasm.d.ts']) write(f, portable(read(`${dir}/${f}`), f));
 
 // ---- The entries whose init() and initSync() find the .wasm themselves when given
 // nothing: their declarations are kiretsu.d.ts's with that argument optional.
-const dts = read('pkg/kiretsu.d.ts');
+const dts = read(`${dir}/kiretsu.d.ts`);
 const initSyncDecl = /^export function initSync\((\w+): (.*)\): InitOutput;$/m.exec(dts) ?? fail('no initSync declaration');
 const initDecl = /^export default function __wbg_init ?\((.*)\): Promise<InitOutput>;$/m.exec(dts) ?? fail('no init declaration');
 const initSyncOptional = `export function initSync(${initSyncDecl[1]}?: ${initSyncDecl[2]}): InitOutput;`;
@@ -87,24 +95,24 @@ export default function init(${initDecl[1]}): Promise<InitOutput>;
 ${initSyncOptional}
 `;
 }
-write('kiretsu-node.d.ts', selfLoadingTypes('The `node` export condition of `kiretsu`.',
+write('kiretsu-node.d.ts', selfLoadingTypes(`The \`node\` export condition of \`${entry}\`.`,
   'kiretsu_bg.wasm, read from next to this module'));
-write('kiretsu-inline.d.ts', selfLoadingTypes('`kiretsu/inline`: the .wasm inlined, for bundlers that do not copy it.', 'the bytes inlined in this module'));
+write('kiretsu-inline.d.ts', selfLoadingTypes(`\`${entry}/inline\`: the .wasm inlined, for bundlers that do not copy it.`, 'the bytes inlined in this module'));
 // A CommonJS declaration file may not re-export an ES module's, so the whole of it.
 write('kiretsu-node.d.cts', dts.replace(initSyncDecl[0], initSyncOptional));
 
-fs.copyFileSync(`${here}/browser.js`, 'pkg/kiretsu.js');
-fs.copyFileSync(`${here}/load.js`, 'pkg/kiretsu-load.js');
-fs.copyFileSync(`${here}/node.js`, 'pkg/kiretsu-node.js');
-fs.copyFileSync(`${here}/inline.js`, 'pkg/kiretsu-inline.js');
+write('kiretsu.js', ours('browser.js'));
+write('kiretsu-load.js', ours('load.js'));
+write('kiretsu-node.js', ours('node.js'));
+write('kiretsu-inline.js', ours('inline.js'));
 write('kiretsu-wasm-base64.js', "// kiretsu_bg.wasm as base64, for kiretsu-inline.js.\nexport default '" +
-  fs.readFileSync('pkg/kiretsu_bg.wasm').toString('base64') + "';\n");
+  fs.readFileSync(`${dir}/kiretsu_bg.wasm`).toString('base64') + "';\n");
 
 // CommonJS for require('kiretsu'): the Node entry with everything it imports, bundled.
 // `import.meta.url` (the module's own URL, where the .wasm is looked up) becomes the file's.
 await build({
-  entryPoints: ['pkg/kiretsu-node.js'],
-  outfile: 'pkg/kiretsu-node.cjs',
+  entryPoints: [`${dir}/kiretsu-node.js`],
+  outfile: `${dir}/kiretsu-node.cjs`,
   bundle: true,
   format: 'cjs',
   platform: 'node',

@@ -104,19 +104,21 @@ test('a README link to a file left out of the tarball, or to pkg/, is caught', (
 });
 
 test('the tarball holds everything the module loads, the files its pages link to, and nothing else', () => {
-  // wasm-bindgen's inline JS (building events and bodies), in folders named by hash.
-  const snippets = readdirSync(join(pkgDir, 'snippets'), { recursive: true })
-    .filter((f) => f.endsWith('.js')).map((f) => `snippets/${f}`);
-  assert.ok(snippets.length > 0);
+  // wasm-bindgen's inline JS (building events and bodies), in folders named by hash; in
+  // the package's root (`kiretsu`) and in core/ (`kiretsu/core`, the build without the renderer).
+  const snippets = ['', 'core/'].flatMap((dir) => readdirSync(join(pkgDir, dir, 'snippets'), { recursive: true })
+    .filter((f) => f.endsWith('.js')).map((f) => `${dir}snippets/${f}`));
+  assert.ok(snippets.some((f) => f.startsWith('snippets/')) && snippets.some((f) => f.startsWith('core/snippets/')), snippets.join());
   const { name, version } = JSON.parse(readFileSync(join(unpacked, 'package/package.json'), 'utf8'));
   assert.equal(name, 'kiretsu');
   assert.match(version, /^\d+\.\d+\.\d+/);
   const { linked } = checkPages(join(unpacked, 'package'), packed);
   // The entries (scripts/package/): browsers', Node's (ES module and CommonJS), inlined.
-  const entries = ['kiretsu.js', 'kiretsu.d.ts', 'kiretsu-node.js', 'kiretsu-node.cjs', 'kiretsu-node.d.ts', 'kiretsu-node.d.cts',
-    'kiretsu-inline.js', 'kiretsu-inline.d.ts', 'kiretsu-wasm-base64.js', 'kiretsu-load.js', 'kiretsu-glue.js'];
+  const build = ['kiretsu.js', 'kiretsu.d.ts', 'kiretsu-node.js', 'kiretsu-node.cjs', 'kiretsu-node.d.ts', 'kiretsu-node.d.cts',
+    'kiretsu-inline.js', 'kiretsu-inline.d.ts', 'kiretsu-wasm-base64.js', 'kiretsu-load.js', 'kiretsu-glue.js',
+    'kiretsu_bg.wasm', 'kiretsu_bg.wasm.d.ts'];
   assert.deepEqual(packed, [
-    'README.md', ...entries, 'kiretsu_bg.wasm', 'kiretsu_bg.wasm.d.ts', 'package.json', ...snippets, ...linked,
+    'README.md', ...build, ...build.map((f) => `core/${f}`), 'package.json', ...snippets, ...linked,
   ].sort());
   const pkg = JSON.parse(readFileSync(join(pkgDir, 'package.json'), 'utf8'));
   assert.equal(pkg.type, 'module');
@@ -130,6 +132,20 @@ test('the tarball holds everything the module loads, the files its pages link to
     default: './kiretsu.js',
   });
   assert.deepEqual(pkg.exports['./inline'], { types: './kiretsu-inline.d.ts', default: './kiretsu-inline.js' });
+  assert.deepEqual(pkg.exports['./core'], {
+    node: {
+      import: { types: './core/kiretsu-node.d.ts', default: './core/kiretsu-node.js' },
+      require: { types: './core/kiretsu-node.d.cts', default: './core/kiretsu-node.cjs' },
+    },
+    types: './core/kiretsu.d.ts',
+    default: './core/kiretsu.js',
+  });
+  assert.deepEqual(pkg.exports['./core/inline'], { types: './core/kiretsu-inline.d.ts', default: './core/kiretsu-inline.js' });
+  // The core is the engine without the renderer: no `render` in its glue or declarations.
+  for (const f of ['kiretsu-glue.js', 'kiretsu.d.ts']) {
+    assert.match(readFileSync(join(pkgDir, f), 'utf8'), /\brender\(/, f);
+    assert.doesNotMatch(readFileSync(join(pkgDir, 'core', f), 'utf8'), /\brender\(/, `core/${f}`);
+  }
   // The browsers' entry loads the .wasm next to itself, in the form bundlers recognise;
   // the glue the others share names no URL of its own.
   assert.match(readFileSync(join(pkgDir, 'kiretsu.js'), 'utf8'), /new URL\('kiretsu_bg\.wasm', import\.meta\.url\)/);
@@ -141,7 +157,7 @@ test('installs from the tarball into a fresh project', () => {
   writeFileSync(join(app, 'package.json'), JSON.stringify({ name: 'game', private: true, type: 'module' }));
   npm(['install', tarball, '--no-audit', '--no-fund', '--ignore-scripts'], app);
   const top = [...new Set(packed.map((f) => f.split('/')[0]))].sort();
-  assert.ok(top.includes('kiretsu_bg.wasm') && top.includes('snippets'), top.join(', '));
+  assert.ok(top.includes('kiretsu_bg.wasm') && top.includes('snippets') && top.includes('core'), top.join(', '));
   assert.deepEqual(readdirSync(join(app, 'node_modules/kiretsu')).sort(), top);
   copyFileSync(join(root, 'tests/wasm/scenario.mjs'), join(app, 'scenario.mjs'));
   writeFileSync(join(app, 'scenario.json'), JSON.stringify(scenario));
