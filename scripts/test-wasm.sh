@@ -8,9 +8,9 @@
 #      native-vs-Node-vs-Chromium determinism, and installing
 #      the packed package into a fresh project (Node and Chromium), the links and pictures
 #      of the README inside it, and the README's JavaScript quick start in Chromium;
-#   4. tests/package/: the packed package built by webpack, Vite (build and dev), esbuild
-#      and Rollup, each page in Chromium; Node ES-module and CommonJS scripts; tsc --strict
-#      with moduleResolution bundler and node16 (about 30 s).
+#   4. tests/package/: the packed package (`kiretsu` and `kiretsu/core`) built by webpack,
+#      Vite (build and dev), esbuild and Rollup, each page in Chromium; Node ES-module and
+#      CommonJS scripts; tsc --strict with moduleResolution bundler and node16 (about 30 s).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD

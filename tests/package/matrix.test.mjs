@@ -4,11 +4,15 @@
 //   - webpack, Vite (build and dev server), esbuild and Rollup build its pages with their
 //     defaults, and headless Chromium loads each: init(), a scenario's pattern and strikes,
 //     a picture, no console error, and the state's hash equal to Node's;
+//   - the same for `kiretsu/core` (no renderer; the page draws with Canvas 2D) in webpack
+//     and, inlined, in esbuild;
 //   - esbuild bundles the default entry without the .wasm: the page's error names the
 //     README's "Bundlers" section, and copying the file (the section's one line) mends it;
-//   - Node runs ES-module and CommonJS scripts that call init() or initSync() with nothing;
+//   - Node runs ES-module and CommonJS scripts that call init() or initSync() with nothing,
+//     of `kiretsu` and of `kiretsu/core`;
 //   - tsc --strict, without skipLibCheck, type-checks consumers of every entry under
-//     moduleResolution bundler (with no DOM lib, with `dom`, with `webworker`) and node16.
+//     moduleResolution bundler (with no DOM lib, with `dom`, with `webworker`) and node16;
+//     `kiretsu/core`'s declarations have no `render`.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -35,7 +39,7 @@ before(async () => {
 
   const { Fracture } = await loadPkg();
   const f = runScenario(Fracture, scenario);
-  expected = { hash: await sha256(f.stateJson()), cells: f.cellCount, bodies: f.bodyCount };
+  expected = { hash: await sha256(f.stateJson()), cells: f.cellCount, bodies: f.bodyCount, renders: true };
   f.free();
 
   const { chromium } = await import('playwright-core');
@@ -72,10 +76,13 @@ async function loadServed(dir) {
   }
 }
 
-/** The page ran the scenario as Node does, drew its picture and logged no error. */
-function assertWorked({ result, errors }) {
+/**
+ * The page ran the scenario as Node does, drew its picture and logged no error; `renders`:
+ * whether the entry it imported has the renderer (`kiretsu/core` has not).
+ */
+function assertWorked({ result, errors }, { renders = true } = {}) {
   assert.equal(result.error, undefined);
-  assert.deepEqual(result, { ...expected, pixels: 320 * 160 * 4 });
+  assert.deepEqual(result, { ...expected, renders, pixels: 320 * 160 * 4 });
   assert.deepEqual(errors, []);
 }
 
@@ -89,15 +96,35 @@ test('the scenario builds a pattern, strikes it and breaks pieces off', () => {
   assert.ok(expected.cells > 100 && expected.bodies > 1, JSON.stringify(expected));
 });
 
-test('webpack 5, its defaults: the default entry, the .wasm emitted as an asset', async () => {
+/** Bundles app/src/`script` with webpack 5's defaults into out/`name`; loads the page. */
+async function webpackPage(script, name) {
   const { default: webpack } = await import('webpack');
   const stats = await new Promise((ok, fail) => {
-    webpack({ mode: 'production', context: app, entry: './src/default.js', output: { path: out('webpack') } },
+    webpack({ mode: 'production', context: app, entry: `./src/${script}`, output: { path: out(name) } },
       (e, s) => (e ? fail(e) : ok(s)));
   });
   assert.ok(!stats.hasErrors(), stats.toString('errors-only'));
-  writeFileSync(join(out('webpack'), 'index.html'), page('<script src="main.js"></script>'));
-  assertWorked(await loadServed(out('webpack')));
+  writeFileSync(join(out(name), 'index.html'), page('<script src="main.js"></script>'));
+  return loadServed(out(name));
+}
+
+/** Bundles app/src/`script` with esbuild's defaults (an iife) into out/`name`, with no warning; loads the page. */
+async function esbuildPage(script, name) {
+  const { build } = await import('esbuild');
+  const { warnings } = await build({
+    entryPoints: [join(app, 'src', script)], bundle: true, outfile: join(out(name), 'main.js'), logLevel: 'silent',
+  });
+  assert.deepEqual(warnings.map((w) => w.text), []);
+  writeFileSync(join(out(name), 'index.html'), page('<script src="main.js"></script>'));
+  return loadServed(out(name));
+}
+
+test('webpack 5, its defaults: the default entry, the .wasm emitted as an asset', async () => {
+  assertWorked(await webpackPage('default.js', 'webpack'));
+});
+
+test('webpack 5, its defaults: kiretsu/core, drawn with Canvas 2D', async () => {
+  assertWorked(await webpackPage('core.js', 'webpack-core'), { renders: false });
 });
 
 test('Vite build: the default entry', async () => {
@@ -118,13 +145,11 @@ test('Vite dev server: the default entry, pre-bundled', async () => {
 });
 
 test('esbuild, its defaults (an iife): kiretsu/inline, with no warning', async () => {
-  const { build } = await import('esbuild');
-  const { warnings } = await build({
-    entryPoints: [join(app, 'src/inline.js')], bundle: true, outfile: join(out('esbuild'), 'main.js'), logLevel: 'silent',
-  });
-  assert.deepEqual(warnings.map((w) => w.text), []);
-  writeFileSync(join(out('esbuild'), 'index.html'), page('<script src="main.js"></script>'));
-  assertWorked(await loadServed(out('esbuild')));
+  assertWorked(await esbuildPage('inline.js', 'esbuild'));
+});
+
+test('esbuild, its defaults (an iife): kiretsu/core/inline, with no warning', async () => {
+  assertWorked(await esbuildPage('core-inline.js', 'esbuild-core'), { renders: false });
 });
 
 test('esbuild and the default entry: the missing .wasm names "Bundlers"; copying it mends the page', async () => {
@@ -155,18 +180,25 @@ test('Rollup with @rollup/plugin-node-resolve: kiretsu/inline, with no warning',
   assertWorked(await loadServed(out('rollup')));
 });
 
-for (const script of ['esm-init.mjs', 'esm-init-sync.mjs', 'esm-inline.mjs', 'cjs-init.cjs', 'cjs-init-sync.cjs']) {
+const nodeScripts = {
+  'esm-init.mjs': true, 'esm-init-sync.mjs': true, 'esm-inline.mjs': true, 'cjs-init.cjs': true, 'cjs-init-sync.cjs': true,
+  // kiretsu/core: the same state, no renderer
+  'esm-core.mjs': false, 'esm-core-inline.mjs': false, 'cjs-core.cjs': false,
+};
+for (const [script, renders] of Object.entries(nodeScripts)) {
   test(`Node: ${script}`, () => {
     const printed = execFileSync(process.execPath, [join('node', script)], { cwd: app, encoding: 'utf8', stdio: 'pipe' });
-    assert.deepEqual(JSON.parse(printed), expected);
+    assert.deepEqual(JSON.parse(printed), { ...expected, renders });
   });
 }
 
 const tsconfigs = {
-  'bundler, no DOM lib': { module: 'esnext', moduleResolution: 'bundler', lib: ['es2022'], files: ['browser.ts', 'inline.ts'] },
-  'bundler, dom': { module: 'esnext', moduleResolution: 'bundler', lib: ['es2022', 'dom'], files: ['browser.ts', 'inline.ts'] },
-  'bundler, webworker': { module: 'esnext', moduleResolution: 'bundler', lib: ['es2022', 'webworker'], files: ['browser.ts', 'inline.ts'] },
-  'node16, ES module and CommonJS': { module: 'node16', moduleResolution: 'node16', lib: ['es2022'], files: ['node.mts', 'node.cts'] },
+  'bundler, no DOM lib': { module: 'esnext', moduleResolution: 'bundler', lib: ['es2022'], files: ['browser.ts', 'inline.ts', 'core.ts'] },
+  'bundler, dom': { module: 'esnext', moduleResolution: 'bundler', lib: ['es2022', 'dom'], files: ['browser.ts', 'inline.ts', 'core.ts'] },
+  'bundler, webworker': { module: 'esnext', moduleResolution: 'bundler', lib: ['es2022', 'webworker'], files: ['browser.ts', 'inline.ts', 'core.ts'] },
+  'node16, ES module and CommonJS': {
+    module: 'node16', moduleResolution: 'node16', lib: ['es2022'], files: ['node.mts', 'node.cts', 'core.mts', 'core.cts'],
+  },
 };
 for (const [name, { files, ...options }] of Object.entries(tsconfigs)) {
   test(`tsc --strict without skipLibCheck, ${name}`, () => {

@@ -1,5 +1,5 @@
 // A game importing the package's default entry, as webpack, Vite and Parcel users do.
 import init, { Fracture } from 'kiretsu';
-import { run } from './run.mjs';
+import { picture, run } from './run.mjs';
 
-run(init, Fracture);
+run(init, Fracture, picture);

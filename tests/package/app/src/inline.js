@@ -1,5 +1,5 @@
 // A game importing the entry with the .wasm inlined, as esbuild and Rollup users do.
 import init, { Fracture } from 'kiretsu/inline';
-import { run } from './run.mjs';
+import { picture, run } from './run.mjs';
 
-run(init, Fracture);
+run(init, Fracture, picture);
