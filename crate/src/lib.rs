@@ -34,6 +34,7 @@ pub mod render;
 mod rng;
 mod sampling;
 pub mod scenario;
+mod sin_cos;
 mod trace;
 mod union_find;
 #[cfg(target_arch = "wasm32")]

@@ -3,8 +3,8 @@
 
 use glam::DVec2;
 
-use super::sin_cos::sin_cos;
 use super::View;
+use crate::sin_cos::sin_cos;
 
 /// An affine map of world points to pixels: `(xx·x + xy·y + tx, yx·x + yy·y + ty)`.
 #[derive(Clone, Copy, Debug, PartialEq)]

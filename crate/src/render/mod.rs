@@ -80,7 +80,6 @@ mod outline; // the outline cut into each cell's pieces
 mod raster; // the raster code: line masks, the area filler, compositing
 mod renderer; // the renderer and its frame's stages
 mod segments; // world segments mapped to pixels and clipped
-mod sin_cos; // a portable sine and cosine
 mod specks; // moved one-cell bodies a few pixels wide, drawn flat
 mod sprites; // moved bodies drawn once and composited under their transforms
 mod style; // colours and line widths

@@ -1,10 +1,11 @@
 //! A sine and cosine of our own: the platform's may differ in the last bit between native
-//! and wasm, and a moved body's rotation must give the same pixels on both.
+//! and wasm, and a moved body's rotation must give the same pixels and the same strikes
+//! on both (the renderer turns bodies with it, `Fracture::strike_moved` turns them back).
 
 /// `(sin x, cos x)` computed the same way on every platform (the platform's `sin` and
 /// `cos` may differ in the last bit between native and wasm): reduction by π/2 in two
 /// parts, then Taylor polynomials on `[−π/4, π/4]` (error below 1e-16 there).
-pub(super) fn sin_cos(x: f64) -> (f64, f64) {
+pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     if !x.is_finite() {
         return (f64::NAN, f64::NAN);
     }
