@@ -104,7 +104,8 @@ pub enum Error {
         /// The value given.
         value: f64,
     },
-    /// A point (strike or anchor) lies outside the object.
+    /// A point (strike or anchor) lies outside the object, farther than
+    /// [`SURFACE_TOLERANCE`](crate::SURFACE_TOLERANCE) cell sizes from its surface.
     Outside {
         /// What the point was for ("strike", "anchor 2").
         what: String,

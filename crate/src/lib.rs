@@ -44,6 +44,7 @@ pub use error::Error;
 pub use events::{Event, EventKind};
 pub use fracture::{
     BodyInfo, EventIter, Events, Fracture, Material, Model, Options, StrikeInfo, Tip,
+    SURFACE_TOLERANCE,
 };
 pub use geometry::{Frame, Geometry, MassProperties, Mesh, Polygons, DEFAULT_MAX_VERTICES};
 pub use outline::{Outline, MIN_EXTENT};

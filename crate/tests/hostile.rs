@@ -738,10 +738,21 @@ fn strike_infinite_reach_means_unlimited() {
 
 #[test]
 fn strike_outside_the_object() {
+    // Farther than half a cell (6) from the outline.
     check(
-        Call::Strike([-1.0, 50.0], [0.0, -1.0], None),
-        "the strike point (-1, 50) is outside the object",
+        Call::Strike([-7.0, 50.0], [0.0, -1.0], None),
+        "the strike point (-7, 50) is outside the object",
     );
+}
+
+#[test]
+fn strike_just_outside_lands_on_the_surface() {
+    check(Call::Strike([-1.0, 50.0], [0.0, -1.0], None), VALID);
+    check(Call::Strike([100.0, 105.9], [0.0, -1.0], None), VALID);
+    let (mut a, mut b) = (object(), object());
+    a.strike([-1.0, 50.0], [1.0, 0.0], None).unwrap();
+    b.strike([0.0, 50.0], [1.0, 0.0], None).unwrap();
+    assert_eq!(a.strikes().last().unwrap().root, b.strikes().last().unwrap().root);
 }
 
 #[test]
@@ -759,20 +770,9 @@ fn strike_far_outside_the_object() {
 
 #[test]
 fn strike_on_the_outline_corner() {
-    // Exactly on the boundary: either a strike or "outside", never a panic.
-    let mut f = object();
-    let before = state_json(&f);
-    match f.strike([0.0, 0.0], [1.0, 1.0], None) {
-        Ok(_) => {
-            use_it(&mut f);
-        }
-        Err(e) => {
-            assert_eq!(
-                e.to_string(),
-                "the strike point (0, 0) is outside the object"
-            );
-            assert!(state_json(&f) == before);
-        }
+    // On the surface: the corner cell.
+    for corner in [[0.0, 0.0], [200.0, 0.0], [200.0, 100.0], [0.0, 100.0]] {
+        check(Call::Strike(corner, [1.0, 1.0], None), VALID);
     }
 }
 
@@ -1218,8 +1218,9 @@ fn cli_cases() {
         ("strike_negative_reach", strike(r#""point": [50,50], "direction": [0,1], "reach": -1"#),
             action!("1", "the reach must be a positive number (or none), got -1")),
         ("strike_null_reach_is_unlimited", strike(r#""point": [50,50], "direction": [0,1], "reach": null"#), VALID),
-        ("strike_outside", strike(r#""point": [-1,50], "direction": [0,1]"#),
-            action!("1", "the strike point (-1, 50) is outside the object")),
+        ("strike_outside", strike(r#""point": [-7,50], "direction": [0,1]"#),
+            action!("1", "the strike point (-7, 50) is outside the object")),
+        ("strike_on_the_surface", strike(r#""point": [-1,50], "direction": [1,0]"#), VALID),
         ("strike_missing_direction", strike(r#""point": [50,50]"#),
             "bad scenario: missing field `direction` at line 1 column 119"),
         ("seek_negative", scenario(r#""actions": [{"seek": -2}]"#),

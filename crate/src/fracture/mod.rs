@@ -26,6 +26,8 @@ mod event_view;
 mod graph;
 /// Distances and times as integer heap keys.
 mod key;
+/// Where a point lands: in a cell, or on the surface within a tolerance.
+mod locate;
 /// The fracture object: its parts, building it, what it was built with.
 mod object;
 /// The model, the material and the options, with their checks.
@@ -40,6 +42,7 @@ mod timeline;
 mod world;
 
 pub use event_view::{EventIter, Events};
+pub use locate::SURFACE_TOLERANCE;
 pub use object::Fracture;
 pub use options::{Material, Model, Options};
 pub use queries::{BodyInfo, Tip};

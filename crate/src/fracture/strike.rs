@@ -9,12 +9,14 @@ use crate::error::{finite, Error};
 
 use super::distances::Distances;
 use super::key::Key;
+use super::locate::{landing, Landing};
 use super::{Fracture, Material};
 
 /// A strike as recorded: where, which way, how far, and when.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StrikeInfo {
-    /// Where it landed.
+    /// Where it was aimed, as given. A point on the surface or just outside it lands at
+    /// the nearest surface point, which is where the root is sought.
     pub point: DVec2,
     /// The force direction, normalised.
     pub direction: DVec2,
@@ -33,6 +35,8 @@ pub struct StrikeInfo {
 #[derive(Clone, Debug)]
 pub(super) struct Strike {
     pub(super) info: StrikeInfo,
+    /// The cell it hit and the point there, so a replay lands it the same way.
+    pub(super) landing: Landing,
     /// How many bodies existed when it landed.
     pub(super) bodies_then: u32,
     /// The direction as given, so a replay normalises exactly the same numbers.
@@ -58,7 +62,7 @@ impl Strike {
 
 /// `d` normalised, also when its length over- or underflows (`[1e300, 1e300]`,
 /// `[1e-200, 0]`); `None` for a zero or non-finite vector.
-fn unit(d: DVec2) -> Option<DVec2> {
+pub(super) fn unit(d: DVec2) -> Option<DVec2> {
     if !d.is_finite() {
         return None;
     }
@@ -74,41 +78,66 @@ fn unit(d: DVec2) -> Option<DVec2> {
     Some(d / d.length())
 }
 
+/// A strike's point, if both coordinates are finite.
+pub(super) fn strike_point(point: [f64; 2]) -> Result<DVec2, Error> {
+    Ok(DVec2::new(
+        finite(point[0], || "strike x".into())?,
+        finite(point[1], || "strike y".into())?,
+    ))
+}
+
+/// Checks a strike's direction (non-zero, finite) and reach (none, or a positive
+/// number); returns the direction normalised.
+pub(super) fn check_strike(direction: [f64; 2], reach: Option<f64>) -> Result<DVec2, Error> {
+    let unit = unit(DVec2::from(direction)).ok_or(Error::ZeroDirection)?;
+    match reach {
+        Some(r) if r.is_nan() || r <= 0.0 => Err(Error::BadReach { value: r }),
+        _ => Ok(unit),
+    }
+}
+
 impl Fracture {
     /// Strikes at `point` with force `direction` and an optional `reach` (the largest
     /// propagation distance; `None` for unlimited). The strike lands at the current time
-    /// on the body containing the point and cracks only that body.
+    /// on the body containing the point and cracks only that body. A point on the outline,
+    /// or at most [`SURFACE_TOLERANCE`](crate::SURFACE_TOLERANCE) cell sizes outside it
+    /// (half a cell), lands at the nearest surface point — where physics contacts are.
     ///
     /// Errors (and nothing changes) for a non-finite point, a zero or non-finite
-    /// direction, a reach that is NaN or ≤ 0, or a point outside the object.
+    /// direction, a reach that is NaN or ≤ 0, or a point farther outside the object.
     pub fn strike(
         &mut self,
         point: [f64; 2],
         direction: [f64; 2],
         reach: Option<f64>,
     ) -> Result<u32, Error> {
-        let p = DVec2::new(
-            finite(point[0], || "strike x".into())?,
-            finite(point[1], || "strike y".into())?,
-        );
-        let d = DVec2::from(direction);
-        let unit = unit(d).ok_or(Error::ZeroDirection)?;
-        if let Some(r) = reach {
-            if r.is_nan() || r <= 0.0 {
-                return Err(Error::BadReach { value: r });
-            }
-        }
-        let cell = self.pattern.cell_at(p).ok_or(Error::Outside {
+        let p = strike_point(point)?;
+        let unit = check_strike(direction, reach)?;
+        let landing = landing(&self.pattern, p).ok_or(Error::Outside {
             what: "strike".into(),
             x: p.x,
             y: p.y,
         })?;
+        Ok(self.land(p, landing, DVec2::from(direction), unit, reach))
+    }
+
+    /// Lands a checked strike aimed at `p` where `landing` says, with the direction as
+    /// `given` and normalised (`unit`): records it and starts its Dijkstra at the node
+    /// nearest to the landing point within the struck body.
+    pub(super) fn land(
+        &mut self,
+        p: DVec2,
+        landing: Landing,
+        given: DVec2,
+        unit: DVec2,
+        reach: Option<f64>,
+    ) -> u32 {
         let now = self.time();
         // Strikes are recorded in time order, so the last is the latest.
         if self.strikes.last().is_some_and(|s| s.info.time > now) || self.horizon > now {
             self.replay_until(now);
         }
-        let body = self.world.body_at(cell, now);
+        let body = self.world.body_at(landing.cell, now);
         let info = StrikeInfo {
             point: p,
             direction: unit,
@@ -119,8 +148,9 @@ impl Fracture {
         };
         let id = self.strikes.len() as u32;
         let mut strike = Strike {
+            landing,
             bodies_then: self.world.bodies.len() as u32,
-            given_direction: d,
+            given_direction: given,
             material: self.material,
             reach: info.reach.unwrap_or(f64::INFINITY),
             info,
@@ -130,7 +160,7 @@ impl Fracture {
         let root = {
             let w = &self.world;
             let pat = &self.pattern;
-            pat.nearest_node(p, |n| {
+            pat.nearest_node(landing.point, |n| {
                 pat.node_edges(n).iter().any(|&e| {
                     let [a, b] = pat.edges()[e as usize].cells;
                     w.body_at(a, now) == body && w.body_at(b, now) == body
@@ -152,7 +182,7 @@ impl Fracture {
             self.world.active.push(id);
         }
         self.strikes.push(strike);
-        Ok(id)
+        id
     }
 
     /// Whether edge `e` lies inside the body strike `k` struck (its cracks stay there).

@@ -4,6 +4,7 @@ use glam::DVec2;
 
 use crate::error::Error;
 
+use super::locate::Landing;
 use super::options::check_step;
 use super::world::World;
 use super::{Fracture, Material, StrikeInfo};
@@ -80,23 +81,22 @@ impl Fracture {
     /// Resets the derived world and replays the strikes made at or before `t` up to `t`,
     /// discarding later ones (a new branch of history).
     pub(super) fn replay_until(&mut self, t: f64) {
-        let kept: Vec<(StrikeInfo, DVec2, Material)> = self
+        let kept: Vec<(StrikeInfo, Landing, DVec2, Material)> = self
             .strikes
             .drain(..)
             .filter(|s| s.info.time <= t)
-            .map(|s| (s.info, s.given_direction, s.material))
+            .map(|s| (s.info, s.landing, s.given_direction, s.material))
             .collect();
         self.world = World::new(&self.pattern, self.anchored_cells);
         self.horizon = 0.0;
         self.drained = 0;
         let (base, steps, step, material) = (self.base, self.steps, self.step, self.material);
-        for (info, dir, m) in kept {
+        for (info, landing, given, m) in kept {
             self.advance_to(info.time);
             self.base = info.time;
             self.steps = 0;
             self.material = m;
-            self.strike(info.point.into(), dir.into(), info.reach)
-                .expect("a recorded strike replays");
+            self.land(info.point, landing, given, info.direction, info.reach);
         }
         self.advance_to(t);
         (self.base, self.steps, self.step, self.material) = (base, steps, step, material);

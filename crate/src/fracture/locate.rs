@@ -1,0 +1,210 @@
+//! Where a point lands: the cell at a point, also on the object's surface or just outside
+//! it (SPEC §2).
+//!
+//! Physics contacts and clicks on an edge pixel fall on the outline or a little outside
+//! it, so a point within [`SURFACE_TOLERANCE`] cell sizes of the surface lands at the
+//! nearest surface point, in the cell there. The surface is every ring of the outline,
+//! searched segment by segment.
+
+use glam::DVec2;
+
+use crate::outline::Outline;
+use crate::pattern::Pattern;
+
+use super::strike::unit;
+use super::Fracture;
+
+/// How far outside the object a point still lands on its surface, in cell sizes: a
+/// point on the outline, or at most half a cell size from it, hits the cell at the
+/// nearest surface point. Points farther out are outside.
+pub const SURFACE_TOLERANCE: f64 = 0.5;
+
+/// Where a point landed: the cell, and the point in it (the point itself when it lies
+/// inside the object, else the nearest point of the surface).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Landing {
+    pub(super) cell: u32,
+    pub(super) point: DVec2,
+}
+
+/// The nearest point of a polyline's segments to a point.
+#[derive(Clone, Copy, Debug)]
+struct Nearest {
+    point: DVec2,
+    distance2: f64,
+    /// The segment's direction there (the sum of both at a corner), so a point exactly on
+    /// the surface knows which way is across it.
+    along: DVec2,
+}
+
+/// The nearest point to `p` of segment `a`–`b`.
+pub(super) fn closest_on_segment(p: DVec2, a: DVec2, b: DVec2) -> DVec2 {
+    let ab = b - a;
+    let len2 = ab.length_squared();
+    let t = if len2 > 0.0 {
+        ((p - a).dot(ab) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    if t == 1.0 {
+        b // exactly, not a + (b − a)
+    } else {
+        a + ab * t
+    }
+}
+
+/// The nearest point to `p` on any ring (each closed: its last point joins its first).
+fn nearest_on_rings<'a>(rings: impl IntoIterator<Item = &'a [DVec2]>, p: DVec2) -> Option<Nearest> {
+    let mut best: Option<Nearest> = None;
+    for ring in rings {
+        let n = ring.len();
+        for i in 0..n {
+            let (a, b) = (ring[i], ring[(i + 1) % n]);
+            let q = closest_on_segment(p, a, b);
+            let distance2 = (p - q).length_squared();
+            if best.is_some_and(|best| best.distance2 <= distance2) {
+                continue;
+            }
+            // At a corner the way across is between the two sides' normals.
+            let along = if q == a {
+                (a - ring[(i + n - 1) % n]) + (b - a)
+            } else if q == b {
+                (b - a) + (ring[(i + 2) % n] - b)
+            } else {
+                b - a
+            };
+            best = Some(Nearest {
+                point: q,
+                distance2,
+                along,
+            });
+        }
+    }
+    best
+}
+
+/// The rings of the outline's surface.
+fn surface_rings(outline: &Outline) -> impl Iterator<Item = &[DVec2]> {
+    std::iter::once(outline.points())
+}
+
+/// The cell just inside the surface at `q`, probing along `inward` at growing depths
+/// (the first depth that leaves the point's coordinates where they are is usually
+/// enough; the later ones catch coordinates so large that a small step rounds away).
+fn cell_inside(pattern: &Pattern, q: DVec2, inward: DVec2) -> Option<u32> {
+    let r = pattern.cell_size();
+    [1e-9, 1e-6, 1e-3, 0.1, 0.25]
+        .into_iter()
+        .find_map(|depth| pattern.cell_at(q + inward * (depth * r)))
+}
+
+/// Where `p` lands on `pattern`: in the cell containing it, or at the nearest point of
+/// the surface if that is within [`SURFACE_TOLERANCE`] cell sizes.
+pub(super) fn landing(pattern: &Pattern, p: DVec2) -> Option<Landing> {
+    if let Some(cell) = pattern.cell_at(p) {
+        return Some(Landing { cell, point: p });
+    }
+    let tolerance = SURFACE_TOLERANCE * pattern.cell_size();
+    let near = nearest_on_rings(surface_rings(pattern.outline()), p)?;
+    if !(near.distance2 <= tolerance * tolerance) {
+        return None;
+    }
+    let q = near.point;
+    let cell = match unit(q - p) {
+        // From outside, the way in is on through the nearest point.
+        Some(inward) => cell_inside(pattern, q, inward),
+        // On the surface: across it, one side or the other.
+        None => unit(near.along).and_then(|d| {
+            let across = d.perp();
+            cell_inside(pattern, q, across).or_else(|| cell_inside(pattern, q, -across))
+        }),
+    }?;
+    Some(Landing { cell, point: q })
+}
+
+impl Fracture {
+    /// The cell a strike at `point` would hit now: the cell containing it, or, for a point
+    /// on the outline or at most [`SURFACE_TOLERANCE`] cell sizes outside it, the cell at
+    /// the nearest surface point. `None` farther out (or for a non-finite point).
+    ///
+    /// Unlike [`Pattern::cell_at`], which takes only points strictly inside, this is the
+    /// rule strikes and point anchors follow.
+    pub fn cell_at(&self, point: [f64; 2]) -> Option<u32> {
+        let p = DVec2::from(point);
+        p.is_finite()
+            .then(|| landing(&self.pattern, p))
+            .flatten()
+            .map(|l| l.cell)
+    }
+
+    /// The body a strike at `point` would hit now ([`cell_at`](Self::cell_at)'s cell's
+    /// body), `None` where that has no cell.
+    pub fn body_at(&self, point: [f64; 2]) -> Option<u32> {
+        self.cell_at(point).map(|c| self.cell_body(c))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fracture::Options;
+
+    fn wall() -> Fracture {
+        let rect = [[0.0, 0.0], [400.0, 0.0], [400.0, 200.0], [0.0, 200.0]];
+        let options = Options {
+            cell_size: 12.0,
+            seed: 7,
+            ..Options::default()
+        };
+        Fracture::new(&rect, &options).unwrap()
+    }
+
+    #[test]
+    fn points_on_and_just_outside_the_outline_land_on_it() {
+        let f = wall();
+        let p = f.pattern();
+        for (point, surface) in [
+            ([200.0, 200.0], [200.0, 200.0]),
+            ([400.0, 100.0], [400.0, 100.0]),
+            ([0.0, 0.0], [0.0, 0.0]),
+            ([400.0, 200.0], [400.0, 200.0]),
+            ([200.0, 205.9], [200.0, 200.0]),
+            ([-3.0, 50.0], [0.0, 50.0]),
+            ([404.0, -4.0], [400.0, 0.0]),
+        ] {
+            let l = landing(p, DVec2::from(point)).unwrap_or_else(|| panic!("{point:?} missed"));
+            assert_eq!(l.point, DVec2::from(surface), "{point:?}");
+            // The cell there is the cell whose polygon comes nearest the surface point.
+            let distance = |c: u32| {
+                let poly = p.polygon(c);
+                (0..poly.len())
+                    .map(|i| {
+                        let a = p.points()[poly[i] as usize];
+                        let b = p.points()[poly[(i + 1) % poly.len()] as usize];
+                        closest_on_segment(l.point, a, b).distance(l.point)
+                    })
+                    .fold(f64::INFINITY, f64::min)
+            };
+            assert!(distance(l.cell) < 1e-9, "{point:?}: cell {}", l.cell);
+            assert_eq!(f.cell_at(point), Some(l.cell));
+        }
+        for point in [
+            [200.0, 206.1],
+            [-6.5, 50.0],
+            [405.0, -5.0],
+            [200.0, f64::NAN],
+        ] {
+            assert_eq!(f.cell_at(point), None, "{point:?}");
+        }
+    }
+
+    #[test]
+    fn inside_the_object_the_cell_is_the_patterns() {
+        let f = wall();
+        for c in [0, 17, 300] {
+            let centroid = f.pattern().cells()[c as usize].centroid;
+            assert_eq!(f.cell_at(centroid.into()), Some(c));
+            assert_eq!(f.body_at(centroid.into()), Some(0));
+        }
+    }
+}
