@@ -39,6 +39,16 @@ pub enum EventKind {
     FragmentDetached {
         /// The body that is now a fragment.
         body: u32,
+        /// The body it broke away from, which holds the rest of the cells they shared:
+        /// its area and centroid now are [`Fracture::body`](crate::Fracture::body)'s.
+        /// Usually the older id; when the side that broke off holds the anchors (or, with
+        /// none, is the larger), that side stays the main body under the new id and the
+        /// fragment keeps the old one.
+        parent: u32,
+        /// The strike whose crack split it off: of the strikes that reached the cracked
+        /// edge's ends, the one that first reached the end reached later (the end whose
+        /// arrival completed the crack).
+        strike: u32,
         /// Its cells.
         cells: Vec<u32>,
         /// Its area.
@@ -73,7 +83,7 @@ pub(crate) enum Kind {
 
 /// One event as logged: its time, `kind << 30 | id` (so tags order as (kind, id), the
 /// log's order among events at one time) and a second number — the strike of a node
-/// reached, the fragment's index into the log's cell lists.
+/// reached, the fragment's index into the log's cell lists and origins.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Record {
     pub time: f64,
@@ -102,7 +112,15 @@ impl Record {
     }
 }
 
-/// The event log: records in (time, kind, id) order and the detached fragments' cells.
+/// Where a fragment came from: the body it broke away from and the strike that did it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Origin {
+    pub parent: u32,
+    pub strike: u32,
+}
+
+/// The event log: records in (time, kind, id) order and the detached fragments' cells
+/// and origins.
 #[derive(Clone, Debug)]
 pub(crate) struct Log {
     pub records: Vec<Record>,
@@ -110,6 +128,8 @@ pub(crate) struct Log {
     cells: Vec<u32>,
     /// Where each fragment's cells start in `cells`, and where the last one ends.
     starts: Vec<u32>,
+    /// Each fragment's origin.
+    origins: Vec<Origin>,
 }
 
 impl Default for Log {
@@ -118,15 +138,17 @@ impl Default for Log {
             records: Vec::new(),
             cells: Vec::new(),
             starts: vec![0],
+            origins: Vec::new(),
         }
     }
 }
 
 impl Log {
-    /// Files a fragment's cells; returns its index for the record's `aux`.
-    pub fn add_cells(&mut self, cells: impl IntoIterator<Item = u32>) -> u32 {
+    /// Files a fragment's cells and origin; returns its index for the record's `aux`.
+    pub fn add_fragment(&mut self, cells: impl IntoIterator<Item = u32>, origin: Origin) -> u32 {
         self.cells.extend(cells);
         self.starts.push(self.cells.len() as u32);
+        self.origins.push(origin);
         (self.starts.len() - 2) as u32
     }
 
@@ -135,8 +157,14 @@ impl Log {
         &self.cells[self.starts[i as usize] as usize..self.starts[i as usize + 1] as usize]
     }
 
+    /// Where fragment `i` came from.
+    pub fn origin(&self, i: u32) -> Origin {
+        self.origins[i as usize]
+    }
+
     pub fn heap_bytes(&self) -> usize {
         self.records.capacity() * std::mem::size_of::<Record>()
             + (self.cells.capacity() + self.starts.capacity()) * 4
+            + self.origins.capacity() * std::mem::size_of::<Origin>()
     }
 }

@@ -290,6 +290,10 @@ pub enum EventState {
         time: f64,
         /// The body.
         body: u32,
+        /// The body it broke away from.
+        parent: u32,
+        /// The strike whose crack split it off.
+        strike: u32,
         /// Its cells.
         cells: Vec<u32>,
         /// Its area.
@@ -385,12 +389,16 @@ impl State {
                 },
                 EventKind::FragmentDetached {
                     body,
+                    parent,
+                    strike,
                     cells,
                     area,
                     centroid,
                 } => EventState::FragmentDetached {
                     time: ev.time,
                     body: *body,
+                    parent: *parent,
+                    strike: *strike,
                     cells: cells.clone(),
                     area: *area,
                     centroid: (*centroid).into(),

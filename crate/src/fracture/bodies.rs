@@ -2,9 +2,10 @@
 
 use glam::DVec2;
 
-use crate::events::{Kind, Record};
+use crate::events::{Kind, Origin, Record};
 use crate::nonmax::NonMax;
 
+use super::world::Hit;
 use super::Fracture;
 
 /// A body as recorded: where it came from, when, and what it holds.
@@ -34,7 +35,7 @@ impl Fracture {
         // Planar duality: the crack closes a loop, and so separates its two cells, exactly
         // when its ends were already joined.
         if !self.world.joined.union(a, b) {
-            self.split(edge.cells, tau);
+            self.split(e, tau);
         }
     }
 
@@ -47,9 +48,10 @@ impl Fracture {
             .all(|&e| cracked.contains(e))
     }
 
-    /// The crack just made separates cells `c0` and `c1` (planar duality): finds the
-    /// smaller side and makes it a body of its own.
-    fn split(&mut self, [c0, c1]: [u32; 2], tau: f64) {
+    /// The crack just made in edge `e` separates its cells `c0` and `c1` (planar duality):
+    /// finds the smaller side and makes it a body of its own.
+    fn split(&mut self, e: u32, tau: f64) {
+        let [c0, c1] = self.pattern.edges()[e as usize].cells;
         // The common case, a cell that lost its last edge, without a search: the search
         // would find the same side (side 0 first when both are alone).
         let side = match [c0, c1].into_iter().find(|&c| self.isolated(c)) {
@@ -64,6 +66,7 @@ impl Fracture {
                 None => return, // still connected: nothing split
             },
         };
+        let strike = self.splitting_strike(e, tau);
         // The side's cells, in the search queue they were found in (given back below).
         let mut cells = std::mem::take(&mut self.world.queues[side]);
         let w = &mut self.world;
@@ -102,17 +105,48 @@ impl Fracture {
         } else {
             new
         };
+        let origin = Origin {
+            parent: if detached_body == new { parent } else { new },
+            strike,
+        };
         let index = if detached_body == new {
             cells.sort_unstable();
-            w.log.add_cells(cells.iter().copied())
+            w.log.add_fragment(cells.iter().copied(), origin)
         } else {
             let cell_body = &w.cell_body;
             let rest = (0..cell_body.len() as u32).filter(|&c| cell_body[c as usize] == parent);
-            w.log.add_cells(rest)
+            w.log.add_fragment(rest, origin)
         };
         let record = Record::new(tau, Kind::Fragment, detached_body, index);
         w.detached.push(record);
         w.queues[side] = cells;
+    }
+
+    /// The strike whose crack in edge `e` at `tau` completed it: at each end, the first
+    /// strike there that may crack `e`; of the two ends, the one reached later (ties: the
+    /// later strike). Both ends have one, as a crack starts only from strikes reaching its
+    /// ends.
+    fn splitting_strike(&self, e: u32, tau: f64) -> u32 {
+        let first_at = |n: u32| {
+            self.world
+                .hits_on(n)
+                .filter(|&Hit { strike, .. }| self.traversable(strike as usize, e))
+                .map(|Hit { strike, dist, .. }| {
+                    (self.strikes[strike as usize].info.time + dist, strike)
+                })
+                .filter(|&(at, _)| at <= tau)
+                .min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)))
+        };
+        let [a, b] = self.pattern.edges()[e as usize].nodes;
+        let ends = [first_at(a), first_at(b)];
+        debug_assert!(
+            ends.iter().all(Option::is_some),
+            "edge {e}: an end no strike reached"
+        );
+        ends.into_iter()
+            .flatten()
+            .max_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)))
+            .map_or(self.strikes.len() as u32 - 1, |(_, k)| k)
     }
 
     /// Two interleaved breadth-first searches from `c0` and `c1` over uncracked edges: the

@@ -152,8 +152,11 @@ impl Fracture {
             Kind::Fragment => {
                 let cells = self.world.log.cells(r.aux).to_vec();
                 let (area, centroid) = self.area_centroid(&cells);
+                let origin = self.world.log.origin(r.aux);
                 EventKind::FragmentDetached {
                     body: id,
+                    parent: origin.parent,
+                    strike: origin.strike,
                     cells,
                     area,
                     centroid,
