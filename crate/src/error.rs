@@ -114,6 +114,16 @@ pub enum Error {
         /// Its y coordinate.
         y: f64,
     },
+    /// A strike on a moved body whose point, mapped back through the body's transform,
+    /// lies neither on the body nor within the surface tolerance of it.
+    NotOnBody {
+        /// The body.
+        body: u32,
+        /// The point's x coordinate as given (world).
+        x: f64,
+        /// Its y coordinate.
+        y: f64,
+    },
     /// The pattern could not be built consistently (a numerically degenerate site set).
     Pattern {
         /// What went wrong.
@@ -186,6 +196,13 @@ pub enum Error {
     RepeatedCell {
         /// The cell.
         cell: u32,
+    },
+    /// A body id that the object does not have now.
+    NoSuchBody {
+        /// The id given.
+        body: u32,
+        /// How many bodies there are now (ids `0..count`).
+        count: usize,
     },
     /// A UV rectangle that is not finite or has no area.
     BadUvRect {
@@ -291,6 +308,12 @@ impl fmt::Display for Error {
                 Num(*x),
                 Num(*y)
             ),
+            Error::NotOnBody { body, x, y } => write!(
+                f,
+                "the strike point ({}, {}) is not on body {body} where its transform puts it",
+                Num(*x),
+                Num(*y)
+            ),
             Error::Pattern { message } => write!(f, "could not build the pattern: {message}"),
             Error::Scenario { message } => write!(f, "bad scenario: {message}"),
             Error::ImageSize {
@@ -350,6 +373,14 @@ impl fmt::Display for Error {
             Error::RepeatedCell { cell } => {
                 write!(f, "cell {cell} is listed twice in the body's cells")
             }
+            Error::NoSuchBody { body, count } => match count {
+                1 => write!(f, "body {body} does not exist: there is 1 body now (id 0)"),
+                _ => write!(
+                    f,
+                    "body {body} does not exist: there are {count} bodies now (ids 0 to {})",
+                    count.saturating_sub(1)
+                ),
+            },
             Error::BadUvRect { min, max } => write!(
                 f,
                 "the UV rectangle must be finite with a positive width and height, got ({}, {}) to ({}, {})",

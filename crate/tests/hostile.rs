@@ -31,6 +31,8 @@ enum Call {
     Sites(Vec<[f64; 2]>, f64),
     /// `strike(point, direction, reach)` on [`object`].
     Strike([f64; 2], [f64; 2], Option<f64>),
+    /// `strike_moved(body, offset, angle, point, direction, reach)` on [`object`].
+    StrikeMoved(u32, [f64; 2], f64, [f64; 2], [f64; 2], Option<f64>),
     /// `propagate(distance)` on [`object`].
     Propagate(f64),
     /// `seek(time)` on [`object`].
@@ -96,6 +98,7 @@ fn apply(f: &mut Fracture, call: &Call) -> Result<(), kiretsu::Error> {
     match *call {
         Call::New(..) | Call::Sites(..) => unreachable!("not a method call"),
         Call::Strike(p, d, r) => f.strike(p, d, r).map(|_| ()),
+        Call::StrikeMoved(b, o, a, p, d, r) => f.strike_moved(b, o, a, p, d, r).map(|_| ()),
         Call::Propagate(d) => f.propagate(d),
         Call::Seek(t) => f.seek(t),
         Call::SetStep(s) => f.set_step(s),
@@ -774,6 +777,66 @@ fn strike_on_the_outline_corner() {
     for corner in [[0.0, 0.0], [200.0, 0.0], [200.0, 100.0], [0.0, 100.0]] {
         check(Call::Strike(corner, [1.0, 1.0], None), VALID);
     }
+}
+
+// ---- Strikes on a moved body ----
+
+#[test]
+fn strike_moved_on_a_body_that_does_not_exist() {
+    assert_eq!(object().body_count(), 1);
+    check(
+        Call::StrikeMoved(1, [0.0, 0.0], 0.0, [50.0, 50.0], [0.0, -1.0], None),
+        "body 1 does not exist: there is 1 body now (id 0)",
+    );
+    check(
+        Call::StrikeMoved(u32::MAX, [0.0, 0.0], 0.0, [50.0, 50.0], [0.0, -1.0], None),
+        "body 4294967295 does not exist: there is 1 body now (id 0)",
+    );
+}
+
+#[test]
+fn strike_moved_with_a_transform_that_is_not_finite() {
+    check(
+        Call::StrikeMoved(0, [NAN, 0.0], 0.0, [50.0, 50.0], [0.0, -1.0], None),
+        "transform dx is not a finite number",
+    );
+    check(
+        Call::StrikeMoved(0, [0.0, -INF], 0.0, [50.0, 50.0], [0.0, -1.0], None),
+        "transform dy is not a finite number",
+    );
+    check(
+        Call::StrikeMoved(0, [0.0, 0.0], INF, [50.0, 50.0], [0.0, -1.0], None),
+        "transform angle is not a finite number",
+    );
+}
+
+#[test]
+fn strike_moved_with_a_bad_point_direction_or_reach() {
+    check(
+        Call::StrikeMoved(0, [10.0, 0.0], 0.5, [NAN, 50.0], [0.0, -1.0], None),
+        "strike x is not a finite number",
+    );
+    check(
+        Call::StrikeMoved(0, [10.0, 0.0], 0.5, [50.0, 50.0], [0.0, 0.0], None),
+        "the strike direction must be a non-zero, finite vector",
+    );
+    check(
+        Call::StrikeMoved(0, [10.0, 0.0], 0.5, [50.0, 50.0], [0.0, 1.0], Some(-1.0)),
+        "the reach must be a positive number (or none), got -1",
+    );
+}
+
+#[test]
+fn strike_moved_off_the_body() {
+    // The body moved 1000 to the right: the old place is off it, the new one on it.
+    check(
+        Call::StrikeMoved(0, [1000.0, 0.0], 0.0, [50.0, 50.0], [0.0, -1.0], None),
+        "the strike point (50, 50) is not on body 0 where its transform puts it",
+    );
+    check(
+        Call::StrikeMoved(0, [1000.0, 0.0], 0.0, [1050.0, 50.0], [0.0, -1.0], None),
+        VALID,
+    );
 }
 
 /// Strikes `object()` with `direction` and with `same`, which points the same way.

@@ -1,5 +1,5 @@
 //! Where a point lands: the cell at a point, also on the object's surface or just outside
-//! it (SPEC §2).
+//! it (SPEC §2), and the cell of a given body nearest a point.
 //!
 //! Physics contacts and clicks on an edge pixel fall on the outline or a little outside
 //! it, so a point within [`SURFACE_TOLERANCE`] cell sizes of the surface lands at the
@@ -141,6 +141,35 @@ impl Fracture {
     /// body), `None` where that has no cell.
     pub fn body_at(&self, point: [f64; 2]) -> Option<u32> {
         self.cell_at(point).map(|c| self.cell_body(c))
+    }
+
+    /// Where `p` lands on the body made of `cells` (in increasing order): the cell of
+    /// theirs containing it, or the nearest point of their polygons if it is within
+    /// [`SURFACE_TOLERANCE`] cell sizes (a contact on a piece's rim, which may border
+    /// another body).
+    pub(super) fn landing_on_cells(&self, cells: &[u32], p: DVec2) -> Option<Landing> {
+        if let Some(cell) = self.pattern.cell_at(p) {
+            if cells.binary_search(&cell).is_ok() {
+                return Some(Landing { cell, point: p });
+            }
+        }
+        let tolerance = SURFACE_TOLERANCE * self.pattern.cell_size();
+        let points = self.pattern.points();
+        let mut best: Option<(f64, Landing)> = None;
+        for &cell in cells {
+            let polygon = self.pattern.polygon(cell);
+            let n = polygon.len();
+            for i in 0..n {
+                let a = points[polygon[i] as usize];
+                let b = points[polygon[(i + 1) % n] as usize];
+                let q = closest_on_segment(p, a, b);
+                let d2 = (p - q).length_squared();
+                if d2 <= tolerance * tolerance && best.is_none_or(|(best, _)| d2 < best) {
+                    best = Some((d2, Landing { cell, point: q }));
+                }
+            }
+        }
+        best.map(|(_, landing)| landing)
     }
 }
 

@@ -26,8 +26,10 @@ mod event_view;
 mod graph;
 /// Distances and times as integer heap keys.
 mod key;
-/// Where a point lands: in a cell, or on the surface within a tolerance.
+/// Where a point lands: in a cell, on the surface within a tolerance, on a given body.
 mod locate;
+/// Strikes on a body the app has moved, mapped back through its transform.
+mod moved;
 /// The fracture object: its parts, building it, what it was built with.
 mod object;
 /// The model, the material and the options, with their checks.

@@ -184,6 +184,38 @@ impl Fracture {
         self.world.bodies[b as usize].detached >= self.time()
     }
 
+    /// The cells of body `b` now, in increasing order (none for a body that does not
+    /// exist now).
+    pub(super) fn cells_of(&self, b: u32) -> Vec<u32> {
+        let t = self.time();
+        (0..self.pattern.cells().len() as u32)
+            .filter(|&c| self.world.body_at(c, t) == b)
+            .collect()
+    }
+
+    /// Body `b` now, as [`bodies`](Self::bodies) lists it (`None` if there is no such body
+    /// now): after a fragment breaks off, its parent's new area and centroid in one call.
+    pub fn body(&self, b: u32) -> Option<BodyInfo> {
+        if b as usize >= self.body_count() {
+            return None;
+        }
+        Some(self.body_info(b, self.cells_of(b)))
+    }
+
+    /// Body `b` now, made of `cells` (its cells in increasing order).
+    fn body_info(&self, b: u32, cells: Vec<u32>) -> BodyInfo {
+        let (area, centroid) = self.area_centroid(&cells);
+        let detached = self.world.bodies[b as usize].detached;
+        let t = self.time();
+        BodyInfo {
+            cells,
+            area,
+            centroid,
+            main: detached >= t,
+            detached_at: (detached < t).then_some(detached),
+        }
+    }
+
     /// Every body now, by id.
     pub fn bodies(&self) -> Vec<BodyInfo> {
         let n = self.body_count();
@@ -191,21 +223,10 @@ impl Fracture {
         for (c, b) in self.cell_bodies().into_iter().enumerate() {
             cells[b as usize].push(c as u32);
         }
-        let t = self.time();
         cells
             .into_iter()
             .enumerate()
-            .map(|(b, cells)| {
-                let (area, centroid) = self.area_centroid(&cells);
-                let detached = self.world.bodies[b].detached;
-                BodyInfo {
-                    cells,
-                    area,
-                    centroid,
-                    main: detached >= t,
-                    detached_at: (detached < t).then_some(detached),
-                }
-            })
+            .map(|(b, cells)| self.body_info(b as u32, cells))
             .collect()
     }
 

@@ -15,8 +15,9 @@ use super::{Fracture, Material};
 /// A strike as recorded: where, which way, how far, and when.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StrikeInfo {
-    /// Where it was aimed, as given. A point on the surface or just outside it lands at
-    /// the nearest surface point, which is where the root is sought.
+    /// Where it was aimed, in the object's coordinates (as given, or mapped back from a
+    /// moved body by [`Fracture::strike_moved`]). A point on the surface or just outside
+    /// it lands at the nearest surface point, which is where the root is sought.
     pub point: DVec2,
     /// The force direction, normalised.
     pub direction: DVec2,
