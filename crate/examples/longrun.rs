@@ -28,7 +28,7 @@ fn options(model: Model) -> Options {
         },
         model,
         step: 6.5,
-        anchors: vec![[W * 0.5, 1.0]],
+        anchors: vec![[W * 0.5, 1.0].into()],
     }
 }
 

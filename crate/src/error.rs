@@ -124,6 +124,18 @@ pub enum Error {
         /// Its y coordinate.
         y: f64,
     },
+    /// An anchor polyline with fewer than two points.
+    ShortAnchor {
+        /// Which anchor.
+        index: usize,
+        /// How many points it has.
+        count: usize,
+    },
+    /// An anchor polyline that touches no cell of the object.
+    AnchorMisses {
+        /// Which anchor.
+        index: usize,
+    },
     /// The pattern could not be built consistently (a numerically degenerate site set).
     Pattern {
         /// What went wrong.
@@ -314,6 +326,14 @@ impl fmt::Display for Error {
                 Num(*x),
                 Num(*y)
             ),
+            Error::ShortAnchor { index, count } => write!(
+                f,
+                "anchor {index} must be a point or a polyline of at least 2 points, got {count} point{}",
+                if *count == 1 { "" } else { "s" }
+            ),
+            Error::AnchorMisses { index } => {
+                write!(f, "anchor {index} touches no cell of the object")
+            }
             Error::Pattern { message } => write!(f, "could not build the pattern: {message}"),
             Error::Scenario { message } => write!(f, "bad scenario: {message}"),
             Error::ImageSize {

@@ -43,7 +43,7 @@ pub mod wasm;
 pub use error::Error;
 pub use events::{Event, EventKind};
 pub use fracture::{
-    BodyInfo, EventIter, Events, Fracture, Material, Model, Options, StrikeInfo, Tip,
+    Anchor, BodyInfo, EventIter, Events, Fracture, Material, Model, Options, StrikeInfo, Tip,
     SURFACE_TOLERANCE,
 };
 pub use geometry::{Frame, Geometry, MassProperties, Mesh, Polygons, DEFAULT_MAX_VERTICES};

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
 use crate::events::EventKind;
-use crate::fracture::{Fracture, Material, Model, Options};
+use crate::fracture::{Anchor, Fracture, Material, Model, Options};
 
 /// A scenario file: how to build an object and what to do with it.
 #[derive(Clone, Debug, PartialEq, Deserialize, Serialize)]
@@ -31,9 +31,9 @@ pub struct Scenario {
     /// Δd per step (default 4).
     #[serde(default = "default_step")]
     pub step: f64,
-    /// Cells containing these points are anchored.
+    /// The cells these anchors touch are anchored (points and polylines).
     #[serde(default)]
-    pub anchors: Vec<[f64; 2]>,
+    pub anchors: Vec<AnchorSpec>,
     /// What to do, in order.
     #[serde(default)]
     pub actions: Vec<Action>,
@@ -41,6 +41,29 @@ pub struct Scenario {
 
 fn default_step() -> f64 {
     4.0
+}
+
+/// An anchor as written in a scenario: a point `[x, y]`, or a polyline
+/// `[[x, y], [x, y], …]` (two points for a segment) — see [`Anchor`].
+#[derive(Clone, Debug, PartialEq, Deserialize, Serialize)]
+#[serde(
+    untagged,
+    expecting = "an anchor: a point [x, y] or a polyline [[x, y], [x, y], ...]"
+)]
+pub enum AnchorSpec {
+    /// The cell at this point.
+    Point([f64; 2]),
+    /// Every cell its segments touch.
+    Polyline(Vec<[f64; 2]>),
+}
+
+impl From<&AnchorSpec> for Anchor {
+    fn from(spec: &AnchorSpec) -> Anchor {
+        match spec {
+            AnchorSpec::Point(p) => Anchor::Point(*p),
+            AnchorSpec::Polyline(points) => Anchor::Polyline(points.clone()),
+        }
+    }
 }
 
 /// Material parameters as written in a scenario.
@@ -126,7 +149,7 @@ impl Scenario {
                 ModelName::Breakpoints => Model::BreakPoints,
             },
             step: self.step,
-            anchors: self.anchors.clone(),
+            anchors: self.anchors.iter().map(Anchor::from).collect(),
         }
     }
 

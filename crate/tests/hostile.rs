@@ -20,7 +20,7 @@ mod common;
 use common::kiretsu;
 
 use kiretsu::scenario::state_json;
-use kiretsu::{Fracture, Material, Model, Options, Outline, Sampler};
+use kiretsu::{Anchor, Fracture, Material, Model, Options, Outline, Sampler};
 
 /// One call into the API, with its arguments.
 #[derive(Clone, Debug)]
@@ -60,7 +60,7 @@ fn options(cell_size: f64) -> Options {
         },
         model: Model::BreakPoints,
         step: 4.0,
-        anchors: vec![[5.0, 5.0]],
+        anchors: vec![[5.0, 5.0].into()],
     }
 }
 
@@ -596,7 +596,7 @@ fn step_nan() {
 #[test]
 fn anchor_nan() {
     check(
-        with(|o| o.anchors = vec![[5.0, 5.0], [NAN, 1.0]]),
+        with(|o| o.anchors = vec![[5.0, 5.0].into(), [NAN, 1.0].into()]),
         "anchor 1 x is not a finite number",
     );
 }
@@ -604,8 +604,63 @@ fn anchor_nan() {
 #[test]
 fn anchor_outside() {
     check(
-        with(|o| o.anchors = vec![[500.0, 5.0]]),
+        with(|o| o.anchors = vec![[500.0, 5.0].into()]),
         "the anchor 0 point (500, 5) is outside the object",
+    );
+}
+
+#[test]
+fn anchor_just_outside_anchors_the_cell_at_the_surface() {
+    // Within half a cell (6) of the outline, as a strike there lands.
+    check(with(|o| o.anchors = vec![[-5.0, 50.0].into()]), VALID);
+}
+
+fn polyline(points: &[[f64; 2]]) -> Anchor {
+    Anchor::Polyline(points.to_vec())
+}
+
+#[test]
+fn anchor_polyline_of_one_point() {
+    check(
+        with(|o| o.anchors = vec![polyline(&[[5.0, 5.0]])]),
+        "anchor 0 must be a point or a polyline of at least 2 points, got 1 point",
+    );
+    check(
+        with(|o| o.anchors = vec![[5.0, 5.0].into(), polyline(&[])]),
+        "anchor 1 must be a point or a polyline of at least 2 points, got 0 points",
+    );
+}
+
+#[test]
+fn anchor_polyline_nan() {
+    check(
+        with(|o| o.anchors = vec![polyline(&[[0.0, 0.0], [200.0, 0.0], [NAN, 1.0]])]),
+        "anchor 0 point 2 x is not a finite number",
+    );
+    check(
+        with(|o| o.anchors = vec![polyline(&[[0.0, 0.0], [200.0, INF]])]),
+        "anchor 0 point 1 y is not a finite number",
+    );
+}
+
+#[test]
+fn anchor_polyline_that_misses_the_object() {
+    check(
+        with(|o| o.anchors = vec![polyline(&[[0.0, -1.0], [200.0, -1.0]])]),
+        "anchor 0 touches no cell of the object",
+    );
+    check(
+        with(|o| o.anchors = vec![polyline(&[[1e300, 0.0], [-1e300, 1e300]])]),
+        "anchor 0 touches no cell of the object",
+    );
+}
+
+#[test]
+fn anchor_polyline_along_the_foot_and_beyond_it() {
+    check(with(|o| o.anchors = vec![polyline(&[[0.0, 0.0], [200.0, 0.0]])]), VALID);
+    check(
+        with(|o| o.anchors = vec![polyline(&[[-50.0, 0.0], [250.0, 0.0], [250.0, 100.0]])]),
+        VALID,
     );
 }
 
@@ -1274,6 +1329,13 @@ fn cli_cases() {
         ("step_negative", scenario(r#""step": -4"#), "the step Δd must be a positive number, got -4"),
         ("anchor_outside", scenario(r#""anchors": [[500, 5]]"#),
             "the anchor 0 point (500, 5) is outside the object"),
+        ("anchor_foot_polyline", scenario(r#""anchors": [[[0, 0], [200, 0]], [5, 5]]"#), VALID),
+        ("anchor_polyline_of_one_point", scenario(r#""anchors": [[[0, 0]]]"#),
+            "anchor 0 must be a point or a polyline of at least 2 points, got 1 point"),
+        ("anchor_not_a_point_or_polyline", scenario(r#""anchors": [[[0, 0], 5]]"#),
+            "bad scenario: an anchor: a point [x, y] or a polyline [[x, y], [x, y], ...] at line 1 column 88"),
+        ("anchor_polyline_missing", scenario(r#""anchors": [[[0, -1], [200, -1]]]"#),
+            "anchor 0 touches no cell of the object"),
         ("strike_zero_direction", strike(r#""point": [50,50], "direction": [0,0]"#),
             action!("1", "the strike direction must be a non-zero, finite vector")),
         ("strike_zero_reach", strike(r#""point": [50,50], "direction": [0,1], "reach": 0"#),

@@ -5,7 +5,7 @@
 // browser tests live in tests/wasm.rs.
 #![cfg(not(target_arch = "wasm32"))]
 
-use kiretsu::scenario::Scenario;
+use kiretsu::scenario::{AnchorSpec, Scenario};
 use kiretsu::Rng;
 
 /// Found by `scenario_json` (crash-55358cc0…): the anchor `2444444444444444444444444444444400`
@@ -18,7 +18,7 @@ fn scenario_numbers_parse_to_the_nearest_f64() {
     let text = r#"{"outline": [[0, 0], [400, 0], [400, 200], [0, 200]], "cell_size": 12,
         "anchors": [[2444444444444444444444444444444400, 2]]}"#;
     let s = Scenario::from_json(text).unwrap();
-    assert_eq!(s.anchors[0][0], 2.4444444444444446e33);
+    assert_eq!(s.anchors[0], AnchorSpec::Point([2.4444444444444446e33, 2.0]));
     for literal in [
         "123.45678901234567",
         "-214.49131560303334",
@@ -79,8 +79,9 @@ fn fragments_detached_at_one_time_are_logged_in_body_order() {
             [
                 within(u, -100.0, 100.0),
                 within(0.5844357976653697, -100.0, 100.0),
-            ],
-            [within(u, -100.0, 100.0), -0.0],
+            ]
+            .into(),
+            [within(u, -100.0, 100.0), -0.0].into(),
         ],
     };
     let mut f = Fracture::new(&outline, &options).unwrap();

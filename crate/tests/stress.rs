@@ -45,7 +45,7 @@ fn options(model: Model) -> Options {
         },
         model,
         step: 3.0,
-        anchors: vec![[2.0, 2.0]],
+        anchors: vec![[2.0, 2.0].into()],
     }
 }
 

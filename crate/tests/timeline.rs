@@ -463,7 +463,7 @@ fn a_strike_on_a_fragment_cracks_only_that_fragment() {
 fn anchors_choose_the_main_body() {
     // Anchor the bottom-left corner: the main body is whichever part holds it.
     let o = Options {
-        anchors: vec![[5.0, 5.0]],
+        anchors: vec![[5.0, 5.0].into()],
         ..opts(Model::BreakPoints, 1.0, 1.0, 1.0)
     };
     let mut f = Fracture::new(&rect(400.0, 200.0), &o).unwrap();
@@ -546,7 +546,7 @@ fn bad_input_is_refused_and_changes_nothing() {
         ),
         (
             Options {
-                anchors: vec![[-5.0, 0.0]],
+                anchors: vec![[-25.0, 0.0].into()],
                 ..Options::default()
             },
             "anchor 0",

@@ -119,6 +119,7 @@ fn outline(shape: &Shape, scale: f64) -> Vec<[f64; 2]> {
                     x.within(-100.0, 100.0) * scale,
                     y.within(-100.0, 100.0) * scale,
                 ]
+                .into()
             })
             .collect(),
     }
@@ -159,6 +160,7 @@ fuzz_target!(|input: Input| {
                     x.within(-100.0, 100.0) * scale,
                     y.within(-100.0, 100.0) * scale,
                 ]
+                .into()
             })
             .collect(),
     };

@@ -8,6 +8,8 @@
 //! costs O(1). Everything computed is stamped with its time, so looking at an earlier
 //! time ([`Fracture::seek`] backwards) is a view, not a recomputation.
 
+/// Anchors to cells: the cell at a point, the cells a polyline touches.
+mod anchors;
 /// A set of indices, one bit each.
 mod bit_set;
 /// Bodies: cracking an edge, and splitting a body when a crack closes a loop.
@@ -46,6 +48,6 @@ mod world;
 pub use event_view::{EventIter, Events};
 pub use locate::SURFACE_TOLERANCE;
 pub use object::Fracture;
-pub use options::{Material, Model, Options};
+pub use options::{Anchor, Material, Model, Options};
 pub use queries::{BodyInfo, Tip};
 pub use strike::StrikeInfo;

@@ -1,14 +1,13 @@
 //! The fracture object: what it is made of, how it is built, and what it was built with.
 
-use glam::DVec2;
-
 use crate::error::Error;
 use crate::events::Record;
 use crate::pattern::Pattern;
 
 use super::bodies::Body;
 use super::graph::Graph;
-use super::options::{anchor_point, check_step};
+use super::anchors::anchored_cells;
+use super::options::{check_step, Anchor};
 use super::strike::Strike;
 use super::world::{EdgeState, Hit, NodeState, World};
 use super::{Material, Model, Options};
@@ -21,7 +20,7 @@ pub struct Fracture {
     pub(super) material: Material,
     pub(super) model: Model,
     pub(super) step: f64,
-    pub(super) anchors: Vec<DVec2>,
+    pub(super) anchors: Vec<Anchor>,
     pub(super) anchored: Vec<bool>,
     pub(super) anchored_cells: u32,
     /// World time shown: base + steps·Δd, so n steps land exactly on n·Δd.
@@ -50,18 +49,7 @@ impl Fracture {
     pub fn from_pattern(pattern: Pattern, options: &Options) -> Result<Fracture, Error> {
         options.material.validate()?;
         check_step(options.step)?;
-        let mut anchored = vec![false; pattern.cells().len()];
-        let mut anchors = Vec::new();
-        for (i, a) in options.anchors.iter().enumerate() {
-            let p = anchor_point(i, *a)?;
-            let c = pattern.cell_at(p).ok_or_else(|| Error::Outside {
-                what: format!("anchor {i}"),
-                x: p.x,
-                y: p.y,
-            })?;
-            anchored[c as usize] = true;
-            anchors.push(p);
-        }
+        let anchored = anchored_cells(&pattern, &options.anchors)?;
         let anchored_cells = anchored.iter().filter(|&&a| a).count() as u32;
         let world = World::new(&pattern, anchored_cells);
         Ok(Fracture {
@@ -70,7 +58,7 @@ impl Fracture {
             material: options.material,
             model: options.model,
             step: options.step,
-            anchors,
+            anchors: options.anchors.clone(),
             anchored,
             anchored_cells,
             base: 0.0,
@@ -98,8 +86,8 @@ impl Fracture {
     pub fn step_size(&self) -> f64 {
         self.step
     }
-    /// The anchor points.
-    pub fn anchors(&self) -> &[DVec2] {
+    /// The anchors, as given.
+    pub fn anchors(&self) -> &[Anchor] {
         &self.anchors
     }
     /// Whether cell `c` is anchored.

@@ -76,8 +76,28 @@ pub struct Options {
     pub model: Model,
     /// Δd: how far (in weighted distance) one [`Fracture::step`](crate::Fracture::step) advances.
     pub step: f64,
-    /// Cells containing these points are anchored: the main body is the one holding them.
-    pub anchors: Vec<[f64; 2]>,
+    /// The cells these anchors touch are anchored: the main body is the one holding them
+    /// (a wall's foot: one [`Anchor::Polyline`] along it).
+    pub anchors: Vec<Anchor>,
+}
+
+/// What holds the main body in place: every cell it touches is anchored.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Anchor {
+    /// The cell a strike at this point would hit: the cell containing it, or for a point on
+    /// the outline or at most [`SURFACE_TOLERANCE`](crate::SURFACE_TOLERANCE) cell sizes
+    /// outside it, the cell at the nearest surface point.
+    Point([f64; 2]),
+    /// Every cell that one of its segments touches (crosses, or meets at a point, the
+    /// outline included): two points for a segment, more for a polyline. Parts of it
+    /// outside the object anchor nothing, but it must touch some cell.
+    Polyline(Vec<[f64; 2]>),
+}
+
+impl From<[f64; 2]> for Anchor {
+    fn from(point: [f64; 2]) -> Anchor {
+        Anchor::Point(point)
+    }
 }
 
 impl Default for Options {
@@ -95,16 +115,44 @@ impl Default for Options {
 
 impl Options {
     /// Checks everything that needs no pattern: the material, the step and that each
-    /// anchor is a finite point (whether it lies inside needs the pattern).
+    /// anchor is made of finite points, a polyline of two at least (whether it touches the
+    /// object needs the pattern).
     pub(super) fn validate(&self) -> Result<(), Error> {
         self.material.validate()?;
         check_step(self.step)?;
-        for (i, &a) in self.anchors.iter().enumerate() {
-            anchor_point(i, a)?;
+        for (i, a) in self.anchors.iter().enumerate() {
+            a.points(i)?;
         }
         Ok(())
     }
 }
+
+impl Anchor {
+    /// Anchor `i`'s points, if they are finite and enough.
+    pub(super) fn points(&self, i: usize) -> Result<Vec<DVec2>, Error> {
+        match self {
+            Anchor::Point(p) => Ok(vec![DVec2::new(
+                finite(p[0], || format!("anchor {i} x"))?,
+                finite(p[1], || format!("anchor {i} y"))?,
+            )]),
+            Anchor::Polyline(points) if points.len() < 2 => Err(Error::ShortAnchor {
+                index: i,
+                count: points.len(),
+            }),
+            Anchor::Polyline(points) => points
+                .iter()
+                .enumerate()
+                .map(|(j, p)| {
+                    Ok(DVec2::new(
+                        finite(p[0], || format!("anchor {i} point {j} x"))?,
+                        finite(p[1], || format!("anchor {i} point {j} y"))?,
+                    ))
+                })
+                .collect(),
+        }
+    }
+}
+
 
 /// Checks that Δd is a positive finite number.
 pub(super) fn check_step(step: f64) -> Result<(), Error> {
@@ -113,12 +161,4 @@ pub(super) fn check_step(step: f64) -> Result<(), Error> {
     } else {
         Err(Error::BadStep { value: step })
     }
-}
-
-/// Anchor `i` as a point, if both its coordinates are finite.
-pub(super) fn anchor_point(i: usize, a: [f64; 2]) -> Result<DVec2, Error> {
-    Ok(DVec2::new(
-        finite(a[0], || format!("anchor {i} x"))?,
-        finite(a[1], || format!("anchor {i} y"))?,
-    ))
 }
