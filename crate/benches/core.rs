@@ -30,7 +30,7 @@ fn options(model: Model) -> Options {
         cell_size: CELL,
         seed: 1,
         model,
-        step: CELL,
+        step_size: CELL,
         ..Options::default()
     }
 }

@@ -42,7 +42,7 @@ fn mid_propagation() -> Fracture {
         cell_size: CELL,
         seed: 1,
         model: Model::BreakPoints,
-        step: CELL,
+        step_size: CELL,
         ..Options::default()
     };
     let mut f = Fracture::new(&[[0.0, 0.0], [w, 0.0], [w, h], [0.0, h]], &options).unwrap();

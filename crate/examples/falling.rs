@@ -52,7 +52,7 @@ fn main() {
     let still = std::env::args().nth(4).as_deref() == Some("still");
     let options = Options {
         cell_size: 2.2,
-        step: 4.0,
+        step_size: 4.0,
         ..Options::default()
     };
     let slab = [[0.0, 0.0], [400.0, 0.0], [400.0, 200.0], [0.0, 200.0]];

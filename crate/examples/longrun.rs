@@ -27,7 +27,7 @@ fn options(model: Model) -> Options {
             gamma: 1.0,
         },
         model,
-        step: 6.5,
+        step_size: 6.5,
         anchors: vec![[W * 0.5, 1.0].into()],
     }
 }

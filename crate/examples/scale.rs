@@ -59,7 +59,7 @@ fn main() {
         cell_size,
         seed: 1,
         model: Model::BreakPoints,
-        step: 10.0,
+        step_size: 10.0,
         ..Options::default()
     };
 

@@ -31,7 +31,7 @@ fn main() {
         cell_size: CELL,
         seed: 1,
         model,
-        step: CELL,
+        step_size: CELL,
         ..Options::default()
     };
     let square = [[0.0, 0.0], [side, 0.0], [side, side], [0.0, side]];

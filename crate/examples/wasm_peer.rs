@@ -27,7 +27,7 @@ fn options() -> Options {
     Options {
         cell_size: CELL,
         seed: 1,
-        step: CELL,
+        step_size: CELL,
         model: Model::BreakPoints,
         ..Options::default()
     }

@@ -78,8 +78,8 @@ pub enum Error {
         /// The value given.
         value: f64,
     },
-    /// The propagation step Δd is not a positive number.
-    BadStep {
+    /// The step size Δd is not a positive number.
+    BadStepSize {
         /// The value given.
         value: f64,
     },
@@ -283,10 +283,10 @@ impl fmt::Display for Error {
             Error::BadMaterial { name, value } => {
                 write!(f, "{name} must be a positive number, got {}", Num(*value))
             }
-            Error::BadStep { value } => {
+            Error::BadStepSize { value } => {
                 write!(
                     f,
-                    "the step Δd must be a positive number, got {}",
+                    "the step size Δd must be a positive number, got {}",
                     Num(*value)
                 )
             }

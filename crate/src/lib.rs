@@ -9,7 +9,7 @@
 //!
 //! let slab = [[0.0, 0.0], [400.0, 0.0], [400.0, 200.0], [0.0, 200.0]];
 //! let mut f = Fracture::new(&slab, &Options { cell_size: 20.0, seed: 7,
-//!     model: Model::BreakPoints, step: 4.0, ..Options::default() })?;
+//!     model: Model::BreakPoints, step_size: 4.0, ..Options::default() })?;
 //! f.strike([200.0, 195.0], [0.0, -1.0], None)?;   // at the top, downward (y up)
 //! for _ in 0..20 {
 //!     f.step();                                   // one frame: advance by Δd

@@ -28,9 +28,10 @@ pub struct Scenario {
     /// "nodes" (model A) or "breakpoints" (model B, the default).
     #[serde(default)]
     pub model: ModelName,
-    /// Δd per step (default 4).
-    #[serde(default = "default_step")]
-    pub step: f64,
+    /// Δd, the step size: the distance one step advances (default 4). Also read under
+    /// its deprecated name `step`.
+    #[serde(default = "default_step_size", alias = "step")]
+    pub step_size: f64,
     /// The cells these anchors touch are anchored (points and polylines).
     #[serde(default)]
     pub anchors: Vec<AnchorSpec>,
@@ -39,7 +40,7 @@ pub struct Scenario {
     pub actions: Vec<Action>,
 }
 
-fn default_step() -> f64 {
+fn default_step_size() -> f64 {
     4.0
 }
 
@@ -148,7 +149,7 @@ impl Scenario {
                 ModelName::Nodes => Model::Nodes,
                 ModelName::Breakpoints => Model::BreakPoints,
             },
-            step: self.step,
+            step_size: self.step_size,
             anchors: self.anchors.iter().map(Anchor::from).collect(),
         }
     }

@@ -37,8 +37,8 @@ enum Call {
     Propagate(f64),
     /// `seek(time)` on [`object`].
     Seek(f64),
-    /// `set_step(Δd)` on [`object`].
-    SetStep(f64),
+    /// `set_step_size(Δd)` on [`object`].
+    SetStepSize(f64),
     /// `set_material(material)` on [`object`].
     SetMaterial(Material),
 }
@@ -59,7 +59,7 @@ fn options(cell_size: f64) -> Options {
             gamma: 1.0,
         },
         model: Model::BreakPoints,
-        step: 4.0,
+        step_size: 4.0,
         anchors: vec![[5.0, 5.0].into()],
     }
 }
@@ -101,7 +101,7 @@ fn apply(f: &mut Fracture, call: &Call) -> Result<(), kiretsu::Error> {
         Call::StrikeMoved(b, o, a, p, d, r) => f.strike_moved(b, o, a, p, d, r).map(|_| ()),
         Call::Propagate(d) => f.propagate(d),
         Call::Seek(t) => f.seek(t),
-        Call::SetStep(s) => f.set_step(s),
+        Call::SetStepSize(s) => f.set_step_size(s),
         Call::SetMaterial(m) => f.set_material(m),
     }
 }
@@ -572,24 +572,24 @@ fn alpha_infinite() {
 #[test]
 fn step_zero() {
     check(
-        with(|o| o.step = 0.0),
-        "the step Δd must be a positive number, got 0",
+        with(|o| o.step_size = 0.0),
+        "the step size Δd must be a positive number, got 0",
     );
 }
 
 #[test]
 fn step_negative() {
     check(
-        with(|o| o.step = -4.0),
-        "the step Δd must be a positive number, got -4",
+        with(|o| o.step_size = -4.0),
+        "the step size Δd must be a positive number, got -4",
     );
 }
 
 #[test]
 fn step_nan() {
     check(
-        with(|o| o.step = NAN),
-        "the step Δd must be a positive number, got NaN",
+        with(|o| o.step_size = NAN),
+        "the step size Δd must be a positive number, got NaN",
     );
 }
 
@@ -689,34 +689,34 @@ fn set_material_gamma_negative_infinite() {
 }
 
 #[test]
-fn set_step_zero() {
+fn set_step_size_zero() {
     check(
-        Call::SetStep(0.0),
-        "the step Δd must be a positive number, got 0",
+        Call::SetStepSize(0.0),
+        "the step size Δd must be a positive number, got 0",
     );
 }
 
 #[test]
-fn set_step_negative() {
+fn set_step_size_negative() {
     check(
-        Call::SetStep(-0.5),
-        "the step Δd must be a positive number, got -0.5",
+        Call::SetStepSize(-0.5),
+        "the step size Δd must be a positive number, got -0.5",
     );
 }
 
 #[test]
-fn set_step_nan() {
+fn set_step_size_nan() {
     check(
-        Call::SetStep(NAN),
-        "the step Δd must be a positive number, got NaN",
+        Call::SetStepSize(NAN),
+        "the step size Δd must be a positive number, got NaN",
     );
 }
 
 #[test]
-fn set_step_infinite() {
+fn set_step_size_infinite() {
     check(
-        Call::SetStep(INF),
-        "the step Δd must be a positive number, got ∞",
+        Call::SetStepSize(INF),
+        "the step size Δd must be a positive number, got ∞",
     );
 }
 
@@ -1014,7 +1014,7 @@ fn steps_stop_at_the_largest_time() {
     // Huge steps: time saturates at f64::MAX instead of overflowing to ∞ (the state's
     // "time" would not be a number), and further steps change nothing.
     let mut f = object();
-    f.set_step(1e308).unwrap();
+    f.set_step_size(1e308).unwrap();
     f.step();
     f.step();
     assert_eq!(f.time(), f64::MAX);
@@ -1054,7 +1054,7 @@ fn a_barrage_of_bad_calls_changes_nothing() {
         Call::Strike([50.0, 50.0], [0.0, 0.0], None),
         Call::Seek(-INF),
         Call::Propagate(NAN),
-        Call::SetStep(-0.0),
+        Call::SetStepSize(-0.0),
         Call::SetMaterial(material(NAN, NAN, NAN)),
     ];
     let mut f = object();
@@ -1296,7 +1296,7 @@ fn cli_cases() {
         ("missing_cell_size", r#"{"outline": [[0,0],[10,0],[0,10]]}"#.into(),
             "bad scenario: missing field `cell_size` at line 1 column 34"),
         ("unknown_field", scenario(r#""colour": 3"#),
-            "bad scenario: unknown field `colour`, expected one of `outline`, `cell_size`, `seed`, `material`, `model`, `step`, `anchors`, `actions` at line 1 column 72"),
+            "bad scenario: unknown field `colour`, expected one of `outline`, `cell_size`, `seed`, `material`, `model`, `step`, `step_size`, `anchors`, `actions` at line 1 column 72"),
         ("unknown_model", scenario(r#""model": "springs""#),
             "bad scenario: unknown variant `springs`, expected `nodes` or `breakpoints` at line 1 column 82"),
         ("negative_seed", scenario(r#""seed": -1"#),
@@ -1325,8 +1325,11 @@ fn cli_cases() {
             "gamma must be a positive number, got -2"),
         ("material_incomplete", scenario(r#""material": {"alpha": 1}"#),
             "bad scenario: missing field `beta` at line 1 column 88"),
-        ("step_zero", scenario(r#""step": 0"#), "the step Δd must be a positive number, got 0"),
-        ("step_negative", scenario(r#""step": -4"#), "the step Δd must be a positive number, got -4"),
+        ("step_zero", scenario(r#""step_size": 0"#), "the step size Δd must be a positive number, got 0"),
+        ("step_negative", scenario(r#""step_size": -4"#), "the step size Δd must be a positive number, got -4"),
+        ("step_by_its_old_name", scenario(r#""step": -4"#), "the step size Δd must be a positive number, got -4"),
+        ("step_under_both_names", scenario(r#""step": 4, "step_size": 4"#),
+            "bad scenario: duplicate field `step_size` at line 1 column 86"),
         ("anchor_outside", scenario(r#""anchors": [[500, 5]]"#),
             "the anchor 0 point (500, 5) is outside the object"),
         ("anchor_foot_polyline", scenario(r#""anchors": [[[0, 0], [200, 0]], [5, 5]]"#), VALID),

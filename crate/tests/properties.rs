@@ -59,7 +59,7 @@ fn options(model: Model, seed: u64, m: (f64, f64, f64)) -> Options {
             gamma: m.2,
         },
         model,
-        step: 3.0,
+        step_size: 3.0,
         anchors: vec![],
     }
 }

@@ -74,7 +74,7 @@ fn fragments_detached_at_one_time_are_logged_in_body_order() {
             gamma: m,
         },
         model: Model::Nodes,
-        step: within(u, 0.0, 20.0),
+        step_size: within(u, 0.0, 20.0),
         anchors: vec![
             [
                 within(u, -100.0, 100.0),
@@ -92,7 +92,7 @@ fn fragments_detached_at_one_time_are_logged_in_body_order() {
     })
     .unwrap();
     f.seek(within(0.7304798962386511, 0.0, 400.0)).unwrap();
-    f.set_step(within(u, 0.0, 20.0)).unwrap();
+    f.set_step_size(within(u, 0.0, 20.0)).unwrap();
     f.propagate(2.8396262443943004e238).unwrap();
     let p = within(u, -100.0, 100.0);
     f.strike(

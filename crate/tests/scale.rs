@@ -114,7 +114,7 @@ fn memory_per_cell_is_bounded() {
         &square(side),
         &Options {
             cell_size: r,
-            step: 50.0,
+            step_size: 50.0,
             ..Options::default()
         },
     )

@@ -44,7 +44,7 @@ fn options(model: Model) -> Options {
             gamma: 1.0,
         },
         model,
-        step: 3.0,
+        step_size: 3.0,
         anchors: vec![[2.0, 2.0].into()],
     }
 }
@@ -157,7 +157,7 @@ fn run(model: Model, acts: &[Act]) -> Run {
             }
             Act::Propagate(d) => f.propagate(d),
             Act::Seek(t) => f.seek(t),
-            Act::SetStep(s) => f.set_step(s),
+            Act::SetStep(s) => f.set_step_size(s),
             Act::SetMaterial(m) => f.set_material(m).map(|_| material = m),
         };
         refused.push(result.is_err());

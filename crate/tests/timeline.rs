@@ -18,7 +18,7 @@ fn opts(model: Model, alpha: f64, beta: f64, gamma: f64) -> Options {
         seed: 7,
         material: Material { alpha, beta, gamma },
         model,
-        step: 4.0,
+        step_size: 4.0,
         anchors: vec![],
     }
 }
@@ -177,12 +177,12 @@ fn both_models_reach_the_same_nodes_at_every_time() {
 fn the_state_does_not_depend_on_how_time_was_reached() {
     for model in [Model::Nodes, Model::BreakPoints] {
         let o = Options {
-            step: 2.5,
+            step_size: 2.5,
             ..opts(model, 1.3, 0.6, 1.8)
         };
         let outline = star(5, 180.0, 80.0);
         let n = 37u64;
-        let t = n as f64 * o.step;
+        let t = n as f64 * o.step_size;
         let mut steps = struck(&outline, &o, [200.0, 300.0], [0.2, -1.0]);
         for _ in 0..n {
             steps.step();
@@ -496,7 +496,7 @@ fn bad_input_is_refused_and_changes_nothing() {
         f.seek(-1.0).unwrap_err(),
         f.seek(f64::NAN).unwrap_err(),
         f.propagate(-3.0).unwrap_err(),
-        f.set_step(0.0).unwrap_err(),
+        f.set_step_size(0.0).unwrap_err(),
         f.set_material(Material {
             alpha: 0.0,
             beta: 1.0,
@@ -514,7 +514,7 @@ fn bad_input_is_refused_and_changes_nothing() {
     for (o, what) in [
         (
             Options {
-                step: 0.0,
+                step_size: 0.0,
                 ..Options::default()
             },
             "Δd",

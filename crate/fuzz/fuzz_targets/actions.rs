@@ -1,5 +1,5 @@
 //! A random outline and a random sequence of calls — strike, step, propagate, seek,
-//! set_step, set_material — with arbitrary numbers, NaN and ∞ included. Nothing may panic;
+//! set_step_size, set_material — with arbitrary numbers, NaN and ∞ included. Nothing may panic;
 //! every refused call leaves `state_json` unchanged; the invariants hold after every call;
 //! cracks never heal as time moves forward; and the final state equals a fresh object
 //! that replays only the strikes that landed (SPEC §4: the world at T is a function of
@@ -150,7 +150,7 @@ fuzz_target!(|input: Input| {
         } else {
             Model::BreakPoints
         },
-        step: input.step.within(0.0, 20.0 * scale),
+        step_size: input.step.within(0.0, 20.0 * scale),
         anchors: input
             .anchors
             .iter()
@@ -205,7 +205,7 @@ fuzz_target!(|input: Input| {
             }
             Act::SetStep(s) => {
                 let s = s.within(0.0, 20.0 * scale);
-                refused_changes_nothing(&mut f, |f| f.set_step(s));
+                refused_changes_nothing(&mut f, |f| f.set_step_size(s));
             }
             Act::SetMaterial(a, b, c) => {
                 let m = material((a, b, c));

@@ -179,7 +179,7 @@ mod tests {
             let options = Options {
                 cell_size: 15.0,
                 model,
-                step: 15.0,
+                step_size: 15.0,
                 ..Options::default()
             };
             let mut f = Fracture::new(&square, &options).unwrap();

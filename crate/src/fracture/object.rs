@@ -7,7 +7,7 @@ use crate::pattern::Pattern;
 use super::bodies::Body;
 use super::graph::Graph;
 use super::anchors::anchored_cells;
-use super::options::{check_step, Anchor};
+use super::options::{check_step_size, Anchor};
 use super::strike::Strike;
 use super::world::{EdgeState, Hit, NodeState, World};
 use super::{Material, Model, Options};
@@ -19,7 +19,7 @@ pub struct Fracture {
     pub(super) graph: Graph,
     pub(super) material: Material,
     pub(super) model: Model,
-    pub(super) step: f64,
+    pub(super) step_size: f64,
     pub(super) anchors: Vec<Anchor>,
     pub(super) anchored: Vec<bool>,
     pub(super) anchored_cells: u32,
@@ -48,7 +48,7 @@ impl Fracture {
     /// may be cloned to make several objects). `options.cell_size` and `seed` are ignored.
     pub fn from_pattern(pattern: Pattern, options: &Options) -> Result<Fracture, Error> {
         options.material.validate()?;
-        check_step(options.step)?;
+        check_step_size(options.step_size)?;
         let anchored = anchored_cells(&pattern, &options.anchors)?;
         let anchored_cells = anchored.iter().filter(|&&a| a).count() as u32;
         let world = World::new(&pattern, anchored_cells);
@@ -57,7 +57,7 @@ impl Fracture {
             pattern,
             material: options.material,
             model: options.model,
-            step: options.step,
+            step_size: options.step_size,
             anchors: options.anchors.clone(),
             anchored,
             anchored_cells,
@@ -82,9 +82,9 @@ impl Fracture {
     pub fn model(&self) -> Model {
         self.model
     }
-    /// Δd, the distance one [`step`](Self::step) advances.
+    /// Δd, the step size: the distance one [`step`](Self::step) advances.
     pub fn step_size(&self) -> f64 {
-        self.step
+        self.step_size
     }
     /// The anchors, as given.
     pub fn anchors(&self) -> &[Anchor] {

@@ -74,8 +74,9 @@ pub struct Options {
     pub material: Material,
     /// Propagation model.
     pub model: Model,
-    /// Δd: how far (in weighted distance) one [`Fracture::step`](crate::Fracture::step) advances.
-    pub step: f64,
+    /// Δd, the step size: how far (in weighted distance) one
+    /// [`Fracture::step`](crate::Fracture::step) advances.
+    pub step_size: f64,
     /// The cells these anchors touch are anchored: the main body is the one holding them
     /// (a wall's foot: one [`Anchor::Polyline`] along it).
     pub anchors: Vec<Anchor>,
@@ -107,19 +108,19 @@ impl Default for Options {
             seed: 0,
             material: Material::default(),
             model: Model::BreakPoints,
-            step: 4.0,
+            step_size: 4.0,
             anchors: Vec::new(),
         }
     }
 }
 
 impl Options {
-    /// Checks everything that needs no pattern: the material, the step and that each
+    /// Checks everything that needs no pattern: the material, the step size and that each
     /// anchor is made of finite points, a polyline of two at least (whether it touches the
     /// object needs the pattern).
     pub(super) fn validate(&self) -> Result<(), Error> {
         self.material.validate()?;
-        check_step(self.step)?;
+        check_step_size(self.step_size)?;
         for (i, a) in self.anchors.iter().enumerate() {
             a.points(i)?;
         }
@@ -153,12 +154,11 @@ impl Anchor {
     }
 }
 
-
-/// Checks that Δd is a positive finite number.
-pub(super) fn check_step(step: f64) -> Result<(), Error> {
+/// Checks that Δd, the step size, is a positive finite number.
+pub(super) fn check_step_size(step: f64) -> Result<(), Error> {
     if step.is_finite() && step > 0.0 {
         Ok(())
     } else {
-        Err(Error::BadStep { value: step })
+        Err(Error::BadStepSize { value: step })
     }
 }

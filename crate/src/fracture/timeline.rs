@@ -5,7 +5,7 @@ use glam::DVec2;
 use crate::error::Error;
 
 use super::locate::Landing;
-use super::options::check_step;
+use super::options::check_step_size;
 use super::world::World;
 use super::{Fracture, Material, StrikeInfo};
 
@@ -18,15 +18,15 @@ impl Fracture {
     /// The time after `steps` steps from the base: exact multiples of Δd, so n steps land
     /// on n·Δd whatever else happened; clamped to the largest finite number.
     fn time_at(&self, steps: u64) -> f64 {
-        (self.base + steps as f64 * self.step).min(f64::MAX)
+        (self.base + steps as f64 * self.step_size).min(f64::MAX)
     }
 
     /// Sets Δd for later steps.
-    pub fn set_step(&mut self, step: f64) -> Result<(), Error> {
-        check_step(step)?;
+    pub fn set_step_size(&mut self, step: f64) -> Result<(), Error> {
+        check_step_size(step)?;
         self.base = self.time();
         self.steps = 0;
-        self.step = step;
+        self.step_size = step;
         Ok(())
     }
 
@@ -90,7 +90,7 @@ impl Fracture {
         self.world = World::new(&self.pattern, self.anchored_cells);
         self.horizon = 0.0;
         self.drained = 0;
-        let (base, steps, step, material) = (self.base, self.steps, self.step, self.material);
+        let (base, steps, step, material) = (self.base, self.steps, self.step_size, self.material);
         for (info, landing, given, m) in kept {
             self.advance_to(info.time);
             self.base = info.time;
@@ -99,7 +99,7 @@ impl Fracture {
             self.land(info.point, landing, given, info.direction, info.reach);
         }
         self.advance_to(t);
-        (self.base, self.steps, self.step, self.material) = (base, steps, step, material);
+        (self.base, self.steps, self.step_size, self.material) = (base, steps, step, material);
         self.drained = self.emitted();
     }
 

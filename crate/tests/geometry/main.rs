@@ -245,7 +245,7 @@ fn fracture(outline: &[[f64; 2]], seed: u64) -> Fracture {
             cell_size: 21.0,
             seed,
             model: Model::BreakPoints,
-            step: 4.0,
+            step_size: 4.0,
             ..Options::default()
         },
     )
