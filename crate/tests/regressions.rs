@@ -18,7 +18,10 @@ fn scenario_numbers_parse_to_the_nearest_f64() {
     let text = r#"{"outline": [[0, 0], [400, 0], [400, 200], [0, 200]], "cell_size": 12,
         "anchors": [[2444444444444444444444444444444400, 2]]}"#;
     let s = Scenario::from_json(text).unwrap();
-    assert_eq!(s.anchors[0], AnchorSpec::Point([2.4444444444444446e33, 2.0]));
+    assert_eq!(
+        s.anchors[0],
+        AnchorSpec::Point([2.4444444444444446e33, 2.0])
+    );
     for literal in [
         "123.45678901234567",
         "-214.49131560303334",

@@ -110,15 +110,10 @@ fn segment_distance2(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> f64 {
     if d1 * d2 < 0.0 && d3 * d4 < 0.0 {
         return 0.0;
     }
-    [
-        (a, c, d),
-        (b, c, d),
-        (c, a, b),
-        (d, a, b),
-    ]
-    .into_iter()
-    .map(|(p, s, t)| p.distance_squared(closest_on_segment(p, s, t)))
-    .fold(f64::INFINITY, f64::min)
+    [(a, c, d), (b, c, d), (c, a, b), (d, a, b)]
+        .into_iter()
+        .map(|(p, s, t)| p.distance_squared(closest_on_segment(p, s, t)))
+        .fold(f64::INFINITY, f64::min)
 }
 
 #[cfg(test)]
@@ -141,16 +136,18 @@ mod tests {
 
     fn anchored(p: &Pattern, anchor: Anchor) -> Vec<u32> {
         let flags = anchored_cells(p, &[anchor]).unwrap();
-        (0..flags.len() as u32).filter(|&c| flags[c as usize]).collect()
+        (0..flags.len() as u32)
+            .filter(|&c| flags[c as usize])
+            .collect()
     }
 
     #[test]
     fn a_segment_anchors_every_cell_it_touches() {
         let p = slab();
         for (a, b) in [
-            ([0.0, 0.0], [400.0, 0.0]),     // the foot, along the outline
-            ([-30.0, 0.0], [430.0, 0.0]),   // the foot, beyond both ends
-            ([10.0, 10.0], [390.0, 170.0]), // across, inside
+            ([0.0, 0.0], [400.0, 0.0]),       // the foot, along the outline
+            ([-30.0, 0.0], [430.0, 0.0]),     // the foot, beyond both ends
+            ([10.0, 10.0], [390.0, 170.0]),   // across, inside
             ([-50.0, 100.0], [100.0, 250.0]), // in through one side, out through another
             ([200.0, 100.0], [201.0, 100.5]), // within a cell or two
         ] {

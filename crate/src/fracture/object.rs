@@ -4,9 +4,9 @@ use crate::error::Error;
 use crate::events::Record;
 use crate::pattern::Pattern;
 
+use super::anchors::anchored_cells;
 use super::bodies::Body;
 use super::graph::Graph;
-use super::anchors::anchored_cells;
 use super::options::{check_step_size, Anchor};
 use super::strike::Strike;
 use super::world::{EdgeState, Hit, NodeState, World};
