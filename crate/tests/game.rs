@@ -46,7 +46,10 @@ fn a_strike_on_the_outline_or_just_outside_lands_at_the_nearest_surface_point() 
         let mut f = wall(model);
         f.strike([200.0, 200.0], [0.0, -1.0], None).unwrap();
         f.propagate(300.0).unwrap();
-        assert!(f.body_count() > 1, "{model:?}: the top edge's strike broke nothing");
+        assert!(
+            f.body_count() > 1,
+            "{model:?}: the top edge's strike broke nothing"
+        );
         for point in [
             [200.0, 200.0],
             [0.0, 100.0],
@@ -62,21 +65,34 @@ fn a_strike_on_the_outline_or_just_outside_lands_at_the_nearest_surface_point() 
             let (mut a, mut b) = (wall(model), wall(model));
             a.strike(point, [0.3, -1.0], Some(80.0)).unwrap();
             b.strike(surface, [0.3, -1.0], Some(80.0)).unwrap();
-            let (sa, sb) = (&a.strikes()[0], &b.strikes()[0]);
-            assert_eq!(sa.root, sb.root, "{model:?} {point:?}: another root");
+            assert_eq!(
+                a.strikes()[0].point,
+                DVec2::from(surface),
+                "{model:?} {point:?}"
+            );
             assert_eq!(a.cell_at(point), b.cell_at(surface), "{model:?} {point:?}");
             a.propagate(60.0).unwrap();
             b.propagate(60.0).unwrap();
-            assert_eq!(a.cracked_edges(), b.cracked_edges(), "{model:?} {point:?}");
+            // Exactly the strike at the surface point.
+            assert!(state_json(&a) == state_json(&b), "{model:?} {point:?}");
             assert!(!a.cracked_edges().is_empty(), "{model:?} {point:?}");
         }
         // Farther out: the error it always was, and nothing changes.
         let mut f = wall(model);
         let before = state_json(&f);
         for (point, text) in [
-            ([200.0, 206.5], "the strike point (200, 206.5) is outside the object"),
-            ([-7.0, 100.0], "the strike point (-7, 100) is outside the object"),
-            ([405.0, -5.0], "the strike point (405, -5) is outside the object"),
+            (
+                [200.0, 206.5],
+                "the strike point (200, 206.5) is outside the object",
+            ),
+            (
+                [-7.0, 100.0],
+                "the strike point (-7, 100) is outside the object",
+            ),
+            (
+                [405.0, -5.0],
+                "the strike point (405, -5) is outside the object",
+            ),
         ] {
             let e = f.strike(point, [0.0, -1.0], None).unwrap_err();
             assert_eq!(e.to_string(), text);
@@ -140,7 +156,11 @@ fn a_detached_fragment_names_the_body_it_left_and_the_strike_that_broke_it_off()
                 }
             }
         }
-        assert!(fragments.len() > 4, "{model:?}: {} fragments", fragments.len());
+        assert!(
+            fragments.len() > 4,
+            "{model:?}: {} fragments",
+            fragments.len()
+        );
         let (mut left, mut right) = (0, 0);
         for ev in &fragments {
             let EventKind::FragmentDetached {
@@ -179,11 +199,17 @@ fn a_detached_fragment_names_the_body_it_left_and_the_strike_that_broke_it_off()
                 right += 1;
             }
         }
-        assert!(left > 0 && right > 0, "{model:?}: {left} left, {right} right");
+        assert!(
+            left > 0 && right > 0,
+            "{model:?}: {left} left, {right} right"
+        );
         // The state JSON carries them.
         let json = state_json(&f);
         assert!(json.contains(r#""kind":"fragment_detached","time""#));
-        assert!(json.contains(r#","parent":0,"strike":1,"cells":["#), "{model:?}");
+        assert!(
+            json.contains(r#","parent":0,"strike":1,"cells":["#),
+            "{model:?}"
+        );
     }
 }
 
@@ -226,7 +252,14 @@ fn a_strike_on_a_moved_piece_lands_where_the_piece_is_drawn() {
         let turned = DVec2::from_angle(angle).rotate(direction);
         let (mut a, mut b) = (f.clone(), f.clone());
         let k = a
-            .strike_moved(piece, offset.into(), angle, world.into(), turned.into(), None)
+            .strike_moved(
+                piece,
+                offset.into(),
+                angle,
+                world.into(),
+                turned.into(),
+                None,
+            )
             .unwrap();
         b.strike(p.into(), direction.into(), None).unwrap();
         let (sa, sb) = (&a.strikes()[k as usize], &b.strikes()[k as usize]);
@@ -309,7 +342,14 @@ fn a_strike_off_the_moved_piece_or_on_no_piece_is_refused_and_changes_nothing() 
             "transform dx is not a finite number".into(),
         ),
         (
-            f.strike_moved(piece, [0.0, 0.0], f64::INFINITY, [1.0, 1.0], [0.0, -1.0], None),
+            f.strike_moved(
+                piece,
+                [0.0, 0.0],
+                f64::INFINITY,
+                [1.0, 1.0],
+                [0.0, -1.0],
+                None,
+            ),
             "transform angle is not a finite number".into(),
         ),
         (
@@ -343,7 +383,10 @@ fn a_polyline_anchor_along_the_foot_anchors_every_cell_there() {
         assert_eq!(f.is_anchored(c), lowest(c) == 0.0, "cell {c}");
         foot_cells += usize::from(lowest(c) == 0.0);
     }
-    assert!(foot_cells as f64 > 400.0 / (2.0 * CELL), "{foot_cells} cells on the foot");
+    assert!(
+        foot_cells as f64 > 400.0 / (2.0 * CELL),
+        "{foot_cells} cells on the foot"
+    );
     // A shattering leaves the main body on the foot.
     f.strike([200.0, 200.0], [0.0, -1.0], None).unwrap();
     f.propagate(1000.0).unwrap();
@@ -368,10 +411,13 @@ fn scenarios_take_point_and_polyline_anchors_and_both_names_of_the_step_size() {
             "direction": [0, -1]}}}}, {{"steps": 100}}]}}"#
         )
     };
-    let foot = Scenario::from_json(&text(r#"[[200, 2], [[0, 0], [400, 0]]]"#, r#""step_size": 4"#))
-        .unwrap();
-    let old = Scenario::from_json(&text(r#"[[200, 2], [[0, 0], [400, 0]]]"#, r#""step": 4"#))
-        .unwrap();
+    let foot = Scenario::from_json(&text(
+        r#"[[200, 2], [[0, 0], [400, 0]]]"#,
+        r#""step_size": 4"#,
+    ))
+    .unwrap();
+    let old =
+        Scenario::from_json(&text(r#"[[200, 2], [[0, 0], [400, 0]]]"#, r#""step": 4"#)).unwrap();
     assert_eq!(foot, old, "`step` is read as `step_size`");
     let f = foot.run().unwrap();
     assert!(f.body_count() > 1);
@@ -379,7 +425,13 @@ fn scenarios_take_point_and_polyline_anchors_and_both_names_of_the_step_size() {
     assert!(f.anchors().len() == 2 && f.is_anchored(f.cell_at([200.0, 2.0]).unwrap()));
     // Written back, the scenario names the step size once, by its name.
     let json = serde_json::to_string(&foot).unwrap();
-    assert!(json.contains(r#""step_size":4.0"#) && !json.contains(r#""step":"#), "{json}");
-    assert!(json.contains(r#""anchors":[[200.0,2.0],[[0.0,0.0],[400.0,0.0]]]"#), "{json}");
+    assert!(
+        json.contains(r#""step_size":4.0"#) && !json.contains(r#""step":"#),
+        "{json}"
+    );
+    assert!(
+        json.contains(r#""anchors":[[200.0,2.0],[[0.0,0.0],[400.0,0.0]]]"#),
+        "{json}"
+    );
     assert_eq!(Scenario::from_json(&json).unwrap(), foot);
 }

@@ -657,7 +657,10 @@ fn anchor_polyline_that_misses_the_object() {
 
 #[test]
 fn anchor_polyline_along_the_foot_and_beyond_it() {
-    check(with(|o| o.anchors = vec![polyline(&[[0.0, 0.0], [200.0, 0.0]])]), VALID);
+    check(
+        with(|o| o.anchors = vec![polyline(&[[0.0, 0.0], [200.0, 0.0]])]),
+        VALID,
+    );
     check(
         with(|o| o.anchors = vec![polyline(&[[-50.0, 0.0], [250.0, 0.0], [250.0, 100.0]])]),
         VALID,
@@ -807,10 +810,11 @@ fn strike_outside_the_object() {
 fn strike_just_outside_lands_on_the_surface() {
     check(Call::Strike([-1.0, 50.0], [0.0, -1.0], None), VALID);
     check(Call::Strike([100.0, 105.9], [0.0, -1.0], None), VALID);
+    // Exactly the strike at the nearest surface point.
     let (mut a, mut b) = (object(), object());
     a.strike([-1.0, 50.0], [1.0, 0.0], None).unwrap();
     b.strike([0.0, 50.0], [1.0, 0.0], None).unwrap();
-    assert_eq!(a.strikes().last().unwrap().root, b.strikes().last().unwrap().root);
+    assert_eq!(use_it(&mut a), use_it(&mut b));
 }
 
 #[test]

@@ -106,7 +106,8 @@ pub(super) fn landing(pattern: &Pattern, p: DVec2) -> Option<Landing> {
     }
     let tolerance = SURFACE_TOLERANCE * pattern.cell_size();
     let near = nearest_on_rings(surface_rings(pattern.outline()), p)?;
-    if !(near.distance2 <= tolerance * tolerance) {
+    // Finite points are never NaN apart (∞ at worst, which is too far).
+    if near.distance2 > tolerance * tolerance {
         return None;
     }
     let q = near.point;

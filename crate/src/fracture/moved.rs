@@ -59,6 +59,6 @@ impl Fracture {
             x: world.x,
             y: world.y,
         })?;
-        Ok(self.land(p, landing, given, unit, reach))
+        Ok(self.land(landing, given, unit, reach))
     }
 }

@@ -15,9 +15,10 @@ use super::{Fracture, Material};
 /// A strike as recorded: where, which way, how far, and when.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StrikeInfo {
-    /// Where it was aimed, in the object's coordinates (as given, or mapped back from a
-    /// moved body by [`Fracture::strike_moved`]). A point on the surface or just outside
-    /// it lands at the nearest surface point, which is where the root is sought.
+    /// Where it landed, in the object's coordinates: the point given, or for one on the
+    /// surface or just outside it the nearest surface point (for
+    /// [`Fracture::strike_moved`], the contact mapped back into the object). The root is
+    /// the node nearest to it.
     pub point: DVec2,
     /// The force direction, normalised.
     pub direction: DVec2,
@@ -119,15 +120,14 @@ impl Fracture {
             x: p.x,
             y: p.y,
         })?;
-        Ok(self.land(p, landing, DVec2::from(direction), unit, reach))
+        Ok(self.land(landing, DVec2::from(direction), unit, reach))
     }
 
-    /// Lands a checked strike aimed at `p` where `landing` says, with the direction as
-    /// `given` and normalised (`unit`): records it and starts its Dijkstra at the node
-    /// nearest to the landing point within the struck body.
+    /// Lands a checked strike where `landing` says, with the direction as `given` and
+    /// normalised (`unit`): records it and starts its Dijkstra at the node nearest to the
+    /// landing point within the struck body.
     pub(super) fn land(
         &mut self,
-        p: DVec2,
         landing: Landing,
         given: DVec2,
         unit: DVec2,
@@ -140,7 +140,7 @@ impl Fracture {
         }
         let body = self.world.body_at(landing.cell, now);
         let info = StrikeInfo {
-            point: p,
+            point: landing.point,
             direction: unit,
             reach: reach.filter(|r| r.is_finite()),
             root: None,

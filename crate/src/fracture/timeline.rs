@@ -96,7 +96,7 @@ impl Fracture {
             self.base = info.time;
             self.steps = 0;
             self.material = m;
-            self.land(info.point, landing, given, info.direction, info.reach);
+            self.land(landing, given, info.direction, info.reach);
         }
         self.advance_to(t);
         (self.base, self.steps, self.step_size, self.material) = (base, steps, step, material);
