@@ -13,7 +13,7 @@ fn scenario_file(name: &str, text: &str) -> String {
 }
 
 const GOOD: &str = r#"{"outline": [[0,0],[200,0],[200,100],[0,100]], "cell_size": 20, "seed": 7,
- "material": {"alpha": 2, "beta": 0.2, "gamma": 1}, "model": "breakpoints", "step": 4.0,
+ "material": {"alpha": 2, "beta": 0.2, "gamma": 1}, "model": "breakpoints", "step_size": 4.0,
  "anchors": [[5,5]],
  "actions": [{"strike": {"point": [100,99], "direction": [0,-1], "reach": null}},
              {"steps": 10}, {"propagate": 35.5}, {"seek": 12.0}]}"#;
