@@ -89,7 +89,7 @@ fn options_default_when_absent_and_are_read_when_given() {
         ("beta", 0.2.into()),
         ("gamma", 1.5.into()),
         ("model", "nodes".into()),
-        ("step", 2.5.into()),
+        ("stepSize", 2.5.into()),
         ("anchors", pairs(&[200.0, 5.0])),
     ]);
     let mut f = Fracture::new(flat(&SLAB), Some(all)).unwrap();
@@ -152,7 +152,8 @@ fn bad_inputs_throw_errors_that_name_the_problem() {
             obj(&[("model", "fast".into())]),
             "model must be",
         ),
-        (flat(&SLAB), obj(&[("step", 0.0.into())]), "step"),
+        (flat(&SLAB), obj(&[("stepSize", 0.0.into())]), "step size"),
+        (flat(&SLAB), obj(&[("step", 0.0.into())]), "step size"),
         (
             flat(&SLAB),
             obj(&[("anchors", pairs(&[900.0, 5.0]))]),

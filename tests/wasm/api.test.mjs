@@ -178,7 +178,7 @@ test('bodies and events are plain objects of the declared shapes', () => {
   const keys = {
     node_reached: ['kind', 'node', 'pos', 'strike', 'time'],
     edge_cracked: ['edge', 'kind', 'point', 'time'],
-    fragment_detached: ['area', 'body', 'cells', 'centroid', 'kind', 'time'],
+    fragment_detached: ['area', 'body', 'cells', 'centroid', 'kind', 'parent', 'strike', 'time'],
   };
   const seen = new Set();
   for (const ev of events) {

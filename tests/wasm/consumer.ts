@@ -15,13 +15,19 @@ export async function main(bytes: Uint8Array): Promise<void> {
 
   const options: FractureOptions = {
     cellSize: 12, seed: 7, alpha: 2, beta: 0.2, gamma: 1,
-    model: 'breakpoints', step: 4, anchors: [[200, 5]],
+    model: 'breakpoints', stepSize: 4, anchors: [[200, 5], [[0, 0], [400, 0]], new Float64Array([0, 200, 400, 200])],
   };
+  const old: FractureOptions = { step: 4 };
   const f = new Fracture([[0, 0], [400, 0], [400, 200], [0, 200]], options);
   const g = new Fracture(new Float64Array([0, 0, 10, 0, 0, 10]));
   const h = new Fracture(new Float64Array(6), { model: 'nodes', anchors: new Float64Array([1, 1]) });
 
   const id: number = f.strike(200, 195, 0, -1);
+  const onPiece: number = f.strikeMoved([0, 10, -5, 0.3], 200, 195, 0, -1);
+  f.strikeMoved(new Float64Array([0, 10, -5, 0.3]), 200, 195, 0, -1, 40);
+  const cell: number | null = f.cellAt(200, 100);
+  const under: number | null = f.bodyAt(200, 100);
+  const one: BodyInfo | null = f.body(0);
   f.strike(10, 10, 1, 0, 50);
   f.strike(10, 10, 1, 0, null);
   f.step();
@@ -54,7 +60,10 @@ export async function main(bytes: Uint8Array): Promise<void> {
     switch (ev.kind) {
       case 'node_reached': { const n: number = ev.node + ev.strike; const p: [number, number] = ev.pos; void [n, p]; break; }
       case 'edge_cracked': { const e: number = ev.edge; const p: [number, number] = ev.point; void [e, p]; break; }
-      case 'fragment_detached': { const c: Uint32Array = ev.cells; const a: number = ev.area + ev.body; const p: [number, number] = ev.centroid; void [c, a, p]; break; }
+      case 'fragment_detached': {
+        const c: Uint32Array = ev.cells; const a: number = ev.area + ev.body + ev.parent + ev.strike;
+        const p: [number, number] = ev.centroid; void [c, a, p]; break;
+      }
       default: { const never: never = ev; void never; }
     }
     const time: number = ev.time;
@@ -77,6 +86,7 @@ export async function main(bytes: Uint8Array): Promise<void> {
   g.free();
   h.free();
   void [memory, id, t, step, counts, bounds, outline, coords, offsets, cellBodies, bodyMain, segments, tips, json, moved];
+  void [old, onPiece, cell, under, one];
 
   // @ts-expect-error: unknown option
   new Fracture([[0, 0], [1, 0], [0, 1]], { cellsize: 3 });
@@ -94,6 +104,13 @@ export async function main(bytes: Uint8Array): Promise<void> {
   if (events[0]?.kind === 'edge_crack') void wrong;
   // @ts-expect-error: transforms are flat rows in a Float64Array, not objects
   f.render(10, 10, [{ body: 1, dx: 0, dy: 0, angle: 0 }]);
+  // @ts-expect-error: a transform row is 4 numbers
+  f.strikeMoved([0, 10, -5], 1, 2, 0, -1);
+  // @ts-expect-error: cellAt may be null
+  const c: number = f.cellAt(1, 2);
+  void c;
+  // @ts-expect-error: an anchor is a point or a polyline of points, not a bare number
+  new Fracture([[0, 0], [1, 0], [0, 1]], { anchors: [[[0, 0], 5]] });
   // @ts-expect-error: detachedAt may be null
   const d: number = bodies[0].detachedAt;
   void d;

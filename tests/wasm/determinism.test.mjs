@@ -42,7 +42,7 @@ test('there are scenarios covering both models, concave outlines, several strike
     // A seek to a time below the largest time reached so far (steps counted with Δd).
     let t = 0, top = 0;
     for (const a of s.actions) {
-      if (a.steps) t += a.steps * (s.step ?? 4);
+      if (a.steps) t += a.steps * (s.step_size ?? s.step ?? 4);
       if (a.propagate) t += a.propagate;
       if (a.seek !== undefined) { if (a.seek < top) return true; t = a.seek; }
       top = Math.max(top, t);

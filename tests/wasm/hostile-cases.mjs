@@ -11,7 +11,7 @@
 
 const SLAB = [[0, 0], [200, 0], [200, 100], [0, 100]];
 const OPTIONS = {
-  cellSize: 12, seed: 7, alpha: 2, beta: 0.2, gamma: 1, model: 'breakpoints', step: 4, anchors: [[5, 5]],
+  cellSize: 12, seed: 7, alpha: 2, beta: 0.2, gamma: 1, model: 'breakpoints', stepSize: 4, anchors: [[5, 5]],
 };
 const opts = (extra) => ({ ...OPTIONS, ...extra });
 const boom = () => { throw new Error('boom'); };
@@ -64,7 +64,7 @@ export const BUILD = [
   ['options: an array', () => [SLAB, [12]], 'the options must be an object, got an array'],
   ['options: a function', () => [SLAB, () => 12], 'the options must be an object, got a function'],
   ['options: true', () => [SLAB, true], 'the options must be an object, got true'],
-  ['options: an unknown field', () => [SLAB, { cellsize: 12 }], 'unknown option "cellsize" (known: cellSize, seed, alpha, beta, gamma, model, step, anchors)'],
+  ['options: an unknown field', () => [SLAB, { cellsize: 12 }], 'unknown option "cellsize" (known: cellSize, seed, alpha, beta, gamma, model, stepSize, step, anchors)'],
   ['options: a getter that throws', () => [SLAB, { get cellSize() { return boom(); } }], 'cannot read option cellSize: boom'],
   ['options: a Proxy whose ownKeys throws', () => [SLAB, new Proxy({}, { ownKeys: boom })], 'cannot read the options: boom'],
   ['options: a revoked Proxy', () => [SLAB, revoked()], "cannot read the options: Cannot perform 'IsArray' on a proxy that has been revoked"],
@@ -87,21 +87,35 @@ export const BUILD = [
   ['model unknown', () => [SLAB, opts({ model: 'A' })], "option model must be 'nodes' or 'breakpoints', got \"A\""],
   ['model a number', () => [SLAB, opts({ model: 1 })], "option model must be 'nodes' or 'breakpoints', got 1"],
   ['model null', () => [SLAB, opts({ model: null })], "option model must be 'nodes' or 'breakpoints', got null"],
-  // The step Δd.
-  ['step 0', () => [SLAB, opts({ step: 0 })], 'the step Δd must be a positive number, got 0'],
-  ['step negative', () => [SLAB, opts({ step: -4 })], 'the step Δd must be a positive number, got -4'],
-  ['step NaN', () => [SLAB, opts({ step: NaN })], 'the step Δd must be a positive number, got NaN'],
-  ['step ∞', () => [SLAB, opts({ step: Infinity })], 'the step Δd must be a positive number, got ∞'],
-  ['step a string', () => [SLAB, opts({ step: '4' })], 'option step must be a number, got "4"'],
+  // The step size Δd (`step` is its deprecated name).
+  ['stepSize 0', () => [SLAB, opts({ stepSize: 0 })], 'the step size Δd must be a positive number, got 0'],
+  ['stepSize negative', () => [SLAB, opts({ stepSize: -4 })], 'the step size Δd must be a positive number, got -4'],
+  ['stepSize NaN', () => [SLAB, opts({ stepSize: NaN })], 'the step size Δd must be a positive number, got NaN'],
+  ['stepSize ∞', () => [SLAB, opts({ stepSize: Infinity })], 'the step size Δd must be a positive number, got ∞'],
+  ['stepSize a string', () => [SLAB, opts({ stepSize: '4' })], 'option stepSize must be a number, got "4"'],
+  ['step, the old name, 0', () => [SLAB, opts({ stepSize: undefined, step: 0 })], 'the step size Δd must be a positive number, got 0'],
+  ['step, the old name, a string', () => [SLAB, opts({ stepSize: undefined, step: '4' })], 'option step must be a number, got "4"'],
+  ['step, the old name, is stepSize', () => [SLAB, opts({ stepSize: undefined, step: 2.5 })], { like: () => [SLAB, opts({ stepSize: 2.5 })] }],
+  ['stepSize and step both', () => [SLAB, opts({ step: 4 })], 'give option stepSize or its old name step, not both'],
   // The anchors.
   ['anchors: outside the object', () => [SLAB, opts({ anchors: [[999, 999]] })], 'the anchor 0 point (999, 999) is outside the object'],
   ['anchors: a NaN coordinate', () => [SLAB, opts({ anchors: [[5, 5], [NaN, 5]] })], 'anchor 1 x is not a finite number'],
-  ['anchors: a string', () => [SLAB, opts({ anchors: 'x' })], 'the anchors must be a Float64Array or an array of [x, y] pairs, got "x"'],
+  ['anchors: a string', () => [SLAB, opts({ anchors: 'x' })], 'the anchors must be a Float64Array or an array of points [x, y] and polylines, got "x"'],
   ['anchors: a Float64Array of odd length', () => [SLAB, opts({ anchors: new Float64Array(3) })], 'the anchors must hold x,y pairs, but its Float64Array has an odd length 3'],
   ['anchors: a point of one number', () => [SLAB, opts({ anchors: [[5]] })], 'anchor 0 must be an [x, y] pair of numbers, got an array of 1'],
-  ['anchors: a flat plain array', () => [SLAB, opts({ anchors: [5, 5] })], 'anchor 0 must be an [x, y] pair of numbers, got 5'],
+  ['anchors: a flat plain array', () => [SLAB, opts({ anchors: [5, 5] })], 'anchor 0 must be a point [x, y] or a polyline (an array of [x, y] points or a Float64Array), got 5'],
   ['anchors: a sparse array of length 2³¹', () => [SLAB, opts({ anchors: new Array(2 ** 31) })], 'the anchors must have at most 16777216 points, got 2147483648'],
   ['anchors: a string coordinate', () => [SLAB, opts({ anchors: [[5, '5']] })], 'anchor 0 y must be a number, got "5"'],
+  ['anchors: just outside, the cell at the surface', () => [SLAB, opts({ anchors: [[-5, 50]] })], { like: () => [SLAB, opts({ anchors: [[0, 50]] })] }],
+  ['anchors: a polyline along the foot', () => [SLAB, opts({ anchors: [[[0, 0], [200, 0]]] })], { like: () => [SLAB, opts({ anchors: [new Float64Array([0, 0, 200, 0])] })] }],
+  ['anchors: a polyline of one point', () => [SLAB, opts({ anchors: [[[5, 5]]] })], 'anchor 0 must be a point or a polyline of at least 2 points, got 1 point'],
+  ['anchors: an empty polyline', () => [SLAB, opts({ anchors: [[5, 5], []] })], 'anchor 1 must be a point or a polyline of at least 2 points, got 0 points'],
+  ['anchors: a polyline with a NaN', () => [SLAB, opts({ anchors: [[[0, 0], [200, 0], [NaN, 5]]] })], 'anchor 0 point 2 x is not a finite number'],
+  ['anchors: a polyline with a string', () => [SLAB, opts({ anchors: [[[0, 0], [200, 'x']]] })], 'anchor 0 point 1 y must be a number, got "x"'],
+  ['anchors: a polyline with a bad point', () => [SLAB, opts({ anchors: [[[0, 0], 5]] })], 'anchor 0 point 1 must be an [x, y] pair of numbers, got 5'],
+  ['anchors: a polyline Float64Array of odd length', () => [SLAB, opts({ anchors: [new Float64Array(3)] })], 'the anchor 0 must hold x,y pairs, but its Float64Array has an odd length 3'],
+  ['anchors: a polyline that misses the object', () => [SLAB, opts({ anchors: [[[0, -1], [200, -1]]] })], 'anchor 0 touches no cell of the object'],
+  ['anchors: a polyline of length 2³¹', () => [SLAB, opts({ anchors: [new Array(2 ** 31)] })], 'the anchor 0 must have at most 16777216 points, got 2147483648'],
 ];
 
 const DIRECTION = 'the strike direction must be a non-zero, finite vector';
@@ -109,7 +123,8 @@ const REACH = (got) => `the reach must be a positive number (or none), got ${got
 const REACH_TYPE = (got) => `the reach must be a number, or undefined or null for none, got ${got}`;
 const SEEK = (got) => `the seek time must be a finite number ≥ 0, got ${got}`;
 const PROPAGATE = (got) => `the propagation distance must be a finite number ≥ 0, got ${got}`;
-const STEP = (got) => `the step Δd must be a positive number, got ${got}`;
+const STEP = (got) => `the step size Δd must be a positive number, got ${got}`;
+const MOVED = [0, 10, 0, 0.5];
 const PIXELS = (got) => `the picture must be 1 to 33554432 pixels, got ${got}`;
 const AWAY = ' (a method taken off its object?)';
 const ROWS = (n) => `transforms must be rows of 4 numbers (body, dx, dy, angle), but the array has ${n} numbers`;
@@ -121,7 +136,8 @@ export const CALLS = [
   ['strike at a NaN x', (f) => f.strike(NaN, 50, 0, -1), 'strike x is not a finite number'],
   ['strike at an ∞ y', (f) => f.strike(100, Infinity, 0, -1), 'strike y is not a finite number'],
   ['strike at a −∞ x', (f) => f.strike(-Infinity, 50, 0, -1), 'strike x is not a finite number'],
-  ['strike outside the object', (f) => f.strike(-1, 50, 0, -1), 'the strike point (-1, 50) is outside the object'],
+  ['strike outside the object', (f) => f.strike(-7, 50, 0, -1), 'the strike point (-7, 50) is outside the object'],
+  ['strike just outside lands on the surface', (f) => f.strike(-1, 50, 1, 0), { like: (f) => f.strike(0, 50, 1, 0) }],
   ['strike far outside the object', (f) => f.strike(1e9, -1e9, 0, -1), 'the strike point (1000000000, -1000000000) is outside the object'],
   // strike: the direction.
   ['strike with a zero direction', (f) => f.strike(100, 50, 0, 0), DIRECTION],
@@ -146,6 +162,28 @@ export const CALLS = [
   ['strike at a revoked Proxy x', (f) => f.strike(revoked(), 50, 0, -1), 'strike x must be a number, got an object'],
   ['strike with a string reach', (f) => f.strike(100, 50, 0, -1, '10'), REACH_TYPE('"10"')],
   ['strike with an array reach', (f) => f.strike(100, 50, 0, -1, [10]), REACH_TYPE('an array')],
+  // strikeMoved: a transform row, then strike's arguments (the object has one body, 0).
+  ['strikeMoved on a body that does not exist', (f) => f.strikeMoved([1, 0, 0, 0], 50, 50, 0, -1), 'body 1 does not exist: there is 1 body now (id 0)'],
+  ['strikeMoved on body −1', (f) => f.strikeMoved([-1, 0, 0, 0], 50, 50, 0, -1), "the transform's body must be a body id (a whole number from 0), got -1"],
+  ['strikeMoved on body 0.5', (f) => f.strikeMoved(new Float64Array([0.5, 0, 0, 0]), 50, 50, 0, -1), "the transform's body must be a body id (a whole number from 0), got 0.5"],
+  ['strikeMoved with a NaN dx', (f) => f.strikeMoved([0, NaN, 0, 0], 50, 50, 0, -1), 'transform dx is not a finite number'],
+  ['strikeMoved with an ∞ angle', (f) => f.strikeMoved(new Float64Array([0, 0, 0, Infinity]), 50, 50, 0, -1), 'transform angle is not a finite number'],
+  ['strikeMoved with a transform of 3 numbers', (f) => f.strikeMoved([0, 0, 0], 50, 50, 0, -1), 'the transform must be 4 numbers (body, dx, dy, angle), got an array of 3'],
+  ['strikeMoved with a Float64Array of 8', (f) => f.strikeMoved(new Float64Array(8), 50, 50, 0, -1), 'the transform must be 4 numbers (body, dx, dy, angle), got a Float64Array of 8'],
+  ['strikeMoved with a string in the transform', (f) => f.strikeMoved([0, '1', 0, 0], 50, 50, 0, -1), "the transform's dx must be a number, got \"1\""],
+  ['strikeMoved with no transform', (f) => f.strikeMoved(), 'the transform must be a Float64Array or an array of 4 numbers (body, dx, dy, angle), got undefined'],
+  ['strikeMoved with a transform Proxy that throws', (f) => f.strikeMoved(new Proxy([0, 0, 0, 0], { get: boom }), 50, 50, 0, -1), 'cannot read the transform: boom'],
+  ['strikeMoved off the moved body', (f) => f.strikeMoved(MOVED, 250, 50, 0, -1), 'the strike point (250, 50) is not on body 0 where its transform puts it'],
+  ['strikeMoved at a string x', (f) => f.strikeMoved(MOVED, '50', 50, 0, -1), 'strike x must be a number, got "50"'],
+  ['strikeMoved with a zero direction', (f) => f.strikeMoved(MOVED, 50, 50, 0, 0), DIRECTION],
+  ['strikeMoved with a negative reach', (f) => f.strikeMoved(MOVED, 50, 50, 0, -1, -10), REACH('-10')],
+  ['strikeMoved unmoved is strike', (f) => f.strikeMoved([0, 0, 0, 0], 100, 50, 0, -1), { like: (f) => f.strike(100, 50, 0, -1) }],
+  // cellAt, bodyAt, body: numbers only.
+  ['cellAt a string x', (f) => f.cellAt('5', 5), 'x must be a number, got "5"'],
+  ['bodyAt a null y', (f) => f.bodyAt(5, null), 'y must be a number, got null'],
+  ['body of a string id', (f) => f.body('0'), 'the body id must be a number, got "0"'],
+  ['body of id −1', (f) => f.body(-1), 'the body id must be a whole number from 0, got -1'],
+  ['body of id 0.5', (f) => f.body(0.5), 'the body id must be a whole number from 0, got 0.5'],
   // seek.
   ['seek to a negative time', (f) => f.seek(-1), SEEK('-1')],
   ['seek to NaN', (f) => f.seek(NaN), SEEK('NaN')],
@@ -166,9 +204,9 @@ export const CALLS = [
   ['stepSize = −0.5', (f) => { f.stepSize = -0.5; }, STEP('-0.5')],
   ['stepSize = NaN', (f) => { f.stepSize = NaN; }, STEP('NaN')],
   ['stepSize = ∞', (f) => { f.stepSize = Infinity; }, STEP('∞')],
-  ['stepSize = a string', (f) => { f.stepSize = '2'; }, 'the step Δd must be a number, got "2"'],
-  ['stepSize = null', (f) => { f.stepSize = null; }, 'the step Δd must be a number, got null'],
-  ['stepSize = undefined', (f) => { f.stepSize = undefined; }, 'the step Δd must be a number, got undefined'],
+  ['stepSize = a string', (f) => { f.stepSize = '2'; }, 'the step size Δd must be a number, got "2"'],
+  ['stepSize = null', (f) => { f.stepSize = null; }, 'the step size Δd must be a number, got null'],
+  ['stepSize = undefined', (f) => { f.stepSize = undefined; }, 'the step size Δd must be a number, got undefined'],
   // setMaterial.
   ['setMaterial α = 0', (f) => f.setMaterial(0, 1, 1), 'alpha must be a positive number, got 0'],
   ['setMaterial β = NaN', (f) => f.setMaterial(1, NaN, 1), 'beta must be a positive number, got NaN'],

@@ -3,8 +3,8 @@
 // module in headless Chromium with a real canvas (shown larger than its pixels, as games
 // scale theirs), and struck by a click at the top of the object the page draws. The
 // game's own functions the block calls (`playCrackSound`, `spawnDebris`) are stand-ins
-// that record their calls. It fails if the block throws, misses the object, or cracks and
-// breaks nothing where it was clicked.
+// that record their calls. It fails if the block throws, misses the object (a click on its
+// top pixel row included), or cracks and breaks nothing where it was clicked.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdtempSync, readFileSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
@@ -126,5 +126,14 @@ test("the README's JavaScript quick start draws, takes a click, cracks there and
   const { heard, broken } = await page.evaluate(() => ({ heard: sounds.length, broken: debris }));
   assert.ok(heard > 10, `${heard} crack sounds`);
   assert.ok(broken.every((d) => d.cells > 0 && d.centroid.every(Number.isFinite)), JSON.stringify(broken.slice(0, 3)));
+
+  // A click on the object's top pixel row near its left end lands on its top edge: cracks
+  // sound there, beyond the first strike's reach (150 from x = 200; a miss would leave the
+  // handler's catch silent).
+  const top = { x: box.left + 0.08 * (box.right - box.left), y: box.top };
+  const before = heard;
+  await page.mouse.click(rect.left + ((top.x + 0.5) * rect.width) / size.width, rect.top + ((top.y + 0.5) * rect.height) / size.height);
+  await until("crack sounds left of x = 45, near the top row's click",
+    (n) => sounds.slice(n).filter(([x]) => x < 45).length > 5, before);
   assert.deepEqual(errors, []);
 });

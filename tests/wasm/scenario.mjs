@@ -11,7 +11,7 @@ export function scenarioOptions(s) {
     beta: m.beta,
     gamma: m.gamma,
     model: s.model ?? 'breakpoints',
-    step: s.step ?? 4,
+    stepSize: s.step_size ?? s.step ?? 4,
     anchors: s.anchors ?? [],
   };
 }
@@ -66,7 +66,7 @@ function inside(poly, [x, y]) {
 
 /**
  * A long random scenario for the determinism stress test: a notched slab, `count` actions —
- * strikes anywhere on it (whole object or fragments, any direction, some of limited
+ * strikes anywhere on it or just below its foot (whole object or fragments, any direction, some of limited
  * reach, some with huge or tiny direction vectors), steps, propagations, and seeks back and
  * forth (a strike after a seek back starts a new branch of history). Every action is valid,
  * so the CLI runs the whole file.
@@ -82,7 +82,9 @@ export function randomScenario(seed, count = 1500) {
     const u = r();
     if (u < 0.3) {
       let p;
-      do p = [r() * 300, r() * 200]; while (!inside(outline, p));
+      // Some land on the bottom edge or just below it (within half the smallest cell size).
+      if (r() < 0.15) p = [r() * 300, -r() * 3];
+      else do p = [r() * 300, r() * 200]; while (!inside(outline, p));
       const a = r() * 2 * Math.PI;
       const scale = [1, 1, 1, 1e300, 1e-200][Math.floor(r() * 5)];
       const strike = { point: p, direction: [Math.cos(a) * scale, Math.sin(a) * scale] };
@@ -110,8 +112,9 @@ export function randomScenario(seed, count = 1500) {
     seed: Math.floor(r() * 1e9),
     material: { alpha: 0.5 + r() * 2, beta: 0.2 + r() * 2, gamma: 0.5 + r() * 2 },
     model,
-    step,
-    anchors: seed % 3 ? [[150, 2]] : [],
+    step_size: step,
+    // A point anchor, the foot as one polyline anchor, or none.
+    anchors: [[], [[150, 2]], [[[0, 0], [300, 0]]]][seed % 3],
     actions,
   };
 }

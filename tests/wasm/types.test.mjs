@@ -28,6 +28,9 @@ test('the declarations name the contract: FractureOptions, KiretsuEvent, BodyInf
     'render(width: number, height: number, transforms?: Float64Array | null): Uint8ClampedArray;',
     'transformBuffer(rows: number): Float64Array;', 'stepSize: number;',
     'readonly time: number;', 'readonly cellCount: number;',
+    'cellAt(x: number, y: number): number | null;', 'body(id: number): BodyInfo | null;',
+    'stepSize?: number;', 'parent: number;',
+    'strikeMoved(transform: Float64Array | [number, number, number, number], x: number, y: number, dx: number, dy: number, reach?: number | null): number;',
     'export function initSync(', 'export default function',
   ]) {
     assert.ok(dts.includes(want), `missing: ${want}`);

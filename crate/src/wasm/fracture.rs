@@ -9,9 +9,39 @@ use super::cracks::Cracks;
 use super::events::Items;
 use super::glue::{bad, js_error};
 use super::options::options;
-use super::read::{describe, expect_number, points};
+use super::read::{describe, expect_number, points, row};
 use super::render::Picture;
+use crate::error::{Error, Num};
 use crate::fracture::{self, Material};
+
+/// A strike's point and direction as JS gives them: four numbers.
+fn strike_numbers(
+    x: &JsValue,
+    y: &JsValue,
+    dx: &JsValue,
+    dy: &JsValue,
+) -> Result<[f64; 4], JsError> {
+    Ok([
+        expect_number(x, || "strike x".into())?,
+        expect_number(y, || "strike y".into())?,
+        expect_number(dx, || "strike dx".into())?,
+        expect_number(dy, || "strike dy".into())?,
+    ])
+}
+
+/// A strike's reach as JS gives it: a number, or `undefined` or `null` for none.
+fn reach(reach: Option<JsValue>) -> Result<Option<f64>, JsError> {
+    reach
+        .map(|r| {
+            r.as_f64().ok_or_else(|| {
+                bad(format!(
+                    "the reach must be a number, or undefined or null for none, got {}",
+                    describe(&r)
+                ))
+            })
+        })
+        .transpose()
+}
 
 /// A fracture object: an outline cut into a Voronoi pattern, struck, cracking over time.
 ///
@@ -45,10 +75,35 @@ impl Fracture {
         dy: f64,
         reach: Option<f64>,
     ) -> Result<u32, JsError> {
-        let id = self
+        let result = self.inner.strike([x, y], [dx, dy], reach);
+        self.struck(result)
+    }
+
+    /// [`js_strike_moved`](Self::js_strike_moved) with typed arguments: body `body`
+    /// moved by `offset` and turned by `angle`, struck at `(x, y)` with direction
+    /// `(dx, dy)` in world coordinates.
+    #[allow(clippy::too_many_arguments)]
+    pub fn strike_moved(
+        &mut self,
+        body: u32,
+        offset: [f64; 2],
+        angle: f64,
+        x: f64,
+        y: f64,
+        dx: f64,
+        dy: f64,
+        reach: Option<f64>,
+    ) -> Result<u32, JsError> {
+        let result = self
             .inner
-            .strike([x, y], [dx, dy], reach)
-            .map_err(js_error)?;
+            .strike_moved(body, offset, angle, [x, y], [dx, dy], reach);
+        self.struck(result)
+    }
+
+    /// A strike's id, or its error for JS; after one, the kept crack segments may be of
+    /// another history.
+    fn struck(&mut self, result: Result<u32, Error>) -> Result<u32, JsError> {
+        let id = result.map_err(js_error)?;
         self.cracks.forget();
         Ok(id)
     }
@@ -67,7 +122,7 @@ impl Fracture {
 
     /// [`js_set_step_size`](Self::js_set_step_size) with a typed argument.
     pub fn set_step_size(&mut self, step: f64) -> Result<(), JsError> {
-        self.inner.set_step(step).map_err(js_error)
+        self.inner.set_step_size(step).map_err(js_error)
     }
 
     /// [`js_set_material`](Self::js_set_material) with typed arguments.
@@ -112,22 +167,41 @@ impl Fracture {
         #[wasm_bindgen(unchecked_param_type = "number")] dy: JsValue,
         #[wasm_bindgen(unchecked_optional_param_type = "number | null")] reach: Option<JsValue>,
     ) -> Result<u32, JsError> {
-        let reach = match reach {
-            None => None,
-            Some(r) => Some(r.as_f64().ok_or_else(|| {
-                bad(format!(
-                    "the reach must be a number, or undefined or null for none, got {}",
-                    describe(&r)
-                ))
-            })?),
-        };
-        self.strike(
-            expect_number(&x, || "strike x".into())?,
-            expect_number(&y, || "strike y".into())?,
-            expect_number(&dx, || "strike dx".into())?,
-            expect_number(&dy, || "strike dy".into())?,
-            reach,
-        )
+        let reach = self::reach(reach)?;
+        let [x, y, dx, dy] = strike_numbers(&x, &y, &dx, &dy)?;
+        self.strike(x, y, dx, dy, reach)
+    }
+
+    /// Strikes body `body` where the game shows it moved: `transform` is its row as
+    /// `render` takes it (`body, dx, dy, angle`: turned by `angle` radians
+    /// counter-clockwise about the body's centroid, then moved by `(dx, dy)`), and
+    /// `(x, y)`, `(dx, dy)` are the contact point and force direction in world
+    /// coordinates, as a physics engine reports them on the moved piece. They are mapped
+    /// back into the object's coordinates and the strike lands on that body only: inside
+    /// it, on its rim, or within half a cell size of it. Returns the strike id. Throws
+    /// for a body that does not exist now, a transform that is not 4 finite numbers, or
+    /// a point off the body, and for whatever `strike` refuses.
+    #[wasm_bindgen(js_name = strikeMoved)]
+    pub fn js_strike_moved(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array | [number, number, number, number]")]
+        transform: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] x: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] y: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] dx: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] dy: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "number | null")] reach: Option<JsValue>,
+    ) -> Result<u32, JsError> {
+        let [body, tx, ty, angle] = row(&transform, "the transform")?;
+        if !(body.fract() == 0.0 && (0.0..=f64::from(u32::MAX)).contains(&body)) {
+            return Err(bad(format!(
+                "the transform's body must be a body id (a whole number from 0), got {}",
+                Num(body)
+            )));
+        }
+        let reach = self::reach(reach)?;
+        let [x, y, dx, dy] = strike_numbers(&x, &y, &dx, &dy)?;
+        self.strike_moved(body as u32, [tx, ty], angle, x, y, dx, dy, reach)
     }
 
     /// Advances one step of Δd (`stepSize`).
@@ -161,7 +235,7 @@ impl Fracture {
         self.inner.time()
     }
 
-    /// Δd, the distance one `step()` advances.
+    /// Δd, the step size: the distance one `step()` advances.
     #[wasm_bindgen(getter, js_name = stepSize)]
     pub fn step_size(&self) -> f64 {
         self.inner.step_size()
@@ -173,7 +247,7 @@ impl Fracture {
         &mut self,
         #[wasm_bindgen(unchecked_param_type = "number")] step: JsValue,
     ) -> Result<(), JsError> {
-        self.set_step_size(expect_number(&step, || "the step Δd".into())?)
+        self.set_step_size(expect_number(&step, || "the step size Δd".into())?)
     }
 
     /// Sets the material (α, β, γ, all positive) for strikes made from now on.

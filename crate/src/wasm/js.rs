@@ -6,19 +6,19 @@ use js_sys::{Array, Float64Array};
 use wasm_bindgen::prelude::*;
 
 // Events and bodies are built into JS objects by JS itself, from flat numbers the wrapper
-// writes (one call instead of a property set per field): 8 numbers per item.
+// writes (one call instead of a property set per field): 10 numbers per event, 8 per body.
 #[wasm_bindgen(inline_js = r#"
 export function kiretsu_events(num, cells) {
-  const out = new Array(num.length >>> 3);
-  for (let i = 0, k = 0; k < num.length; i++, k += 8) {
+  const out = new Array(num.length / 10);
+  for (let i = 0, k = 0; k < num.length; i++, k += 10) {
     const time = num[k + 1];
     if (num[k] === 0) {
       out[i] = { kind: 'node_reached', time, node: num[k + 2], strike: num[k + 3], pos: [num[k + 4], num[k + 5]] };
     } else if (num[k] === 1) {
       out[i] = { kind: 'edge_cracked', time, edge: num[k + 2], point: [num[k + 4], num[k + 5]] };
     } else {
-      out[i] = { kind: 'fragment_detached', time, body: num[k + 2], cells: cells.slice(num[k + 6], num[k + 7]),
-        area: num[k + 3], centroid: [num[k + 4], num[k + 5]] };
+      out[i] = { kind: 'fragment_detached', time, body: num[k + 2], parent: num[k + 8], strike: num[k + 9],
+        cells: cells.slice(num[k + 6], num[k + 7]), area: num[k + 3], centroid: [num[k + 4], num[k + 5]] };
     }
   }
   return out;
@@ -52,8 +52,8 @@ extern "C" {
         ptr: u32,
         len: u32,
     ) -> Result<bool, JsValue>;
-    /// `KiretsuEvent`s from 8 numbers each (kind 0/1/2, time, id, strike or area, x, y,
-    /// start and end in `cells`); `cells` are the fragments' cells.
+    /// `KiretsuEvent`s from 10 numbers each (kind 0/1/2, time, id, strike or area, x, y,
+    /// start and end in `cells`, parent, strike); `cells` are the fragments' cells.
     pub(super) fn kiretsu_events(num: &[f64], cells: &[u32]) -> Array;
     /// `BodyInfo`s from 8 numbers each (area, centroid x, y, main 1/0, detached time, -,
     /// start and end in `cells`).

@@ -3,17 +3,20 @@
 
 use wasm_bindgen::prelude::*;
 
+use js_sys::Float64Array;
+use wasm_bindgen::JsCast;
+
 use super::glue::bad;
 use super::js::{is_array, object_keys};
-use super::read::{describe, expect_number, points, read, reason};
-use crate::fracture::{Model, Options};
+use super::read::{describe, expect_number, length, pair, points, read, reason, too_many};
+use crate::fracture::{Anchor, Model, Options};
 
 /// The largest seed a JS number holds exactly.
 const MAX_SEED: f64 = 9_007_199_254_740_992.0;
 
-/// The known fields of `FractureOptions`.
-const OPTION_FIELDS: [&str; 8] = [
-    "cellSize", "seed", "alpha", "beta", "gamma", "model", "step", "anchors",
+/// The known fields of `FractureOptions` (`step` is the deprecated name of `stepSize`).
+const OPTION_FIELDS: [&str; 9] = [
+    "cellSize", "seed", "alpha", "beta", "gamma", "model", "stepSize", "step", "anchors",
 ];
 
 /// Reads a `FractureOptions` object (`undefined` or `null` for all defaults).
@@ -67,8 +70,14 @@ pub(super) fn options(v: &JsValue) -> Result<Options, JsError> {
     if let Some(x) = number("gamma")? {
         o.material.gamma = x;
     }
-    if let Some(x) = number("step")? {
-        o.step = x;
+    match (number("stepSize")?, number("step")?) {
+        (Some(_), Some(_)) => {
+            return Err(bad(
+                "give option stepSize or its old name step, not both".into()
+            ))
+        }
+        (Some(x), None) | (None, Some(x)) => o.step_size = x,
+        (None, None) => {}
     }
     if let Some(m) = field("model")? {
         o.model = match m.as_string().as_deref() {
@@ -83,7 +92,64 @@ pub(super) fn options(v: &JsValue) -> Result<Options, JsError> {
         };
     }
     if let Some(a) = field("anchors")? {
-        o.anchors = points(&a, "anchors", "anchor")?;
+        o.anchors = anchors(&a)?;
     }
     Ok(o)
+}
+
+/// The `anchors` option: a `Float64Array` of flat x,y points, or an array whose items are
+/// each a point `[x, y]` or a polyline (an array of `[x, y]` points, or a `Float64Array` of
+/// flat x,y). An item is a point when its first element is a number.
+fn anchors(v: &JsValue) -> Result<Vec<Anchor>, JsError> {
+    if v.is_instance_of::<Float64Array>() {
+        let points = points(v, "anchors", "anchor")?;
+        return Ok(points.into_iter().map(Anchor::Point).collect());
+    }
+    let unreadable = |e: JsValue| bad(format!("cannot read the anchors: {}", reason(&e)));
+    if !is_array(v).map_err(unreadable)? {
+        return Err(bad(format!(
+            "the anchors must be a Float64Array or an array of points [x, y] and polylines, got {}",
+            describe(v)
+        )));
+    }
+    let n = length(v, || "the anchors".into())?;
+    too_many("anchors", n)?;
+    let mut out = Vec::new();
+    let mut total = 0u32;
+    for i in 0..n {
+        let what = format!("anchor {i}");
+        let a = read(v, &i.into(), || what.clone())?;
+        let polyline = |a: &JsValue| -> Result<Anchor, JsError> {
+            Ok(Anchor::Polyline(points(
+                a,
+                &what,
+                &format!("{what} point"),
+            )?))
+        };
+        let anchor = if a.is_instance_of::<Float64Array>() {
+            polyline(&a)?
+        } else if is_array(&a).unwrap_or(false) {
+            let first = match length(&a, || what.clone())? {
+                0 => JsValue::UNDEFINED,
+                _ => read(&a, &0.into(), || what.clone())?,
+            };
+            if first.as_f64().is_some() {
+                Anchor::Point(pair(&a, &what)?)
+            } else {
+                polyline(&a)?
+            }
+        } else {
+            return Err(bad(format!(
+                "{what} must be a point [x, y] or a polyline (an array of [x, y] points or a Float64Array), got {}",
+                describe(&a)
+            )));
+        };
+        total = total.saturating_add(match &anchor {
+            Anchor::Point(_) => 1,
+            Anchor::Polyline(points) => points.len() as u32,
+        });
+        too_many("anchors", total)?;
+        out.push(anchor);
+    }
+    Ok(out)
 }

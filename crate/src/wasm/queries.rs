@@ -4,7 +4,16 @@
 use js_sys::Float64Array;
 use wasm_bindgen::prelude::*;
 
+use super::read::expect_number;
 use super::Fracture;
+
+/// A point `(x, y)` of numbers.
+fn point(x: &JsValue, y: &JsValue) -> Result<[f64; 2], JsError> {
+    Ok([
+        expect_number(x, || "x".into())?,
+        expect_number(y, || "y".into())?,
+    ])
+}
 
 #[wasm_bindgen]
 impl Fracture {
@@ -44,23 +53,47 @@ impl Fracture {
         self.inner.tips().iter().filter(|t| t.moving).count() as u32
     }
 
+    /// The cell a strike at `(x, y)` would hit now: the cell containing the point, or,
+    /// for a point on the outline or at most half a cell size outside it, the cell at the
+    /// nearest surface point; `null` farther out (or for NaN). Throws for a coordinate
+    /// that is not a number.
+    #[wasm_bindgen(js_name = cellAt, unchecked_return_type = "number | null")]
+    pub fn cell_at(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] x: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] y: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let p = point(&x, &y)?;
+        Ok(self.inner.cell_at(p).map_or(JsValue::NULL, JsValue::from))
+    }
+
+    /// The body of `cellAt(x, y)`'s cell now (the body a strike there hits), or `null`.
+    #[wasm_bindgen(js_name = bodyAt, unchecked_return_type = "number | null")]
+    pub fn body_at(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] x: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] y: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let p = point(&x, &y)?;
+        Ok(self.inner.body_at(p).map_or(JsValue::NULL, JsValue::from))
+    }
+
     /// `[minX, minY, maxX, maxY]` of the outline (a copy).
     pub fn bounds(&self) -> Float64Array {
         let (min, max) = self.inner.pattern().outline().bounds();
         Float64Array::from(&[min.x, min.y, max.x, max.y][..])
     }
 
-    /// The outline's points, flat x,y, counter-clockwise (a copy).
+    /// The outline's points, flat x,y, counter-clockwise (a copy, made in JS: no wasm
+    /// memory is asked for).
     pub fn outline(&self) -> Float64Array {
-        let flat: Vec<f64> = self
-            .inner
-            .pattern()
-            .outline()
-            .points()
-            .iter()
-            .flat_map(|p| [p.x, p.y])
-            .collect();
-        Float64Array::from(&flat[..])
+        let points = self.inner.pattern().outline().points();
+        let flat = Float64Array::new_with_length(2 * points.len() as u32);
+        for (i, p) in points.iter().enumerate() {
+            flat.set_index(2 * i as u32, p.x);
+            flat.set_index(2 * i as u32 + 1, p.y);
+        }
+        flat
     }
 
     /// The state as JSON, byte for byte what `kiretsu simulate` writes.

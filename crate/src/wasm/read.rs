@@ -73,7 +73,7 @@ pub(super) fn expect_number(v: &JsValue, what: impl FnOnce() -> String) -> Resul
 }
 
 /// Refuses more than [`MAX_POINTS`] points.
-fn too_many(what: &str, n: u32) -> Result<(), JsError> {
+pub(super) fn too_many(what: &str, n: u32) -> Result<(), JsError> {
     if n > MAX_POINTS {
         return Err(bad(format!(
             "the {what} must have at most {MAX_POINTS} points, got {n}"
@@ -110,28 +110,69 @@ pub(super) fn points(v: &JsValue, what: &str, item: &str) -> Result<Vec<[f64; 2]
     let mut out = Vec::new();
     for i in 0..n {
         let p = read(v, &i.into(), || format!("{item} {i}"))?;
-        let pair = is_array(&p).unwrap_or(false);
-        let len = if pair {
-            length(&p, || format!("{item} {i}"))?
-        } else {
-            0
-        };
-        if len != 2 {
-            let got = if pair {
-                format!("an array of {len}")
-            } else {
-                describe(&p)
-            };
-            return Err(bad(format!(
-                "{item} {i} must be an [x, y] pair of numbers, got {got}"
-            )));
-        }
-        let x = read(&p, &0.into(), || format!("{item} {i}"))?;
-        let y = read(&p, &1.into(), || format!("{item} {i}"))?;
-        out.push([
-            expect_number(&x, || format!("{item} {i} x"))?,
-            expect_number(&y, || format!("{item} {i} y"))?,
-        ]);
+        out.push(pair(&p, &format!("{item} {i}"))?);
     }
     Ok(out)
+}
+
+/// An `[x, y]` pair of numbers; `what` names it ("outline point 3").
+pub(super) fn pair(p: &JsValue, what: &str) -> Result<[f64; 2], JsError> {
+    let is_pair = is_array(p).unwrap_or(false);
+    let len = if is_pair {
+        length(p, || what.into())?
+    } else {
+        0
+    };
+    if len != 2 {
+        let got = if is_pair {
+            format!("an array of {len}")
+        } else {
+            describe(p)
+        };
+        return Err(bad(format!(
+            "{what} must be an [x, y] pair of numbers, got {got}"
+        )));
+    }
+    let x = read(p, &0.into(), || what.into())?;
+    let y = read(p, &1.into(), || what.into())?;
+    Ok([
+        expect_number(&x, || format!("{what} x"))?,
+        expect_number(&y, || format!("{what} y"))?,
+    ])
+}
+
+/// A transform row `body, dx, dy, angle` from a `Float64Array` or an array of 4 numbers;
+/// `what` names it ("the transform").
+pub(super) fn row(v: &JsValue, what: &str) -> Result<[f64; 4], JsError> {
+    const NAMES: [&str; 4] = ["body", "dx", "dy", "angle"];
+    let numbers: Vec<f64> = if v.is_instance_of::<Float64Array>() {
+        let copy =
+            kiretsu_copy_f64(v).map_err(|e| bad(format!("cannot read {what}: {}", reason(&e))))?;
+        if copy.length() != 4 {
+            return Err(bad(format!(
+                "{what} must be 4 numbers (body, dx, dy, angle), got a Float64Array of {}",
+                copy.length()
+            )));
+        }
+        copy.to_vec()
+    } else if is_array(v).map_err(|e| bad(format!("cannot read {what}: {}", reason(&e))))? {
+        let n = length(v, || what.into())?;
+        if n != 4 {
+            return Err(bad(format!(
+                "{what} must be 4 numbers (body, dx, dy, angle), got an array of {n}"
+            )));
+        }
+        let mut numbers = Vec::with_capacity(4);
+        for (i, name) in NAMES.iter().enumerate() {
+            let x = read(v, &(i as u32).into(), || what.into())?;
+            numbers.push(expect_number(&x, || format!("{what}'s {name}"))?);
+        }
+        numbers
+    } else {
+        return Err(bad(format!(
+            "{what} must be a Float64Array or an array of 4 numbers (body, dx, dy, angle), got {}",
+            describe(v)
+        )));
+    };
+    Ok([numbers[0], numbers[1], numbers[2], numbers[3]])
 }

@@ -19,17 +19,38 @@ export interface FractureOptions {
   gamma?: number;
   /** Model A (`'nodes'`, node separation) or model B (`'breakpoints'`, the default). */
   model?: 'nodes' | 'breakpoints';
-  /** Δd: the weighted distance one `step()` advances, default 4. */
+  /** Δd, the step size: the weighted distance one `step()` advances, default 4. */
+  stepSize?: number;
+  /** @deprecated The old name of `stepSize` (give one of the two). */
   step?: number;
-  /** Cells containing these points are anchored (flat x,y pairs or `[x, y]` pairs). */
-  anchors?: Float64Array | [number, number][];
+  /**
+   * What holds the main body: every cell an anchor touches is anchored. An anchor is a
+   * point `[x, y]` (the cell a strike there would hit) or a polyline — an array of
+   * `[x, y]` points or a `Float64Array` of flat x,y, two points for a segment — which
+   * anchors every cell one of its segments touches, so a wall's foot is one anchor:
+   * `[[0, 0], [400, 0]]` inside the list. A `Float64Array` as the whole option is flat x,y
+   * point anchors.
+   */
+  anchors?: Float64Array | ([number, number] | [number, number][] | Float64Array)[];
 }
 
 /** Something that happened, at world time `time`. */
 export type KiretsuEvent =
   | { kind: 'node_reached'; time: number; node: number; strike: number; pos: [number, number] }
   | { kind: 'edge_cracked'; time: number; edge: number; point: [number, number] }
-  | { kind: 'fragment_detached'; time: number; body: number; cells: Uint32Array; area: number; centroid: [number, number] };
+  | {
+      kind: 'fragment_detached'; time: number;
+      /** The body that is now a fragment. */
+      body: number;
+      /**
+       * The body it broke away from, which holds the rest of their cells: `body(parent)`
+       * after the frame's events is its new area and centroid.
+       */
+      parent: number;
+      /** The strike whose crack split it off (an index into the strikes, as `strike()` returned). */
+      strike: number;
+      cells: Uint32Array; area: number; centroid: [number, number];
+    };
 
 /** A body of cells joined across uncracked edges. */
 export interface BodyInfo {
