@@ -6,7 +6,7 @@
 //! object surviving a caught error) is checked again from JS by `tests/wasm/*.test.mjs`.
 #![cfg(target_arch = "wasm32")]
 
-use js_sys::{Array, Float64Array, Object, Reflect, Uint32Array};
+use js_sys::{Array, Float64Array, Object, Reflect, Uint32Array, Uint8Array};
 use kiretsu::wasm::Fracture;
 use wasm_bindgen::{JsCast, JsError, JsValue};
 use wasm_bindgen_test::*;
@@ -457,7 +457,7 @@ fn render_fills_an_rgba_picture() {
 }
 
 #[wasm_bindgen_test]
-fn crack_segments_kept_between_frames_match_a_fresh_object_through_seeks_and_strikes() {
+fn views_kept_between_frames_match_a_fresh_object_through_seeks_and_strikes() {
     type Act = fn(&mut Fracture);
     let acts: [Act; 8] = [
         |f| {
@@ -483,7 +483,8 @@ fn crack_segments_kept_between_frames_match_a_fresh_object_through_seeks_and_str
         for _ in 0..3 {
             watched.step();
             log.push(None);
-            let seen = watched.crack_segments().to_vec();
+            // Views are copied on the JS side before Rust allocates (see `views` below).
+            let seen = Float64Array::new(&watched.crack_segments()).to_vec();
             let mut fresh = slab();
             for op in &log {
                 match op {
@@ -492,7 +493,25 @@ fn crack_segments_kept_between_frames_match_a_fresh_object_through_seeks_and_str
                 }
             }
             assert_eq!(fresh.time(), watched.time());
-            assert_eq!(fresh.crack_segments().to_vec(), seen, "after action {i}");
+            let now = Float64Array::new(&fresh.crack_segments()).to_vec();
+            assert_eq!(now, seen, "after action {i}");
+            let views = |f: &mut Fracture| {
+                // Copied on the JS side first: a Rust copy allocates, which may grow the
+                // memory under the views it has yet to read.
+                let edges = Uint32Array::new(&f.crack_edges());
+                let bodies = Uint32Array::new(&f.crack_bodies());
+                let cells = Uint32Array::new(&f.cell_bodies());
+                let main = Uint8Array::new(&f.body_main());
+                let tips = Float64Array::new(&f.tips());
+                (
+                    edges.to_vec(),
+                    bodies.to_vec(),
+                    cells.to_vec(),
+                    main.to_vec(),
+                    tips.to_vec(),
+                )
+            };
+            assert_eq!(views(&mut fresh), views(&mut watched), "after action {i}");
         }
     }
 }

@@ -45,6 +45,8 @@ export async function main(bytes: Uint8Array): Promise<void> {
   const cellBodies: Uint32Array = f.cellBodies();
   const bodyMain: Uint8Array = f.bodyMain();
   const segments: Float64Array = f.crackSegments();
+  const crackEdges: Uint32Array = f.crackEdges();
+  const crackBodies: Uint32Array = f.crackBodies();
   const tips: Float64Array = f.tips();
   const bodies: BodyInfo[] = f.bodies();
   for (const b of bodies) {
@@ -86,7 +88,7 @@ export async function main(bytes: Uint8Array): Promise<void> {
   g.free();
   h.free();
   void [memory, id, t, step, counts, bounds, outline, coords, offsets, cellBodies, bodyMain, segments, tips, json, moved];
-  void [old, onPiece, cell, under, one];
+  void [old, onPiece, cell, under, one, crackEdges, crackBodies];
 
   // @ts-expect-error: unknown option
   new Fracture([[0, 0], [1, 0], [0, 1]], { cellsize: 3 });

@@ -1,6 +1,7 @@
 // What a game asks of the JS API (issue 17, item 2), in Node: strikes on the surface, the
-// cell and body at a point, fragments that name their parent and strike, strikes on a
-// moved piece, polyline anchors, the step size by one name. The Rust side of each is crate/tests/game.rs.
+// cell and body at a point, fragments that name their parent and strike, crack segments
+// with their edges and bodies, strikes on a moved piece, polyline anchors, the step size
+// by one name. The Rust side of each is crate/tests/game.rs.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { loadPkg } from './harness.mjs';
@@ -91,6 +92,36 @@ test('a detached fragment names its parent and its strike; body(parent) is what 
   f.propagate(t);
   const again = f.drainEvents().filter((e) => e.kind === 'fragment_detached');
   assert.deepEqual(again.map((e) => [e.body, e.parent, e.strike]), frag.map((e) => [e.body, e.parent, e.strike]));
+  f.free();
+});
+
+test('crackEdges and crackBodies give each crack segment its edge and the bodies beside it', () => {
+  const f = wall();
+  f.strike(200, 200, 0, -1, 150);
+  for (let i = 0; i < 30; i++) f.step();
+  const state = JSON.parse(f.stateJson());
+  const segments = f.crackSegments(), edges = f.crackEdges(), bodies = f.crackBodies(), cells = f.cellBodies();
+  assert.ok(edges.length > 50 && state.tips.length > 0, `${edges.length} segments, ${state.tips.length} tips`);
+  assert.equal(segments.length, 4 * edges.length);
+  assert.equal(bodies.length, 2 * edges.length);
+  let between = 0;
+  for (let i = 0; i < edges.length; i++) {
+    const edge = state.edges[edges[i]];
+    // The segment starts at one of its edge's nodes and runs along it.
+    const [a, b] = edge.nodes.map((n) => state.nodes[n].pos);
+    const from = [segments[4 * i], segments[4 * i + 1]], to = [segments[4 * i + 2], segments[4 * i + 3]];
+    const start = [a, b].find((p) => p[0] === from[0] && p[1] === from[1]);
+    assert.ok(start, `segment ${i} starts at a node of edge ${edges[i]}`);
+    const end = start === a ? b : a;
+    const cross = (to[0] - start[0]) * (end[1] - start[1]) - (to[1] - start[1]) * (end[0] - start[0]);
+    assert.ok(Math.abs(cross) < 1e-9 * edge.length * edge.length, `segment ${i} lies on its edge`);
+    assert.deepEqual([bodies[2 * i], bodies[2 * i + 1]], edge.cells.map((c) => cells[c]));
+    between += bodies[2 * i] !== bodies[2 * i + 1];
+  }
+  assert.ok(between > 0, 'some cracks run between two bodies');
+  // Whole cracks first, in the order their edges cracked.
+  const cracked = state.events.filter((e) => e.kind === 'edge_cracked').map((e) => e.edge);
+  assert.deepEqual([...edges.slice(0, cracked.length)], cracked);
   f.free();
 });
 

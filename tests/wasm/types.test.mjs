@@ -29,7 +29,7 @@ test('the declarations name the contract: FractureOptions, KiretsuEvent, BodyInf
     'transformBuffer(rows: number): Float64Array;', 'stepSize: number;',
     'readonly time: number;', 'readonly cellCount: number;',
     'cellAt(x: number, y: number): number | null;', 'body(id: number): BodyInfo | null;',
-    'stepSize?: number;', 'parent: number;',
+    'crackEdges(): Uint32Array;', 'crackBodies(): Uint32Array;', 'stepSize?: number;', 'parent: number;',
     'strikeMoved(transform: Float64Array | [number, number, number, number], x: number, y: number, dx: number, dy: number, reach?: number | null): number;',
     'export function initSync(', 'export default function',
   ]) {

@@ -86,30 +86,32 @@ impl Fracture {
 
     /// The crack tips now (break-point model only), ordered by edge then node.
     pub fn tips(&self) -> Vec<Tip> {
-        let mut tips = Vec::new();
-        if self.model == Model::Nodes {
-            return tips;
-        }
+        let mut tips: Vec<Tip> = self.unordered_tips().collect();
+        tips.sort_by_key(|tip| (tip.edge, tip.from));
+        tips
+    }
+
+    /// The crack tips now, in no particular order (counting them allocates nothing).
+    pub(crate) fn unordered_tips(&self) -> impl Iterator<Item = Tip> + '_ {
         let t = self.time();
-        for e in self.uncracked_touched() {
+        let edges = (self.model == Model::BreakPoints).then(|| self.uncracked_touched());
+        edges.into_iter().flatten().flat_map(move |e| {
             let edge = self.pattern.edges()[e as usize];
-            for (i, &n) in edge.nodes.iter().enumerate() {
+            (0..2).filter_map(move |i| {
+                let n = edge.nodes[i];
                 let f = self.front_from(e, n);
-                if f > 0.0 && f < 1.0 {
+                (f > 0.0 && f < 1.0).then(|| {
                     let other = self.pattern.node(edge.nodes[1 - i]);
                     let p = self.pattern.node(n);
-                    let moving = self.tip_moving(e, n, t);
-                    tips.push(Tip {
+                    Tip {
                         edge: e,
                         from: n,
                         pos: p + (other - p) * f,
-                        moving,
-                    });
-                }
-            }
-        }
-        tips.sort_by_key(|tip| (tip.edge, tip.from));
-        tips
+                        moving: self.tip_moving(e, n, t),
+                    }
+                })
+            })
+        })
     }
 
     fn tip_moving(&self, e: u32, n: u32, t: f64) -> bool {

@@ -46,10 +46,19 @@ fn reach(reach: Option<JsValue>) -> Result<Option<f64>, JsError> {
 /// A fracture object: an outline cut into a Voronoi pattern, struck, cracking over time.
 ///
 /// Coordinates are world units with y up. Every bad input throws an `Error` that names it,
-/// and the object is unchanged afterwards. The per-frame queries return zero-copy typed
-/// arrays into wasm memory: a view is valid until the next call that can allocate (any
-/// method of any `Fracture`) — fetch them again every frame, `.slice()` what must live
-/// longer. Free the object with `free()` or `using` (`Symbol.dispose`).
+/// and the object is unchanged afterwards. Free the object with `free()` or `using`
+/// (`Symbol.dispose`).
+///
+/// **Views for a frame.** `cellCoords`, `cellOffsets`, `cellBodies`, `bodyMain`,
+/// `crackSegments`, `crackEdges`, `crackBodies` and `tips` return zero-copy typed arrays
+/// into wasm memory. Fetched in any order, they all stay valid — through the counts,
+/// `time`, `cellAt` and `bodyAt` too — until the next call that changes the object
+/// (`strike`, `strikeMoved`, `step`, `propagate`, `seek`, setting `stepSize`,
+/// `setMaterial`, `free`) or a call that makes something new and may grow wasm memory,
+/// detaching every view (a detached view reads as empty): `render`, `transformBuffer`,
+/// `bodies`, `body`, `drainEvents`, `stateJson`, the body geometry, or any call on another
+/// `Fracture`. So each frame: change the object, take the copies you want, then fetch
+/// the views and draw; `.slice()` what must live longer.
 ///
 /// (In Rust: the core `kiretsu::Fracture` and the buffers its views look into.)
 #[wasm_bindgen]
@@ -63,6 +72,8 @@ pub struct Fracture {
     pub(super) items: Items,
     /// What `render` draws into and with.
     pub(super) picture: Picture,
+    /// Whether the view buffers hold the state now (see `frame.rs`).
+    pub(super) frame_ready: bool,
 }
 
 impl Fracture {
@@ -100,36 +111,49 @@ impl Fracture {
         self.struck(result)
     }
 
-    /// A strike's id, or its error for JS; after one, the kept crack segments may be of
-    /// another history.
+    /// A strike's id, or its error for JS; after one, history may have been rewritten.
     fn struck(&mut self, result: Result<u32, Error>) -> Result<u32, JsError> {
         let id = result.map_err(js_error)?;
-        self.cracks.forget();
+        self.rewritten();
         Ok(id)
+    }
+
+    /// After a strike or a seek: history may have been rewritten, so nothing kept of an
+    /// earlier frame holds.
+    fn rewritten(&mut self) {
+        self.cracks.forget();
+        self.cells.forget();
+        self.changed();
     }
 
     /// [`js_propagate`](Self::js_propagate) with a typed argument.
     pub fn propagate(&mut self, distance: f64) -> Result<(), JsError> {
-        self.inner.propagate(distance).map_err(js_error)
+        self.inner.propagate(distance).map_err(js_error)?;
+        self.changed();
+        Ok(())
     }
 
     /// [`js_seek`](Self::js_seek) with a typed argument.
     pub fn seek(&mut self, time: f64) -> Result<(), JsError> {
         self.inner.seek(time).map_err(js_error)?;
-        self.cracks.forget();
+        self.rewritten();
         Ok(())
     }
 
     /// [`js_set_step_size`](Self::js_set_step_size) with a typed argument.
     pub fn set_step_size(&mut self, step: f64) -> Result<(), JsError> {
-        self.inner.set_step_size(step).map_err(js_error)
+        self.inner.set_step_size(step).map_err(js_error)?;
+        self.changed();
+        Ok(())
     }
 
     /// [`js_set_material`](Self::js_set_material) with typed arguments.
     pub fn set_material(&mut self, alpha: f64, beta: f64, gamma: f64) -> Result<(), JsError> {
         self.inner
             .set_material(Material { alpha, beta, gamma })
-            .map_err(js_error)
+            .map_err(js_error)?;
+        self.changed();
+        Ok(())
     }
 }
 
@@ -152,6 +176,7 @@ impl Fracture {
             cracks: Cracks::default(),
             items: Items::default(),
             picture: Picture::new(),
+            frame_ready: false,
         })
     }
 
@@ -207,6 +232,7 @@ impl Fracture {
     /// Advances one step of Δd (`stepSize`).
     pub fn step(&mut self) {
         self.inner.step();
+        self.changed();
     }
 
     /// Advances by `distance` (weighted distance, ≥ 0).

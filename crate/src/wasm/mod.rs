@@ -16,17 +16,19 @@
 //! `js_seek`, …) call after the check; Rust callers use them directly.
 //!
 //! **Zero-copy views.** The per-frame queries (`cellBodies`, `bodyMain`, `crackSegments`,
-//! `tips`, `render`) and the static geometry (`cellCoords`, `cellOffsets`) return typed
-//! arrays that look straight into buffers kept inside the wrapper. A view is valid until
-//! the next call that can allocate — any method of any `Fracture`, or anything else that
-//! grows wasm memory — because then the buffer may be refilled or moved, and growing the
-//! memory detaches every view of it. Fetch them again every frame; copy (`.slice()`) what
-//! must live longer.
+//! `crackEdges`, `crackBodies`, `tips`, `render`) and the static geometry (`cellCoords`,
+//! `cellOffsets`) return typed arrays that look straight into buffers kept inside the
+//! wrapper. Growing wasm memory detaches every view of it, and a refilled buffer no longer
+//! holds what an older view showed. So the first of those views asked for after a change
+//! fills them all (`frame.rs`), and they stay valid together until the next change or a
+//! call that makes something new (`render`, copies, another object): the class docs say
+//! which. Copy (`.slice()`) what must live longer.
 
 mod cells; // the cells' polygons and bodies as zero-copy views
 mod cracks; // `crackSegments` and `tips`: the crack front, whole cracks kept between frames
 mod events; // `drainEvents` and `bodies`: items handed to JS as flat numbers
 mod fracture; // the exported `Fracture` class: made from JS values, struck, moved in time
+mod frame; // one frame's views made together, so no query of the frame detaches another's
 mod glue; // core errors and bad JS values as thrown JS `Error`s; why no panic reaches JS
 mod js; // the JS functions imported: inline helpers, and standard ones that may throw
 mod options; // `FractureOptions` read from a JS object

@@ -44,13 +44,13 @@ impl Fracture {
     /// The number of crack tips now.
     #[wasm_bindgen(getter, js_name = tipCount)]
     pub fn tip_count(&self) -> u32 {
-        self.inner.tips().len() as u32
+        self.inner.unordered_tips().count() as u32
     }
 
     /// The number of crack tips still moving now.
     #[wasm_bindgen(getter, js_name = activeTipCount)]
     pub fn active_tip_count(&self) -> u32 {
-        self.inner.tips().iter().filter(|t| t.moving).count() as u32
+        self.inner.unordered_tips().filter(|t| t.moving).count() as u32
     }
 
     /// The cell a strike at `(x, y)` would hit now: the cell containing the point, or,
