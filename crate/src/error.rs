@@ -78,8 +78,8 @@ pub enum Error {
         /// The value given.
         value: f64,
     },
-    /// The propagation step Δd is not a positive number.
-    BadStep {
+    /// The step size Δd is not a positive number.
+    BadStepSize {
         /// The value given.
         value: f64,
     },
@@ -104,7 +104,8 @@ pub enum Error {
         /// The value given.
         value: f64,
     },
-    /// A point (strike or anchor) lies outside the object.
+    /// A point (strike or anchor) lies outside the object, farther than
+    /// [`SURFACE_TOLERANCE`](crate::SURFACE_TOLERANCE) cell sizes from its surface.
     Outside {
         /// What the point was for ("strike", "anchor 2").
         what: String,
@@ -112,6 +113,28 @@ pub enum Error {
         x: f64,
         /// Its y coordinate.
         y: f64,
+    },
+    /// A strike on a moved body whose point, mapped back through the body's transform,
+    /// lies neither on the body nor within the surface tolerance of it.
+    NotOnBody {
+        /// The body.
+        body: u32,
+        /// The point's x coordinate as given (world).
+        x: f64,
+        /// Its y coordinate.
+        y: f64,
+    },
+    /// An anchor polyline with fewer than two points.
+    ShortAnchor {
+        /// Which anchor.
+        index: usize,
+        /// How many points it has.
+        count: usize,
+    },
+    /// An anchor polyline that touches no cell of the object.
+    AnchorMisses {
+        /// Which anchor.
+        index: usize,
     },
     /// The pattern could not be built consistently (a numerically degenerate site set).
     Pattern {
@@ -277,10 +300,10 @@ impl fmt::Display for Error {
             Error::BadMaterial { name, value } => {
                 write!(f, "{name} must be a positive number, got {}", Num(*value))
             }
-            Error::BadStep { value } => {
+            Error::BadStepSize { value } => {
                 write!(
                     f,
-                    "the step Δd must be a positive number, got {}",
+                    "the step size Δd must be a positive number, got {}",
                     Num(*value)
                 )
             }
@@ -314,6 +337,20 @@ impl fmt::Display for Error {
                 Num(*x),
                 Num(*y)
             ),
+            Error::NotOnBody { body, x, y } => write!(
+                f,
+                "the strike point ({}, {}) is not on body {body} where its transform puts it",
+                Num(*x),
+                Num(*y)
+            ),
+            Error::ShortAnchor { index, count } => write!(
+                f,
+                "anchor {index} must be a point or a polyline of at least 2 points, got {count} point{}",
+                if *count == 1 { "" } else { "s" }
+            ),
+            Error::AnchorMisses { index } => {
+                write!(f, "anchor {index} touches no cell of the object")
+            }
             Error::Pattern { message } => write!(f, "could not build the pattern: {message}"),
             Error::Scenario { message } => write!(f, "bad scenario: {message}"),
             Error::ImageSize {

@@ -27,7 +27,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
 use crate::events::EventKind;
-use crate::fracture::{BodyInfo, Fracture, Material, Model, Options};
+use crate::fracture::{Anchor, BodyInfo, Fracture, Material, Model, Options};
 use crate::geometry::{Frame, Geometry, Polygons, DEFAULT_MAX_VERTICES};
 
 /// A scenario file: how to build an object and what to do with it.
@@ -47,19 +47,43 @@ pub struct Scenario {
     /// "nodes" (model A) or "breakpoints" (model B, the default).
     #[serde(default)]
     pub model: ModelName,
-    /// Δd per step (default 4).
-    #[serde(default = "default_step")]
-    pub step: f64,
-    /// Cells containing these points are anchored.
+    /// Δd, the step size: the distance one step advances (default 4). Also read under
+    /// its deprecated name `step`.
+    #[serde(default = "default_step_size", alias = "step")]
+    pub step_size: f64,
+    /// The cells these anchors touch are anchored (points and polylines).
     #[serde(default)]
-    pub anchors: Vec<[f64; 2]>,
+    pub anchors: Vec<AnchorSpec>,
     /// What to do, in order.
     #[serde(default)]
     pub actions: Vec<Action>,
 }
 
-fn default_step() -> f64 {
+fn default_step_size() -> f64 {
     4.0
+}
+
+/// An anchor as written in a scenario: a point `[x, y]`, or a polyline
+/// `[[x, y], [x, y], …]` (two points for a segment) — see [`Anchor`].
+#[derive(Clone, Debug, PartialEq, Deserialize, Serialize)]
+#[serde(
+    untagged,
+    expecting = "an anchor: a point [x, y] or a polyline [[x, y], [x, y], ...]"
+)]
+pub enum AnchorSpec {
+    /// The cell at this point.
+    Point([f64; 2]),
+    /// Every cell its segments touch.
+    Polyline(Vec<[f64; 2]>),
+}
+
+impl From<&AnchorSpec> for Anchor {
+    fn from(spec: &AnchorSpec) -> Anchor {
+        match spec {
+            AnchorSpec::Point(p) => Anchor::Point(*p),
+            AnchorSpec::Polyline(points) => Anchor::Polyline(points.clone()),
+        }
+    }
 }
 
 /// Material parameters as written in a scenario.
@@ -144,8 +168,8 @@ impl Scenario {
                 ModelName::Nodes => Model::Nodes,
                 ModelName::Breakpoints => Model::BreakPoints,
             },
-            step: self.step,
-            anchors: self.anchors.clone(),
+            step_size: self.step_size,
+            anchors: self.anchors.iter().map(Anchor::from).collect(),
         }
     }
 
@@ -318,6 +342,10 @@ pub enum EventState {
         time: f64,
         /// The body.
         body: u32,
+        /// The body it broke away from.
+        parent: u32,
+        /// The strike whose crack split it off.
+        strike: u32,
         /// Its cells.
         cells: Vec<u32>,
         /// Its area.
@@ -410,12 +438,16 @@ impl State {
                 },
                 EventKind::FragmentDetached {
                     body,
+                    parent,
+                    strike,
                     cells,
                     area,
                     centroid,
                 } => EventState::FragmentDetached {
                     time: ev.time,
                     body: *body,
+                    parent: *parent,
+                    strike: *strike,
                     cells: cells.clone(),
                     area: *area,
                     centroid: (*centroid).into(),

@@ -22,7 +22,7 @@ use common::kiretsu;
 use glam::DVec2;
 use kiretsu::scenario::state_json;
 use kiretsu::{
-    Fracture, Frame, Geometry, Material, Mesh, Model, Options, Outline, Polygons, Sampler,
+    Anchor, Fracture, Frame, Geometry, Material, Mesh, Model, Options, Outline, Polygons, Sampler,
 };
 
 /// One call into the API, with its arguments.
@@ -34,12 +34,14 @@ enum Call {
     Sites(Vec<[f64; 2]>, f64),
     /// `strike(point, direction, reach)` on [`object`].
     Strike([f64; 2], [f64; 2], Option<f64>),
+    /// `strike_moved(body, offset, angle, point, direction, reach)` on [`object`].
+    StrikeMoved(u32, [f64; 2], f64, [f64; 2], [f64; 2], Option<f64>),
     /// `propagate(distance)` on [`object`].
     Propagate(f64),
     /// `seek(time)` on [`object`].
     Seek(f64),
-    /// `set_step(Δd)` on [`object`].
-    SetStep(f64),
+    /// `set_step_size(Δd)` on [`object`].
+    SetStepSize(f64),
     /// `set_material(material)` on [`object`].
     SetMaterial(Material),
     /// `Geometry::body_outline` of a body of [`object`].
@@ -68,8 +70,8 @@ fn options(cell_size: f64) -> Options {
             gamma: 1.0,
         },
         model: Model::BreakPoints,
-        step: 4.0,
-        anchors: vec![[5.0, 5.0]],
+        step_size: 4.0,
+        anchors: vec![[5.0, 5.0].into()],
     }
 }
 
@@ -107,9 +109,10 @@ fn apply(f: &mut Fracture, call: &Call) -> Result<(), kiretsu::Error> {
     match *call {
         Call::New(..) | Call::Sites(..) => unreachable!("not a method call"),
         Call::Strike(p, d, r) => f.strike(p, d, r).map(|_| ()),
+        Call::StrikeMoved(b, o, a, p, d, r) => f.strike_moved(b, o, a, p, d, r).map(|_| ()),
         Call::Propagate(d) => f.propagate(d),
         Call::Seek(t) => f.seek(t),
-        Call::SetStep(s) => f.set_step(s),
+        Call::SetStepSize(s) => f.set_step_size(s),
         Call::SetMaterial(m) => f.set_material(m),
         Call::BodyOutline(b) => Geometry::new().body_outline(f, b, &mut Polygons::new()),
         Call::BodyMass(b) => Geometry::new().body_mass_properties(f, b).map(|_| ()),
@@ -587,31 +590,31 @@ fn alpha_infinite() {
 #[test]
 fn step_zero() {
     check(
-        with(|o| o.step = 0.0),
-        "the step Δd must be a positive number, got 0",
+        with(|o| o.step_size = 0.0),
+        "the step size Δd must be a positive number, got 0",
     );
 }
 
 #[test]
 fn step_negative() {
     check(
-        with(|o| o.step = -4.0),
-        "the step Δd must be a positive number, got -4",
+        with(|o| o.step_size = -4.0),
+        "the step size Δd must be a positive number, got -4",
     );
 }
 
 #[test]
 fn step_nan() {
     check(
-        with(|o| o.step = NAN),
-        "the step Δd must be a positive number, got NaN",
+        with(|o| o.step_size = NAN),
+        "the step size Δd must be a positive number, got NaN",
     );
 }
 
 #[test]
 fn anchor_nan() {
     check(
-        with(|o| o.anchors = vec![[5.0, 5.0], [NAN, 1.0]]),
+        with(|o| o.anchors = vec![[5.0, 5.0].into(), [NAN, 1.0].into()]),
         "anchor 1 x is not a finite number",
     );
 }
@@ -619,8 +622,66 @@ fn anchor_nan() {
 #[test]
 fn anchor_outside() {
     check(
-        with(|o| o.anchors = vec![[500.0, 5.0]]),
+        with(|o| o.anchors = vec![[500.0, 5.0].into()]),
         "the anchor 0 point (500, 5) is outside the object",
+    );
+}
+
+#[test]
+fn anchor_just_outside_anchors_the_cell_at_the_surface() {
+    // Within half a cell (6) of the outline, as a strike there lands.
+    check(with(|o| o.anchors = vec![[-5.0, 50.0].into()]), VALID);
+}
+
+fn polyline(points: &[[f64; 2]]) -> Anchor {
+    Anchor::Polyline(points.to_vec())
+}
+
+#[test]
+fn anchor_polyline_of_one_point() {
+    check(
+        with(|o| o.anchors = vec![polyline(&[[5.0, 5.0]])]),
+        "anchor 0 must be a point or a polyline of at least 2 points, got 1 point",
+    );
+    check(
+        with(|o| o.anchors = vec![[5.0, 5.0].into(), polyline(&[])]),
+        "anchor 1 must be a point or a polyline of at least 2 points, got 0 points",
+    );
+}
+
+#[test]
+fn anchor_polyline_nan() {
+    check(
+        with(|o| o.anchors = vec![polyline(&[[0.0, 0.0], [200.0, 0.0], [NAN, 1.0]])]),
+        "anchor 0 point 2 x is not a finite number",
+    );
+    check(
+        with(|o| o.anchors = vec![polyline(&[[0.0, 0.0], [200.0, INF]])]),
+        "anchor 0 point 1 y is not a finite number",
+    );
+}
+
+#[test]
+fn anchor_polyline_that_misses_the_object() {
+    check(
+        with(|o| o.anchors = vec![polyline(&[[0.0, -1.0], [200.0, -1.0]])]),
+        "anchor 0 touches no cell of the object",
+    );
+    check(
+        with(|o| o.anchors = vec![polyline(&[[1e300, 0.0], [-1e300, 1e300]])]),
+        "anchor 0 touches no cell of the object",
+    );
+}
+
+#[test]
+fn anchor_polyline_along_the_foot_and_beyond_it() {
+    check(
+        with(|o| o.anchors = vec![polyline(&[[0.0, 0.0], [200.0, 0.0]])]),
+        VALID,
+    );
+    check(
+        with(|o| o.anchors = vec![polyline(&[[-50.0, 0.0], [250.0, 0.0], [250.0, 100.0]])]),
+        VALID,
     );
 }
 
@@ -649,34 +710,34 @@ fn set_material_gamma_negative_infinite() {
 }
 
 #[test]
-fn set_step_zero() {
+fn set_step_size_zero() {
     check(
-        Call::SetStep(0.0),
-        "the step Δd must be a positive number, got 0",
+        Call::SetStepSize(0.0),
+        "the step size Δd must be a positive number, got 0",
     );
 }
 
 #[test]
-fn set_step_negative() {
+fn set_step_size_negative() {
     check(
-        Call::SetStep(-0.5),
-        "the step Δd must be a positive number, got -0.5",
+        Call::SetStepSize(-0.5),
+        "the step size Δd must be a positive number, got -0.5",
     );
 }
 
 #[test]
-fn set_step_nan() {
+fn set_step_size_nan() {
     check(
-        Call::SetStep(NAN),
-        "the step Δd must be a positive number, got NaN",
+        Call::SetStepSize(NAN),
+        "the step size Δd must be a positive number, got NaN",
     );
 }
 
 #[test]
-fn set_step_infinite() {
+fn set_step_size_infinite() {
     check(
-        Call::SetStep(INF),
-        "the step Δd must be a positive number, got ∞",
+        Call::SetStepSize(INF),
+        "the step size Δd must be a positive number, got ∞",
     );
 }
 
@@ -756,10 +817,22 @@ fn strike_infinite_reach_means_unlimited() {
 
 #[test]
 fn strike_outside_the_object() {
+    // Farther than half a cell (6) from the outline.
     check(
-        Call::Strike([-1.0, 50.0], [0.0, -1.0], None),
-        "the strike point (-1, 50) is outside the object",
+        Call::Strike([-7.0, 50.0], [0.0, -1.0], None),
+        "the strike point (-7, 50) is outside the object",
     );
+}
+
+#[test]
+fn strike_just_outside_lands_on_the_surface() {
+    check(Call::Strike([-1.0, 50.0], [0.0, -1.0], None), VALID);
+    check(Call::Strike([100.0, 105.9], [0.0, -1.0], None), VALID);
+    // Exactly the strike at the nearest surface point.
+    let (mut a, mut b) = (object(), object());
+    a.strike([-1.0, 50.0], [1.0, 0.0], None).unwrap();
+    b.strike([0.0, 50.0], [1.0, 0.0], None).unwrap();
+    assert_eq!(use_it(&mut a), use_it(&mut b));
 }
 
 #[test]
@@ -777,21 +850,70 @@ fn strike_far_outside_the_object() {
 
 #[test]
 fn strike_on_the_outline_corner() {
-    // Exactly on the boundary: either a strike or "outside", never a panic.
-    let mut f = object();
-    let before = state_json(&f);
-    match f.strike([0.0, 0.0], [1.0, 1.0], None) {
-        Ok(_) => {
-            use_it(&mut f);
-        }
-        Err(e) => {
-            assert_eq!(
-                e.to_string(),
-                "the strike point (0, 0) is outside the object"
-            );
-            assert!(state_json(&f) == before);
-        }
+    // On the surface: the corner cell.
+    for corner in [[0.0, 0.0], [200.0, 0.0], [200.0, 100.0], [0.0, 100.0]] {
+        check(Call::Strike(corner, [1.0, 1.0], None), VALID);
     }
+}
+
+// ---- Strikes on a moved body ----
+
+#[test]
+fn strike_moved_on_a_body_that_does_not_exist() {
+    assert_eq!(object().body_count(), 1);
+    check(
+        Call::StrikeMoved(1, [0.0, 0.0], 0.0, [50.0, 50.0], [0.0, -1.0], None),
+        "body 1 does not exist: there is 1 body now (id 0)",
+    );
+    check(
+        Call::StrikeMoved(u32::MAX, [0.0, 0.0], 0.0, [50.0, 50.0], [0.0, -1.0], None),
+        "body 4294967295 does not exist: there is 1 body now (id 0)",
+    );
+}
+
+#[test]
+fn strike_moved_with_a_transform_that_is_not_finite() {
+    check(
+        Call::StrikeMoved(0, [NAN, 0.0], 0.0, [50.0, 50.0], [0.0, -1.0], None),
+        "transform dx is not a finite number",
+    );
+    check(
+        Call::StrikeMoved(0, [0.0, -INF], 0.0, [50.0, 50.0], [0.0, -1.0], None),
+        "transform dy is not a finite number",
+    );
+    check(
+        Call::StrikeMoved(0, [0.0, 0.0], INF, [50.0, 50.0], [0.0, -1.0], None),
+        "transform angle is not a finite number",
+    );
+}
+
+#[test]
+fn strike_moved_with_a_bad_point_direction_or_reach() {
+    check(
+        Call::StrikeMoved(0, [10.0, 0.0], 0.5, [NAN, 50.0], [0.0, -1.0], None),
+        "strike x is not a finite number",
+    );
+    check(
+        Call::StrikeMoved(0, [10.0, 0.0], 0.5, [50.0, 50.0], [0.0, 0.0], None),
+        "the strike direction must be a non-zero, finite vector",
+    );
+    check(
+        Call::StrikeMoved(0, [10.0, 0.0], 0.5, [50.0, 50.0], [0.0, 1.0], Some(-1.0)),
+        "the reach must be a positive number (or none), got -1",
+    );
+}
+
+#[test]
+fn strike_moved_off_the_body() {
+    // The body moved 1000 to the right: the old place is off it, the new one on it.
+    check(
+        Call::StrikeMoved(0, [1000.0, 0.0], 0.0, [50.0, 50.0], [0.0, -1.0], None),
+        "the strike point (50, 50) is not on body 0 where its transform puts it",
+    );
+    check(
+        Call::StrikeMoved(0, [1000.0, 0.0], 0.0, [1050.0, 50.0], [0.0, -1.0], None),
+        VALID,
+    );
 }
 
 /// Strikes `object()` with `direction` and with `same`, which points the same way.
@@ -914,7 +1036,7 @@ fn steps_stop_at_the_largest_time() {
     // Huge steps: time saturates at f64::MAX instead of overflowing to ∞ (the state's
     // "time" would not be a number), and further steps change nothing.
     let mut f = object();
-    f.set_step(1e308).unwrap();
+    f.set_step_size(1e308).unwrap();
     f.step();
     f.step();
     assert_eq!(f.time(), f64::MAX);
@@ -1018,7 +1140,7 @@ fn a_barrage_of_bad_calls_changes_nothing() {
         Call::Strike([50.0, 50.0], [0.0, 0.0], None),
         Call::Seek(-INF),
         Call::Propagate(NAN),
-        Call::SetStep(-0.0),
+        Call::SetStepSize(-0.0),
         Call::SetMaterial(material(NAN, NAN, NAN)),
         Call::BodyParts(5, 1),
         Call::BodyMesh(Some(9), None),
@@ -1262,7 +1384,7 @@ fn cli_cases() {
         ("missing_cell_size", r#"{"outline": [[0,0],[10,0],[0,10]]}"#.into(),
             "bad scenario: missing field `cell_size` at line 1 column 34"),
         ("unknown_field", scenario(r#""colour": 3"#),
-            "bad scenario: unknown field `colour`, expected one of `outline`, `cell_size`, `seed`, `material`, `model`, `step`, `anchors`, `actions` at line 1 column 72"),
+            "bad scenario: unknown field `colour`, expected one of `outline`, `cell_size`, `seed`, `material`, `model`, `step`, `step_size`, `anchors`, `actions` at line 1 column 72"),
         ("unknown_model", scenario(r#""model": "springs""#),
             "bad scenario: unknown variant `springs`, expected `nodes` or `breakpoints` at line 1 column 82"),
         ("negative_seed", scenario(r#""seed": -1"#),
@@ -1291,10 +1413,20 @@ fn cli_cases() {
             "gamma must be a positive number, got -2"),
         ("material_incomplete", scenario(r#""material": {"alpha": 1}"#),
             "bad scenario: missing field `beta` at line 1 column 88"),
-        ("step_zero", scenario(r#""step": 0"#), "the step Δd must be a positive number, got 0"),
-        ("step_negative", scenario(r#""step": -4"#), "the step Δd must be a positive number, got -4"),
+        ("step_zero", scenario(r#""step_size": 0"#), "the step size Δd must be a positive number, got 0"),
+        ("step_negative", scenario(r#""step_size": -4"#), "the step size Δd must be a positive number, got -4"),
+        ("step_by_its_old_name", scenario(r#""step": -4"#), "the step size Δd must be a positive number, got -4"),
+        ("step_under_both_names", scenario(r#""step": 4, "step_size": 4"#),
+            "bad scenario: duplicate field `step_size` at line 1 column 86"),
         ("anchor_outside", scenario(r#""anchors": [[500, 5]]"#),
             "the anchor 0 point (500, 5) is outside the object"),
+        ("anchor_foot_polyline", scenario(r#""anchors": [[[0, 0], [200, 0]], [5, 5]]"#), VALID),
+        ("anchor_polyline_of_one_point", scenario(r#""anchors": [[[0, 0]]]"#),
+            "anchor 0 must be a point or a polyline of at least 2 points, got 1 point"),
+        ("anchor_not_a_point_or_polyline", scenario(r#""anchors": [[[0, 0], 5]]"#),
+            "bad scenario: an anchor: a point [x, y] or a polyline [[x, y], [x, y], ...] at line 1 column 88"),
+        ("anchor_polyline_missing", scenario(r#""anchors": [[[0, -1], [200, -1]]]"#),
+            "anchor 0 touches no cell of the object"),
         ("strike_zero_direction", strike(r#""point": [50,50], "direction": [0,0]"#),
             action!("1", "the strike direction must be a non-zero, finite vector")),
         ("strike_zero_reach", strike(r#""point": [50,50], "direction": [0,1], "reach": 0"#),
@@ -1302,8 +1434,9 @@ fn cli_cases() {
         ("strike_negative_reach", strike(r#""point": [50,50], "direction": [0,1], "reach": -1"#),
             action!("1", "the reach must be a positive number (or none), got -1")),
         ("strike_null_reach_is_unlimited", strike(r#""point": [50,50], "direction": [0,1], "reach": null"#), VALID),
-        ("strike_outside", strike(r#""point": [-1,50], "direction": [0,1]"#),
-            action!("1", "the strike point (-1, 50) is outside the object")),
+        ("strike_outside", strike(r#""point": [-7,50], "direction": [0,1]"#),
+            action!("1", "the strike point (-7, 50) is outside the object")),
+        ("strike_on_the_surface", strike(r#""point": [-1,50], "direction": [1,0]"#), VALID),
         ("strike_missing_direction", strike(r#""point": [50,50]"#),
             "bad scenario: missing field `direction` at line 1 column 119"),
         ("seek_negative", scenario(r#""actions": [{"seek": -2}]"#),

@@ -74,10 +74,31 @@ pub struct Options {
     pub material: Material,
     /// Propagation model.
     pub model: Model,
-    /// Δd: how far (in weighted distance) one [`Fracture::step`](crate::Fracture::step) advances.
-    pub step: f64,
-    /// Cells containing these points are anchored: the main body is the one holding them.
-    pub anchors: Vec<[f64; 2]>,
+    /// Δd, the step size: how far (in weighted distance) one
+    /// [`Fracture::step`](crate::Fracture::step) advances.
+    pub step_size: f64,
+    /// The cells these anchors touch are anchored: the main body is the one holding them
+    /// (a wall's foot: one [`Anchor::Polyline`] along it).
+    pub anchors: Vec<Anchor>,
+}
+
+/// What holds the main body in place: every cell it touches is anchored.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Anchor {
+    /// The cell a strike at this point would hit: the cell containing it, or for a point on
+    /// the outline or at most [`SURFACE_TOLERANCE`](crate::SURFACE_TOLERANCE) cell sizes
+    /// outside it, the cell at the nearest surface point.
+    Point([f64; 2]),
+    /// Every cell that one of its segments touches (crosses, or meets at a point, the
+    /// outline included): two points for a segment, more for a polyline. Parts of it
+    /// outside the object anchor nothing, but it must touch some cell.
+    Polyline(Vec<[f64; 2]>),
+}
+
+impl From<[f64; 2]> for Anchor {
+    fn from(point: [f64; 2]) -> Anchor {
+        Anchor::Point(point)
+    }
 }
 
 impl Default for Options {
@@ -87,38 +108,57 @@ impl Default for Options {
             seed: 0,
             material: Material::default(),
             model: Model::BreakPoints,
-            step: 4.0,
+            step_size: 4.0,
             anchors: Vec::new(),
         }
     }
 }
 
 impl Options {
-    /// Checks everything that needs no pattern: the material, the step and that each
-    /// anchor is a finite point (whether it lies inside needs the pattern).
+    /// Checks everything that needs no pattern: the material, the step size and that each
+    /// anchor is made of finite points, a polyline of two at least (whether it touches the
+    /// object needs the pattern).
     pub(super) fn validate(&self) -> Result<(), Error> {
         self.material.validate()?;
-        check_step(self.step)?;
-        for (i, &a) in self.anchors.iter().enumerate() {
-            anchor_point(i, a)?;
+        check_step_size(self.step_size)?;
+        for (i, a) in self.anchors.iter().enumerate() {
+            a.points(i)?;
         }
         Ok(())
     }
 }
 
-/// Checks that Δd is a positive finite number.
-pub(super) fn check_step(step: f64) -> Result<(), Error> {
-    if step.is_finite() && step > 0.0 {
-        Ok(())
-    } else {
-        Err(Error::BadStep { value: step })
+impl Anchor {
+    /// Anchor `i`'s points, if they are finite and enough.
+    pub(super) fn points(&self, i: usize) -> Result<Vec<DVec2>, Error> {
+        match self {
+            Anchor::Point(p) => Ok(vec![DVec2::new(
+                finite(p[0], || format!("anchor {i} x"))?,
+                finite(p[1], || format!("anchor {i} y"))?,
+            )]),
+            Anchor::Polyline(points) if points.len() < 2 => Err(Error::ShortAnchor {
+                index: i,
+                count: points.len(),
+            }),
+            Anchor::Polyline(points) => points
+                .iter()
+                .enumerate()
+                .map(|(j, p)| {
+                    Ok(DVec2::new(
+                        finite(p[0], || format!("anchor {i} point {j} x"))?,
+                        finite(p[1], || format!("anchor {i} point {j} y"))?,
+                    ))
+                })
+                .collect(),
+        }
     }
 }
 
-/// Anchor `i` as a point, if both its coordinates are finite.
-pub(super) fn anchor_point(i: usize, a: [f64; 2]) -> Result<DVec2, Error> {
-    Ok(DVec2::new(
-        finite(a[0], || format!("anchor {i} x"))?,
-        finite(a[1], || format!("anchor {i} y"))?,
-    ))
+/// Checks that Δd, the step size, is a positive finite number.
+pub(super) fn check_step_size(step: f64) -> Result<(), Error> {
+    if step.is_finite() && step > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::BadStepSize { value: step })
+    }
 }

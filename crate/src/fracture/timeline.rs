@@ -4,7 +4,8 @@ use glam::DVec2;
 
 use crate::error::Error;
 
-use super::options::check_step;
+use super::locate::Landing;
+use super::options::check_step_size;
 use super::world::World;
 use super::{Fracture, Material, StrikeInfo};
 
@@ -17,15 +18,15 @@ impl Fracture {
     /// The time after `steps` steps from the base: exact multiples of Δd, so n steps land
     /// on n·Δd whatever else happened; clamped to the largest finite number.
     fn time_at(&self, steps: u64) -> f64 {
-        (self.base + steps as f64 * self.step).min(f64::MAX)
+        (self.base + steps as f64 * self.step_size).min(f64::MAX)
     }
 
     /// Sets Δd for later steps.
-    pub fn set_step(&mut self, step: f64) -> Result<(), Error> {
-        check_step(step)?;
+    pub fn set_step_size(&mut self, step: f64) -> Result<(), Error> {
+        check_step_size(step)?;
         self.base = self.time();
         self.steps = 0;
-        self.step = step;
+        self.step_size = step;
         Ok(())
     }
 
@@ -80,28 +81,25 @@ impl Fracture {
     /// Resets the derived world and replays the strikes made at or before `t` up to `t`,
     /// discarding later ones (a new branch of history).
     pub(super) fn replay_until(&mut self, t: f64) {
-        let kept: Vec<(StrikeInfo, DVec2, Material)> = self
+        let kept: Vec<(StrikeInfo, Landing, DVec2, Material)> = self
             .strikes
             .drain(..)
             .filter(|s| s.info.time <= t)
-            .map(|s| (s.info, s.given_direction, s.material))
+            .map(|s| (s.info, s.landing, s.given_direction, s.material))
             .collect();
         self.world = World::new(&self.pattern, self.anchored_cells);
         self.horizon = 0.0;
         self.drained = 0;
-        let (base, steps, step, material) = (self.base, self.steps, self.step, self.material);
-        for (info, dir, m) in kept {
+        let (base, steps, step, material) = (self.base, self.steps, self.step_size, self.material);
+        for (info, landing, given, m) in kept {
             self.advance_to(info.time);
             self.base = info.time;
             self.steps = 0;
             self.material = m;
-            // Not `expect`: that would format the error with `Debug`, whose derived code
-            // (every variant's name and fields) would then be in the wasm.
-            self.strike(info.point.into(), dir.into(), info.reach)
-                .unwrap_or_else(|_| unreachable!("a recorded strike replays"));
+            self.land(landing, given, info.direction, info.reach);
         }
         self.advance_to(t);
-        (self.base, self.steps, self.step, self.material) = (base, steps, step, material);
+        (self.base, self.steps, self.step_size, self.material) = (base, steps, step, material);
         self.drained = self.emitted();
     }
 

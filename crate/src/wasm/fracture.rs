@@ -9,18 +9,57 @@ use super::cracks::Cracks;
 use super::events::Items;
 use super::glue::{bad, js_error};
 use super::options::options;
-use super::read::{describe, expect_number, points};
+use super::read::{describe, expect_number, points, row};
 #[cfg(feature = "render")]
 use super::render::Picture;
+use crate::error::{Error, Num};
 use crate::fracture::{self, Material};
+
+/// A strike's point and direction as JS gives them: four numbers.
+fn strike_numbers(
+    x: &JsValue,
+    y: &JsValue,
+    dx: &JsValue,
+    dy: &JsValue,
+) -> Result<[f64; 4], JsError> {
+    Ok([
+        expect_number(x, || "strike x".into())?,
+        expect_number(y, || "strike y".into())?,
+        expect_number(dx, || "strike dx".into())?,
+        expect_number(dy, || "strike dy".into())?,
+    ])
+}
+
+/// A strike's reach as JS gives it: a number, or `undefined` or `null` for none.
+fn reach(reach: Option<JsValue>) -> Result<Option<f64>, JsError> {
+    reach
+        .map(|r| {
+            r.as_f64().ok_or_else(|| {
+                bad(format!(
+                    "the reach must be a number, or undefined or null for none, got {}",
+                    describe(&r)
+                ))
+            })
+        })
+        .transpose()
+}
 
 /// A fracture object: an outline cut into a Voronoi pattern, struck, cracking over time.
 ///
 /// Coordinates are world units with y up. Every bad input throws an `Error` that names it,
-/// and the object is unchanged afterwards. The per-frame queries return zero-copy typed
-/// arrays into wasm memory: a view is valid until the next call that can allocate (any
-/// method of any `Fracture`) — fetch them again every frame, `.slice()` what must live
-/// longer. Free the object with `free()` or `using` (`Symbol.dispose`).
+/// and the object is unchanged afterwards. Free the object with `free()` or `using`
+/// (`Symbol.dispose`).
+///
+/// **Views for a frame.** `cellCoords`, `cellOffsets`, `cellBodies`, `bodyMain`,
+/// `crackSegments`, `crackEdges`, `crackBodies` and `tips` return zero-copy typed arrays
+/// into wasm memory. Fetched in any order, they all stay valid — through the counts,
+/// `time`, `cellAt` and `bodyAt` too — until the next call that changes the object
+/// (`strike`, `strikeMoved`, `step`, `propagate`, `seek`, setting `stepSize`,
+/// `setMaterial`, `free`) or a call that makes something new and may grow wasm memory,
+/// detaching every view (a detached view reads as empty): `render`, `transformBuffer`,
+/// `bodies`, `body`, `drainEvents`, `stateJson`, the body geometry, or any call on another
+/// `Fracture`. So each frame: change the object, take the copies you want, then fetch
+/// the views and draw; `.slice()` what must live longer.
 ///
 /// (In Rust: the core `kiretsu::Fracture` and the buffers its views look into.)
 #[wasm_bindgen]
@@ -35,6 +74,8 @@ pub struct Fracture {
     /// What `render` draws into and with.
     #[cfg(feature = "render")]
     pub(super) picture: Picture,
+    /// Whether the view buffers hold the state now (see `frame.rs`).
+    pub(super) frame_ready: bool,
 }
 
 impl Fracture {
@@ -47,36 +88,74 @@ impl Fracture {
         dy: f64,
         reach: Option<f64>,
     ) -> Result<u32, JsError> {
-        let id = self
+        let result = self.inner.strike([x, y], [dx, dy], reach);
+        self.struck(result)
+    }
+
+    /// [`js_strike_moved`](Self::js_strike_moved) with typed arguments: body `body`
+    /// moved by `offset` and turned by `angle`, struck at `(x, y)` with direction
+    /// `(dx, dy)` in world coordinates.
+    #[allow(clippy::too_many_arguments)]
+    pub fn strike_moved(
+        &mut self,
+        body: u32,
+        offset: [f64; 2],
+        angle: f64,
+        x: f64,
+        y: f64,
+        dx: f64,
+        dy: f64,
+        reach: Option<f64>,
+    ) -> Result<u32, JsError> {
+        let result = self
             .inner
-            .strike([x, y], [dx, dy], reach)
-            .map_err(js_error)?;
-        self.cracks.forget();
+            .strike_moved(body, offset, angle, [x, y], [dx, dy], reach);
+        self.struck(result)
+    }
+
+    /// A strike's id, or its error for JS; after one, history may have been rewritten.
+    fn struck(&mut self, result: Result<u32, Error>) -> Result<u32, JsError> {
+        let id = result.map_err(js_error)?;
+        self.rewritten();
         Ok(id)
+    }
+
+    /// After a strike or a seek: history may have been rewritten, so nothing kept of an
+    /// earlier frame holds.
+    fn rewritten(&mut self) {
+        self.cracks.forget();
+        self.cells.forget();
+        self.changed();
     }
 
     /// [`js_propagate`](Self::js_propagate) with a typed argument.
     pub fn propagate(&mut self, distance: f64) -> Result<(), JsError> {
-        self.inner.propagate(distance).map_err(js_error)
+        self.inner.propagate(distance).map_err(js_error)?;
+        self.changed();
+        Ok(())
     }
 
     /// [`js_seek`](Self::js_seek) with a typed argument.
     pub fn seek(&mut self, time: f64) -> Result<(), JsError> {
         self.inner.seek(time).map_err(js_error)?;
-        self.cracks.forget();
+        self.rewritten();
         Ok(())
     }
 
     /// [`js_set_step_size`](Self::js_set_step_size) with a typed argument.
     pub fn set_step_size(&mut self, step: f64) -> Result<(), JsError> {
-        self.inner.set_step(step).map_err(js_error)
+        self.inner.set_step_size(step).map_err(js_error)?;
+        self.changed();
+        Ok(())
     }
 
     /// [`js_set_material`](Self::js_set_material) with typed arguments.
     pub fn set_material(&mut self, alpha: f64, beta: f64, gamma: f64) -> Result<(), JsError> {
         self.inner
             .set_material(Material { alpha, beta, gamma })
-            .map_err(js_error)
+            .map_err(js_error)?;
+        self.changed();
+        Ok(())
     }
 }
 
@@ -100,6 +179,7 @@ impl Fracture {
             items: Items::default(),
             #[cfg(feature = "render")]
             picture: Picture::new(),
+            frame_ready: false,
         })
     }
 
@@ -115,27 +195,47 @@ impl Fracture {
         #[wasm_bindgen(unchecked_param_type = "number")] dy: JsValue,
         #[wasm_bindgen(unchecked_optional_param_type = "number | null")] reach: Option<JsValue>,
     ) -> Result<u32, JsError> {
-        let reach = match reach {
-            None => None,
-            Some(r) => Some(r.as_f64().ok_or_else(|| {
-                bad(format!(
-                    "the reach must be a number, or undefined or null for none, got {}",
-                    describe(&r)
-                ))
-            })?),
-        };
-        self.strike(
-            expect_number(&x, || "strike x".into())?,
-            expect_number(&y, || "strike y".into())?,
-            expect_number(&dx, || "strike dx".into())?,
-            expect_number(&dy, || "strike dy".into())?,
-            reach,
-        )
+        let reach = self::reach(reach)?;
+        let [x, y, dx, dy] = strike_numbers(&x, &y, &dx, &dy)?;
+        self.strike(x, y, dx, dy, reach)
+    }
+
+    /// Strikes body `body` where the game shows it moved: `transform` is its row as
+    /// `render` takes it (`body, dx, dy, angle`: turned by `angle` radians
+    /// counter-clockwise about the body's centroid, then moved by `(dx, dy)`), and
+    /// `(x, y)`, `(dx, dy)` are the contact point and force direction in world
+    /// coordinates, as a physics engine reports them on the moved piece. They are mapped
+    /// back into the object's coordinates and the strike lands on that body only: inside
+    /// it, on its rim, or within half a cell size of it. Returns the strike id. Throws
+    /// for a body that does not exist now, a transform that is not 4 finite numbers, or
+    /// a point off the body, and for whatever `strike` refuses.
+    #[wasm_bindgen(js_name = strikeMoved)]
+    pub fn js_strike_moved(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array | [number, number, number, number]")]
+        transform: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] x: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] y: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] dx: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] dy: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "number | null")] reach: Option<JsValue>,
+    ) -> Result<u32, JsError> {
+        let [body, tx, ty, angle] = row(&transform, "the transform")?;
+        if !(body.fract() == 0.0 && (0.0..=f64::from(u32::MAX)).contains(&body)) {
+            return Err(bad(format!(
+                "the transform's body must be a body id (a whole number from 0), got {}",
+                Num(body)
+            )));
+        }
+        let reach = self::reach(reach)?;
+        let [x, y, dx, dy] = strike_numbers(&x, &y, &dx, &dy)?;
+        self.strike_moved(body as u32, [tx, ty], angle, x, y, dx, dy, reach)
     }
 
     /// Advances one step of Δd (`stepSize`).
     pub fn step(&mut self) {
         self.inner.step();
+        self.changed();
     }
 
     /// Advances by `distance` (weighted distance, ≥ 0).
@@ -164,7 +264,7 @@ impl Fracture {
         self.inner.time()
     }
 
-    /// Δd, the distance one `step()` advances.
+    /// Δd, the step size: the distance one `step()` advances.
     #[wasm_bindgen(getter, js_name = stepSize)]
     pub fn step_size(&self) -> f64 {
         self.inner.step_size()
@@ -176,7 +276,7 @@ impl Fracture {
         &mut self,
         #[wasm_bindgen(unchecked_param_type = "number")] step: JsValue,
     ) -> Result<(), JsError> {
-        self.set_step_size(expect_number(&step, || "the step Δd".into())?)
+        self.set_step_size(expect_number(&step, || "the step size Δd".into())?)
     }
 
     /// Sets the material (α, β, γ, all positive) for strikes made from now on.
