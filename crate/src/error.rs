@@ -48,6 +48,37 @@ pub enum Error {
         /// The second edge.
         second: usize,
     },
+    /// A hole of the outline is not a valid ring: `error` says why, as it would for the
+    /// outer ring ([`TooFewPoints`](Error::TooFewPoints),
+    /// [`RepeatedPoint`](Error::RepeatedPoint), [`ZeroArea`](Error::ZeroArea),
+    /// [`SelfIntersecting`](Error::SelfIntersecting), with point and edge numbers within
+    /// the hole).
+    BadHole {
+        /// The hole's ring number (1 for the first hole; ring 0 is the outer ring).
+        hole: usize,
+        /// What is wrong with it.
+        error: Box<Error>,
+    },
+    /// Two rings of the outline cross or touch (holes must lie strictly inside the outer
+    /// ring, apart from it and from each other).
+    RingsTouch {
+        /// The first ring (0 for the outer ring).
+        first: usize,
+        /// The second ring, a hole, after `first`.
+        second: usize,
+    },
+    /// A hole of the outline is not inside the outer ring.
+    HoleOutside {
+        /// The hole's ring number.
+        hole: usize,
+    },
+    /// A hole of the outline lies inside another hole.
+    HoleInHole {
+        /// The hole's ring number.
+        hole: usize,
+        /// The hole around it.
+        other: usize,
+    },
     /// The cell size is not a positive number.
     BadCellSize {
         /// The value given.
@@ -221,6 +252,31 @@ impl fmt::Display for Error {
                 f,
                 "the outline intersects itself: edge {first} crosses edge {second}"
             ),
+            Error::BadHole { hole, error } => match **error {
+                Error::TooFewPoints { count } => {
+                    write!(f, "hole {hole} needs at least 3 points, it has {count}")
+                }
+                Error::RepeatedPoint { first, second } => write!(
+                    f,
+                    "points {first} and {second} of hole {hole} are the same point"
+                ),
+                Error::ZeroArea => write!(f, "hole {hole} encloses no area"),
+                Error::SelfIntersecting { first, second } => write!(
+                    f,
+                    "hole {hole} intersects itself: edge {first} crosses edge {second}"
+                ),
+                ref other => write!(f, "hole {hole}: {other}"),
+            },
+            Error::RingsTouch { first: 0, second } => {
+                write!(f, "hole {second} crosses or touches the outer ring")
+            }
+            Error::RingsTouch { first, second } => {
+                write!(f, "holes {first} and {second} cross or touch")
+            }
+            Error::HoleOutside { hole } => {
+                write!(f, "hole {hole} is not inside the outer ring")
+            }
+            Error::HoleInHole { hole, other } => write!(f, "hole {hole} lies inside hole {other}"),
             Error::BadCellSize { value } => {
                 write!(
                     f,

@@ -1,17 +1,31 @@
-//! The object's outline: a validated simple polygon with the spatial index that point and
-//! segment queries against it need.
+//! The object's outline: validated rings — the outer one and its holes — with the
+//! spatial index that point and segment queries against them need.
+
+mod edge_grid;
+mod ring;
+mod simple;
 
 use glam::DVec2;
 
-use crate::error::{finite, Error};
-use crate::grid::Grid;
+use crate::error::Error;
 
-/// A simple polygon (concave allowed), stored counter-clockwise, with a uniform grid over
-/// its edges so that "is this point inside?" and "where does this segment cross the
-/// outline?" cost O(1) away from the boundary.
+use edge_grid::{EdgeGrid, Edges, Place};
+pub(crate) use ring::signed_area;
+
+/// The object's outline: an outer ring and any number of holes, each a simple polygon
+/// (concave allowed), the holes strictly inside the outer ring and apart from it and from
+/// each other. The outer ring is stored counter-clockwise and the holes clockwise, so the
+/// object lies on the left of every edge. A uniform grid over the edges makes "is this
+/// point inside?" and "where does this segment cross the outline?" cost O(1) away from
+/// the boundary.
 #[derive(Clone, Debug)]
 pub struct Outline {
+    /// Every ring's points, one ring after another, the outer ring first.
     points: Vec<DVec2>,
+    /// Per point: the next point of its ring, where the edge from it ends.
+    ends: Vec<u32>,
+    /// Where each ring starts in `points`, then `points.len()`.
+    ring_starts: Vec<u32>,
     area: f64,
     min: DVec2,
     max: DVec2,
@@ -23,7 +37,7 @@ pub struct Outline {
 pub(crate) struct Crossing {
     /// Parameter along the query segment, in `[0, 1]`.
     pub t: f64,
-    /// The outline edge crossed (from point `edge` to `edge + 1`).
+    /// The outline edge crossed (from corner `edge` to [`Outline::edge_end`]`(edge)`).
     pub edge: u32,
     /// Parameter along the outline edge, in `[0, 1)`.
     pub s: f64,
@@ -31,36 +45,28 @@ pub(crate) struct Crossing {
     pub point: DVec2,
 }
 
-#[derive(Clone, Debug)]
-struct EdgeGrid {
-    grid: Grid,
-    /// CSR: edges whose bounding box overlaps each grid cell.
-    starts: Vec<u32>,
-    items: Vec<u32>,
-    /// Per cell: 0 outside, 1 inside, 2 touched by the boundary.
-    state: Vec<u8>,
-    /// CSR: edges whose y-range overlaps each grid row (for crossing-number tests).
-    row_starts: Vec<u32>,
-    row_items: Vec<u32>,
-}
-
 /// The smallest outline (the larger side of its bounding box) taken: far enough above
 /// the triangulation's smallest coordinate ([`spade::MIN_ALLOWED_VALUE`], ≈ 1.8e-43) that
 /// no site falls below it, and cell areas stay normal numbers.
 pub const MIN_EXTENT: f64 = 1e-30;
 
-const OUTSIDE: u8 = 0;
-const INSIDE: u8 = 1;
-const BOUNDARY: u8 = 2;
-
-fn cross(a: DVec2, b: DVec2) -> f64 {
-    a.x * b.y - a.y * b.x
+/// A ring's error as the outline reports it: the outer ring's as it is, a hole's wrapped
+/// with its number (unless the error names the hole already).
+fn in_ring(ring: usize, error: Error) -> Error {
+    match error {
+        Error::NotFinite { .. } | Error::CoordinateTooLarge { .. } => error,
+        _ if ring == 0 => error,
+        _ => Error::BadHole {
+            hole: ring,
+            error: Box::new(error),
+        },
+    }
 }
 
 impl Outline {
-    /// Validates `points` as a simple polygon and indexes it. Either orientation is
-    /// accepted; the outline is stored counter-clockwise (y up) — that is, with positive
-    /// signed area.
+    /// Validates `points` as a simple polygon and indexes it: an outline without holes.
+    /// Either orientation is accepted; the outline is stored counter-clockwise (y up) —
+    /// that is, with positive signed area.
     ///
     /// A "closed" list, whose last point repeats the first (as many formats write
     /// polygons), is taken as the polygon without the repeat.
@@ -68,67 +74,131 @@ impl Outline {
     /// Errors: fewer than 3 points, a coordinate that is not finite, a repeated point,
     /// zero area, or two edges that cross or overlap.
     pub fn new(points: &[[f64; 2]]) -> Result<Outline, Error> {
-        let points = match points {
-            [first, .., last] if points.len() >= 4 && first == last => &points[..points.len() - 1],
-            _ => points,
-        };
-        if points.len() < 3 {
-            return Err(Error::TooFewPoints {
-                count: points.len(),
-            });
+        Outline::from_rings(&[points])
+    }
+
+    /// Validates `rings` as an outline with holes and indexes it: the outer ring first,
+    /// then the holes, each ring as [`Outline::new`] takes one (either orientation, closed
+    /// or not). [`outline_from_alpha`](crate::outline_from_alpha) returns rings in this
+    /// form.
+    ///
+    /// Errors: no ring; the errors of [`Outline::new`] for the outer ring, and for a hole
+    /// the same wrapped in [`Error::BadHole`]; two rings that cross or touch
+    /// ([`Error::RingsTouch`]); a hole not inside the outer ring ([`Error::HoleOutside`])
+    /// or inside another hole ([`Error::HoleInHole`]).
+    pub fn from_rings<R: AsRef<[[f64; 2]]>>(rings: &[R]) -> Result<Outline, Error> {
+        let mut points = Vec::new();
+        let mut ring_starts = vec![0u32];
+        let mut areas = Vec::with_capacity(rings.len());
+        if rings.is_empty() {
+            return Err(Error::TooFewPoints { count: 0 });
         }
-        let mut pts = Vec::with_capacity(points.len());
-        for (i, p) in points.iter().enumerate() {
-            for (axis, v) in [("x", p[0]), ("y", p[1])] {
-                let what = || format!("outline point {i} {axis}");
-                finite(v, what)?;
-                if v.abs() > spade::MAX_ALLOWED_VALUE {
-                    return Err(Error::CoordinateTooLarge {
-                        what: what(),
-                        value: v,
+        for (r, ring) in rings.iter().enumerate() {
+            let pts = ring::read(ring.as_ref(), r).map_err(|e| in_ring(r, e))?;
+            if r == 0 {
+                let (min, max) = ring::bounds(&pts);
+                let extent = (max - min).max_element();
+                if extent < MIN_EXTENT {
+                    return Err(Error::OutlineTooSmall {
+                        extent,
+                        min: MIN_EXTENT,
                     });
                 }
             }
-            pts.push(DVec2::new(p[0], p[1]));
+            let area = signed_area(&pts);
+            if ring::is_flat(&pts, area) && ring::collinear(&pts) {
+                return Err(in_ring(r, Error::ZeroArea));
+            }
+            areas.push(area);
+            points.extend_from_slice(&pts);
+            ring_starts.push(points.len() as u32);
         }
-        check_repeated(&pts)?;
-        let (min, max) = bounds(&pts);
-        let extent = (max - min).max_element();
-        if extent < MIN_EXTENT {
-            return Err(Error::OutlineTooSmall {
-                extent,
-                min: MIN_EXTENT,
-            });
+        let mut ends: Vec<u32> = (1..=points.len() as u32).collect();
+        for w in ring_starts.windows(2) {
+            ends[w[1] as usize - 1] = w[0];
         }
-        let area = signed_area(&pts);
-        let scale = (max - min).length_squared();
-        let flat = area.abs() <= 1e-12 * scale || area.abs() < f64::MIN_POSITIVE;
-        if flat && collinear(&pts) {
-            return Err(Error::ZeroArea);
+        let ring_of = |e: usize| ring_starts.partition_point(|&s| s as usize <= e) - 1;
+        if let Some((i, j)) = simple::first_touch(Edges {
+            points: &points,
+            ends: &ends,
+        }) {
+            let (ri, rj) = (ring_of(i), ring_of(j));
+            if ri != rj {
+                return Err(Error::RingsTouch {
+                    first: ri.min(rj),
+                    second: ri.max(rj),
+                });
+            }
+            let local = |e: usize| e - ring_starts[ri] as usize;
+            let error = Error::SelfIntersecting {
+                first: local(i),
+                second: local(j),
+            };
+            return Err(in_ring(ri, error));
         }
-        check_simple(&pts)?;
-        if flat {
-            return Err(Error::ZeroArea);
+        for (r, w) in ring_starts.windows(2).enumerate() {
+            let ring = &mut points[w[0] as usize..w[1] as usize];
+            if ring::is_flat(ring, areas[r]) {
+                return Err(in_ring(r, Error::ZeroArea));
+            }
+            // The outer ring counter-clockwise, the holes clockwise.
+            if (areas[r] < 0.0) == (r == 0) {
+                ring.reverse();
+            }
         }
-        if area < 0.0 {
-            pts.reverse();
-        }
-        let grid = EdgeGrid::new(&pts, min, max);
+        let (min, max) = ring::bounds(&points[..ring_starts[1] as usize]);
+        let edges = Edges {
+            points: &points,
+            ends: &ends,
+        };
+        let grid = EdgeGrid::new(edges, min, max);
+        check_nesting(&grid, edges, &ring_starts)?;
+        let area = areas[0].abs() - areas[1..].iter().map(|a| a.abs()).sum::<f64>();
         Ok(Outline {
-            points: pts,
-            area: area.abs(),
+            points,
+            ends,
+            ring_starts,
+            area,
             min,
             max,
             grid,
         })
     }
 
-    /// The outline's points, counter-clockwise.
+    /// The outer ring's points, counter-clockwise (every point, for an outline without
+    /// holes).
     pub fn points(&self) -> &[DVec2] {
+        self.ring(0)
+    }
+
+    /// How many rings the outline has: the outer one and its holes.
+    pub fn ring_count(&self) -> usize {
+        self.ring_starts.len() - 1
+    }
+
+    /// Ring `i`'s points: ring 0 is the outer ring (counter-clockwise), rings 1 and on the
+    /// holes (clockwise), in the order they were given.
+    pub fn ring(&self, i: usize) -> &[DVec2] {
+        &self.points[self.ring_starts[i] as usize..self.ring_starts[i + 1] as usize]
+    }
+
+    /// Every ring, the outer one first (see [`ring`](Self::ring)).
+    pub fn rings(&self) -> impl ExactSizeIterator<Item = &[DVec2]> + '_ {
+        (0..self.ring_count()).map(|i| self.ring(i))
+    }
+
+    /// Every ring's points, one ring after another: the outline's corners, numbered as
+    /// [`Crossing::edge`] and [`edge_end`](Self::edge_end) number them.
+    pub(crate) fn corners(&self) -> &[DVec2] {
         &self.points
     }
 
-    /// The enclosed area.
+    /// The corner where the outline edge from corner `e` ends (the next one of its ring).
+    pub(crate) fn edge_end(&self, e: u32) -> u32 {
+        self.ends[e as usize]
+    }
+
+    /// The enclosed area: the outer ring's less the holes'.
     pub fn area(&self) -> f64 {
         self.area
     }
@@ -138,34 +208,31 @@ impl Outline {
         (self.min, self.max)
     }
 
-    /// Whether `p` is strictly inside (points exactly on the outline may go either way).
+    /// Heap bytes held (for the memory benchmark).
+    pub(crate) fn heap_bytes(&self) -> usize {
+        self.points.capacity() * std::mem::size_of::<DVec2>()
+            + (self.ends.capacity() + self.ring_starts.capacity()) * 4
+    }
+
+    fn edges(&self) -> Edges<'_> {
+        Edges {
+            points: &self.points,
+            ends: &self.ends,
+        }
+    }
+
+    /// Whether `p` is strictly inside the object: inside the outer ring and in no hole
+    /// (points exactly on a ring may go either way).
     pub fn contains(&self, p: DVec2) -> bool {
         if !(p.x >= self.min.x && p.x <= self.max.x && p.y >= self.min.y && p.y <= self.max.y) {
             return false;
         }
         let (cx, cy) = self.grid.grid.cell_of(p);
-        match self.grid.state[cy * self.grid.grid.nx + cx] {
-            OUTSIDE => false,
-            INSIDE => true,
-            _ => self.crossing_number(p, cy),
+        match self.grid.place(cx, cy) {
+            Place::Outside => false,
+            Place::Inside => true,
+            Place::Boundary => self.grid.crossing_number(self.edges(), p),
         }
-    }
-
-    fn crossing_number(&self, p: DVec2, row: usize) -> bool {
-        let g = &self.grid;
-        let n = self.points.len();
-        let mut inside = false;
-        for &e in &g.row_items[g.row_starts[row] as usize..g.row_starts[row + 1] as usize] {
-            let a = self.points[e as usize];
-            let b = self.points[(e as usize + 1) % n];
-            if (a.y > p.y) != (b.y > p.y) {
-                let x = a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x);
-                if p.x < x {
-                    inside = !inside;
-                }
-            }
-        }
-        inside
     }
 
     /// Whether the segment's bounding box touches any grid cell the outline passes
@@ -179,10 +246,10 @@ impl Outline {
         }
         let (x0, y0) = g.grid.cell_of(lo);
         let (x1, y1) = g.grid.cell_of(hi);
-        (y0..=y1).any(|y| (x0..=x1).any(|x| g.state[y * g.grid.nx + x] == BOUNDARY))
+        (y0..=y1).any(|y| (x0..=x1).any(|x| g.place(x, y) == Place::Boundary))
     }
 
-    /// Every crossing of segment `p`–`q` with the outline, in no particular order.
+    /// Every crossing of segment `p`–`q` with the outline's rings, in no particular order.
     pub(crate) fn crossings(&self, p: DVec2, q: DVec2, out: &mut Vec<Crossing>) {
         out.clear();
         if !self.near_boundary(p, q) {
@@ -194,26 +261,22 @@ impl Outline {
         let mut candidates: Vec<u32> = Vec::new();
         for y in y0..=y1 {
             for x in x0..=x1 {
-                let c = y * g.grid.nx + x;
-                candidates
-                    .extend_from_slice(&g.items[g.starts[c] as usize..g.starts[c + 1] as usize]);
+                candidates.extend_from_slice(g.cell_edges(x, y));
             }
         }
         candidates.sort_unstable();
         candidates.dedup();
-        let n = self.points.len();
         let d = q - p;
         for e in candidates {
-            let a = self.points[e as usize];
-            let b = self.points[(e as usize + 1) % n];
+            let (a, b) = self.edges().get(e as usize);
             let ab = b - a;
-            let denom = cross(d, ab);
+            let denom = simple::cross(d, ab);
             if denom == 0.0 {
                 continue; // parallel: a touching overlap is not a crossing
             }
             let ap = a - p;
-            let t = cross(ap, ab) / denom;
-            let s = cross(ap, d) / denom;
+            let t = simple::cross(ap, ab) / denom;
+            let s = simple::cross(ap, d) / denom;
             if (0.0..=1.0).contains(&t) && (0.0..1.0).contains(&s) {
                 out.push(Crossing {
                     t,
@@ -226,300 +289,37 @@ impl Outline {
     }
 }
 
-fn bounds(pts: &[DVec2]) -> (DVec2, DVec2) {
-    pts.iter().fold(
-        (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
-        |(lo, hi), &p| (lo.min(p), hi.max(p)),
-    )
-}
-
-/// Shoelace area, positive for counter-clockwise polygons (y up).
-pub(crate) fn signed_area(pts: &[DVec2]) -> f64 {
-    let o = pts[0];
-    let mut sum = 0.0;
-    for i in 1..pts.len().saturating_sub(1) {
-        sum += cross(pts[i] - o, pts[i + 1] - o);
-    }
-    sum * 0.5
-}
-
-fn check_repeated(pts: &[DVec2]) -> Result<(), Error> {
-    let mut order: Vec<usize> = (0..pts.len()).collect();
-    order.sort_by(|&a, &b| {
-        pts[a]
-            .x
-            .total_cmp(&pts[b].x)
-            .then(pts[a].y.total_cmp(&pts[b].y))
-            .then(a.cmp(&b))
-    });
-    for w in order.windows(2) {
-        if pts[w[0]] == pts[w[1]] {
-            return Err(Error::RepeatedPoint {
-                first: w[0].min(w[1]),
-                second: w[0].max(w[1]),
-            });
+/// Refuses a hole that is not inside the outer ring or that lies inside another hole.
+/// The rings are known not to touch, so one point of a hole tells where all of it lies:
+/// inside a ring when a ray from it crosses that ring an odd number of times.
+fn check_nesting(grid: &EdgeGrid, edges: Edges<'_>, ring_starts: &[u32]) -> Result<(), Error> {
+    let rings = ring_starts.len() - 1;
+    let ring_of = |e: u32| ring_starts.partition_point(|&s| s <= e) - 1;
+    let mut odd = vec![false; rings];
+    let mut seen: Vec<usize> = Vec::new();
+    for hole in 1..rings {
+        let p = edges.points[ring_starts[hole] as usize];
+        for e in grid.ray_crossings(edges, p) {
+            let r = ring_of(e);
+            odd[r] = !odd[r];
+            seen.push(r);
+        }
+        if !odd[0] {
+            return Err(Error::HoleOutside { hole });
+        }
+        let around = seen
+            .iter()
+            .copied()
+            .filter(|&r| r != 0 && r != hole && odd[r]);
+        if let Some(other) = around.min() {
+            return Err(Error::HoleInHole { hole, other });
+        }
+        for r in seen.drain(..) {
+            odd[r] = false;
         }
     }
     Ok(())
-}
-
-/// Whether all points lie on one line (through the first point and the one farthest from it).
-fn collinear(pts: &[DVec2]) -> bool {
-    let o = pts[0];
-    let far = pts
-        .iter()
-        .copied()
-        .max_by(|a, b| a.distance_squared(o).total_cmp(&b.distance_squared(o)))
-        .unwrap_or(o);
-    let d = far - o;
-    let tol = 1e-12 * d.length_squared();
-    pts.iter().all(|&p| cross(d, p - o).abs() <= tol)
-}
-
-fn orient(a: DVec2, b: DVec2, c: DVec2) -> f64 {
-    cross(b - a, c - a)
-}
-
-fn on_segment(a: DVec2, b: DVec2, p: DVec2) -> bool {
-    p.x >= a.x.min(b.x) && p.x <= a.x.max(b.x) && p.y >= a.y.min(b.y) && p.y <= a.y.max(b.y)
-}
-
-/// Whether closed segments `a`–`b` and `c`–`d` share a point.
-fn segments_touch(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> bool {
-    let d1 = orient(c, d, a);
-    let d2 = orient(c, d, b);
-    let d3 = orient(a, b, c);
-    let d4 = orient(a, b, d);
-    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
-        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
-    {
-        return true;
-    }
-    (d1 == 0.0 && on_segment(c, d, a))
-        || (d2 == 0.0 && on_segment(c, d, b))
-        || (d3 == 0.0 && on_segment(a, b, c))
-        || (d4 == 0.0 && on_segment(a, b, d))
-}
-
-/// Rejects crossing, touching or folded-back edges with a sweep over x.
-fn check_simple(pts: &[DVec2]) -> Result<(), Error> {
-    let n = pts.len();
-    let seg = |i: usize| (pts[i], pts[(i + 1) % n]);
-    // Adjacent edges only share their common point; folding back on each other is an overlap.
-    for i in 0..n {
-        let (a, b) = seg(i);
-        let c = pts[(i + 2) % n];
-        if orient(a, b, c) == 0.0 && (b - a).dot(c - b) < 0.0 {
-            return Err(Error::SelfIntersecting {
-                first: i,
-                second: (i + 1) % n,
-            });
-        }
-    }
-    let mut order: Vec<usize> = (0..n).collect();
-    let min_x = |i: usize| pts[i].x.min(pts[(i + 1) % n].x);
-    order.sort_by(|&a, &b| min_x(a).total_cmp(&min_x(b)).then(a.cmp(&b)));
-    let mut active: Vec<usize> = Vec::new();
-    for &i in &order {
-        let (a, b) = seg(i);
-        let lo = a.x.min(b.x);
-        active.retain(|&j| pts[j].x.max(pts[(j + 1) % n].x) >= lo);
-        for &j in &active {
-            let adjacent = (i + 1) % n == j || (j + 1) % n == i;
-            if adjacent {
-                continue;
-            }
-            let (c, d) = seg(j);
-            if a.y.max(b.y) < c.y.min(d.y) || c.y.max(d.y) < a.y.min(b.y) {
-                continue;
-            }
-            if segments_touch(a, b, c, d) {
-                return Err(Error::SelfIntersecting {
-                    first: i.min(j),
-                    second: i.max(j),
-                });
-            }
-        }
-        active.push(i);
-    }
-    Ok(())
-}
-
-impl EdgeGrid {
-    fn new(pts: &[DVec2], min: DVec2, max: DVec2) -> EdgeGrid {
-        let n = pts.len();
-        let size = (max - min).max(DVec2::splat(f64::MIN_POSITIVE));
-        let long = ((2.0 * (n as f64).sqrt()) as usize + 16).min(256);
-        let (nx, ny) = if size.x >= size.y {
-            (
-                long,
-                ((long as f64 * size.y / size.x).ceil() as usize).clamp(1, long),
-            )
-        } else {
-            (
-                ((long as f64 * size.x / size.y).ceil() as usize).clamp(1, long),
-                long,
-            )
-        };
-        let mut grid = EdgeGrid {
-            grid: Grid::fitted(min, size, nx, ny),
-            starts: vec![0; nx * ny + 1],
-            items: Vec::new(),
-            state: vec![OUTSIDE; nx * ny],
-            row_starts: vec![0; ny + 1],
-            row_items: Vec::new(),
-        };
-        let boxes: Vec<(usize, usize, usize, usize)> = (0..n)
-            .map(|i| {
-                let (a, b) = (pts[i], pts[(i + 1) % n]);
-                let (x0, y0) = grid.grid.cell_of(a.min(b));
-                let (x1, y1) = grid.grid.cell_of(a.max(b));
-                (x0, y0, x1, y1)
-            })
-            .collect();
-        for &(x0, y0, x1, y1) in &boxes {
-            for y in y0..=y1 {
-                grid.row_starts[y + 1] += 1;
-                for x in x0..=x1 {
-                    grid.starts[y * nx + x + 1] += 1;
-                }
-            }
-        }
-        for i in 0..nx * ny {
-            grid.starts[i + 1] += grid.starts[i];
-        }
-        for i in 0..ny {
-            grid.row_starts[i + 1] += grid.row_starts[i];
-        }
-        grid.items = vec![0; grid.starts[nx * ny] as usize];
-        grid.row_items = vec![0; grid.row_starts[ny] as usize];
-        let mut fill = grid.starts.clone();
-        let mut row_fill = grid.row_starts.clone();
-        for (e, &(x0, y0, x1, y1)) in boxes.iter().enumerate() {
-            #[allow(clippy::needless_range_loop)]
-            for y in y0..=y1 {
-                grid.row_items[row_fill[y] as usize] = e as u32;
-                row_fill[y] += 1;
-                for x in x0..=x1 {
-                    let c = y * nx + x;
-                    grid.items[fill[c] as usize] = e as u32;
-                    fill[c] += 1;
-                }
-            }
-        }
-        // Classify the cells the boundary does not touch by their centre.
-        let probe = Outline {
-            points: pts.to_vec(),
-            area: 0.0,
-            min,
-            max,
-            grid: grid.clone(),
-        };
-        for y in 0..ny {
-            for x in 0..nx {
-                let c = y * nx + x;
-                grid.state[c] = if grid.starts[c] != grid.starts[c + 1] {
-                    BOUNDARY
-                } else {
-                    let centre = min + DVec2::new(x as f64 + 0.5, y as f64 + 0.5) * grid.grid.cell;
-                    if probe.crossing_number(centre, y) {
-                        INSIDE
-                    } else {
-                        OUTSIDE
-                    }
-                };
-            }
-        }
-        grid
-    }
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn square() -> Vec<[f64; 2]> {
-        vec![[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]]
-    }
-
-    #[test]
-    fn accepts_and_orients() {
-        let mut cw = square();
-        cw.reverse();
-        let o = Outline::new(&cw).unwrap();
-        assert_eq!(o.area(), 100.0);
-        assert!(signed_area(o.points()) > 0.0);
-        assert!(o.contains(DVec2::new(5.0, 5.0)));
-        assert!(!o.contains(DVec2::new(10.5, 5.0)));
-    }
-
-    #[test]
-    fn concave_containment_matches_brute_force() {
-        let u = [
-            [0.0, 0.0],
-            [30.0, 0.0],
-            [30.0, 30.0],
-            [20.0, 30.0],
-            [20.0, 10.0],
-            [10.0, 10.0],
-            [10.0, 30.0],
-            [0.0, 30.0],
-        ];
-        let o = Outline::new(&u).unwrap();
-        assert_eq!(o.area(), 700.0);
-        for i in 0..61 {
-            for j in 0..61 {
-                let p = DVec2::new(i as f64 * 0.5 + 0.013, j as f64 * 0.5 + 0.017);
-                let expect = p.x > 0.0
-                    && p.x < 30.0
-                    && p.y > 0.0
-                    && p.y < 30.0
-                    && !(p.x > 10.0 && p.x < 20.0 && p.y > 10.0);
-                assert_eq!(o.contains(p), expect, "{p}");
-            }
-        }
-    }
-
-    #[test]
-    fn rejects_bad_outlines() {
-        assert_eq!(
-            Outline::new(&[[0.0, 0.0], [1.0, 0.0]]).unwrap_err(),
-            Error::TooFewPoints { count: 2 }
-        );
-        assert_eq!(
-            Outline::new(&[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]]).unwrap_err(),
-            Error::ZeroArea
-        );
-        let bow = [[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]]; // zero net area too
-        assert!(matches!(
-            Outline::new(&bow).unwrap_err(),
-            Error::SelfIntersecting { .. }
-        ));
-        let rep = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [1.0, 0.0]];
-        assert!(matches!(
-            Outline::new(&rep).unwrap_err(),
-            Error::RepeatedPoint {
-                first: 1,
-                second: 3
-            }
-        ));
-        let nan = [[0.0, 0.0], [f64::NAN, 0.0], [1.0, 1.0]];
-        assert!(Outline::new(&nan)
-            .unwrap_err()
-            .to_string()
-            .contains("outline point 1 x"));
-    }
-
-    #[test]
-    fn crossings_of_a_segment() {
-        let o = Outline::new(&square()).unwrap();
-        let mut out = Vec::new();
-        o.crossings(DVec2::new(-5.0, 5.0), DVec2::new(15.0, 5.0), &mut out);
-        out.sort_by(|a, b| a.t.total_cmp(&b.t));
-        assert_eq!(out.len(), 2);
-        assert_eq!(out[0].point, DVec2::new(0.0, 5.0));
-        assert_eq!(out[1].point, DVec2::new(10.0, 5.0));
-        o.crossings(DVec2::new(2.0, 2.0), DVec2::new(3.0, 3.0), &mut out);
-        assert!(out.is_empty());
-    }
-}
+mod tests;
