@@ -117,12 +117,14 @@ impl Outline {
         for w in ring_starts.windows(2) {
             ends[w[1] as usize - 1] = w[0];
         }
-        let ring_of = |e: usize| ring_starts.partition_point(|&s| s as usize <= e) - 1;
         if let Some((i, j)) = simple::first_touch(Edges {
             points: &points,
             ends: &ends,
         }) {
-            let (ri, rj) = (ring_of(i), ring_of(j));
+            let (ri, rj) = (
+                ring_of(&ring_starts, i as u32),
+                ring_of(&ring_starts, j as u32),
+            );
             if ri != rj {
                 return Err(Error::RingsTouch {
                     first: ri.min(rj),
@@ -191,6 +193,16 @@ impl Outline {
     /// [`Crossing::edge`] and [`edge_end`](Self::edge_end) number them.
     pub(crate) fn corners(&self) -> &[DVec2] {
         &self.points
+    }
+
+    /// Ring `i`'s corners in [`corners`](Self::corners)' numbering.
+    pub(crate) fn ring_corners(&self, i: usize) -> std::ops::Range<u32> {
+        self.ring_starts[i]..self.ring_starts[i + 1]
+    }
+
+    /// The ring that corner `e` (and the edge from it) belongs to.
+    pub(crate) fn ring_of(&self, e: u32) -> usize {
+        ring_of(&self.ring_starts, e)
     }
 
     /// The corner where the outline edge from corner `e` ends (the next one of its ring).
@@ -289,18 +301,86 @@ impl Outline {
     }
 }
 
+/// What an outline is built from: one ring of points (an outline without holes), or a
+/// list of rings, the outer one first, then the holes (as
+/// [`outline_from_alpha`](crate::outline_from_alpha) returns them).
+/// [`Fracture::new`](crate::Fracture::new) takes any of these.
+pub trait ToOutline {
+    /// Validates the points as an outline ([`Outline::new`] for one ring,
+    /// [`Outline::from_rings`] for several).
+    fn to_outline(&self) -> Result<Outline, Error>;
+}
+
+impl ToOutline for [[f64; 2]] {
+    fn to_outline(&self) -> Result<Outline, Error> {
+        Outline::new(self)
+    }
+}
+
+impl<const N: usize> ToOutline for [[f64; 2]; N] {
+    fn to_outline(&self) -> Result<Outline, Error> {
+        Outline::new(self)
+    }
+}
+
+impl ToOutline for Vec<[f64; 2]> {
+    fn to_outline(&self) -> Result<Outline, Error> {
+        Outline::new(self)
+    }
+}
+
+impl ToOutline for [Vec<[f64; 2]>] {
+    fn to_outline(&self) -> Result<Outline, Error> {
+        Outline::from_rings(self)
+    }
+}
+
+impl<const N: usize> ToOutline for [Vec<[f64; 2]>; N] {
+    fn to_outline(&self) -> Result<Outline, Error> {
+        Outline::from_rings(self)
+    }
+}
+
+impl ToOutline for Vec<Vec<[f64; 2]>> {
+    fn to_outline(&self) -> Result<Outline, Error> {
+        Outline::from_rings(self)
+    }
+}
+
+impl ToOutline for [&[[f64; 2]]] {
+    fn to_outline(&self) -> Result<Outline, Error> {
+        Outline::from_rings(self)
+    }
+}
+
+impl<const N: usize> ToOutline for [&[[f64; 2]]; N] {
+    fn to_outline(&self) -> Result<Outline, Error> {
+        Outline::from_rings(self)
+    }
+}
+
+impl ToOutline for Outline {
+    fn to_outline(&self) -> Result<Outline, Error> {
+        Ok(self.clone())
+    }
+}
+
+/// The ring of corner `e`, given where each ring starts.
+fn ring_of(ring_starts: &[u32], e: u32) -> usize {
+    ring_starts.partition_point(|&s| s <= e) - 1
+}
+
 /// Refuses a hole that is not inside the outer ring or that lies inside another hole.
 /// The rings are known not to touch, so one point of a hole tells where all of it lies:
 /// inside a ring when a ray from it crosses that ring an odd number of times.
 fn check_nesting(grid: &EdgeGrid, edges: Edges<'_>, ring_starts: &[u32]) -> Result<(), Error> {
     let rings = ring_starts.len() - 1;
-    let ring_of = |e: u32| ring_starts.partition_point(|&s| s <= e) - 1;
     let mut odd = vec![false; rings];
     let mut seen: Vec<usize> = Vec::new();
     for hole in 1..rings {
         let p = edges.points[ring_starts[hole] as usize];
         for e in grid.ray_crossings(edges, p) {
-            let r = ring_of(e);
+            let r = ring_of(ring_starts, e);
             odd[r] = !odd[r];
             seen.push(r);
         }

@@ -85,6 +85,6 @@ impl Pattern {
             + (self.node_edge_starts.capacity() + self.node_edges.capacity()) * 4
             + (self.cell_edge_starts.capacity() + self.cell_edges.capacity()) * 4
             + self.node_grid.heap_bytes()
-            + std::mem::size_of_val(self.outline.points())
+            + self.outline.heap_bytes()
     }
 }

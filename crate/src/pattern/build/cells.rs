@@ -18,13 +18,13 @@ pub(super) struct Cells {
 }
 
 impl Cells {
-    /// The faces of positive area as cells, in site order (a site's pieces in face
+    /// The faces inside the object as cells, in site order (a site's pieces in face
     /// order); `corner_count` is the outline's.
     pub fn new(faces: &[Face], half: &HalfEdges, site_count: usize, corner_count: usize) -> Cells {
         let (_, order) = csr(
             site_count.max(1),
             (0..faces.len() as u32)
-                .filter(|&f| faces[f as usize].area > 0.0)
+                .filter(|&f| !faces[f as usize].outside)
                 .map(|f| (faces[f as usize].site, f)),
         );
         let mut cell_of_face = vec![None; faces.len()];
@@ -38,6 +38,7 @@ impl Cells {
                 first,
                 area,
                 centroid,
+                ..
             } = faces[f as usize];
             cell_of_face[f as usize] = Some(c as u32);
             let mut h = first;
@@ -66,7 +67,7 @@ impl Cells {
 }
 
 /// The graph's edges with the cells on their left and right (half-edges 2e and 2e + 1).
-/// Errors if one lies on the outer face.
+/// Errors if one lies on a face beyond the outline, or has one cell on both sides.
 pub(super) fn edges(
     graph: &Graph,
     face_of: &[Option<u32>],
@@ -79,6 +80,9 @@ pub(super) fn edges(
         let (Some(cl), Some(cr)) = (cell(2 * e), cell(2 * e + 1)) else {
             return Err(arrangement_error("a Voronoi edge lies on the outer face"));
         };
+        if cl == cr {
+            return Err(arrangement_error("an edge has one cell on both sides"));
+        }
         edges.push(Edge {
             nodes: [u, v],
             cells: [cl, cr],

@@ -38,7 +38,7 @@ impl Graph {
             surface: Vec::new(),
             edges: Vec::new(),
             edge_sites: Vec::new(),
-            splits: vec![Vec::new(); outline.points().len()],
+            splits: vec![Vec::new(); outline.corners().len()],
         }
     }
 
@@ -105,7 +105,7 @@ impl Graph {
         }
     }
 
-    fn add_node(&mut self, p: DVec2, surface: bool) -> u32 {
+    pub(super) fn add_node(&mut self, p: DVec2, surface: bool) -> u32 {
         self.points.push(p);
         self.surface.push(surface);
         (self.points.len() - 1) as u32
@@ -116,17 +116,19 @@ impl Graph {
         *made[f as usize].get_or_insert_with(|| self.add_node(voronoi.vertex(f), false))
     }
 
-    /// The surface node at crossing `i`, made on first use and noted on its outline edge.
+    /// The surface node at crossing `i`, made on first use.
     fn crossing_node(&mut self, made: &mut [Option<u32>], crossings: &[Crossing], i: usize) -> u32 {
-        *made[i].get_or_insert_with(|| {
-            let x = &crossings[i];
-            let id = self.add_node(x.point, true);
-            self.splits[x.edge as usize].push((x.s, id));
-            id
-        })
+        *made[i].get_or_insert_with(|| self.surface_node(&crossings[i]))
     }
 
-    fn push_edge(&mut self, u: u32, v: u32, sites: [u32; 2]) {
+    /// A new surface node at crossing `x`, noted on its outline edge.
+    pub(super) fn surface_node(&mut self, x: &Crossing) -> u32 {
+        let id = self.add_node(x.point, true);
+        self.splits[x.edge as usize].push((x.s, id));
+        id
+    }
+
+    pub(super) fn push_edge(&mut self, u: u32, v: u32, sites: [u32; 2]) {
         self.edges.push((u, v));
         self.edge_sites.push(sites);
     }

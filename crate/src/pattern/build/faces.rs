@@ -1,22 +1,28 @@
-//! The planar arrangement "crack graph edges + the outline split at the surface nodes" as
-//! half-edges, and its faces: every face of positive area is a cell, the one outer face
-//! runs clockwise.
+//! The planar arrangement "crack graph edges + the outline's rings split at the surface
+//! nodes" as half-edges, and its faces: the faces beyond the rings — the outer face
+//! around the outer ring, and each hole's inside — are not the object's; every other face
+//! is a cell.
 
 use glam::DVec2;
 
 use super::arrangement_error;
 use super::clip::Graph;
 use crate::error::Error;
+use crate::outline::Outline;
 use crate::pattern::area_centroid;
 use crate::pattern::csr::csr;
 
 /// The arrangement's half-edges in twin pairs (2k, 2k+1): the graph's edges first (2e
-/// runs along edge e, 2e + 1 back), then the outline's pieces.
+/// runs along edge e, 2e + 1 back), then the outline's pieces, each with the object on
+/// the left of 2k (rings run with the object on their left) and outside on the left of
+/// 2k + 1.
 pub(super) struct HalfEdges {
     /// The point each half-edge starts at.
     pub origin: Vec<u32>,
     /// The half-edge after each one around the face on its left.
     pub next: Vec<u32>,
+    /// The number of the graph's half-edges (twice its edges): the outline's come after.
+    graph_len: u32,
 }
 
 /// A face of the arrangement.
@@ -29,6 +35,8 @@ pub(super) struct Face {
     pub first: u32,
     pub area: f64,
     pub centroid: DVec2,
+    /// Whether it lies beyond a ring (around the outer one or inside a hole): not a cell.
+    pub outside: bool,
 }
 
 /// The faces, and the face on the left of each half-edge (every half-edge has one once
@@ -40,8 +48,8 @@ pub(super) struct Faces {
 
 impl HalfEdges {
     /// The half-edges of `graph`, whose `points` are its `node_count` nodes followed by the
-    /// outline's corners. Sorts each outline edge's surface nodes along it.
-    pub fn new(graph: &mut Graph, node_count: u32) -> HalfEdges {
+    /// corners of `outline`. Sorts each outline edge's surface nodes along it.
+    pub fn new(graph: &mut Graph, outline: &Outline, node_count: u32) -> HalfEdges {
         let nc = graph.splits.len() as u32;
         let ne = graph.edges.len();
         let mut origin: Vec<u32> = Vec::with_capacity(2 * ne + 2 * (nc as usize) + 16);
@@ -55,15 +63,24 @@ impl HalfEdges {
                 origin.extend([prev, n]);
                 prev = n;
             }
-            origin.extend([prev, node_count + (i as u32 + 1) % nc]);
+            origin.extend([prev, node_count + outline.edge_end(i as u32)]);
         }
         let next = successors(&graph.points, &origin);
-        HalfEdges { origin, next }
+        HalfEdges {
+            origin,
+            next,
+            graph_len: 2 * ne as u32,
+        }
     }
 
     /// The number of half-edges.
     pub fn len(&self) -> usize {
         self.origin.len()
+    }
+
+    /// Whether half-edge `h` runs along the outline with the object on its right.
+    fn faces_outside(&self, h: u32) -> bool {
+        h >= self.graph_len && h & 1 == 1
     }
 }
 
@@ -123,9 +140,9 @@ fn pseudo_angle(d: DVec2) -> f64 {
 
 impl Faces {
     /// Walks every face of the arrangement of `graph` once. Errors if the walks do not
-    /// close up or there is not exactly one outer face (rounding in a degenerate
-    /// arrangement).
-    pub fn walk(half: &HalfEdges, graph: &Graph) -> Result<Faces, Error> {
+    /// close up, there is not one face beyond each of the outline's `rings`, or a face
+    /// inside has no area (rounding in a degenerate arrangement).
+    pub fn walk(half: &HalfEdges, graph: &Graph, rings: usize) -> Result<Faces, Error> {
         let nh = half.len();
         // Half-edges 2e and 2e + 1 run along graph edge e; the rest along the outline.
         let left_site = |h: u32| {
@@ -137,7 +154,7 @@ impl Faces {
         let mut face_of = vec![None; nh];
         let mut faces: Vec<Face> = Vec::new();
         let mut walk: Vec<u32> = Vec::new();
-        let mut outer = 0;
+        let mut beyond = 0;
         for start in 0..nh as u32 {
             if face_of[start as usize].is_some() {
                 continue;
@@ -145,6 +162,7 @@ impl Faces {
             walk.clear();
             let mut h = start;
             let mut site = None;
+            let mut outside = false;
             loop {
                 if walk.len() > nh || face_of[h as usize].is_some() {
                     return Err(arrangement_error("the Voronoi arrangement is inconsistent"));
@@ -152,23 +170,29 @@ impl Faces {
                 face_of[h as usize] = Some(faces.len() as u32);
                 walk.push(half.origin[h as usize]);
                 site = site.or_else(|| left_site(h));
+                outside |= half.faces_outside(h);
                 h = half.next[h as usize];
                 if h == start {
                     break;
                 }
             }
             let (area, centroid) = area_centroid(&graph.points, &walk);
-            if area <= 0.0 {
-                outer += 1;
+            if outside {
+                beyond += 1;
+            } else if area <= 0.0 {
+                return Err(arrangement_error(
+                    "the Voronoi arrangement has a face of no area",
+                ));
             }
             faces.push(Face {
                 site: site.unwrap_or(0),
                 first: start,
                 area,
                 centroid,
+                outside,
             });
         }
-        if outer != 1 {
+        if beyond != rings {
             return Err(arrangement_error(
                 "the Voronoi arrangement has more than one outer face",
             ));

@@ -1,12 +1,14 @@
 //! Building a pattern from an outline, a cell size and a seed, stage by stage: the sites
 //! are sampled, triangulated and turned into Voronoi segments; the segments are cut
-//! against the outline into the crack graph, which is renumbered; the graph and the
+//! against the outline into the crack graph (a hole no segment reaches is cut to the rim
+//! of the cell around it), which is renumbered; the graph and the
 //! outline split at its surface nodes form a planar arrangement whose faces are walked
 //! into the cells; last come the adjacency lists and the node grid.
 
 mod cells; // the faces as cells, and each edge's two cells
 mod clip; // the Voronoi segments cut against the outline: the crack graph
 mod faces; // the arrangement's half-edges and the faces they bound
+mod holes; // holes no Voronoi edge reaches, each cut to its cell's rim
 mod renumber; // nodes tile by tile, edges by their first node
 mod voronoi; // the Delaunay triangulation's dual: Voronoi segments and their ends
 
@@ -35,18 +37,19 @@ pub(super) fn build(outline: Outline, cell_size: f64, seed: u64) -> Result<Patte
     } else {
         Graph::clip(&outline, &Voronoi::new(&sites, &outline, cell_size)?)
     };
+    holes::cut_lone_holes(&mut graph, &outline, &sites, &site_grid)?;
     renumber(&mut graph, &outline, cell_size);
     // The arrangement's points: the nodes, then the outline's corners.
     let node_count = graph.points.len() as u32;
-    graph.points.extend_from_slice(outline.points());
-    let half = HalfEdges::new(&mut graph, node_count);
-    let Faces { faces, face_of } = Faces::walk(&half, &graph)?;
+    graph.points.extend_from_slice(outline.corners());
+    let half = HalfEdges::new(&mut graph, &outline, node_count);
+    let Faces { faces, face_of } = Faces::walk(&half, &graph, outline.ring_count())?;
     let Cells {
         cells,
         poly,
         poly_starts,
         cell_of_face,
-    } = Cells::new(&faces, &half, sites.len(), outline.points().len());
+    } = Cells::new(&faces, &half, sites.len(), outline.corners().len());
     let edges = cells::edges(&graph, &face_of, &cell_of_face)?;
     let (node_edge_starts, node_edges) = csr(
         node_count as usize,
