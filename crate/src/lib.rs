@@ -45,7 +45,7 @@ pub use fracture::{
     BodyInfo, EventIter, Events, Fracture, Material, Model, Options, StrikeInfo, Tip,
 };
 pub use geometry::{Frame, Geometry, MassProperties, Mesh, Polygons, DEFAULT_MAX_VERTICES};
-pub use outline::{Outline, MIN_EXTENT};
+pub use outline::{Outline, ToOutline, MIN_EXTENT};
 pub use pattern::{Cell, Edge, Pattern, MAX_CELLS, MAX_GRID};
 pub use rng::Rng;
 pub use sampling::Sampler;

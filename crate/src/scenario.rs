@@ -5,18 +5,22 @@
 //! are world time in weighted distance. Numbers are written by `serde_json` (shortest
 //! round-trip form), so the same state gives the same bytes on every platform.
 
+use std::fmt;
+
+use serde::de::{self, Deserializer, IgnoredAny, SeqAccess, Visitor};
 use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
 use crate::events::EventKind;
 use crate::fracture::{Fracture, Material, Model, Options};
+use crate::outline::{Outline, ToOutline};
 
 /// A scenario file: how to build an object and what to do with it.
 #[derive(Clone, Debug, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
-    /// The outline, a simple polygon.
-    pub outline: Vec<[f64; 2]>,
+    /// The outline: one ring of points, or rings (the outer one first, then the holes).
+    pub outline: OutlineSpec,
     /// Poisson-disk minimum distance between sites.
     pub cell_size: f64,
     /// Seed of the site sampler.
@@ -41,6 +45,174 @@ pub struct Scenario {
 
 fn default_step() -> f64 {
     4.0
+}
+
+/// An outline as a scenario writes it: a list of `[x, y]` points (one ring, a simple
+/// polygon), or a list of such rings — the outer one first, then its holes. Each ring in
+/// either orientation. The first item of the list says which form it is.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum OutlineSpec {
+    /// One ring: an outline without holes.
+    Ring(Vec<[f64; 2]>),
+    /// The outer ring, then the holes.
+    Rings(Vec<Vec<[f64; 2]>>),
+}
+
+impl ToOutline for OutlineSpec {
+    fn to_outline(&self) -> Result<Outline, Error> {
+        match self {
+            OutlineSpec::Ring(points) => Outline::new(points),
+            OutlineSpec::Rings(rings) => Outline::from_rings(rings),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for OutlineSpec {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<OutlineSpec, D::Error> {
+        struct List;
+        impl<'de> Visitor<'de> for List {
+            type Value = OutlineSpec;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a list of [x, y] points or a list of rings of them")
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<OutlineSpec, A::Error> {
+                let mix = || {
+                    de::Error::custom(
+                        "the outline mixes points and rings: give a list of [x, y] points \
+                         or a list of rings",
+                    )
+                };
+                match seq.next_element::<Item>()? {
+                    None => Ok(OutlineSpec::Ring(Vec::new())),
+                    Some(Item::Point(p)) => {
+                        let mut ring = vec![p];
+                        while let Some(item) = seq.next_element::<Item>()? {
+                            let Item::Point(p) = item else {
+                                return Err(mix());
+                            };
+                            ring.push(p);
+                        }
+                        Ok(OutlineSpec::Ring(ring))
+                    }
+                    Some(Item::Ring(first)) => {
+                        let mut rings = vec![first];
+                        while let Some(item) = seq.next_element::<Item>()? {
+                            let Item::Ring(ring) = item else {
+                                return Err(mix());
+                            };
+                            rings.push(ring);
+                        }
+                        Ok(OutlineSpec::Rings(rings))
+                    }
+                }
+            }
+        }
+        d.deserialize_seq(List)
+    }
+}
+
+/// One item of an outline's list: a point of its one ring, or a ring.
+enum Item {
+    Point([f64; 2]),
+    Ring(Vec<[f64; 2]>),
+}
+
+impl<'de> Deserialize<'de> for Item {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Item, D::Error> {
+        struct ItemVisitor;
+        impl<'de> Visitor<'de> for ItemVisitor {
+            type Value = Item;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a point [x, y] or a ring of points")
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Item, A::Error> {
+                // A number first makes a point; a point first, a ring.
+                match seq.next_element::<Coordinate>()? {
+                    None => Ok(Item::Ring(Vec::new())),
+                    Some(Coordinate::Number(x)) => Ok(Item::Point([x, rest_of_point(seq)?])),
+                    Some(Coordinate::Point(p)) => {
+                        let mut ring = vec![p];
+                        while let Some(Point(p)) = seq.next_element::<Point>()? {
+                            ring.push(p);
+                        }
+                        Ok(Item::Ring(ring))
+                    }
+                }
+            }
+        }
+        d.deserialize_seq(ItemVisitor)
+    }
+}
+
+/// A point of a ring, `[x, y]`: exactly two numbers.
+struct Point([f64; 2]);
+
+impl<'de> Deserialize<'de> for Point {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Point, D::Error> {
+        struct PointVisitor;
+        impl<'de> Visitor<'de> for PointVisitor {
+            type Value = Point;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a point [x, y]")
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<Point, A::Error> {
+                point(seq).map(Point)
+            }
+        }
+        d.deserialize_seq(PointVisitor)
+    }
+}
+
+/// The two numbers of a point `[x, y]`, and its end.
+fn point<'de, A: SeqAccess<'de>>(mut seq: A) -> Result<[f64; 2], A::Error> {
+    let x = seq
+        .next_element::<f64>()?
+        .ok_or_else(|| de::Error::invalid_length(0, &"a point [x, y]"))?;
+    Ok([x, rest_of_point(seq)?])
+}
+
+/// The `y` of a point whose `x` has been read, and the point's end.
+fn rest_of_point<'de, A: SeqAccess<'de>>(mut seq: A) -> Result<f64, A::Error> {
+    let y = seq
+        .next_element::<f64>()?
+        .ok_or_else(|| de::Error::invalid_length(1, &"a point [x, y]"))?;
+    if seq.next_element::<IgnoredAny>()?.is_some() {
+        return Err(de::Error::invalid_length(3, &"a point [x, y]"));
+    }
+    Ok(y)
+}
+
+/// The first thing inside an outline's item: a coordinate (the item is a point) or a
+/// point (the item is a ring).
+enum Coordinate {
+    Number(f64),
+    Point([f64; 2]),
+}
+
+impl<'de> Deserialize<'de> for Coordinate {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Coordinate, D::Error> {
+        struct CoordinateVisitor;
+        impl<'de> Visitor<'de> for CoordinateVisitor {
+            type Value = Coordinate;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a number or a point [x, y]")
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> Result<Coordinate, E> {
+                Ok(Coordinate::Number(v))
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<Coordinate, E> {
+                Ok(Coordinate::Number(v as f64))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<Coordinate, E> {
+                Ok(Coordinate::Number(v as f64))
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<Coordinate, A::Error> {
+                point(seq).map(Coordinate::Point)
+            }
+        }
+        d.deserialize_any(CoordinateVisitor)
+    }
 }
 
 /// Material parameters as written in a scenario.

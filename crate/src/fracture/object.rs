@@ -4,6 +4,7 @@ use glam::DVec2;
 
 use crate::error::Error;
 use crate::events::Record;
+use crate::outline::ToOutline;
 use crate::pattern::Pattern;
 
 use super::bodies::Body;
@@ -36,11 +37,23 @@ pub struct Fracture {
 }
 
 impl Fracture {
-    /// Builds a fracture object from an outline (a simple polygon, either orientation,
-    /// concave allowed) and options. Nothing is cracked yet; time is 0.
-    pub fn new(outline: &[[f64; 2]], options: &Options) -> Result<Fracture, Error> {
+    /// Builds a fracture object from an outline and options. Nothing is cracked yet; time
+    /// is 0. The outline is one ring of points — a simple polygon, either orientation,
+    /// concave allowed — or a list of rings, the outer one first, then its holes (see
+    /// [`ToOutline`]):
+    ///
+    /// ```
+    /// # use kiretsu::{Fracture, Options};
+    /// let slab = [[0.0, 0.0], [400.0, 0.0], [400.0, 200.0], [0.0, 200.0]];
+    /// let window = vec![[150.0, 60.0], [250.0, 60.0], [250.0, 140.0], [150.0, 140.0]];
+    /// let plain = Fracture::new(&slab, &Options::default())?;
+    /// let framed = Fracture::new(&[slab.to_vec(), window], &Options::default())?;
+    /// assert_eq!(framed.pattern().outline().area(), plain.pattern().outline().area() - 8000.0);
+    /// # Ok::<(), kiretsu::Error>(())
+    /// ```
+    pub fn new(outline: &(impl ToOutline + ?Sized), options: &Options) -> Result<Fracture, Error> {
         options.validate()?;
-        let outline = crate::outline::Outline::new(outline)?;
+        let outline = outline.to_outline()?;
         let pattern = Pattern::new(outline, options.cell_size, options.seed)?;
         Fracture::from_pattern(pattern, options)
     }
