@@ -223,3 +223,109 @@ fn holes_in_the_scenario_json_build_the_same_object() {
         direct.pattern().outline().area()
     );
 }
+
+/// The bodies by a search over the uncracked edges: cells joined when an edge between
+/// them has not cracked.
+fn bodies_by_search(f: &Fracture) -> Vec<u32> {
+    let p = f.pattern();
+    let cracked: std::collections::HashSet<u32> = f.cracked_edges().into_iter().collect();
+    let mut body = vec![u32::MAX; p.cells().len()];
+    let mut next = 0;
+    for start in 0..p.cells().len() {
+        if body[start] != u32::MAX {
+            continue;
+        }
+        let mut stack = vec![start as u32];
+        body[start] = next;
+        while let Some(c) = stack.pop() {
+            for &e in p.cell_edges(c) {
+                if cracked.contains(&e) {
+                    continue;
+                }
+                let [a, b] = p.edges()[e as usize].cells;
+                let other = if a == c { b } else { a };
+                if body[other as usize] == u32::MAX {
+                    body[other as usize] = next;
+                    stack.push(other);
+                }
+            }
+        }
+        next += 1;
+    }
+    body
+}
+
+/// Whether two labellings group the cells alike.
+fn same_grouping(a: &[u32], b: &[u32]) -> bool {
+    let mut pairs = std::collections::HashMap::new();
+    let mut back = std::collections::HashMap::new();
+    a.iter()
+        .zip(b)
+        .all(|(x, y)| *pairs.entry(*x).or_insert(*y) == *y && *back.entry(*y).or_insert(*x) == *x)
+}
+
+#[test]
+fn cracks_from_the_outer_rim_to_a_hole_detach_the_piece_between() {
+    // A slab with a wide window near its top: a bridge 15 units deep between the window
+    // and the top edge. A strike on the bridge with a short reach cracks across it on
+    // both sides of the point — each crack from the outer rim to the window's rim — and
+    // the piece of bridge between breaks off; nothing else does.
+    let rings = vec![
+        rect(400.0, 200.0),
+        vec![
+            [100.0, 150.0],
+            [300.0, 150.0],
+            [300.0, 185.0],
+            [100.0, 185.0],
+        ],
+    ];
+    for seed in 0..6 {
+        let mut f = Fracture::new(&rings, &options(8.0, seed)).unwrap();
+        f.strike([200.0, 192.0], [0.0, -1.0], Some(40.0)).unwrap();
+        f.propagate(200.0).unwrap();
+        assert!(same_grouping(&f.cell_bodies(), &bodies_by_search(&f)));
+        let fragments: Vec<_> = f.bodies().into_iter().filter(|b| !b.main).collect();
+        assert!(!fragments.is_empty(), "seed {seed}: nothing broke off");
+        let p = f.pattern();
+        let bridge = fragments.iter().any(|b| {
+            b.cells.iter().any(|&c| {
+                let cell = p.cells()[c as usize];
+                cell.centroid.y > 185.0 && cell.area > 20.0
+            })
+        });
+        assert!(bridge, "seed {seed}: no piece of the bridge broke off");
+        for b in &fragments {
+            for &c in &b.cells {
+                let m = p.cells()[c as usize].centroid;
+                assert!(
+                    m.y > 140.0 && (m.x - 200.0).abs() < 60.0,
+                    "seed {seed}: {m}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn bodies_split_as_a_search_finds_them_around_holes() {
+    // Shattering the holed slab with several strikes: at every stage the bodies are the
+    // groups a search over the uncracked edges finds.
+    for seed in 0..3 {
+        let mut f = Fracture::new(&holed_slab(), &options(15.0, seed)).unwrap();
+        for (k, point) in [[20.0, 100.0], [150.0, 60.0], [380.0, 20.0]]
+            .into_iter()
+            .enumerate()
+        {
+            f.strike(point, [0.0, -1.0], Some(60.0 + 40.0 * k as f64))
+                .unwrap();
+            for _ in 0..8 {
+                f.steps(5);
+                assert!(
+                    same_grouping(&f.cell_bodies(), &bodies_by_search(&f)),
+                    "seed {seed}"
+                );
+            }
+        }
+        assert!(f.body_count() > 3);
+    }
+}

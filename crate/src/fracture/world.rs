@@ -82,8 +82,10 @@ pub(super) struct World {
     /// ever reached, so none comes back).
     pub(super) open: Vec<u32>,
     pub(super) touched: BitSet,
-    /// Which nodes cracked edges join, over the nodes plus one "outside" vertex that all
-    /// surface nodes start joined to.
+    /// Which nodes cracked edges join, over the nodes plus one vertex per ring of the
+    /// outline that the surface nodes on that ring start joined to (a ring, the beyond of
+    /// it, is one face of the planar dual: a crack joining the outer rim to a hole's rim
+    /// closes no loop until another crack joins them again).
     pub(super) joined: UnionFind,
     pub(super) bodies: Vec<Body>,
     pub(super) cell_body: Vec<u32>,
@@ -100,10 +102,12 @@ impl World {
     pub(super) fn new(p: &Pattern, anchored_cells: u32) -> World {
         let nn = p.node_count();
         let ne = p.edges().len();
-        let outside = nn as u32;
-        let mut joined = UnionFind::new(nn + 1);
-        for n in (0..outside).filter(|&n| p.is_surface(n)) {
-            joined.union(n, outside);
+        let rings = p.outline().ring_count();
+        let mut joined = UnionFind::new(nn + rings);
+        for r in 0..rings {
+            for &n in p.rim(r) {
+                joined.union(n, (nn + r) as u32);
+            }
         }
         World {
             nodes: vec![

@@ -86,5 +86,6 @@ impl Pattern {
             + (self.cell_edge_starts.capacity() + self.cell_edges.capacity()) * 4
             + self.node_grid.heap_bytes()
             + self.outline.heap_bytes()
+            + self.rims.heap_bytes()
     }
 }

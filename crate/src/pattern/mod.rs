@@ -13,6 +13,7 @@ mod invariants; // the partition and graph invariants, checked
 mod node_grid; // the nodes binned on a grid, for nearest-node queries
 mod polygon; // polygons as point indices: containment, area and centroid
 mod queries; // the cell at a point, the nearest node, an edge's other end
+mod rims; // the surface nodes along each ring of the outline, and the cells between
 
 use glam::DVec2;
 
@@ -77,6 +78,7 @@ pub struct Pattern {
     cell_edge_starts: Vec<u32>,
     cell_edges: Vec<u32>,
     node_grid: NodeGrid,
+    rims: rims::Rims,
 }
 
 impl Pattern {

@@ -5,6 +5,7 @@ use super::clip::Graph;
 use super::faces::{Face, HalfEdges};
 use crate::error::Error;
 use crate::pattern::csr::csr;
+use crate::pattern::rims::Rims;
 use crate::pattern::{Cell, Edge};
 
 /// The cells with their polygons.
@@ -64,6 +65,23 @@ impl Cells {
             cell_of_face,
         }
     }
+}
+
+/// The rims with the cell along the ring after each of their nodes (the cell on the left
+/// of the half-edge leaving it along the ring).
+pub(super) fn rims(
+    half: &HalfEdges,
+    face_of: &[Option<u32>],
+    cell_of_face: &[Option<u32>],
+) -> Result<Rims, Error> {
+    let mut rims = half.rims.clone();
+    rims.cells = half
+        .rim_half
+        .iter()
+        .map(|&h| face_of[h as usize].and_then(|f| cell_of_face[f as usize]))
+        .collect::<Option<Vec<u32>>>()
+        .ok_or_else(|| arrangement_error("a piece of the outline lies on no cell"))?;
+    Ok(rims)
 }
 
 /// The graph's edges with the cells on their left and right (half-edges 2e and 2e + 1).

@@ -11,6 +11,7 @@ use crate::error::Error;
 use crate::outline::Outline;
 use crate::pattern::area_centroid;
 use crate::pattern::csr::csr;
+use crate::pattern::rims::Rims;
 
 /// The arrangement's half-edges in twin pairs (2k, 2k+1): the graph's edges first (2e
 /// runs along edge e, 2e + 1 back), then the outline's pieces, each with the object on
@@ -23,6 +24,10 @@ pub(super) struct HalfEdges {
     pub next: Vec<u32>,
     /// The number of the graph's half-edges (twice its edges): the outline's come after.
     graph_len: u32,
+    /// The surface nodes along each ring, in its order (see [`Rims`]), and the half-edge
+    /// leaving each along the ring.
+    pub rims: Rims,
+    pub rim_half: Vec<u32>,
 }
 
 /// A face of the arrangement.
@@ -56,20 +61,33 @@ impl HalfEdges {
         for &(u, v) in &graph.edges {
             origin.extend([u, v]);
         }
-        for (i, splits) in graph.splits.iter_mut().enumerate() {
-            splits.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
-            let mut prev = node_count + i as u32;
-            for &(_, n) in splits.iter() {
-                origin.extend([prev, n]);
-                prev = n;
+        let mut rims = Rims {
+            starts: vec![0],
+            ..Rims::default()
+        };
+        let mut rim_half = Vec::new();
+        for r in 0..outline.ring_count() {
+            for i in outline.ring_corners(r) {
+                let splits = &mut graph.splits[i as usize];
+                splits.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+                let mut prev = node_count + i;
+                for &(_, n) in splits.iter() {
+                    origin.extend([prev, n]);
+                    prev = n;
+                    rims.nodes.push(n);
+                    rim_half.push(origin.len() as u32); // the next piece starts at n
+                }
+                origin.extend([prev, node_count + outline.edge_end(i)]);
             }
-            origin.extend([prev, node_count + outline.edge_end(i as u32)]);
+            rims.starts.push(rims.nodes.len() as u32);
         }
         let next = successors(&graph.points, &origin);
         HalfEdges {
             origin,
             next,
             graph_len: 2 * ne as u32,
+            rims,
+            rim_half,
         }
     }
 

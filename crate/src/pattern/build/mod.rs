@@ -51,6 +51,7 @@ pub(super) fn build(outline: Outline, cell_size: f64, seed: u64) -> Result<Patte
         cell_of_face,
     } = Cells::new(&faces, &half, sites.len(), outline.corners().len());
     let edges = cells::edges(&graph, &face_of, &cell_of_face)?;
+    let rims = cells::rims(&half, &face_of, &cell_of_face)?;
     let (node_edge_starts, node_edges) = csr(
         node_count as usize,
         edges
@@ -95,6 +96,7 @@ pub(super) fn build(outline: Outline, cell_size: f64, seed: u64) -> Result<Patte
         cell_edge_starts,
         cell_edges,
         node_grid,
+        rims,
     })
 }
 
