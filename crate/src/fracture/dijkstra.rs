@@ -38,6 +38,10 @@ impl Fracture {
             for i in self.graph.link_range(n) {
                 let link = self.graph.link(i);
                 let (v, e, back) = (link.to, link.edge(), link.back());
+                if let Some(cell) = self.graph.along_surface(e) {
+                    self.run_along_surface(k, e, v, d, cell);
+                    continue;
+                }
                 if !self.traversable(k, e) {
                     continue;
                 }
@@ -73,6 +77,22 @@ impl Fracture {
                 };
                 self.crack_candidates(k, hop);
             }
+        }
+    }
+
+    /// Relaxes surface link `e` to node `v` for strike `k` (settled here at distance `d`):
+    /// only a front to carry, nothing to crack, and only past a cell of the struck body.
+    #[cold]
+    fn run_along_surface(&mut self, k: usize, e: u32, v: u32, d: f64, cell: u32) {
+        if !self.in_struck_body(k, cell) {
+            return;
+        }
+        let nodes = self.pattern.node_count();
+        let nd = d + self.weight_along(k, e, false);
+        let s = &mut self.strikes[k];
+        if nd < s.distances.get(v) && nd < s.reach {
+            s.distances.set(v, nd, nodes);
+            s.heap.push(Reverse((Key::new(nd), v)));
         }
     }
 

@@ -22,7 +22,7 @@ mod distances;
 mod event_log;
 /// The log read as events.
 mod event_view;
-/// The crack graph laid out for the Dijkstra.
+/// The crack graph laid out for the Dijkstra, with the links along the surface into the corners.
 mod graph;
 /// Distances and times as integer heap keys.
 mod key;

@@ -157,18 +157,23 @@ impl Fracture {
 
     /// Whether edge `e` lies inside the body strike `k` struck (its cracks stay there).
     pub(super) fn traversable(&self, k: usize, e: u32) -> bool {
+        if self.strikes[k].bodies_then == 1 {
+            return true; // struck while the object was whole
+        }
+        let [a, b] = self.pattern.edges()[e as usize].cells;
+        self.in_struck_body(k, a) && self.in_struck_body(k, b)
+    }
+
+    /// Whether cell `c` was in the body strike `k` struck, when it struck.
+    pub(super) fn in_struck_body(&self, k: usize, c: u32) -> bool {
         let s = &self.strikes[k];
         if s.bodies_then == 1 {
             return true; // struck while the object was whole
         }
-        let [a, b] = self.pattern.edges()[e as usize].cells;
         // Bodies are numbered in creation order: those from `bodies_then` on were born
         // after the strike, so climb to the one that held the cell then.
-        let at = |c: u32| {
-            let w = &self.world;
-            w.ancestor(w.cell_body[c as usize], |b, _| b >= s.bodies_then)
-        };
-        at(a) == s.info.body && at(b) == s.info.body
+        let w = &self.world;
+        w.ancestor(w.cell_body[c as usize], |b, _| b >= s.bodies_then) == s.info.body
     }
 
     /// The directed weight `W_new(u→v)` for strike `k` (paper eq. 1–2).
