@@ -77,31 +77,20 @@ impl<'de> Deserialize<'de> for OutlineSpec {
                 f.write_str("a list of [x, y] points or a list of rings of them")
             }
             fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<OutlineSpec, A::Error> {
-                let mix = || {
-                    de::Error::custom(
-                        "the outline mixes points and rings: give a list of [x, y] points \
-                         or a list of rings",
-                    )
-                };
+                // The first item says which form the list is; the rest must follow it.
                 match seq.next_element::<Item>()? {
                     None => Ok(OutlineSpec::Ring(Vec::new())),
                     Some(Item::Point(p)) => {
                         let mut ring = vec![p];
-                        while let Some(item) = seq.next_element::<Item>()? {
-                            let Item::Point(p) = item else {
-                                return Err(mix());
-                            };
+                        while let Some(Point(p)) = seq.next_element::<Point>()? {
                             ring.push(p);
                         }
                         Ok(OutlineSpec::Ring(ring))
                     }
                     Some(Item::Ring(first)) => {
                         let mut rings = vec![first];
-                        while let Some(item) = seq.next_element::<Item>()? {
-                            let Item::Ring(ring) = item else {
-                                return Err(mix());
-                            };
-                            rings.push(ring);
+                        while let Some(ring) = seq.next_element::<Vec<Point>>()? {
+                            rings.push(ring.into_iter().map(|Point(p)| p).collect());
                         }
                         Ok(OutlineSpec::Rings(rings))
                     }

@@ -27,6 +27,8 @@ use kiretsu::{Fracture, Material, Model, Options, Outline, Sampler};
 enum Call {
     /// `Fracture::new(outline, options)`.
     New(Vec<[f64; 2]>, Options),
+    /// `Fracture::new(rings, options)`: the outer ring, then the holes.
+    NewRings(Vec<Vec<[f64; 2]>>, Options),
     /// `sampler.sites(outline, cell_size, seed)` for both samplers (a valid outline).
     Sites(Vec<[f64; 2]>, f64),
     /// `strike(point, direction, reach)` on [`object`].
@@ -94,7 +96,7 @@ fn use_it(f: &mut Fracture) -> String {
 
 fn apply(f: &mut Fracture, call: &Call) -> Result<(), kiretsu::Error> {
     match *call {
-        Call::New(..) | Call::Sites(..) => unreachable!("not a method call"),
+        Call::New(..) | Call::NewRings(..) | Call::Sites(..) => unreachable!("not a method call"),
         Call::Strike(p, d, r) => f.strike(p, d, r).map(|_| ()),
         Call::Propagate(d) => f.propagate(d),
         Call::Seek(t) => f.seek(t),
@@ -122,8 +124,12 @@ fn check(call: Call, expect: Expect) {
         }
         return;
     }
-    if let Call::New(outline, options) = &call {
-        let result = Fracture::new(outline, options);
+    let built = match &call {
+        Call::New(outline, options) => Some(Fracture::new(outline, options)),
+        Call::NewRings(rings, options) => Some(Fracture::new(rings, options)),
+        _ => None,
+    };
+    if let Some(result) = built {
         match (result, expect) {
             (Ok(mut f), VALID) => {
                 f.pattern()
@@ -168,6 +174,17 @@ fn new(outline: Vec<[f64; 2]>) -> Call {
     Call::New(outline, options(12.0))
 }
 
+/// The slab with these holes.
+fn holed(holes: &[&[[f64; 2]]]) -> Call {
+    let rings = std::iter::once(slab())
+        .chain(holes.iter().map(|h| h.to_vec()))
+        .collect();
+    Call::NewRings(rings, options(12.0))
+}
+
+/// A hole well inside the slab.
+const HOLE: &[[f64; 2]] = &[[40.0, 30.0], [80.0, 30.0], [80.0, 70.0], [40.0, 70.0]];
+
 fn with(f: impl FnOnce(&mut Options)) -> Call {
     let mut o = options(12.0);
     f(&mut o);
@@ -184,6 +201,137 @@ fn material(alpha: f64, beta: f64, gamma: f64) -> Material {
 
 const NAN: f64 = f64::NAN;
 const INF: f64 = f64::INFINITY;
+
+// ---- Outlines with holes ----
+
+#[test]
+fn holes_either_way_round_and_closed_build() {
+    check(holed(&[HOLE]), VALID);
+    let reversed: Vec<[f64; 2]> = HOLE.iter().rev().copied().collect();
+    let closed = [HOLE, &HOLE[..1]].concat();
+    check(
+        holed(&[&reversed, &[[120.0, 20.0], [160.0, 20.0], [140.0, 60.0]]]),
+        VALID,
+    );
+    check(holed(&[&closed]), VALID);
+}
+
+#[test]
+fn hole_smaller_than_a_cell_builds() {
+    check(
+        holed(&[&[[100.0, 50.0], [101.0, 50.0], [101.0, 51.0]]]),
+        VALID,
+    );
+}
+
+#[test]
+fn outline_of_no_rings() {
+    check(
+        Call::NewRings(vec![], options(12.0)),
+        "the outline needs at least 3 points, it has 0",
+    );
+}
+
+#[test]
+fn hole_crossing_the_outer_ring() {
+    check(
+        holed(&[&[[180.0, 40.0], [220.0, 40.0], [220.0, 60.0], [180.0, 60.0]]]),
+        "hole 1 crosses or touches the outer ring",
+    );
+}
+
+#[test]
+fn hole_touching_the_outer_ring_at_a_point() {
+    check(
+        holed(&[&[[0.0, 50.0], [30.0, 40.0], [30.0, 60.0]]]),
+        "hole 1 crosses or touches the outer ring",
+    );
+}
+
+#[test]
+fn hole_touching_another_hole() {
+    check(
+        holed(&[HOLE, &[[80.0, 50.0], [120.0, 40.0], [120.0, 60.0]]]),
+        "holes 1 and 2 cross or touch",
+    );
+}
+
+#[test]
+fn holes_overlapping() {
+    check(
+        holed(&[HOLE, &[[60.0, 50.0], [120.0, 40.0], [120.0, 60.0]]]),
+        "holes 1 and 2 cross or touch",
+    );
+}
+
+#[test]
+fn hole_not_simple() {
+    check(
+        holed(&[&[[120.0, 20.0], [160.0, 60.0], [160.0, 20.0], [120.0, 60.0]]]),
+        "hole 1 intersects itself: edge 0 crosses edge 2",
+    );
+}
+
+#[test]
+fn hole_outside_the_outer_ring() {
+    check(
+        holed(&[&[[300.0, 20.0], [340.0, 20.0], [320.0, 60.0]]]),
+        "hole 1 is not inside the outer ring",
+    );
+}
+
+#[test]
+fn hole_around_the_outer_ring() {
+    check(
+        holed(&[&[
+            [-10.0, -10.0],
+            [210.0, -10.0],
+            [210.0, 110.0],
+            [-10.0, 110.0],
+        ]]),
+        "hole 1 is not inside the outer ring",
+    );
+}
+
+#[test]
+fn hole_inside_another_hole() {
+    check(
+        holed(&[HOLE, &[[50.0, 40.0], [60.0, 40.0], [55.0, 50.0]]]),
+        "hole 2 lies inside hole 1",
+    );
+}
+
+#[test]
+fn hole_of_two_points() {
+    check(
+        holed(&[&[[120.0, 20.0], [160.0, 60.0]]]),
+        "hole 1 needs at least 3 points, it has 2",
+    );
+}
+
+#[test]
+fn hole_of_zero_area() {
+    check(
+        holed(&[HOLE, &[[120.0, 20.0], [140.0, 40.0], [160.0, 60.0]]]),
+        "hole 2 encloses no area",
+    );
+}
+
+#[test]
+fn hole_with_a_repeated_point() {
+    check(
+        holed(&[&[[120.0, 20.0], [160.0, 20.0], [160.0, 60.0], [160.0, 20.0]]]),
+        "points 1 and 3 of hole 1 are the same point",
+    );
+}
+
+#[test]
+fn hole_with_a_nan_coordinate() {
+    check(
+        holed(&[&[[120.0, 20.0], [NAN, 20.0], [160.0, 60.0]]]),
+        "hole 1 point 1 x is not a finite number",
+    );
+}
 
 // ---- Outlines ----
 
@@ -355,7 +503,7 @@ fn outline_far_from_the_origin_loses_precision() {
     opts.seed = 0;
     check(
         Call::New(triangle, opts),
-        "could not build the pattern: a Voronoi edge lies on the outer face; \
+        "could not build the pattern: the Voronoi arrangement has more than one outer face; \
          another seed or cell size avoids it",
     );
 }
@@ -965,7 +1113,7 @@ fn check_trace(image: &[u8], w: u32, h: u32, threshold: u8, tolerance: f64, expe
     match (one, all, expect) {
         (Ok(rings), Ok(islands), VALID) => {
             assert_eq!(rings, islands[0]);
-            kiretsu::Outline::new(&rings[0]).unwrap();
+            kiretsu::Outline::from_rings(&rings).unwrap();
         }
         (Err(a), Err(b), _) => {
             assert_eq!(a.to_string(), expect);
@@ -1174,7 +1322,7 @@ fn cli_cases() {
         ("null_coordinate", r#"{"outline": [[0,0],[10,0],[null,10]], "cell_size": 1}"#.into(),
             "bad scenario: invalid type: null, expected f64 at line 1 column 31"),
         ("three_coordinates", r#"{"outline": [[0,0,0],[10,0],[0,10]], "cell_size": 1}"#.into(),
-            "bad scenario: trailing characters at line 1 column 19"),
+            "bad scenario: invalid length 3, expected a point [x, y] at line 1 column 20"),
         ("missing_cell_size", r#"{"outline": [[0,0],[10,0],[0,10]]}"#.into(),
             "bad scenario: missing field `cell_size` at line 1 column 34"),
         ("unknown_field", scenario(r#""colour": 3"#),
@@ -1191,6 +1339,11 @@ fn cli_cases() {
             "the outline encloses no area"),
         ("self_intersecting", r#"{"outline": [[0,0],[100,100],[100,0],[0,100]], "cell_size": 10}"#.into(),
             "the outline intersects itself: edge 0 crosses edge 2"),
+        ("rings", r#"{"outline": [[[0,0],[100,0],[100,50],[0,50]], [[40,20],[60,20],[50,30]]], "cell_size": 10}"#.into(), VALID),
+        ("hole_outside", r#"{"outline": [[[0,0],[100,0],[100,50],[0,50]], [[140,20],[160,20],[150,30]]], "cell_size": 10}"#.into(),
+            "hole 1 is not inside the outer ring"),
+        ("ring_mixed_with_points", r#"{"outline": [[[0,0],[100,0],[100,50]], [5,5]], "cell_size": 10}"#.into(),
+            "bad scenario: invalid type: integer `5`, expected a point [x, y] at line 1 column 41"),
         ("repeated_point", r#"{"outline": [[0,0],[100,0],[100,0],[0,100]], "cell_size": 10}"#.into(),
             "outline points 1 and 2 are the same point"),
         ("huge_outline", r#"{"outline": [[0,0],[1e300,0],[1e300,1e300],[0,1e300]], "cell_size": 1e299}"#.into(),

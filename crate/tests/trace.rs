@@ -391,8 +391,12 @@ fn traced_rings_build_outlines_and_fractures() {
         cell_size: 12.0,
         ..Options::default()
     };
-    let mut f = Fracture::new(&rings[0], &options).unwrap();
+    // The rings as they come, hole and all, are an outline: its area is the island's.
+    let mut f = Fracture::new(&rings, &options).unwrap();
     f.pattern().check_invariants().unwrap();
+    let area = f.pattern().outline().area();
+    assert!(relative(area, island_area(&rings)) < 1e-12, "{area}");
+    assert_eq!(f.pattern().outline().ring_count(), 2);
     f.strike([130.0, 214.0], [0.0, -1.0], None).unwrap();
     for _ in 0..20 {
         f.step();
@@ -528,6 +532,8 @@ fn random_images_give_valid_rings() {
                     Outline::new(ring)
                         .unwrap_or_else(|e| panic!("round {round}, tolerance {tolerance}: {e}"));
                 }
+                Outline::from_rings(island)
+                    .unwrap_or_else(|e| panic!("round {round}, tolerance {tolerance}: {e}"));
             }
         }
     }

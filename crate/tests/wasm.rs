@@ -527,3 +527,58 @@ fn frames_rendered_in_a_sequence_equal_a_fresh_render() {
         );
     }
 }
+
+#[wasm_bindgen_test]
+fn holes_build_from_rings_and_come_back_as_rings() {
+    let window = [150.0, 60.0, 250.0, 60.0, 250.0, 140.0, 150.0, 140.0];
+    let rings: JsValue = Array::of2(&flat(&SLAB), &pairs(&window)).into();
+    let opts = obj(&[("cellSize", 20.0.into()), ("seed", 7.0.into())]);
+    let f = Fracture::new(rings, Some(opts.clone())).expect("the framed slab builds");
+    let back = f.outline_rings();
+    assert_eq!(back.length(), 2);
+    let hole = Float64Array::from(back.get(1)).to_vec();
+    assert_eq!(hole.len(), 8);
+    assert_eq!(
+        f.outline().to_vec(),
+        Float64Array::from(back.get(0)).to_vec()
+    );
+    let g = Fracture::new(back.into(), Some(opts)).expect("the rings build again");
+    assert_eq!(f.state_json(), g.state_json());
+    let e = build_error(
+        Array::of2(
+            &flat(&SLAB),
+            &pairs(&[500.0, 50.0, 510.0, 50.0, 510.0, 60.0]),
+        )
+        .into(),
+        obj(&[]),
+    );
+    assert_eq!(e, "hole 1 is not inside the outer ring");
+}
+
+#[wasm_bindgen_test]
+fn outline_from_alpha_traces_a_ring_with_its_hole() {
+    // A 40 × 30 sprite: an opaque frame two pixels wide around a transparent middle.
+    let (w, h) = (40u32, 30u32);
+    let mut rgba = vec![0u8; (4 * w * h) as usize];
+    for y in 0..h {
+        for x in 0..w {
+            let frame = x < 8 || x >= 32 || y < 8 || y >= 22;
+            rgba[(4 * (y * w + x) + 3) as usize] = if frame { 255 } else { 0 };
+        }
+    }
+    let bytes: JsValue = js_sys::Uint8Array::from(&rgba[..]).into();
+    let rings = kiretsu::wasm::outline_from_alpha(bytes.clone(), w.into(), h.into(), None, None)
+        .expect("the frame traces");
+    assert_eq!(rings.length(), 2);
+    let f = Fracture::new(rings.into(), Some(obj(&[("cellSize", 3.0.into())])))
+        .expect("the traced frame builds");
+    assert_eq!(f.outline_rings().length(), 2);
+    let e = kiretsu::wasm::outline_from_alpha(bytes, w.into(), (h + 1).into(), None, None)
+        .map(|_| ())
+        .map_err(message)
+        .unwrap_err();
+    assert_eq!(
+        e,
+        "the RGBA buffer has 4800 bytes, a 40×31 image needs 4 × 40 × 31 = 4960"
+    );
+}

@@ -257,3 +257,79 @@ test('render refuses transforms that are not a Float64Array, or whose reading th
   f.step();
   f.free();
 });
+
+/** The signed area of a ring of flat x,y pairs (positive counter-clockwise). */
+function signedArea(flat) {
+  let twice = 0;
+  const n = flat.length / 2;
+  for (let i = 0; i < n; i++) {
+    const j = (i + 1) % n;
+    twice += flat[2 * i] * flat[2 * j + 1] - flat[2 * j] * flat[2 * i + 1];
+  }
+  return twice / 2;
+}
+
+test('builds with holes from a list of rings; outline() is the outer ring, outlineRings() every ring', () => {
+  const window = [[150, 60], [250, 60], [250, 140], [150, 140]];
+  const f = new Fracture([SLAB, window], { cellSize: 20, seed: 7 });
+  const rings = f.outlineRings();
+  assert.equal(rings.length, 2);
+  assert.ok(rings.every((r) => r instanceof Float64Array));
+  assert.deepEqual([...f.outline()], [...rings[0]]);
+  assert.equal(signedArea(rings[0]), 80000);
+  assert.equal(signedArea(rings[1]), -8000); // holes come back clockwise
+  // The cells fill the slab less the window.
+  const coords = f.cellCoords(), offsets = f.cellOffsets();
+  let area = 0;
+  for (let c = 0; c + 1 < offsets.length; c++) area += signedArea(coords.slice(2 * offsets[c], 2 * offsets[c + 1]));
+  assert.ok(Math.abs(area - 72000) < 1e-6, `${area}`);
+  // What outlineRings() returns builds the same object; a strike in the window is refused.
+  const g = new Fracture(f.outlineRings(), { cellSize: 20, seed: 7 });
+  assert.equal(g.stateJson(), f.stateJson());
+  const before = f.stateJson();
+  assert.match(thrown(() => f.strike(200, 100, 0, -1)).message, /outside the object/);
+  assert.equal(f.stateJson(), before);
+  f.strike(200, 190, 0, -1);
+  f.propagate(1000);
+  assert.ok(f.bodyCount > 1);
+  // A single ring in a list is that ring.
+  const one = new Fracture([SLAB], { cellSize: 20, seed: 7 }), plain = slab();
+  assert.equal(one.stateJson(), plain.stateJson());
+  for (const o of [f, g, one, plain]) o.free();
+});
+
+/** A `w × h` RGBA sprite (rows from the top) opaque where `solid(x, y)`, y up. */
+function sprite(w, h, solid) {
+  const rgba = new Uint8ClampedArray(4 * w * h);
+  for (let row = 0; row < h; row++) {
+    for (let x = 0; x < w; x++) {
+      const y = h - 1 - row; // y up, as the outline is
+      const i = 4 * (row * w + x);
+      rgba.set([200, 80, 40, solid(x + 0.5, y + 0.5) ? 255 : 0], i);
+    }
+  }
+  return rgba;
+}
+
+test('outlineFromAlpha traces a sprite with its hole, ready for new Fracture', () => {
+  // A disc of radius 40 with a 20 × 20 square hole, in a 100 × 90 sprite.
+  const inside = (x, y) => Math.hypot(x - 50, y - 45) < 40 && !(Math.abs(x - 55) < 10 && Math.abs(y - 40) < 10);
+  const rgba = sprite(100, 90, inside);
+  const rings = kiretsu.outlineFromAlpha(rgba, 100, 90, 128, 0.5);
+  assert.equal(rings.length, 2);
+  const area = signedArea(rings[0]) + signedArea(rings[1]);
+  const expected = Math.PI * 40 * 40 - 400;
+  assert.ok(Math.abs(area - expected) < 0.01 * expected, `${area} vs ${expected}`);
+  assert.ok(signedArea(rings[1]) < 0);
+  const f = new Fracture(rings, { cellSize: 6 });
+  assert.ok(f.cellCount > 50);
+  assert.equal(f.outlineRings().length, 2);
+  f.free();
+  // Two blobs: outlineFromAlpha keeps the larger, islandsFromAlpha both, larger first.
+  const blobs = sprite(100, 40, (x, y) => Math.hypot(x - 25, y - 20) < 15 || Math.hypot(x - 75, y - 20) < 10);
+  const islands = kiretsu.islandsFromAlpha(blobs, 100, 40);
+  assert.equal(islands.length, 2);
+  assert.ok(signedArea(islands[0][0]) > signedArea(islands[1][0]));
+  assert.deepEqual(kiretsu.outlineFromAlpha(blobs, 100, 40).map((r) => [...r]), islands[0].map((r) => [...r]));
+  assert.match(thrown(() => kiretsu.outlineFromAlpha(rgba, 100, 91)).message, /the RGBA buffer has 36000 bytes/);
+});

@@ -1,11 +1,12 @@
 // A game's use of every exported member of `kiretsu`, type-checked by types.test.mjs with
 // `tsc --noEmit --strict`. The `@ts-expect-error` lines prove the types are precise: each
 // must be rejected (tsc fails if one is accepted, as it would be with `any`).
-import init, { Fracture, initSync } from 'kiretsu';
-import type { BodyInfo, FractureOptions, KiretsuEvent, InitOutput } from 'kiretsu';
+import init, { Fracture, initSync, islandsFromAlpha, outlineFromAlpha } from 'kiretsu';
+import type { BodyInfo, FractureOptions, KiretsuEvent, InitOutput, OutlineInput, OutlineRing } from 'kiretsu';
 
 declare const canvas: { width: number; height: number };
 declare function draw(image: { data: Uint8ClampedArray; width: number; height: number }): void;
+declare const sprite: { data: Uint8ClampedArray; width: number; height: number };
 
 export async function main(bytes: Uint8Array): Promise<void> {
   await init();
@@ -20,6 +21,18 @@ export async function main(bytes: Uint8Array): Promise<void> {
   const f = new Fracture([[0, 0], [400, 0], [400, 200], [0, 200]], options);
   const g = new Fracture(new Float64Array([0, 0, 10, 0, 0, 10]));
   const h = new Fracture(new Float64Array(6), { model: 'nodes', anchors: new Float64Array([1, 1]) });
+  // Outlines with holes: rings, outer first; traced from a sprite's alpha.
+  const window: OutlineRing = [[150, 60], [250, 60], [250, 140], [150, 140]];
+  const framed: OutlineInput = [[[0, 0], [400, 0], [400, 200], [0, 200]], window];
+  const w = new Fracture(framed);
+  const rings: Float64Array[] = w.outlineRings();
+  const traced: Float64Array[] = outlineFromAlpha(sprite.data, sprite.width, sprite.height);
+  const islands: Float64Array[][] = islandsFromAlpha(sprite.data, sprite.width, sprite.height, 64, 0.5);
+  const t2 = new Fracture(traced, { cellSize: 8 });
+  outlineFromAlpha(new Uint8Array(16), 2, 2, null, null);
+  w.free();
+  t2.free();
+  void [rings, islands];
 
   const id: number = f.strike(200, 195, 0, -1);
   f.strike(10, 10, 1, 0, 50);
@@ -84,6 +97,10 @@ export async function main(bytes: Uint8Array): Promise<void> {
   new Fracture([[0, 0], [1, 0], [0, 1]], { model: 'fast' });
   // @ts-expect-error: an outline is pairs or a Float64Array
   new Fracture([0, 0, 1, 0, 0, 1]);
+  // @ts-expect-error: a ring of rings is no outline
+  new Fracture([[[[0, 0], [1, 0], [0, 1]]]]);
+  // @ts-expect-error: the pixels are bytes
+  outlineFromAlpha(new Float32Array(4), 1, 1);
   // @ts-expect-error: time is read-only
   f.time = 3;
   // @ts-expect-error: strike needs a direction

@@ -17,7 +17,8 @@ const opts = (extra) => ({ ...OPTIONS, ...extra });
 const boom = () => { throw new Error('boom'); };
 const revoked = () => { const r = Proxy.revocable({}, {}); r.revoke(); return r.proxy; };
 const TOO_SMALL = 'the cell size is too small: the pattern would have about 5600000 cells, more than the limit of 2000000';
-const NOT_PAIRS = (got) => `the outline must be a Float64Array or an array of [x, y] pairs, got ${got}`;
+const NOT_PAIRS = (got) => `the outline must be a Float64Array, an array of [x, y] pairs or an array of rings, got ${got}`;
+const HOLE = [[80, 30], [120, 30], [120, 70], [80, 70]];
 
 /** `new Fracture(outline, options)`: [name, () => [outline, options], expect]. */
 export const BUILD = [
@@ -50,6 +51,21 @@ export const BUILD = [
   ['outline: a Proxy claiming 2³¹ points', () => [new Proxy([], { get: (t, k) => (k === 'length' ? 2 ** 31 : [0, 0]) })], 'the outline must have at most 16777216 points, got 2147483648'],
   ['outline: a revoked Proxy', () => [revoked()], "cannot read the outline: Cannot perform 'IsArray' on a proxy that has been revoked"],
   ['outline: a Proxy of a Float64Array', () => [new Proxy(new Float64Array(SLAB.flat()), {})], 'cannot read the outline: this is not a typed array.'],
+  // Outlines with holes: a list of rings, the outer one first.
+  ['outline: one ring in a list is that ring', () => [[SLAB], OPTIONS], { like: () => [SLAB, OPTIONS] }],
+  ['outline: rings as Float64Arrays are the rings as pairs', () => [[new Float64Array(SLAB.flat()), new Float64Array(HOLE.flat())], OPTIONS], { like: () => [[SLAB, HOLE], OPTIONS] }],
+  ['outline: a hole clockwise and closed is the hole', () => [[SLAB, [...HOLE].reverse().concat([HOLE.at(-1)])], OPTIONS], { like: () => [[SLAB, HOLE], OPTIONS] }],
+  ['outline: a hole crossing the outer ring', () => [[SLAB, [[180, 40], [220, 40], [220, 60], [180, 60]]]], 'hole 1 crosses or touches the outer ring'],
+  ['outline: holes that touch', () => [[SLAB, HOLE, [[120, 50], [150, 40], [150, 60]]]], 'holes 1 and 2 cross or touch'],
+  ['outline: a hole that crosses itself', () => [[SLAB, [[130, 20], [170, 60], [170, 20], [130, 60]]]], 'hole 1 intersects itself: edge 0 crosses edge 2'],
+  ['outline: a hole outside the outer ring', () => [[SLAB, [[300, 20], [340, 20], [320, 60]]]], 'hole 1 is not inside the outer ring'],
+  ['outline: a hole inside a hole', () => [[SLAB, HOLE, [[90, 40], [100, 40], [95, 50]]]], 'hole 2 lies inside hole 1'],
+  ['outline: a hole of two points', () => [[SLAB, [[130, 20], [170, 60]]]], 'hole 1 needs at least 3 points, it has 2'],
+  ['outline: a NaN in a hole', () => [[SLAB, [[130, 20], [NaN, 20], [170, 60]]]], 'hole 1 point 1 x is not a finite number'],
+  ['outline: a null hole', () => [[SLAB, null]], 'hole 1 must be a Float64Array or an array of [x, y] pairs, got null'],
+  ['outline: an outer ring Float64Array of odd length', () => [[new Float64Array(3), HOLE]], 'the outer ring must hold x,y pairs, but its Float64Array has an odd length 3'],
+  ['outline: a hole point with a throwing getter', () => [[SLAB, Object.defineProperty([[130, 20], [170, 20], [150, 60]], 1, { get: boom })]], 'cannot read hole 1 point 1: boom'],
+  ['outline: a Proxy claiming 2³¹ rings', () => [new Proxy([SLAB], { get: (t, k) => (k === 'length' ? 2 ** 31 : t[k]) })], 'the outline must have at most 16777216 rings, got 2147483648'],
   // The cell size.
   ['cellSize 0', () => [SLAB, opts({ cellSize: 0 })], 'the cell size must be a positive number, got 0'],
   ['cellSize negative', () => [SLAB, opts({ cellSize: -5 })], 'the cell size must be a positive number, got -5'],
@@ -208,6 +224,45 @@ export const CALLS = [
   ['a getter read on another object', (f, Fracture) => Reflect.get(Fracture.prototype, 'time', {}), `kiretsu: Fracture.time read on something that is not a Fracture${AWAY}`],
 ];
 
+/** A `w × h` RGBA image whose pixels inside `solid(x, y)` (from the top-left) are opaque. */
+function image(w, h, solid, Bytes = Uint8ClampedArray) {
+  const rgba = new Bytes(4 * w * h);
+  for (let y = 0; y < h; y++) {
+    for (let x = 0; x < w; x++) rgba[4 * (y * w + x) + 3] = solid(x, y) ? 255 : 0;
+  }
+  return rgba;
+}
+const RING = (x, y) => Math.hypot(x - 16, y - 12) < 10 && Math.hypot(x - 16, y - 12) > 4;
+const TRACE_TYPE = (got) => `the RGBA pixels must be a Uint8Array or a Uint8ClampedArray (4 bytes a pixel), got ${got}`;
+
+/**
+ * `outlineFromAlpha(rgba, width, height, threshold, tolerance)`, and `islandsFromAlpha` with
+ * the same arguments: [name, () => arguments, expect] (`like` compares the rings traced).
+ */
+export const TRACE = [
+  ['trace: a Uint8Array traces like a Uint8ClampedArray', () => [image(32, 24, RING, Uint8Array), 32, 24], { like: () => [image(32, 24, RING), 32, 24] }],
+  ['trace: the defaults are threshold 128 and tolerance 1', () => [image(32, 24, RING), 32, 24], { like: () => [image(32, 24, RING), 32, 24, 128, 1] }],
+  ['trace: bytes in a plain array', () => [[0, 0, 0, 255], 1, 1], TRACE_TYPE('an array')],
+  ['trace: bytes in a Float32Array', () => [new Float32Array(4), 1, 1], TRACE_TYPE('a typed array')],
+  ['trace: no bytes', () => [], TRACE_TYPE('undefined')],
+  ['trace: a Proxy of a Uint8Array', () => [new Proxy(image(2, 2, () => true), {}), 2, 2], 'cannot read the RGBA pixels: this is not a typed array.'],
+  ['trace: a length that is not 4 × w × h', () => [new Uint8Array(12), 2, 2], 'the RGBA buffer has 12 bytes, a 2×2 image needs 4 × 2 × 2 = 16'],
+  ['trace: a width of 1.5', () => [new Uint8Array(12), 1.5, 2], 'the width must be a whole number of pixels from 0 to 4294967295, got 1.5'],
+  ['trace: a negative height', () => [new Uint8Array(12), 3, -1], 'the height must be a whole number of pixels from 0 to 4294967295, got -1'],
+  ['trace: a string width', () => [new Uint8Array(16), '2', 2], 'the width must be a number, got "2"'],
+  ['trace: a missing height', () => [new Uint8Array(16), 2], 'the height must be a number, got undefined'],
+  ['trace: an image of no pixel', () => [new Uint8Array(0), 0, 0], 'the image is 0×0 pixels: it has no pixel'],
+  ['trace: an image over 4096 × 4096', () => [new Uint8Array(4), 4097, 4096], 'the image is 4097×4096 = 16781312 pixels, more than the limit of 16777216'],
+  ['trace: threshold 256', () => [image(32, 24, RING), 32, 24, 256], 'the alpha threshold must be a whole number from 0 to 255, got 256'],
+  ['trace: threshold 0.5', () => [image(32, 24, RING), 32, 24, 0.5], 'the alpha threshold must be a whole number from 0 to 255, got 0.5'],
+  ['trace: threshold a string', () => [image(32, 24, RING), 32, 24, '128'], 'the alpha threshold must be a number, got "128"'],
+  ['trace: tolerance NaN', () => [image(32, 24, RING), 32, 24, 128, NaN], 'the tolerance must be a number of pixels ≥ 0, got NaN'],
+  ['trace: tolerance negative', () => [image(32, 24, RING), 32, 24, 128, -1], 'the tolerance must be a number of pixels ≥ 0, got -1'],
+  ['trace: threshold and tolerance null are the defaults', () => [image(32, 24, RING), 32, 24, null, null], { like: () => [image(32, 24, RING), 32, 24] }],
+  ['trace: no opaque pixel', () => [image(32, 24, () => false), 32, 24], 'no pixel of the image has alpha ≥ 128: there is nothing to trace'],
+  ['trace: only specks', () => [image(32, 24, (x, y) => x % 8 === 0 && y % 8 === 0), 32, 24], 'the pixels with alpha ≥ 128 form only specks of under 4 pixels², which tracing drops: there is nothing to trace'],
+];
+
 /** The object every call is tried on: two strikes, the second at t = 40, the view sought
  * back to t = 20 — so a refused call that wrongly branched history or moved time shows. */
 export function object(Fracture) {
@@ -261,6 +316,29 @@ export function checkBuild({ Fracture }, [, args, expect]) {
   f.free();
   return ok ? null : 'a later build failed';
 }
+
+/** Checks one TRACE case on both tracers; null if it holds, else what went wrong. */
+export function checkTrace(kiretsu, [, args, expect]) {
+  for (const name of ['outlineFromAlpha', 'islandsFromAlpha']) {
+    const trace = kiretsu[name];
+    if (typeof expect === 'object') {
+      const same = JSON.stringify(trace(...args()), rings) === JSON.stringify(trace(...expect.like()), rings);
+      if (!same) return `${name}: differs from the equivalent trace`;
+      continue;
+    }
+    const failure = mismatch(thrown(() => trace(...args())), expect);
+    if (failure) return `${name}: ${failure}`;
+  }
+  // What it traces builds an object, holes and all.
+  const traced = kiretsu.outlineFromAlpha(image(32, 24, RING), 32, 24);
+  const f = new kiretsu.Fracture(traced, { cellSize: 3 });
+  const ok = traced.length === 2 && f.cellCount > 10;
+  f.free();
+  return ok ? null : 'a later trace failed';
+}
+
+/** JSON of rings: typed arrays as plain arrays. */
+const rings = (key, value) => (ArrayBuffer.isView(value) ? [...value] : value);
 
 /** Checks one CALLS case against `twin` (useIt of an untouched object); null if it holds. */
 export function checkCall({ Fracture }, [, call, expect], twin) {
@@ -347,9 +425,10 @@ export function checkFreed({ Fracture }) {
  * growth of wasm memory over the rounds after the first (0 when nothing leaks) and
  * whether the module still gives the same state as before.
  */
-export function barrage({ Fracture }, memory, atLeast) {
+export function barrage({ Fracture, outlineFromAlpha }, memory, atLeast) {
   const leaky = [...BUILD.filter(([, , e]) => typeof e === 'string').map(([, args]) => () => new Fracture(...args())),
-    ...CALLS.filter(([, , e]) => typeof e === 'string').map(([, call]) => call)];
+    ...CALLS.filter(([, , e]) => typeof e === 'string').map(([, call]) => call),
+    ...TRACE.filter(([, , e]) => typeof e === 'string').map(([, args]) => () => outlineFromAlpha(...args()))];
   const f = object(Fracture), untouched = object(Fracture);
   const twin = useIt(untouched);
   untouched.free();

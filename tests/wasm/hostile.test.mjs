@@ -8,7 +8,7 @@ import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { loadPkg, openPage, pkgDir, root, serve } from './harness.mjs';
-import { BUILD, CALLS, barrage, checkBuild, checkCall, checkFreed, members, object, useIt } from './hostile-cases.mjs';
+import { BUILD, CALLS, TRACE, barrage, checkBuild, checkCall, checkFreed, checkTrace, members, object, useIt } from './hostile-cases.mjs';
 
 const kiretsu = await loadPkg();
 const { Fracture } = kiretsu;
@@ -21,7 +21,8 @@ test('the table covers every JS entry point that takes input', () => {
   for (const m of ['strike', 'seek', 'propagate', 'stepSize', 'setMaterial', 'render']) {
     assert.ok(called.includes(m), m);
   }
-  assert.equal(new Set([...BUILD, ...CALLS].map(([name]) => name)).size, BUILD.length + CALLS.length, 'unique names');
+  assert.equal(new Set([...BUILD, ...CALLS, ...TRACE].map(([name]) => name)).size, BUILD.length + CALLS.length + TRACE.length, 'unique names');
+  assert.ok(TRACE.length >= 20);
 });
 
 test('docs/hostile-input.md lists every case, and names only cases and tests that exist', () => {
@@ -32,7 +33,7 @@ test('docs/hostile-input.md lists every case, and names only cases and tests tha
     const test = row.split(' | ').at(-1);
     for (const [, name] of test.matchAll(/`([^`]+)`/g)) named.add(name);
   }
-  const cases = [...BUILD, ...CALLS].map(([name]) => name);
+  const cases = [...BUILD, ...CALLS, ...TRACE].map(([name]) => name);
   const tests = readFileSync(new URL(import.meta.url), 'utf8').matchAll(/^test\('([^']+)'/gm);
   const known = new Set([...cases, ...[...tests].map(([, t]) => t)]);
   assert.deepEqual(cases.filter((c) => !named.has(c)), [], 'cases missing from the doc');
@@ -45,6 +46,10 @@ for (const c of BUILD) {
 
 for (const c of CALLS) {
   test(`on an object: ${c[0]}`, () => assert.equal(checkCall(kiretsu, c, twin), null));
+}
+
+for (const c of TRACE) {
+  test(`tracing: ${c[0]}`, () => assert.equal(checkTrace(kiretsu, c), null));
 }
 
 test('every member of a freed object throws an Error naming it; free() twice is harmless', () => {
@@ -106,10 +111,14 @@ test('Chromium: the same table, the freed members and the barrage', async () => 
       const f = h.checkCall(kiretsu, c, twin);
       if (f) failures.push(`on an object: ${c[0]}: ${f}`);
     }
+    for (const c of h.TRACE) {
+      const f = h.checkTrace(kiretsu, c);
+      if (f) failures.push(`tracing: ${c[0]}: ${f}`);
+    }
     const freed = h.checkFreed(kiretsu);
     failures.push(...freed.failures);
     const leak = h.barrage(kiretsu, memory, 3000);
-    return { failures, tried: freed.tried.length, leak, cases: h.BUILD.length + h.CALLS.length, agent: navigator.userAgent };
+    return { failures, tried: freed.tried.length, leak, cases: h.BUILD.length + h.CALLS.length + h.TRACE.length, agent: navigator.userAgent };
   });
   assert.match(result.agent, /Chrome\//);
   assert.deepEqual(result.failures, []);

@@ -18,11 +18,14 @@ test('the declarations have no `any`', () => {
   }
 });
 
-test('the declarations name the contract: FractureOptions, KiretsuEvent, BodyInfo, Symbol.dispose', () => {
+test('the declarations name the contract: FractureOptions, KiretsuEvent, BodyInfo, outlines with holes, Symbol.dispose', () => {
   const dts = readFileSync(join(pkgDir, 'kiretsu.d.ts'), 'utf8');
   for (const want of [
     'export interface FractureOptions', 'export type KiretsuEvent', 'export interface BodyInfo',
-    'constructor(outline: Float64Array | [number, number][], options?: FractureOptions);',
+    'constructor(outline: OutlineInput, options?: FractureOptions);',
+    'export type OutlineInput = OutlineRing | OutlineRing[];', 'outlineRings(): Float64Array[];',
+    'export function outlineFromAlpha(rgba: Uint8Array | Uint8ClampedArray, width: number, height: number, threshold?: number | null, tolerance?: number | null): Float64Array[];',
+    'export function islandsFromAlpha(rgba: Uint8Array | Uint8ClampedArray, width: number, height: number, threshold?: number | null, tolerance?: number | null): Float64Array[][];',
     'strike(x: number, y: number, dx: number, dy: number, reach?: number | null): number;',
     'drainEvents(): KiretsuEvent[];', 'bodies(): BodyInfo[];', '[Symbol.dispose](): void;',
     'render(width: number, height: number, transforms?: Float64Array | null): Uint8ClampedArray;',

@@ -9,7 +9,7 @@ use super::cracks::Cracks;
 use super::events::Items;
 use super::glue::{bad, js_error};
 use super::options::options;
-use super::read::{describe, expect_number, points};
+use super::read::{describe, expect_number, outline as read_outline};
 use super::render::Picture;
 use crate::fracture::{self, Material};
 
@@ -80,15 +80,16 @@ impl Fracture {
 
 #[wasm_bindgen]
 impl Fracture {
-    /// Builds a fracture object from an outline (a simple polygon, concave allowed, either
-    /// orientation; y up) and options. Throws an `Error` naming the bad input.
+    /// Builds a fracture object from an outline and options. The outline is one ring (a
+    /// simple polygon, concave allowed, either orientation; y up) as flat x,y pairs or
+    /// `[x, y]` pairs, or a list of such rings: the outer one first, then its holes (what
+    /// `outlineFromAlpha` returns). Throws an `Error` naming the bad input.
     #[wasm_bindgen(constructor)]
     pub fn new(
-        #[wasm_bindgen(unchecked_param_type = "Float64Array | [number, number][]")]
-        outline: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "OutlineInput")] outline: JsValue,
         #[wasm_bindgen(unchecked_optional_param_type = "FractureOptions")] options: Option<JsValue>,
     ) -> Result<Fracture, JsError> {
-        let outline = points(&outline, "outline", "outline point")?;
+        let outline = read_outline(&outline)?;
         let options = self::options(&options.unwrap_or(JsValue::UNDEFINED))?;
         let inner = fracture::Fracture::new(&outline, &options).map_err(js_error)?;
         Ok(Fracture {

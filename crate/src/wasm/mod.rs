@@ -33,7 +33,9 @@ mod options; // `FractureOptions` read from a JS object
 mod queries; // counts, the outline, the state JSON: numbers and copies
 mod read; // the caller's values read without a throw reaching wasm: numbers, points
 mod render; // `render` and `transformBuffer`: the kept picture and the moved bodies
+mod trace; // `outlineFromAlpha` and `islandsFromAlpha`: rings traced from a sprite
 mod types; // the TypeScript types of the JS objects taken and returned
 mod views; // zero-copy typed-array views into wasm memory
 
 pub use fracture::Fracture;
+pub use trace::{islands_from_alpha, outline_from_alpha};

@@ -83,7 +83,7 @@ pub(super) fn options(v: &JsValue) -> Result<Options, JsError> {
         };
     }
     if let Some(a) = field("anchors")? {
-        o.anchors = points(&a, "anchors", "anchor")?;
+        o.anchors = points(&a, "the anchors", "anchor")?;
     }
     Ok(o)
 }

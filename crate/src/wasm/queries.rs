@@ -1,7 +1,7 @@
 //! The numbers and copies: counts of the pattern and of the state now, the outline, the
 //! state as JSON.
 
-use js_sys::Float64Array;
+use js_sys::{Array, Float64Array};
 use wasm_bindgen::prelude::*;
 
 use super::Fracture;
@@ -50,17 +50,17 @@ impl Fracture {
         Float64Array::from(&[min.x, min.y, max.x, max.y][..])
     }
 
-    /// The outline's points, flat x,y, counter-clockwise (a copy).
+    /// The outline's outer ring, flat x,y, counter-clockwise (a copy); its holes are in
+    /// [`outlineRings`](Self::outline_rings).
     pub fn outline(&self) -> Float64Array {
-        let flat: Vec<f64> = self
-            .inner
-            .pattern()
-            .outline()
-            .points()
-            .iter()
-            .flat_map(|p| [p.x, p.y])
-            .collect();
-        Float64Array::from(&flat[..])
+        flat(self.inner.pattern().outline().points())
+    }
+
+    /// Every ring of the outline, flat x,y (copies): the outer ring counter-clockwise
+    /// first, then the holes clockwise — a form `new Fracture` takes.
+    #[wasm_bindgen(js_name = outlineRings, unchecked_return_type = "Float64Array[]")]
+    pub fn outline_rings(&self) -> Array {
+        self.inner.pattern().outline().rings().map(flat).collect()
     }
 
     /// The state as JSON, byte for byte what `kiretsu simulate` writes.
@@ -68,4 +68,10 @@ impl Fracture {
     pub fn state_json(&self) -> String {
         crate::scenario::state_json(&self.inner)
     }
+}
+
+/// Points as a `Float64Array` of flat x,y pairs (a copy).
+pub(super) fn flat(points: &[glam::DVec2]) -> Float64Array {
+    let flat: Vec<f64> = points.iter().flat_map(|p| [p.x, p.y]).collect();
+    Float64Array::from(&flat[..])
 }

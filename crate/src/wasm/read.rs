@@ -72,40 +72,41 @@ pub(super) fn expect_number(v: &JsValue, what: impl FnOnce() -> String) -> Resul
         .ok_or_else(|| bad(format!("{} must be a number, got {}", what(), describe(v))))
 }
 
-/// Refuses more than [`MAX_POINTS`] points.
+/// Refuses more than [`MAX_POINTS`] points; `what` names the whole, with its article.
 fn too_many(what: &str, n: u32) -> Result<(), JsError> {
     if n > MAX_POINTS {
         return Err(bad(format!(
-            "the {what} must have at most {MAX_POINTS} points, got {n}"
+            "{what} must have at most {MAX_POINTS} points, got {n}"
         )));
     }
     Ok(())
 }
 
 /// Points from a `Float64Array` of flat x,y pairs or an array of `[x, y]` pairs. `what`
-/// names the whole ("outline"), `item` one point ("outline point", "anchor").
+/// names the whole with its article ("the outline", "hole 2"), `item` one point
+/// ("outline point", "anchor").
 pub(super) fn points(v: &JsValue, what: &str, item: &str) -> Result<Vec<[f64; 2]>, JsError> {
     if v.is_instance_of::<Float64Array>() {
-        let copy = kiretsu_copy_f64(v)
-            .map_err(|e| bad(format!("cannot read the {what}: {}", reason(&e))))?;
+        let copy =
+            kiretsu_copy_f64(v).map_err(|e| bad(format!("cannot read {what}: {}", reason(&e))))?;
         too_many(what, copy.length() / 2)?;
         let flat = copy.to_vec();
         if flat.len() % 2 != 0 {
             return Err(bad(format!(
-                "the {what} must hold x,y pairs, but its Float64Array has an odd length {}",
+                "{what} must hold x,y pairs, but its Float64Array has an odd length {}",
                 flat.len()
             )));
         }
         return Ok(flat.chunks_exact(2).map(|p| [p[0], p[1]]).collect());
     }
-    let array = is_array(v).map_err(|e| bad(format!("cannot read the {what}: {}", reason(&e))))?;
+    let array = is_array(v).map_err(|e| bad(format!("cannot read {what}: {}", reason(&e))))?;
     if !array {
         return Err(bad(format!(
-            "the {what} must be a Float64Array or an array of [x, y] pairs, got {}",
+            "{what} must be a Float64Array or an array of [x, y] pairs, got {}",
             describe(v)
         )));
     }
-    let n = length(v, || format!("the {what}"))?;
+    let n = length(v, || what.to_string())?;
     too_many(what, n)?;
     let mut out = Vec::new();
     for i in 0..n {
@@ -132,6 +133,64 @@ pub(super) fn points(v: &JsValue, what: &str, item: &str) -> Result<Vec<[f64; 2]
             expect_number(&x, || format!("{item} {i} x"))?,
             expect_number(&y, || format!("{item} {i} y"))?,
         ]);
+    }
+    Ok(out)
+}
+
+/// An outline from JS: one ring (a `Float64Array` of flat x,y pairs or an array of
+/// `[x, y]` pairs), or an array of rings, each of those forms — the outer ring first,
+/// then the holes. An array whose first item is a `Float64Array`, or an array whose own
+/// first item is an array, is a list of rings.
+pub(super) fn outline(v: &JsValue) -> Result<Vec<Vec<[f64; 2]>>, JsError> {
+    if !v.is_instance_of::<Float64Array>() {
+        let array =
+            is_array(v).map_err(|e| bad(format!("cannot read the outline: {}", reason(&e))))?;
+        if !array {
+            return Err(bad(format!(
+                "the outline must be a Float64Array, an array of [x, y] pairs or an array of \
+                 rings, got {}",
+                describe(v)
+            )));
+        }
+        if is_list_of_rings(v)? {
+            return rings(v);
+        }
+    }
+    Ok(vec![points(v, "the outline", "outline point")?])
+}
+
+/// Whether the array `v` holds rings rather than points (see [`outline`]).
+fn is_list_of_rings(v: &JsValue) -> Result<bool, JsError> {
+    let first = read(v, &0.into(), || "outline point 0".into())?;
+    if first.is_instance_of::<Float64Array>() {
+        return Ok(true);
+    }
+    if !is_array(&first).unwrap_or(false) {
+        return Ok(false);
+    }
+    let inner = read(&first, &0.into(), || "outline point 0".into())?;
+    Ok(inner.is_instance_of::<Float64Array>() || is_array(&inner).unwrap_or(false))
+}
+
+/// The rings of the array `v`: the outer one, then the holes.
+fn rings(v: &JsValue) -> Result<Vec<Vec<[f64; 2]>>, JsError> {
+    let n = length(v, || "the outline".into())?;
+    if n > MAX_POINTS {
+        return Err(bad(format!(
+            "the outline must have at most {MAX_POINTS} rings, got {n}"
+        )));
+    }
+    let mut out = Vec::new();
+    let mut total = 0u32;
+    for r in 0..n {
+        let ring = read(v, &r.into(), || format!("ring {r} of the outline"))?;
+        let points = match r {
+            0 => points(&ring, "the outer ring", "outline point")?,
+            _ => points(&ring, &format!("hole {r}"), &format!("hole {r} point"))?,
+        };
+        total = total.saturating_add(points.len() as u32);
+        too_many("the outline", total)?;
+        out.push(points);
     }
     Ok(out)
 }

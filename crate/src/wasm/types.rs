@@ -5,6 +5,12 @@ use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen(typescript_custom_section)]
 const TYPES: &'static str = r#"
+/** One ring of an outline: flat x,y pairs, or `[x, y]` pairs (y up, either orientation). */
+export type OutlineRing = Float64Array | [number, number][];
+
+/** An outline: one ring, or a list of rings — the outer one first, then its holes. */
+export type OutlineInput = OutlineRing | OutlineRing[];
+
 /** How a `Fracture` is made; every field is optional. Unknown fields are an error. */
 export interface FractureOptions {
   /** Poisson-disk minimum distance between sites (world units), default 20. */

@@ -210,9 +210,14 @@ impl Faces {
                 outside,
             });
         }
-        if beyond != rings {
+        if beyond > rings {
             return Err(arrangement_error(
                 "the Voronoi arrangement has more than one outer face",
+            ));
+        }
+        if beyond < rings {
+            return Err(arrangement_error(
+                "a face of the Voronoi arrangement runs both inside and outside the outline",
             ));
         }
         Ok(Faces { faces, face_of })
