@@ -32,9 +32,10 @@ after(async () => {
   rmSync(scratch, { recursive: true, force: true });
 });
 
-test('there are scenarios covering both models, concave outlines, several strikes, seek back', () => {
+test('there are scenarios covering both models, concave outlines, holes, several strikes, seek back', () => {
   const all = files.map((f) => JSON.parse(readFileSync(join(dir, f), 'utf8')));
   assert.ok(all.length >= 4);
+  assert.ok(all.some((s) => Array.isArray(s.outline[0][0])), 'an outline with holes (a list of rings)');
   assert.ok(all.some((s) => s.model === 'nodes') && all.some((s) => s.model === 'breakpoints'));
   assert.ok(all.some((s) => s.actions.filter((a) => a.strike).length >= 3));
   assert.ok(all.some((s) => s.anchors?.length));

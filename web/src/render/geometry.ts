@@ -15,7 +15,8 @@ export class Geometry {
   readonly coords: Float64Array;
   readonly offsets: Uint32Array;
   readonly cellCount: number;
-  readonly outline: Float64Array;
+  /** The outline's rings, flat x,y: the outer one, then the holes. */
+  readonly outline: Float64Array[];
   readonly bounds: Float64Array;
   private borders?: Path2D;
   private outlinePath?: Path2D;
@@ -30,7 +31,7 @@ export class Geometry {
   private grid?: { x0: number; y0: number; size: number; nx: number; ny: number; start: Uint32Array; cells: Uint32Array };
 
   constructor(f: Fracture) {
-    this.outline = f.outline();
+    this.outline = f.outlineRings();
     this.bounds = f.bounds();
     this.cellCount = f.cellCount;
     this.coords = f.cellCoords().slice();
@@ -82,15 +83,17 @@ export class Geometry {
     return this.borders;
   }
 
+  /** Every ring of the outline as a closed subpath (fill it with 'evenodd' to leave the holes). */
   outlinePath2D(): Path2D {
     if (!this.outlinePath) {
       const p = new Path2D();
-      const o = this.outline;
-      for (let i = 0; i + 1 < o.length; i += 2) {
-        if (i === 0) p.moveTo(o[0]!, o[1]!);
-        else p.lineTo(o[i]!, o[i + 1]!);
+      for (const o of this.outline) {
+        for (let i = 0; i + 1 < o.length; i += 2) {
+          if (i === 0) p.moveTo(o[0]!, o[1]!);
+          else p.lineTo(o[i]!, o[i + 1]!);
+        }
+        p.closePath();
       }
-      p.closePath();
       this.outlinePath = p;
     }
     return this.outlinePath;

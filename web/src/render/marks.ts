@@ -195,7 +195,7 @@ export class Marks {
     this.sheet.world(fr);
     const s = fr.view.scale;
     ctx.fillStyle = COLORS.main;
-    ctx.fill(fr.geometry.outlinePath2D());
+    ctx.fill(fr.geometry.outlinePath2D(), 'evenodd');
     ctx.strokeStyle = COLORS.border;
     ctx.lineWidth = (0.8 * fr.dpr) / s;
     ctx.lineJoin = 'round';
