@@ -114,7 +114,7 @@ fn anchors(v: &JsValue) -> Result<Vec<Anchor>, JsError> {
         )));
     }
     let n = length(v, || "the anchors".into())?;
-    too_many("anchors", n)?;
+    too_many("the anchors", n)?;
     let mut out = Vec::new();
     let mut total = 0u32;
     for i in 0..n {
@@ -149,7 +149,7 @@ fn anchors(v: &JsValue) -> Result<Vec<Anchor>, JsError> {
             Anchor::Point(_) => 1,
             Anchor::Polyline(points) => points.len() as u32,
         });
-        too_many("anchors", total)?;
+        too_many("the anchors", total)?;
         out.push(anchor);
     }
     Ok(out)

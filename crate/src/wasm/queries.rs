@@ -1,7 +1,7 @@
 //! The numbers and copies: counts of the pattern and of the state now, the outline, the
 //! state as JSON.
 
-use js_sys::Float64Array;
+use js_sys::{Array, Float64Array};
 use wasm_bindgen::prelude::*;
 
 use super::read::expect_number;
@@ -84,16 +84,17 @@ impl Fracture {
         Float64Array::from(&[min.x, min.y, max.x, max.y][..])
     }
 
-    /// The outline's points, flat x,y, counter-clockwise (a copy, made in JS: no wasm
-    /// memory is asked for).
+    /// The outline's outer ring, flat x,y, counter-clockwise (a copy); its holes are in
+    /// [`outlineRings`](Self::outline_rings).
     pub fn outline(&self) -> Float64Array {
-        let points = self.inner.pattern().outline().points();
-        let flat = Float64Array::new_with_length(2 * points.len() as u32);
-        for (i, p) in points.iter().enumerate() {
-            flat.set_index(2 * i as u32, p.x);
-            flat.set_index(2 * i as u32 + 1, p.y);
-        }
-        flat
+        flat(self.inner.pattern().outline().points())
+    }
+
+    /// Every ring of the outline, flat x,y (copies): the outer ring counter-clockwise
+    /// first, then the holes clockwise — a form `new Fracture` takes.
+    #[wasm_bindgen(js_name = outlineRings, unchecked_return_type = "Float64Array[]")]
+    pub fn outline_rings(&self) -> Array {
+        self.inner.pattern().outline().rings().map(flat).collect()
     }
 
     /// The state as JSON, byte for byte what `kiretsu simulate` writes.
@@ -101,4 +102,15 @@ impl Fracture {
     pub fn state_json(&self) -> String {
         crate::scenario::state_json(&self.inner)
     }
+}
+
+/// Points as a `Float64Array` of flat x,y pairs (a copy).
+// Made in JS, number by number: no wasm memory is asked for, so no view is detached.
+pub(super) fn flat(points: &[glam::DVec2]) -> Float64Array {
+    let flat = Float64Array::new_with_length(2 * points.len() as u32);
+    for (i, p) in points.iter().enumerate() {
+        flat.set_index(2 * i as u32, p.x);
+        flat.set_index(2 * i as u32 + 1, p.y);
+    }
+    flat
 }
