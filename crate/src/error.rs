@@ -275,231 +275,263 @@ pub enum Error {
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Error::NotFinite { what } => write!(f, "{what} is not a finite number"),
+        // The messages in four parts, by what was given.
+        outline(self, f)
+            .or_else(|| object(self, f))
+            .or_else(|| image(self, f))
+            .or_else(|| body(self, f))
+            .unwrap_or_else(|| unreachable!("every error has a message"))
+    }
+}
+
+/// The message of an error about an outline and its rings; `None` for the others.
+fn outline(e: &Error, f: &mut fmt::Formatter<'_>) -> Option<fmt::Result> {
+    Some(match e {
+        Error::NotFinite { what } => write!(f, "{what} is not a finite number"),
+        Error::TooFewPoints { count } => {
+            write!(f, "the outline needs at least 3 points, it has {count}")
+        }
+        Error::RepeatedPoint { first, second } => {
+            write!(f, "outline points {first} and {second} are the same point")
+        }
+        Error::ZeroArea => write!(f, "the outline encloses no area"),
+        Error::CoordinateTooLarge { what, value } => write!(
+            f,
+            "{what} is {}, beyond ±3.2e60 (2^201), the largest the triangulation can take",
+            Num(*value)
+        ),
+        Error::OutlineTooSmall { extent, min } => write!(
+            f,
+            "the outline is too small to triangulate: it spans {}, at least {} is needed",
+            Num(*extent),
+            Num(*min)
+        ),
+        Error::SelfIntersecting { first, second } => write!(
+            f,
+            "the outline intersects itself: edge {first} crosses edge {second}"
+        ),
+        Error::BadHole { hole, error } => match **error {
             Error::TooFewPoints { count } => {
-                write!(f, "the outline needs at least 3 points, it has {count}")
+                write!(f, "hole {hole} needs at least 3 points, it has {count}")
             }
-            Error::RepeatedPoint { first, second } => {
-                write!(f, "outline points {first} and {second} are the same point")
-            }
-            Error::ZeroArea => write!(f, "the outline encloses no area"),
-            Error::CoordinateTooLarge { what, value } => write!(
+            Error::RepeatedPoint { first, second } => write!(
                 f,
-                "{what} is {}, beyond ±3.2e60 (2^201), the largest the triangulation can take",
-                Num(*value)
+                "points {first} and {second} of hole {hole} are the same point"
             ),
-            Error::OutlineTooSmall { extent, min } => write!(
-                f,
-                "the outline is too small to triangulate: it spans {}, at least {} is needed",
-                Num(*extent),
-                Num(*min)
-            ),
+            Error::ZeroArea => write!(f, "hole {hole} encloses no area"),
             Error::SelfIntersecting { first, second } => write!(
                 f,
-                "the outline intersects itself: edge {first} crosses edge {second}"
+                "hole {hole} intersects itself: edge {first} crosses edge {second}"
             ),
-            Error::BadHole { hole, error } => match **error {
-                Error::TooFewPoints { count } => {
-                    write!(f, "hole {hole} needs at least 3 points, it has {count}")
-                }
-                Error::RepeatedPoint { first, second } => write!(
-                    f,
-                    "points {first} and {second} of hole {hole} are the same point"
-                ),
-                Error::ZeroArea => write!(f, "hole {hole} encloses no area"),
-                Error::SelfIntersecting { first, second } => write!(
-                    f,
-                    "hole {hole} intersects itself: edge {first} crosses edge {second}"
-                ),
-                ref other => write!(f, "hole {hole}: {other}"),
-            },
-            Error::RingsTouch { first: 0, second } => {
-                write!(f, "hole {second} crosses or touches the outer ring")
-            }
-            Error::RingsTouch { first, second } => {
-                write!(f, "holes {first} and {second} cross or touch")
-            }
-            Error::HoleOutside { hole } => {
-                write!(f, "hole {hole} is not inside the outer ring")
-            }
-            Error::HoleInHole { hole, other } => write!(f, "hole {hole} lies inside hole {other}"),
-            Error::BadCellSize { value } => {
-                write!(
-                    f,
-                    "the cell size must be a positive number, got {}",
-                    Num(*value)
-                )
-            }
-            Error::TooManyCells { estimated, limit } => {
-                let about = if *estimated == u64::MAX {
-                    "more than 1.8e19".to_string() // the estimate saturated
-                } else {
-                    format!("about {estimated}")
-                };
-                write!(
-                    f,
-                    "the cell size is too small: the pattern would have {about} cells, \
-                     more than the limit of {limit}"
-                )
-            }
-            Error::GridTooLarge {
-                squares,
-                limit,
-                cells,
-            } => write!(
+            ref other => write!(f, "hole {hole}: {other}"),
+        },
+        Error::RingsTouch { first: 0, second } => {
+            write!(f, "hole {second} crosses or touches the outer ring")
+        }
+        Error::RingsTouch { first, second } => {
+            write!(f, "holes {first} and {second} cross or touch")
+        }
+        Error::HoleOutside { hole } => {
+            write!(f, "hole {hole} is not inside the outer ring")
+        }
+        Error::HoleInHole { hole, other } => write!(f, "hole {hole} lies inside hole {other}"),
+        _ => return None,
+    })
+}
+
+/// The message of an error about an object: its pattern, material, strikes, times, anchors; a scenario; `None` for the others.
+fn object(e: &Error, f: &mut fmt::Formatter<'_>) -> Option<fmt::Result> {
+    Some(match e {
+        Error::BadCellSize { value } => {
+            write!(
                 f,
-                "the outline's bounding box is too large for the cell size: the sampler's grid \
-                 over it would have about {squares} squares, more than the limit of {limit} \
-                 (the pattern itself would have about {cells} cells)"
-            ),
-            Error::BadMaterial { name, value } => {
-                write!(f, "{name} must be a positive number, got {}", Num(*value))
-            }
-            Error::BadStepSize { value } => {
-                write!(
-                    f,
-                    "the step size Δd must be a positive number, got {}",
-                    Num(*value)
-                )
-            }
-            Error::ZeroDirection => {
-                write!(f, "the strike direction must be a non-zero, finite vector")
-            }
-            Error::BadReach { value } => {
-                write!(
-                    f,
-                    "the reach must be a positive number (or none), got {}",
-                    Num(*value)
-                )
-            }
-            Error::TimeOverflow { time, distance } => write!(
-                f,
-                "propagating {} from time {} would pass the largest time, {}",
-                Num(*distance),
-                Num(*time),
-                Num(f64::MAX)
-            ),
-            Error::BadTime { what, value } => {
-                write!(
-                    f,
-                    "the {what} must be a finite number ≥ 0, got {}",
-                    Num(*value)
-                )
-            }
-            Error::Outside { what, x, y } => write!(
-                f,
-                "the {what} point ({}, {}) is outside the object",
-                Num(*x),
-                Num(*y)
-            ),
-            Error::NotOnBody { body, x, y } => write!(
-                f,
-                "the strike point ({}, {}) is not on body {body} where its transform puts it",
-                Num(*x),
-                Num(*y)
-            ),
-            Error::ShortAnchor { index, count } => write!(
-                f,
-                "anchor {index} must be a point or a polyline of at least 2 points, got {count} point{}",
-                if *count == 1 { "" } else { "s" }
-            ),
-            Error::AnchorMisses { index } => {
-                write!(f, "anchor {index} touches no cell of the object")
-            }
-            Error::Pattern { message } => write!(f, "could not build the pattern: {message}"),
-            Error::Scenario { message } => write!(f, "bad scenario: {message}"),
-            Error::ImageSize {
-                width,
-                height,
-                limit,
-            } => {
-                if *width == 0 || *height == 0 {
-                    write!(f, "the image is {width}×{height} pixels: it has no pixel")
-                } else {
-                    write!(
-                        f,
-                        "the image is {width}×{height} = {} pixels, more than the limit of {limit}",
-                        u64::from(*width) * u64::from(*height)
-                    )
-                }
-            }
-            Error::RgbaLength { len, width, height } => write!(
-                f,
-                "the RGBA buffer has {len} bytes, a {width}×{height} image needs 4 × {width} × \
-                 {height} = {}",
-                4 * u64::from(*width) * u64::from(*height)
-            ),
-            Error::BadTolerance { value } => write!(
-                f,
-                "the tolerance must be a number of pixels ≥ 0, got {}",
+                "the cell size must be a positive number, got {}",
                 Num(*value)
-            ),
-            Error::NoSolidPixel { threshold } => write!(
+            )
+        }
+        Error::TooManyCells { estimated, limit } => {
+            let about = if *estimated == u64::MAX {
+                "more than 1.8e19".to_string() // the estimate saturated
+            } else {
+                format!("about {estimated}")
+            };
+            write!(
                 f,
-                "no pixel of the image has alpha ≥ {threshold}: there is nothing to trace"
-            ),
-            Error::OnlySpecks {
-                threshold,
-                min_area,
-            } => write!(
+                "the cell size is too small: the pattern would have {about} cells, \
+                 more than the limit of {limit}"
+            )
+        }
+        Error::GridTooLarge {
+            squares,
+            limit,
+            cells,
+        } => write!(
+            f,
+            "the outline's bounding box is too large for the cell size: the sampler's grid \
+             over it would have about {squares} squares, more than the limit of {limit} \
+             (the pattern itself would have about {cells} cells)"
+        ),
+        Error::BadMaterial { name, value } => {
+            write!(f, "{name} must be a positive number, got {}", Num(*value))
+        }
+        Error::BadStepSize { value } => {
+            write!(
                 f,
-                "the pixels with alpha ≥ {threshold} form only specks of under {} pixels², \
-                 which tracing drops: there is nothing to trace",
-                Num(*min_area)
-            ),
-            Error::OutOfMemory { what, bytes } => {
+                "the step size Δd must be a positive number, got {}",
+                Num(*value)
+            )
+        }
+        Error::ZeroDirection => {
+            write!(f, "the strike direction must be a non-zero, finite vector")
+        }
+        Error::BadReach { value } => {
+            write!(
+                f,
+                "the reach must be a positive number (or none), got {}",
+                Num(*value)
+            )
+        }
+        Error::TimeOverflow { time, distance } => write!(
+            f,
+            "propagating {} from time {} would pass the largest time, {}",
+            Num(*distance),
+            Num(*time),
+            Num(f64::MAX)
+        ),
+        Error::BadTime { what, value } => {
+            write!(
+                f,
+                "the {what} must be a finite number ≥ 0, got {}",
+                Num(*value)
+            )
+        }
+        Error::Outside { what, x, y } => write!(
+            f,
+            "the {what} point ({}, {}) is outside the object",
+            Num(*x),
+            Num(*y)
+        ),
+        Error::NotOnBody { body, x, y } => write!(
+            f,
+            "the strike point ({}, {}) is not on body {body} where its transform puts it",
+            Num(*x),
+            Num(*y)
+        ),
+        Error::ShortAnchor { index, count } => write!(
+            f,
+            "anchor {index} must be a point or a polyline of at least 2 points, got {count} point{}",
+            if *count == 1 { "" } else { "s" }
+        ),
+        Error::AnchorMisses { index } => {
+            write!(f, "anchor {index} touches no cell of the object")
+        }
+        Error::Pattern { message } => write!(f, "could not build the pattern: {message}"),
+        Error::Scenario { message } => write!(f, "bad scenario: {message}"),
+        _ => return None,
+    })
+}
+
+/// The message of an error about an image to trace, and memory; `None` for the others.
+fn image(e: &Error, f: &mut fmt::Formatter<'_>) -> Option<fmt::Result> {
+    Some(match e {
+        Error::ImageSize {
+            width,
+            height,
+            limit,
+        } => {
+            if *width == 0 || *height == 0 {
+                write!(f, "the image is {width}×{height} pixels: it has no pixel")
+            } else {
                 write!(
                     f,
-                    "not enough memory for {what}: {bytes} bytes were asked for"
-                )
-            }
-            Error::BadMaxVertices { value } => {
-                write!(f, "max_vertices must be at least 3, got {value}")
-            }
-            Error::EmptyBody => write!(f, "the body has no cells"),
-            Error::NoSuchCell { cell, count } => write!(
-                f,
-                "cell {cell} does not exist: the pattern has {count} cells (ids 0 to {})",
-                count.saturating_sub(1)
-            ),
-            Error::RepeatedCell { cell } => {
-                write!(f, "cell {cell} is listed twice in the body's cells")
-            }
-            Error::NoSuchBody { body, count } => match count {
-                1 => write!(f, "body {body} does not exist: there is 1 body now (id 0)"),
-                _ => write!(
-                    f,
-                    "body {body} does not exist: there are {count} bodies now (ids 0 to {})",
-                    count.saturating_sub(1)
-                ),
-            },
-            Error::BadUvRect { min, max } => write!(
-                f,
-                "the UV rectangle must be finite with a positive width and height, got ({}, {}) to ({}, {})",
-                Num(min[0]),
-                Num(min[1]),
-                Num(max[0]),
-                Num(max[1])
-            ),
-            Error::TextureSize {
-                width,
-                height,
-                limit,
-            } => write!(
-                f,
-                "the texture's image is {width}×{height} pixels: each side must be 1 to {limit} pixels"
-            ),
-            Error::BadTextureRect { min, max } => {
-                let [x0, y0, x1, y1] = [min[0], min[1], max[0], max[1]].map(Num);
-                write!(
-                    f,
-                    "the texture rectangle must be finite with a positive width and height, \
-                     got ({x0}, {y0}) to ({x1}, {y1})"
+                    "the image is {width}×{height} = {} pixels, more than the limit of {limit}",
+                    u64::from(*width) * u64::from(*height)
                 )
             }
         }
-    }
+        Error::RgbaLength { len, width, height } => write!(
+            f,
+            "the RGBA buffer has {len} bytes, a {width}×{height} image needs 4 × {width} × \
+             {height} = {}",
+            4 * u64::from(*width) * u64::from(*height)
+        ),
+        Error::BadTolerance { value } => write!(
+            f,
+            "the tolerance must be a number of pixels ≥ 0, got {}",
+            Num(*value)
+        ),
+        Error::NoSolidPixel { threshold } => write!(
+            f,
+            "no pixel of the image has alpha ≥ {threshold}: there is nothing to trace"
+        ),
+        Error::OnlySpecks {
+            threshold,
+            min_area,
+        } => write!(
+            f,
+            "the pixels with alpha ≥ {threshold} form only specks of under {} pixels², \
+             which tracing drops: there is nothing to trace",
+            Num(*min_area)
+        ),
+        Error::OutOfMemory { what, bytes } => {
+            write!(
+                f,
+                "not enough memory for {what}: {bytes} bytes were asked for"
+            )
+        }
+        _ => return None,
+    })
+}
+
+/// The message of an error about a body's geometry, and a texture; `None` for the others.
+fn body(e: &Error, f: &mut fmt::Formatter<'_>) -> Option<fmt::Result> {
+    Some(match e {
+        Error::BadMaxVertices { value } => {
+            write!(f, "max_vertices must be at least 3, got {value}")
+        }
+        Error::EmptyBody => write!(f, "the body has no cells"),
+        Error::NoSuchCell { cell, count } => write!(
+            f,
+            "cell {cell} does not exist: the pattern has {count} cells (ids 0 to {})",
+            count.saturating_sub(1)
+        ),
+        Error::RepeatedCell { cell } => {
+            write!(f, "cell {cell} is listed twice in the body's cells")
+        }
+        Error::NoSuchBody { body, count } => match count {
+            1 => write!(f, "body {body} does not exist: there is 1 body now (id 0)"),
+            _ => write!(
+                f,
+                "body {body} does not exist: there are {count} bodies now (ids 0 to {})",
+                count.saturating_sub(1)
+            ),
+        },
+        Error::BadUvRect { min, max } => write!(
+            f,
+            "the UV rectangle must be finite with a positive width and height, got ({}, {}) to ({}, {})",
+            Num(min[0]),
+            Num(min[1]),
+            Num(max[0]),
+            Num(max[1])
+        ),
+        Error::TextureSize {
+            width,
+            height,
+            limit,
+        } => write!(
+            f,
+            "the texture's image is {width}×{height} pixels: each side must be 1 to {limit} pixels"
+        ),
+        Error::BadTextureRect { min, max } => {
+            let [x0, y0, x1, y1] = [min[0], min[1], max[0], max[1]].map(Num);
+            write!(
+                f,
+                "the texture rectangle must be finite with a positive width and height, \
+                 got ({x0}, {y0}) to ({x1}, {y1})"
+            )
+        }
+        _ => return None,
+    })
 }
 
 impl std::error::Error for Error {}
