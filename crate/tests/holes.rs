@@ -68,7 +68,7 @@ fn cell_polygon(p: &Pattern, c: u32) -> Vec<DVec2> {
 fn assert_partition(p: &Pattern) {
     p.check_invariants().unwrap();
     let o = p.outline();
-    let holes: f64 = o.rings().skip(1).map(|r| area(r)).sum();
+    let holes: f64 = o.rings().skip(1).map(area).sum();
     let total: f64 = p.cells().iter().map(|c| c.area).sum();
     let expected = area(o.ring(0)) - holes;
     assert!(
