@@ -25,7 +25,8 @@ stamp=pkg/.build-stamp
 build=yes
 if [[ "${1:-}" != "--force" && -f $stamp && -f pkg/kiretsu_bg.wasm ]]; then
   inputs=(crate/src crate/Cargo.toml Cargo.toml Cargo.lock .cargo scripts/build-wasm.sh scripts/wasm-guard.js scripts/package)
-  newer=$(find "${inputs[@]}" -newer "$stamp" -print -quit)
+  # (kiretsu/rapier, in scripts/package/rapier/, is built below every time.)
+  newer=$(find "${inputs[@]}" -path scripts/package/rapier -prune -o -newer "$stamp" -print -quit)
   if [[ -z $newer ]]; then build=no; fi
 fi
 
@@ -65,8 +66,9 @@ else
   echo "build-wasm: pkg/kiretsu_bg.wasm is up to date"
 fi
 
-# Every time (it is quick, and the README or its pictures may have changed): package.json,
-# and the README with what it shows and links to.
+# Every time (it is quick, and the README or its pictures may have changed): kiretsu/rapier,
+# package.json, and the README with what it shows and links to.
+node scripts/package/rapier/build.mjs
 node --input-type=module - <<'JS'
 import fs from 'node:fs';
 import path from 'node:path';
@@ -76,7 +78,9 @@ const { shippedFiles } = await import(pathToFileURL(path.resolve('scripts/markdo
 const own = ['kiretsu_bg.wasm', 'kiretsu.js', 'kiretsu.d.ts', 'kiretsu_bg.wasm.d.ts', 'snippets/',
   // scripts/package/entries.mjs
   'kiretsu-glue.js', 'kiretsu-load.js', 'kiretsu-node.js', 'kiretsu-node.cjs', 'kiretsu-node.d.ts', 'kiretsu-node.d.cts',
-  'kiretsu-inline.js', 'kiretsu-inline.d.ts', 'kiretsu-wasm-base64.js'];
+  'kiretsu-inline.js', 'kiretsu-inline.d.ts', 'kiretsu-wasm-base64.js',
+  // scripts/package/rapier/build.mjs
+  'kiretsu-rapier.js', 'kiretsu-rapier.d.ts', 'rapier/'];
 const absent = own.filter((f) => !fs.existsSync(path.join('pkg', f)));
 if (absent.length > 0) {
   console.error(`build-wasm: pkg/ lacks ${absent.join(', ')}: run \`npm run build -- --force\``);
@@ -122,6 +126,8 @@ const pkg = {
       default: './kiretsu.js',
     },
     './inline': { types: './kiretsu-inline.d.ts', default: './kiretsu-inline.js' },
+    // Rapier rigid bodies for the fracture object's bodies; the game passes its Rapier in.
+    './rapier': { types: './kiretsu-rapier.d.ts', default: './kiretsu-rapier.js' },
     './kiretsu_bg.wasm': './kiretsu_bg.wasm',
     './package.json': './package.json',
   },
