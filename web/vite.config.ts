@@ -1,15 +1,16 @@
 import { defineConfig } from 'vite';
 import { fileURLToPath } from 'node:url';
 
-// The playground imports the npm package as a game would (`import init from 'kiretsu'`);
-// the alias points that name at the wasm-pack build in ../pkg.
+// The playground imports the npm package as a game would (`import init from 'kiretsu'`,
+// `kiretsu/rapier`); the aliases point those names at the package built in ../pkg.
 export default defineConfig({
   root: fileURLToPath(new URL('.', import.meta.url)),
   base: './',
   resolve: {
-    alias: {
-      kiretsu: fileURLToPath(new URL('../pkg/kiretsu.js', import.meta.url)),
-    },
+    alias: [
+      { find: /^kiretsu$/, replacement: fileURLToPath(new URL('../pkg/kiretsu.js', import.meta.url)) },
+      { find: /^kiretsu\/rapier$/, replacement: fileURLToPath(new URL('../pkg/kiretsu-rapier.js', import.meta.url)) },
+    ],
   },
   server: {
     fs: { allow: ['..'] },
@@ -18,5 +19,7 @@ export default defineConfig({
     outDir: 'dist',
     emptyOutDir: true,
     target: 'es2022',
+    // Rapier's compat package carries its wasm inline (~3 MB of JavaScript).
+    chunkSizeWarningLimit: 4000,
   },
 });

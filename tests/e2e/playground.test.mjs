@@ -1,228 +1,21 @@
 // End-to-end test of the playground in real headless Chromium: builds the page with
-// Vite, serves it, clicks it and reads its pixels.
+// Vite, serves it, clicks it and reads its pixels (harness.mjs).
 //
 //   node --test tests/e2e/
 //
-// Needs the wasm package in pkg/ (built here with `npm run build` when missing) and
-// Chromium at /usr/bin/chromium (scripts/setup.sh installs it). Screenshots go to
-// tests/out/screenshots/ (not tracked), or wherever KIRETSU_SCREENSHOTS says —
-// `KIRETSU_SCREENSHOTS=docs/screenshots node --test tests/e2e/` refreshes the README's.
-// The frame-work figures for a 10k-cell object are printed.
+// `KIRETSU_SCREENSHOTS=docs/screenshots node --test tests/e2e/` refreshes the README's
+// screenshots. The frame-work figures for a 10k-cell object are printed.
 
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
-import { readFile, stat } from 'node:fs/promises';
-import http from 'node:http';
+import { mkdirSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
 import { prng } from '../wasm/scenario.mjs';
+import { SHOTS, clickWorld, hook, measure, open, painted, shot, start, state, stepFrame, stop } from './harness.mjs';
 
-const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
-const DIST = path.join(ROOT, 'web/dist');
-const SHOTS = path.resolve(ROOT, process.env.KIRETSU_SCREENSHOTS ?? 'tests/out/screenshots');
-const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
-const VIEWPORT = { width: 1280, height: 720 };
-
-let server;
-let base;
-let browser;
-
-function run(cmd, args) {
-  execFileSync(cmd, args, { cwd: ROOT, stdio: ['ignore', 'inherit', 'inherit'] });
-}
-
-/** Builds the package (if missing) and the page. */
-function build() {
-  if (!existsSync(path.join(ROOT, 'pkg/kiretsu.js'))) {
-    const pkg = JSON.parse(execFileSync('node', ['-p', 'JSON.stringify(require("./package.json"))'], { cwd: ROOT }).toString());
-    assert.ok(pkg.scripts?.build, 'pkg/ is missing and package.json has no "build" script to make it');
-    run('npm', ['run', 'build']);
-  }
-  run(path.join(ROOT, 'node_modules/.bin/tsc'), ['-p', 'web/tsconfig.json']);
-  run(path.join(ROOT, 'node_modules/.bin/vite'), ['build', 'web', '--logLevel', 'warn']);
-}
-
-const TYPES = {
-  '.html': 'text/html; charset=utf-8',
-  '.js': 'text/javascript; charset=utf-8',
-  '.css': 'text/css; charset=utf-8',
-  '.wasm': 'application/wasm',
-  '.png': 'image/png',
-  '.svg': 'image/svg+xml',
-  '.json': 'application/json',
-};
-
-/** A tiny static server for web/dist on a free loopback port. */
-function serve(root) {
-  return new Promise((resolve) => {
-    const s = http.createServer(async (req, res) => {
-      try {
-        const url = new URL(req.url ?? '/', 'http://localhost');
-        let file = path.normalize(path.join(root, decodeURIComponent(url.pathname)));
-        if (!file.startsWith(root)) throw new Error('outside');
-        if ((await stat(file)).isDirectory()) file = path.join(file, 'index.html');
-        const body = await readFile(file);
-        res.writeHead(200, { 'content-type': TYPES[path.extname(file)] ?? 'application/octet-stream' });
-        res.end(body);
-      } catch {
-        res.writeHead(404, { 'content-type': 'text/plain' });
-        res.end('not found');
-      }
-    });
-    s.listen(0, '127.0.0.1', () => resolve(s));
-  });
-}
-
-/** In-page pixel helpers, installed before the page's own scripts. */
-function pixelHelpers() {
-  const isDark = (r, g, b) => r < 80 && g < 80 && b < 80;
-  const isYellow = (r, g, b) => r > 200 && g > 160 && b < 130 && r - b > 110;
-  const isBackground = (r, g, b) => Math.abs(r - 246) < 8 && Math.abs(g - 244) < 8 && Math.abs(b - 238) < 8;
-  window.__px = {
-    grab() {
-      const c = document.getElementById('stage');
-      const s = window.__kiretsu.stage();
-      const data = c.getContext('2d').getImageData(s.x, s.y, s.w, s.h).data;
-      return { data, w: s.w, h: s.h };
-    },
-    /** Remembers the picture before a strike: what is dark already, what is the object. */
-    baseline() {
-      const { data, w, h } = this.grab();
-      this.dark = new Uint8Array(w * h);
-      this.inside = new Uint8Array(w * h);
-      let inside = 0;
-      for (let i = 0; i < w * h; i++) {
-        const r = data[4 * i], g = data[4 * i + 1], b = data[4 * i + 2];
-        this.dark[i] = isDark(r, g, b) ? 1 : 0;
-        this.inside[i] = isBackground(r, g, b) ? 0 : 1;
-        inside += this.inside[i];
-      }
-      return inside;
-    },
-    /** Crack pixels (dark now, inside the object, not dark before), their spread, yellow pixels, a hash. */
-    measure() {
-      const { data, w, h } = this.grab();
-      if (!this.inside || this.inside.length !== w * h) {
-        this.inside = new Uint8Array(w * h); // no baseline: count no crack pixels
-        this.dark = new Uint8Array(w * h);
-      }
-      let crack = 0, yellow = 0, sx = 0, sy = 0, sxx = 0, syy = 0;
-      let hash = 0x811c9dc5;
-      const words = new Uint32Array(data.buffer, data.byteOffset, data.byteLength / 4);
-      for (let i = 0; i < words.length; i++) hash = Math.imul(hash ^ words[i], 0x01000193) >>> 0;
-      for (let i = 0; i < w * h; i++) {
-        const r = data[4 * i], g = data[4 * i + 1], b = data[4 * i + 2];
-        if (isYellow(r, g, b)) yellow++;
-        if (this.inside[i] && !this.dark[i] && isDark(r, g, b)) {
-          const x = i % w, y = (i - x) / w;
-          crack++;
-          sx += x; sy += y; sxx += x * x; syy += y * y;
-        }
-      }
-      const mx = crack ? sx / crack : 0, my = crack ? sy / crack : 0;
-      return {
-        crack,
-        yellow,
-        hash: hash.toString(16),
-        spreadX: crack ? Math.sqrt(Math.max(0, sxx / crack - mx * mx)) : 0,
-        spreadY: crack ? Math.sqrt(Math.max(0, syy / crack - my * my)) : 0,
-      };
-    },
-    /** Frames side by side, as PNG data (for the README). */
-    strip(frames) {
-      const fw = frames[0].width, fh = frames[0].height;
-      const out = document.createElement('canvas');
-      out.width = frames.length * fw + (frames.length - 1) * 6;
-      out.height = fh;
-      const ctx = out.getContext('2d');
-      ctx.fillStyle = '#fff';
-      ctx.fillRect(0, 0, out.width, out.height);
-      frames.forEach((f, i) => ctx.drawImage(f, i * (fw + 6), 0));
-      return out.toDataURL('image/png');
-    },
-    /** A copy of the world box [x0, y0]–[x1, y1] (y up) as drawn now. */
-    snapshot(x0, y0, x1, y1) {
-      const [l, t] = window.__kiretsu.worldToClient(x0, y1), [r, b] = window.__kiretsu.worldToClient(x1, y0);
-      const d = devicePixelRatio, c = document.createElement('canvas');
-      c.width = Math.round((r - l) * d);
-      c.height = Math.round((b - t) * d);
-      c.getContext('2d').drawImage(document.getElementById('stage'), l * d, t * d, c.width, c.height, 0, 0, c.width, c.height);
-      return c;
-    },
-  };
-}
-
-/**
- * Keeps the wasm module's memory as `window.__wasmMemory` when the page instantiates it
- * (the playground itself does not expose it), for the long-session memory figures.
- */
-function keepWasmMemory() {
-  const keep = (result) => {
-    const instance = result.instance ?? result;
-    if (instance?.exports?.memory) window.__wasmMemory = instance.exports.memory;
-    return result;
-  };
-  for (const name of ['instantiate', 'instantiateStreaming']) {
-    const original = WebAssembly[name];
-    WebAssembly[name] = function (...args) {
-      return original.apply(this, args).then(keep);
-    };
-  }
-}
-
-/** Opens the playground with a query string; collects console errors and page errors. */
-async function open(query = '', options = {}) {
-  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: options.dpr ?? 1 });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('console', (m) => {
-    if (m.type() === 'error') errors.push(`console: ${m.text()}`);
-  });
-  page.on('pageerror', (e) => errors.push(`page: ${e.message}`));
-  await page.addInitScript(pixelHelpers);
-  await page.addInitScript(keepWasmMemory);
-  await page.goto(`${base}/${query}`);
-  await page.waitForFunction(() => window.__kiretsu?.ready === true, null, { timeout: 20_000 });
-  return { page, errors, close: () => context.close() };
-}
-
-const hook = (page, fn, ...args) => page.evaluate(fn, ...args);
-const state = (page) => hook(page, () => window.__kiretsu.state());
-const measure = (page) => hook(page, () => window.__px.measure());
-const stepFrame = (page) => hook(page, () => window.__kiretsu.stepFrame());
-/** Waits until the page has drawn what the last UI action changed (two animation frames). */
-const painted = (page) => hook(page, () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
-
-/** Clicks world point (x, y) (y up) with the real mouse, then moves the mouse away. */
-async function clickWorld(page, x, y) {
-  const [cx, cy] = await hook(page, ([x, y]) => window.__kiretsu.worldToClient(x, y), [x, y]);
-  await page.mouse.click(cx, cy);
-  await page.mouse.move(2, 2);
-}
-
-async function shot(page, name) {
-  mkdirSync(SHOTS, { recursive: true });
-  await page.screenshot({ path: path.join(SHOTS, name) });
-}
-
-before(async () => {
-  build();
-  server = await serve(DIST);
-  base = `http://127.0.0.1:${server.address().port}`;
-  browser = await chromium.launch({
-    executablePath: CHROMIUM,
-    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--no-first-run'],
-  });
-});
-
-after(async () => {
-  await browser?.close();
-  await new Promise((resolve) => (server ? server.close(resolve) : resolve()));
-});
+before(start);
+after(stop);
 
 describe('playground', () => {
   test('loads with no console errors, fills the window, crisp on high-DPI', async () => {
@@ -619,6 +412,7 @@ describe('playground', () => {
         bodies: s.bodies,
         frames: s.frames,
         wasm: await hook(page, () => window.__wasmMemory.buffer.byteLength),
+        rapier: await hook(page, () => window.__rapierMemory.buffer.byteLength),
         js: await jsHeap(),
       });
     }
@@ -627,7 +421,7 @@ describe('playground', () => {
     for (const r of rounds) {
       console.log(`  round ${String(r.round + 1).padStart(2)} ${r.shape.padEnd(5)} ${r.renderer.padEnd(4)}: ` +
         `${String(r.strikes).padStart(2)} strikes, ${String(r.bodies).padStart(4)} bodies, ` +
-        `wasm ${mib(r.wasm)} MiB, JS heap ${mib(r.js)} MiB, frame ${r.frames}`);
+        `wasm ${mib(r.wasm)} MiB, Rapier ${mib(r.rapier)} MiB, JS heap ${mib(r.js)} MiB, frame ${r.frames}`);
     }
     assert.deepEqual(errors, []);
     const total = rounds.reduce((n, r) => n + r.strikes, 0);
@@ -641,6 +435,9 @@ describe('playground', () => {
     const firstHalf = rounds.slice(0, 6), secondHalf = rounds.slice(6);
     const wasmTop = Math.max(...firstHalf.map((r) => r.wasm));
     assert.ok(secondHalf.every((r) => r.wasm <= wasmTop + 2 ** 20), `wasm memory grew past ${wasmTop} + 1 MiB`);
+    // Each rebuilt object gets a new Rapier world and frees the old one: the same rule.
+    const rapierTop = Math.max(...firstHalf.map((r) => r.rapier));
+    assert.ok(secondHalf.every((r) => r.rapier <= rapierTop + 2 ** 20), `Rapier's memory grew past ${rapierTop} + 1 MiB`);
     const jsTop = Math.max(...firstHalf.map((r) => r.js));
     assert.ok(secondHalf.every((r) => r.js <= jsTop * 1.1 + 2 ** 18), `the JS heap grew past ${jsTop}`);
     // And the page still does its job: a click cracks the new object.

@@ -1,11 +1,12 @@
-// The playground's entry: load the wasm package exactly as a game would, then start.
+// The playground's entry: load the wasm package and Rapier exactly as a game would, then start.
+import RAPIER from '@dimforge/rapier2d-compat';
 import init from 'kiretsu';
 import { Playground } from './playground';
 import './style.css';
 
 async function start(): Promise<void> {
-  await init();
-  new Playground();
+  await Promise.all([init(), RAPIER.init()]);
+  new Playground(RAPIER);
 }
 
 start().catch((e: unknown) => {

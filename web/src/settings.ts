@@ -40,6 +40,8 @@ export interface Settings {
   anchor: boolean;
   renderer: RendererName;
   gravity: boolean;
+  /** The debris budget: the most pieces with collisions (beyond it the smallest become debris that falls and fades). */
+  budget: number;
   /** Direction of a plain click, degrees counter-clockwise from +x (−90 = down). */
   dir: number;
   autoplay: boolean;
@@ -63,6 +65,7 @@ export const DEFAULTS: Readonly<Settings> = {
   anchor: false,
   renderer: '2d',
   gravity: true,
+  budget: 150,
   dir: -90,
   autoplay: true,
   strikes: [],
@@ -121,6 +124,7 @@ export function toQuery(s: Readonly<Settings>): string {
   if (s.anchor !== d.anchor) q.set('anchor', s.anchor ? '1' : '0');
   if (s.renderer !== d.renderer) q.set('renderer', s.renderer);
   if (s.gravity !== d.gravity) q.set('gravity', s.gravity ? '1' : '0');
+  if (s.budget !== d.budget) q.set('budget', String(s.budget));
   if (s.dir !== d.dir) q.set('dir', num(s.dir));
   if (s.autoplay !== d.autoplay) q.set('autoplay', s.autoplay ? '1' : '0');
   if (s.strikes.length > 0) {
@@ -211,6 +215,10 @@ export function fromQuery(search: string): Parsed {
     else problems.push(`unknown renderer "${renderer}" (2d or skia)`);
   }
   flag('gravity', (v) => (s.gravity = v));
+  number('budget', (v) => {
+    if (Number.isInteger(v) && v >= 0) s.budget = v;
+    else problems.push(`URL parameter budget=${v} is not a whole number of pieces`);
+  });
   number('dir', (v) => (s.dir = v));
   flag('autoplay', (v) => (s.autoplay = v));
   const k = q.get('k');

@@ -92,6 +92,7 @@ export class Controls {
     set('renderer', s.renderer);
     input('anchor').checked = s.anchor;
     input('gravity').checked = s.gravity;
+    set('budget', String(s.budget));
     button('draw').textContent = this.drawing.active ? 'Finish outline' : 'Draw outline';
     this.syncPlayButton();
     this.drawDial();
@@ -309,7 +310,7 @@ export class Controls {
     });
   }
 
-  /** The renderer and gravity. */
+  /** The renderer, gravity and the debris budget. */
   private bindLook(): void {
     const renderer = select('renderer');
     renderer.addEventListener('change', () => {
@@ -319,8 +320,20 @@ export class Controls {
     });
     const gravity = input('gravity');
     gravity.addEventListener('change', () => {
-      this.settings.gravity = gravity.checked;
-      this.host.redraw();
+      this.scene.setGravity(gravity.checked);
+      this.host.scheduleUrl();
+    });
+    const budget = input('budget');
+    budget.addEventListener('change', () => {
+      const v = this.readNumber(budget, 'debris budget');
+      if (v === null) return;
+      if (!(Number.isInteger(v) && v >= 0)) {
+        this.verdict(budget, `debris budget must be a whole number of pieces, got ${v}`);
+        return;
+      }
+      this.scene.setBudget(v);
+      this.verdict(budget, null);
+      this.messages.hide();
       this.host.scheduleUrl();
     });
   }

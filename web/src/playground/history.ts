@@ -108,11 +108,4 @@ export class History {
     this.lastActivity = k.time;
     this.maxFactor = Math.max(this.maxFactor, k.alpha, k.beta, k.gamma);
   }
-
-  /** The last strike made at or before `time`. */
-  strikeBefore(time: number): StrikeRecord | null {
-    let best: StrikeRecord | null = null;
-    for (const k of this.strikes) if (k.time <= time) best = k;
-    return best;
-  }
 }

@@ -1,78 +1,89 @@
-// The pieces in the air this frame, and their motion rows: refilled every frame from the
-// flights, in launch order.
+// The pieces physics moves, this frame, and their motion rows: refilled every frame from
+// the physics' pieces, in the order they broke off.
 
-import { grown } from '../arrays';
-import { BODY, M_BODY, M_COS, M_CX, M_CY, M_RADIUS, M_SIN, M_TX, M_TY, MOTION, ROW } from '../physics';
-import type { Airborne, Flights, Gravity } from '../physics';
-import type { BodyIndex } from '../render';
+import type { Piece, Place } from 'kiretsu/rapier';
+import { M_ALPHA, M_ANGLE, M_BODY, M_COS, M_CX, M_CY, M_RADIUS, M_SIN, M_TX, M_TY, MOTION } from '../physics';
+import type { Airborne, Physics } from '../physics';
 import type { View } from '../view';
+import { newRigid } from '../view';
 
 export class InFlight {
-  /** The pieces in the air and on the canvas (one array, refilled by `refill`). */
+  /** The pieces on the canvas (one array, refilled by `refill`). */
   readonly flying: Airborne[] = [];
-  /** Pieces that have left the canvas for good (drawn nowhere), where they left. */
+  /** Pieces drawn nowhere: off the canvas, or gone. */
   readonly gone: Airborne[] = [];
   /** A row of `MOTION` numbers for each of `flying`, then of `gone` (see `Frame.motion`). */
   motion = new Float64Array(0);
-  /** Scratch: the flights' slots that are gone. */
-  private goneSlots = new Int32Array(0);
+  /** Each piece's entry, by its index in the physics' pieces (kept: thousands of pieces a frame). */
+  private readonly entries: Airborne[] = [];
+  /** Scratch: a piece's place. */
+  private readonly place: Place = { x: NaN, y: NaN, angle: NaN };
+  /** Scratch: the rows of the pieces drawn nowhere, until they go after the others. */
+  private goneRows = new Float64Array(0);
 
   clear(): void {
     this.flying.length = 0;
     this.gone.length = 0;
   }
 
-  /**
-   * Refills `flying` with the pieces in the air at `t` that are still on the canvas (the
-   * same array: thousands of entries a frame). Those that have left it for good (below it
-   * and falling, or off a side and moving away) go to `gone` with where they left: they are
-   * not moved any more. `w` × `h`: the canvas in pixels.
-   */
-  refill(t: number, fl: Flights, g: Gravity, bodies: BodyIndex, view: View, w: number, h: number): void {
+  /** Forgets every piece's entry (a new object). */
+  forget(): void {
     this.clear();
-    const out = this.flying;
-    const s = view.scale;
-    const rows = fl.rows, goneAt = fl.goneAt, airs = fl.airs, n = fl.size;
+    this.entries.length = 0;
+  }
+
+  /**
+   * Refills `flying` with the pieces on a `w` × `h` canvas (the same array: thousands of
+   * entries a frame) and `gone` with the others; debris fades over its life.
+   */
+  refill(physics: Physics, view: View, w: number, h: number): void {
+    this.clear();
+    const bodies = physics.bodies, pieces = bodies.pieces, n = pieces.length, life = bodies.debrisLife;
     if (MOTION * n > this.motion.length) this.motion = new Float64Array(2 * MOTION * n);
-    const motion = this.motion;
-    const gone = this.goneSlots.length < n ? (this.goneSlots = new Int32Array(2 * n)) : this.goneSlots;
-    let goneCount = 0;
+    if (MOTION * n > this.goneRows.length) this.goneRows = new Float64Array(2 * MOTION * n);
+    const motion = this.motion, goneRows = this.goneRows, s = view.scale, now = this.place;
     for (let i = 0; i < n; i++) {
-      const o = ROW * i;
-      if (!(rows[o]! < t)) continue; // not born yet
-      if (t >= goneAt[i]!) {
-        gone[goneCount++] = i;
+      const p = pieces[i]!, a = this.entry(i, p);
+      const onCanvas = this.flying.length, m = MOTION * onCanvas, g = MOTION * this.gone.length;
+      if (!bodies.place(p, now)) {
+        this.row(goneRows, g, p, 0, 0, -100 * bodies.size, 0);
+        this.gone.push(a);
         continue;
       }
-      const body = rows[o + BODY]! | 0;
-      if (bodies.count(body) === 0) continue; // all split off into pieces of its own
-      const m = MOTION * out.length;
-      g.motionOf(rows, o, t, motion, m);
-      motion[m + M_BODY] = body;
-      // Its centre on the canvas: where the motion takes its centre of mass.
-      const co = motion[m + M_COS]!, si = motion[m + M_SIN]!, cx = motion[m + M_CX]!, cy = motion[m + M_CY]!;
-      const px = view.ox + s * (co * cx - si * cy + motion[m + M_TX]!);
-      const py = view.oy - s * (si * cx + co * cy + motion[m + M_TY]!);
-      const r = motion[m + M_RADIUS]! * s + 4;
-      const below = py - r > h, left = px + r < 0, right = px - r > w;
-      if (below || left || right) {
-        // Past the top of its arc below the canvas, or moving away beside it: it never comes back.
-        const [vx, vy] = g.velocity(fl.at(i), t);
-        if ((below && vy <= 0) || (left && vx <= 0) || (right && vx >= 0)) {
-          fl.leave(i, t, motion, m);
-          gone[goneCount++] = i;
-        }
+      // Its centre on the canvas, and whether any of it is there.
+      const px = view.ox + s * now.x, py = view.oy - s * now.y, reach = p.radius * s + 4;
+      if (py - reach > h || py + reach < 0 || px + reach < 0 || px - reach > w) {
+        this.row(goneRows, g, p, now.angle, now.x, now.y, 0);
+        this.gone.push(a);
         continue;
       }
-      // One entry per piece (its `rigid` is written from the row where it is read).
-      out.push(airs[i]!);
+      this.row(motion, m, p, now.angle, now.x, now.y, p.debris ? Math.max(0, 1 - p.age / life) : 1);
+      a.alpha = motion[m + M_ALPHA]!;
+      this.flying.push(a);
     }
-    // Then the pieces gone, in the same order, each where it left.
-    if (MOTION * (out.length + goneCount) > motion.length) this.motion = grown(motion, 2 * MOTION * (out.length + goneCount));
-    for (let k = 0; k < goneCount; k++) {
-      const i = gone[k]!;
-      this.motion.set(fl.goneRows.subarray(MOTION * i, MOTION * (i + 1)), MOTION * (out.length + k));
-      this.gone.push(fl.goneAirs[i]!);
-    }
+    // The rows of the pieces drawn nowhere after the others (flying and gone are all n pieces).
+    motion.set(goneRows.subarray(0, MOTION * this.gone.length), MOTION * this.flying.length);
+  }
+
+  private entry(i: number, p: Piece): Airborne {
+    let a = this.entries[i];
+    if (!a || a.piece !== p) a = this.entries[i] = { piece: p, rigid: newRigid(), alpha: 1 };
+    return a;
+  }
+
+  /** Piece `p` turned by `angle` with its centroid at (x, y), at opacity `alpha`, as the row at `m` in `out`. */
+  private row(out: Float64Array, m: number, p: Piece, angle: number, x: number, y: number, alpha: number): void {
+    const c = Math.cos(angle), s = Math.sin(angle);
+    out[m + M_BODY] = p.body;
+    out[m + M_COS] = c;
+    out[m + M_SIN] = s;
+    // p′ = R·p + t takes the centroid to (x, y).
+    out[m + M_TX] = x - (c * p.cx - s * p.cy);
+    out[m + M_TY] = y - (s * p.cx + c * p.cy);
+    out[m + M_ANGLE] = angle;
+    out[m + M_RADIUS] = p.radius;
+    out[m + M_CX] = p.cx;
+    out[m + M_CY] = p.cy;
+    out[m + M_ALPHA] = alpha;
   }
 }

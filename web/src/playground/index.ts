@@ -2,19 +2,21 @@
 // and the frame loop (one `step()` of Δd per frame while something moves). Each part owns
 // its state; `Playground` makes them and carries out what one part asks of another.
 //
-// - `scene`: the fracture object and what happens to it; `history`: the page's logs of
-//   strikes, cracks and fragments; `in-flight`: the pieces in the air this frame.
+// - `scene`: the fracture object and what happens to it (and the physics that moves its
+//   pieces); `history`: the page's logs of strikes, cracks and fragments; `in-flight`:
+//   the pieces physics moves, this frame.
 // - `screen`: the canvas, the stage rectangle and the view that fits the object into it.
 // - `frame-loop`: stepping and drawing once per animation frame, and their timings.
 // - `picture`: the renderers and the `Frame` each draws; `overlay`: what is drawn over it.
 // - `controls`: the panel; `readout`: the readout strip and the timeline.
-// - `input`: the pointer and the keys; `strike`: a strike from the page; `drawing`:
-//   drawing an outline of one's own.
+// - `input`: the pointer and the keys; `strike`: a strike from the page (through a
+//   piece's motion onto the piece); `drawing`: drawing an outline of one's own.
 // - `messages`: the message line; `url`: the address that reproduces the scene; `png`:
 //   the PNG export.
 // - `probe`, `test-hook`: what the end-to-end test and the benchmark watch and drive.
 // - `dom`: small helpers the parts share.
 
+import type { RapierModule } from '../physics';
 import { DEFAULTS, cloneSettings, fromQuery } from '../settings';
 import type { Settings } from '../settings';
 import type { Pt } from '../shapes';
@@ -29,6 +31,7 @@ import { Input } from './input';
 import type { InputHost } from './input';
 import { Messages } from './messages';
 import { drawOverlay } from './overlay';
+import type { BallMark, Ground } from './overlay';
 import { Picture } from './picture';
 import { exportPng } from './png';
 import { Probe } from './probe';
@@ -37,8 +40,11 @@ import { Scene } from './scene';
 import { Screen } from './screen';
 import { Striker } from './strike';
 import { installTestHook } from './test-hook';
-import type { HookTarget, PlaygroundState } from './test-hook';
+import type { HookTarget, PieceState, PlaygroundState } from './test-hook';
 import { UrlSync } from './url';
+
+/** A ball thrown by a drag flies at this many world units per second per world unit dragged. */
+const THROW_PER_SECOND = 8;
 
 export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHost, HookTarget {
   private readonly screen = new Screen();
@@ -54,15 +60,16 @@ export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHo
   private readonly readout: Readout;
   private readonly url: UrlSync;
 
-  constructor() {
+  /** `rapier`: Rapier's module, initialised. */
+  constructor(rapier: RapierModule) {
     if (window.innerWidth < 760) document.body.classList.add('panel-closed');
     const parsed = fromQuery(location.search);
-    this.scene = new Scene(parsed.settings, { changed: () => this.redraw(), report: (text) => this.messages.show(text) }, this.probe);
+    this.scene = new Scene(parsed.settings, rapier, { changed: () => this.redraw(), report: (text) => this.messages.show(text) }, this.probe);
     this.loop = new FrameLoop(this, this.probe, parsed.settings.autoplay && parsed.settings.t === null);
     this.drawing = new DrawingMode(this.screen, this.messages, this);
     this.input = new Input(this.screen, this.drawing, this);
     this.url = new UrlSync(this.scene, () => this.loop.playing);
-    this.striker = new Striker(this.scene, this.screen, this.picture.paths, this.messages, () => this.url.schedule());
+    this.striker = new Striker(this.scene, this.screen, this.messages, () => this.url.schedule());
     this.controls = new Controls(this.scene, this.messages, this.drawing, this);
     this.readout = new Readout(this.scene, this.loop);
 
@@ -100,7 +107,7 @@ export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHo
     }
     this.picture.newObject();
     this.updateView();
-    this.scene.afterTimeChange();
+    this.scene.afterTimeChange('seek');
     this.url.schedule();
     return true;
   }
@@ -155,6 +162,24 @@ export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHo
     return directionOf(this.scene.settings.dir);
   }
 
+  onObject(px: number, py: number): boolean {
+    return this.striker.onObject(px, py);
+  }
+
+  canThrow(): boolean {
+    return this.scene.settings.gravity && this.scene.physics !== null;
+  }
+
+  throwBall(px: number, py: number, dx: number, dy: number): void {
+    const view = this.screen.view, physics = this.scene.physics;
+    if (!view || !physics) return;
+    const [x, y] = view.toWorld(px, py), k = THROW_PER_SECOND / view.scale;
+    physics.throwBall(x, y, k * dx, -k * dy);
+    // Time runs while the ball flies.
+    if (!this.loop.playing) this.setPlaying(true);
+    this.redraw();
+  }
+
   // ---------------------------------------------------------------- the frame (FrameWork)
 
   isActive(): boolean {
@@ -162,8 +187,10 @@ export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHo
   }
 
   step(): void {
+    const strikes = this.scene.history.strikes.length;
     this.scene.step();
-    if (!this.loop.playing) this.url.schedule(); // a paused link holds its time
+    // A paused link holds its time; a ball's strike is in the link.
+    if (!this.loop.playing || this.scene.history.strikes.length !== strikes) this.url.schedule();
   }
 
   draw(): boolean {
@@ -179,9 +206,11 @@ export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHo
         this.controls.sync();
       }
     }
-    const geometry = this.scene.geometry;
+    const physics = this.scene.physics;
     drawOverlay(this.screen.ctx, view, this.screen.dpr, {
-      ground: s.anchor && geometry ? geometry.bounds : null,
+      ground: this.ground(),
+      balls: s.gravity && physics ? [...physics.balls].map((b): BallMark => ({ ...b.rigid.translation(), r: b.radius })) : [],
+      ballRadius: physics ? physics.bodies.size / 40 : 0,
       aim: this.input.aim(),
       draft: this.drawing.draft(),
     });
@@ -201,7 +230,15 @@ export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHo
   }
 
   flying(): number {
-    return this.scene.air.flying.length;
+    return this.scene.settings.gravity ? (this.scene.physics?.moving() ?? 0) : 0;
+  }
+
+  /** The floor and walls with gravity on, the ground under an anchored object without. */
+  ground(): Ground | null {
+    const physics = this.scene.physics, s = this.scene.settings, b = this.scene.geometry?.bounds;
+    if (s.gravity && physics) return { floor: physics.floor, left: physics.left, right: physics.right };
+    if (s.anchor && b) return { floor: b[1]!, left: b[0]! - 0.03 * (b[2]! - b[0]!), right: b[2]! + 0.03 * (b[2]! - b[0]!) };
+    return null;
   }
 
   time(): number {
@@ -221,8 +258,6 @@ export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHo
   private updateView(): void {
     const geometry = this.scene.geometry;
     if (!geometry) return;
-    // Whether a piece has left the canvas depends on the canvas.
-    this.scene.flights.forgetLeaving();
     this.screen.fit(geometry.bounds);
     this.picture.invalidate();
     this.redraw();
@@ -274,7 +309,8 @@ export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHo
   }
 
   state(): PlaygroundState {
-    const f = this.scene.fracture, h = this.scene.history, s = this.scene.settings;
+    const f = this.scene.fracture, h = this.scene.history, s = this.scene.settings, physics = this.scene.physics;
+    const pieces = s.gravity && physics ? physics.pieces : [];
     return {
       time: f?.time ?? 0,
       stepSize: f?.stepSize ?? 0,
@@ -289,10 +325,41 @@ export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHo
       maxTime: h.maxTime,
       renderer: s.renderer,
       model: s.model,
-      flying: this.scene.air.flying.length,
+      flying: this.flying(),
+      pieces: pieces.filter((p) => p.rigid !== null).length,
+      resting: pieces.filter((p) => p.rigid?.isSleeping()).length,
+      debris: pieces.filter((p) => p.debris && !p.gone).length,
+      balls: physics ? [...physics.balls].length : 0,
       message: this.messages.text,
       frames: this.loop.frames,
     };
+  }
+
+  pieces(): PieceState[] {
+    const physics = this.scene.physics, geo = this.scene.geometry;
+    if (!physics || !geo || !this.scene.settings.gravity) return [];
+    const bodies = this.scene.bodies();
+    return physics.pieces.map((p): PieceState => {
+      const r = p.rigid, now = physics.bodies.motionOf(p), t = { x: now?.x ?? NaN, y: now?.y ?? NaN }, a = now?.angle ?? 0;
+      const c = Math.cos(a), s = Math.sin(a);
+      const world = (x: number, y: number): [number, number] => [t.x + c * (x - p.cx) - s * (y - p.cy), t.y + s * (x - p.cx) + c * (y - p.cy)];
+      let minY = Infinity, inside: [number, number] = [NaN, NaN];
+      for (const cell of bodies.cells(p.body)) {
+        const a = geo.offsets[cell]!, b = geo.offsets[cell + 1]!;
+        let mx = 0, my = 0;
+        for (let k = a; k < b; k++) {
+          const [, y] = world(geo.coords[2 * k]!, geo.coords[2 * k + 1]!);
+          minY = Math.min(minY, y);
+          mx += geo.coords[2 * k]! / (b - a);
+          my += geo.coords[2 * k + 1]! / (b - a);
+        }
+        if (Number.isNaN(inside[0])) inside = world(mx, my);
+      }
+      return {
+        body: p.body, cells: p.cells, x: t.x, y: t.y, minY, inside, debris: p.debris, gone: p.gone,
+        resting: r !== null && !p.debris && r.isSleeping(),
+      };
+    });
   }
 
   worldToClient(x: number, y: number): [number, number] {

@@ -1,5 +1,6 @@
-// The pointer and the keys: a click strikes in the set direction, a press-drag-release
-// aims, clicks in drawing mode add corners; keys play, step, seek back and reset.
+// The pointer and the keys: a click strikes in the set direction, a press-drag-release on
+// the object aims, one on empty space throws a ball (with gravity on), clicks in drawing
+// mode add corners; keys play, step, seek back and reset.
 
 import type { DrawingMode } from './drawing';
 import type { Aim } from './overlay';
@@ -14,6 +15,12 @@ export interface InputHost {
   strikeAt(px: number, py: number, dx: number, dy: number): void;
   /** The direction of a plain click (world). */
   clickDirection(): [number, number];
+  /** Whether canvas pixel (px, py) is on the object or a piece. */
+  onObject(px: number, py: number): boolean;
+  /** Whether balls can be thrown (gravity is on). */
+  canThrow(): boolean;
+  /** Throws a ball from canvas pixel (px, py) with the velocity of a drag of (dx, dy) canvas pixels. */
+  throwBall(px: number, py: number, dx: number, dy: number): void;
   redraw(): void;
   togglePlay(): void;
   stepForward(): void;
@@ -51,7 +58,8 @@ export class Input {
         return;
       }
       c.setPointerCapture(e.pointerId);
-      this.press = { id: e.pointerId, x0: x, y0: y, x, y, dragging: false };
+      const ball = this.host.canThrow() && !this.host.onObject(x, y);
+      this.press = { id: e.pointerId, x0: x, y0: y, x, y, ball, dragging: false };
       e.preventDefault();
     });
     c.addEventListener('pointermove', (e) => {
@@ -68,7 +76,8 @@ export class Input {
       const p = this.press;
       if (!p || p.id !== e.pointerId) return;
       this.press = null;
-      if (p.dragging) {
+      if (p.dragging && p.ball) this.host.throwBall(p.x0, p.y0, p.x - p.x0, p.y - p.y0);
+      else if (p.dragging) {
         // Screen y points down, world y up.
         this.host.strikeAt(p.x0, p.y0, p.x - p.x0, -(p.y - p.y0));
       } else {

@@ -1,16 +1,32 @@
-// What is drawn over the object, in canvas pixels: the ground under an anchored wall, the
-// arrow of an aimed drag, and the outline being drawn.
+// What is drawn over the object, in canvas pixels: the ground and the walls the pieces
+// land against, the balls, the arrow of an aimed drag (a ball at its start when it throws
+// one), and the outline being drawn.
 
 import { COLORS } from '../render';
 import type { Pt } from '../shapes';
 import type { View } from '../view';
 
-/** An aimed drag under way, from (x0, y0) to (x, y) (canvas px). */
+/** An aimed drag under way, from (x0, y0) to (x, y) (canvas px); `ball`: it throws a ball. */
 export interface Aim {
   x0: number;
   y0: number;
   x: number;
   y: number;
+  ball: boolean;
+}
+
+/** The floor's height and the walls' x, world units. */
+export interface Ground {
+  floor: number;
+  left: number;
+  right: number;
+}
+
+/** A ball: its centre and radius, world units. */
+export interface BallMark {
+  x: number;
+  y: number;
+  r: number;
 }
 
 /** An outline being drawn: its corners so far and the pointer's point (world units). */
@@ -20,8 +36,11 @@ export interface Draft {
 }
 
 export interface Overlay {
-  /** The object's bounds when its bottom edge is anchored, else null. */
-  ground: ArrayLike<number> | null;
+  /** The floor and walls (with gravity on, or under an anchored object), else null. */
+  ground: Ground | null;
+  balls: readonly BallMark[];
+  /** The radius of a ball thrown (world units). */
+  ballRadius: number;
   aim: Aim | null;
   draft: Draft | null;
 }
@@ -29,32 +48,47 @@ export interface Overlay {
 export function drawOverlay(ctx: CanvasRenderingContext2D, view: View, dpr: number, o: Overlay): void {
   ctx.setTransform(1, 0, 0, 1, 0, 0);
   if (o.ground) drawGround(ctx, view, dpr, o.ground);
-  if (o.aim) drawAim(ctx, dpr, o.aim);
+  for (const b of o.balls) drawBall(ctx, ...view.toCanvas(b.x, b.y), b.r * view.scale, dpr);
+  if (o.aim) drawAim(ctx, dpr, o.aim, o.ballRadius * view.scale);
   if (o.draft) drawDraft(ctx, view, dpr, o.draft);
 }
 
-/** The wall's foot: a hatched ground strip under the bottom edge. */
-function drawGround(ctx: CanvasRenderingContext2D, view: View, d: number, b: ArrayLike<number>): void {
-  const [x0, y] = view.toCanvas(b[0] ?? 0, b[1] ?? 0);
-  const [x1] = view.toCanvas(b[2] ?? 0, b[1] ?? 0);
-  const pad = 10 * d, hgt = 9 * d;
+/** The floor: a hatched strip under it from wall to wall, and the walls as lines up from it. */
+function drawGround(ctx: CanvasRenderingContext2D, view: View, d: number, g: Ground): void {
+  const [x0, y] = view.toCanvas(g.left, g.floor);
+  const [x1] = view.toCanvas(g.right, g.floor);
+  const hgt = 9 * d, top = y + 1.5 * d;
   ctx.fillStyle = 'rgba(60,60,60,0.18)';
-  ctx.fillRect(x0 - pad, y + 1.5 * d, x1 - x0 + 2 * pad, hgt);
+  ctx.fillRect(x0, top, x1 - x0, hgt);
   ctx.strokeStyle = 'rgba(60,60,60,0.65)';
   ctx.lineWidth = 1.5 * d;
   ctx.beginPath();
-  ctx.moveTo(x0 - pad, y + 1.5 * d);
-  ctx.lineTo(x1 + pad, y + 1.5 * d);
-  for (let x = x0 - pad; x < x1 + pad; x += 8 * d) {
-    ctx.moveTo(x + 6 * d, y + 1.5 * d);
-    ctx.lineTo(x, y + 1.5 * d + hgt);
+  ctx.moveTo(x0, 0);
+  ctx.lineTo(x0, top);
+  ctx.lineTo(x1, top);
+  ctx.lineTo(x1, 0);
+  for (let x = x0; x < x1; x += 8 * d) {
+    ctx.moveTo(x + 6 * d, top);
+    ctx.lineTo(x, top + hgt);
   }
   ctx.stroke();
 }
 
-function drawAim(ctx: CanvasRenderingContext2D, d: number, p: Aim): void {
+function drawBall(ctx: CanvasRenderingContext2D, x: number, y: number, r: number, d: number): void {
+  ctx.fillStyle = COLORS.arrow;
+  ctx.strokeStyle = 'rgba(0,0,0,0.55)';
+  ctx.lineWidth = d;
+  ctx.beginPath();
+  ctx.arc(x, y, Math.max(r, 2 * d), 0, 2 * Math.PI);
+  ctx.fill();
+  ctx.stroke();
+}
+
+/** The arrow of a drag; a ball of radius `ball` (canvas px) at its start if it throws one. */
+function drawAim(ctx: CanvasRenderingContext2D, d: number, p: Aim, ball: number): void {
   const dx = p.x - p.x0, dy = p.y - p.y0, len = Math.hypot(dx, dy);
   if (len === 0) return;
+  if (p.ball) drawBall(ctx, p.x0, p.y0, ball, d);
   const ux = dx / len, uy = dy / len, head = Math.min(18 * d, len * 0.5);
   ctx.strokeStyle = COLORS.arrow;
   ctx.fillStyle = COLORS.arrow;

@@ -1,11 +1,15 @@
 // The object and what happens to it: the engine's fracture object built from the
-// settings, its geometry, the history of strikes, cracks and fragments, the flights of
-// the pieces that broke off and the body of every cell now. Every change of world time
-// goes through here (step, seek, strike, replay), so the page's logs follow the engine's.
+// settings, its geometry, the history of strikes, cracks and fragments, the physics that
+// moves the pieces that broke off, and the body of every cell now. Every change of world
+// time goes through here (step, seek, strike, replay), so the page's logs and the physics
+// follow the engine's: a step steps physics too (and a ball's contact becomes a strike),
+// a seek builds the physics again from the bodies at that time.
 
 import { Fracture } from 'kiretsu';
-import type { FractureOptions } from 'kiretsu';
-import { Flights, Gravity } from '../physics';
+import type { FractureOptions, KiretsuEvent } from 'kiretsu';
+import type { Hit } from 'kiretsu/rapier';
+import { Physics } from '../physics';
+import type { RapierModule } from '../physics';
 import { BodyIndex, Geometry } from '../render';
 import { cloneSettings } from '../settings';
 import type { Settings, StrikeRecord } from '../settings';
@@ -19,6 +23,9 @@ import type { Probe } from './probe';
 
 /** The most cells the playground builds (the engine allows far more; a page should not). */
 const MAX_PLAYGROUND_CELLS = 250_000;
+
+/** What changed world time, and so what physics does: steps, builds again, or nothing (a strike does not move time). */
+type TimeChange = 'step' | 'seek' | 'strike';
 
 /** What the scene tells the page. */
 export interface SceneEvents {
@@ -51,10 +58,10 @@ export class Scene {
   settings: Settings;
   fracture: Fracture | null = null;
   geometry: Geometry | null = null;
-  gravity = new Gravity(1);
+  /** The physics of the pieces (stepped and kept up to date only with gravity on). */
+  physics: Physics | null = null;
   readonly history = new History();
-  readonly flights = new Flights();
-  /** The pieces in the air this frame. */
+  /** The pieces physics moves, this frame. */
   readonly air = new InFlight();
   /** The body of every cell now. */
   owner = new Uint32Array(0);
@@ -64,7 +71,12 @@ export class Scene {
   /** The crack tips still moving now (asked of the engine once per time and strike). */
   private tipMemo = { fracture: null as Fracture | null, time: NaN, strikes: null as StrikeRecord[] | null, count: -1, active: 0 };
 
-  constructor(settings: Settings, private readonly events: SceneEvents, private readonly probe: Probe) {
+  constructor(
+    settings: Settings,
+    private readonly rapier: RapierModule,
+    private readonly events: SceneEvents,
+    private readonly probe: Probe,
+  ) {
     this.settings = settings;
   }
 
@@ -96,15 +108,29 @@ export class Scene {
     window.setTimeout(() => {
       if (this.geometry === geometry) geometry.warm();
     }, 0);
-    this.gravity = new Gravity(geometry.size);
+    this.physics?.free();
+    this.physics = new Physics(this.rapier, f, s.cell, s.budget);
     this.settings = cloneSettings(s);
     this.settings.strikes = [];
     this.settings.t = null;
-    this.flights.clear();
-    this.air.clear();
+    this.air.forget();
     this.history.reset(Math.max(s.alpha, s.beta, s.gamma));
     this.owner = f.cellBodies().slice();
     return null;
+  }
+
+  /** Turns gravity on or off: on, the physics is built again from the bodies now, every piece in its place. */
+  setGravity(on: boolean): void {
+    this.settings.gravity = on;
+    if (on) this.physics?.reset();
+    this.events.changed();
+  }
+
+  /** Sets the debris budget: the most pieces with collisions. */
+  setBudget(n: number): void {
+    this.settings.budget = n;
+    if (this.physics) this.physics.bodies.maxPieces = n;
+    this.events.changed();
   }
 
   /** Replays the strikes of a link, stepping frame by frame so fragments fly as they did. */
@@ -118,14 +144,14 @@ export class Scene {
       this.fastForward(k.time);
       try {
         f.setMaterial(k.alpha, k.beta, k.gamma);
-        f.strike(k.x, k.y, k.dx, k.dy, k.reach);
+        this.strikeEngine(k.x, k.y, k.dx, k.dy, k.reach);
         this.history.strike({ ...k, time: f.time });
       } catch (e) {
         problems.push(`strike at (${fmt(k.x)}, ${fmt(k.y)}): ${errorText(e)}`);
       }
     }
     this.fastForward(t ?? list[list.length - 1]!.time);
-    this.afterTimeChange();
+    this.afterTimeChange('strike');
     try {
       f.setMaterial(this.settings.alpha, this.settings.beta, this.settings.gamma);
     } catch (e) {
@@ -137,28 +163,31 @@ export class Scene {
     const f = this.fracture;
     if (!f) return;
     const eps = 1e-9 * Math.max(1, target);
-    for (let n = 0; n < 20_000 && f.time + f.stepSize <= target + eps; n++) {
-      f.step();
-      this.afterTimeChange();
-    }
+    for (let n = 0; n < 20_000 && f.time + f.stepSize <= target + eps; n++) this.step();
     if (Math.abs(f.time - target) > eps) {
       try {
         f.seek(Math.max(0, target));
       } catch (e) {
         this.events.report(errorText(e));
       }
-      this.afterTimeChange();
+      this.afterTimeChange('seek');
     }
   }
 
-  /** One step of Δd. */
+  /** One step of Δd, and of physics with gravity on (a ball's contact with the object strikes it). */
   step(): void {
     const f = this.fracture;
     if (!f) return;
     const t0 = this.probe.start();
     f.step();
     this.probe.book('engine step()', t0);
-    this.afterTimeChange();
+    this.afterTimeChange('step');
+    const physics = this.physics;
+    if (!physics || !this.settings.gravity) return;
+    const t1 = this.probe.start();
+    const hits = physics.advance(f.stepSize);
+    this.probe.book('physics step', t1);
+    for (const hit of hits) this.strikeHit(hit);
   }
 
   /** Moves to world time `time`; says whether the engine could. */
@@ -171,41 +200,49 @@ export class Scene {
       this.events.report(errorText(e));
       return false;
     }
-    this.afterTimeChange();
+    this.afterTimeChange('seek');
     return true;
   }
 
   /**
-   * Strikes world point (x, y) towards (dx, dy) with the settings' material and reach; made
-   * while looking at the past, it starts a new branch. Returns the engine's refusal (then
-   * nothing changed), or null.
+   * Strikes object point (x, y) towards (dx, dy) with the settings' material and `reach`
+   * (the settings' unless given); made while looking at the past, it starts a new branch.
+   * Returns the engine's refusal (then nothing changed), or null.
    */
-  strike(x: number, y: number, dx: number, dy: number): string | null {
+  strike(x: number, y: number, dx: number, dy: number, reach: number | null = this.settings.reach): string | null {
     const f = this.fracture;
     if (!f) return null;
     const t = f.time;
     const branching = this.history.branchesAt(t);
-    const reach = this.settings.reach;
     try {
       f.setMaterial(this.settings.alpha, this.settings.beta, this.settings.gamma);
-      f.strike(x, y, dx, dy, reach);
+      this.strikeEngine(x, y, dx, dy, reach);
     } catch (e) {
       return errorText(e);
     }
-    if (branching) {
-      // A new branch of history: later strikes, fragments and flights are gone.
-      this.flights.dropFrom(t);
-      this.history.cutAt(t);
-    }
+    // A new branch of history: later strikes, fragments and cracks are gone.
+    if (branching) this.history.cutAt(t);
     // As given to the engine, so that a link replays it exactly (the engine normalises).
     const { alpha, beta, gamma } = this.settings;
     this.history.strike({ x, y, dx, dy, reach, time: t, alpha, beta, gamma });
-    this.afterTimeChange();
+    this.afterTimeChange('strike');
     return null;
   }
 
-  /** After any change of world time: events, fragments, flights. */
-  afterTimeChange(): void {
+  /** The engine's strike, through the physics (which remembers it for the kicks of the pieces it breaks off). */
+  private strikeEngine(x: number, y: number, dx: number, dy: number, reach: number | null): void {
+    if (this.physics) this.physics.bodies.strike(x, y, dx, dy, reach);
+    else this.fracture?.strike(x, y, dx, dy, reach);
+  }
+
+  /** A ball's contact with the object: a strike there, in its direction, with the reach of its impulse. */
+  private strikeHit(hit: Hit): void {
+    const refused = this.strike(hit.x, hit.y, hit.dx, hit.dy, hit.reach);
+    if (refused !== null) this.events.report(`a ball's strike: ${refused}`);
+  }
+
+  /** After any change of world time (`change`: what changed it): the page's logs, and physics. */
+  afterTimeChange(change: TimeChange): void {
     const f = this.fracture;
     const geo = this.geometry;
     if (!f || !geo) return;
@@ -222,9 +259,8 @@ export class Scene {
       }
       if (ev.kind !== 'fragment_detached') continue;
       h.fragment({ time: ev.time, body: ev.body, cells: ev.cells, centroid: ev.centroid });
-      if (this.flights.get(ev.body)?.birth !== ev.time) this.launch(geo, ev.body, ev.cells, ev.time, ev.centroid);
-      for (let i = 0; i < ev.cells.length; i++) this.owner[ev.cells[i]!] = ev.body;
     }
+    this.movePieces(change, events);
     const p1 = this.probe.start();
     // Copied into the array the page holds (a view of wasm memory lasts only until the
     // next call), not into a new one each frame.
@@ -237,37 +273,32 @@ export class Scene {
     this.events.changed();
   }
 
-  /** A flight for a fragment that has just broken off: from rest, or carried on by the piece it left. */
-  private launch(geo: Geometry, body: number, cells: Uint32Array, birth: number, centroid: [number, number]): void {
-    const [cx, cy] = centroid;
-    const radius = geo.radius(cells, cx, cy);
-    const first = cells[0];
-    const parentId = first !== undefined ? this.owner[first] : undefined;
-    const parent = parentId !== undefined && parentId !== body ? this.flights.get(parentId) : undefined;
-    const flight =
-      parent && parent.birth < birth
-        ? this.gravity.fromParent(parent, body, cells, birth, cx, cy, radius)
-        : this.gravity.fromRest(body, cells, birth, cx, cy, radius, this.history.strikeBefore(birth));
-    this.flights.set(body, flight);
+  /** With gravity on, the fragments that broke off become pieces; a seek builds the physics again. */
+  private movePieces(change: TimeChange, events: readonly KiretsuEvent[]): void {
+    const physics = this.physics;
+    if (!physics || !this.settings.gravity) return;
+    const t0 = this.probe.start();
+    if (change === 'seek') physics.reset();
+    else physics.update(events);
+    this.probe.book('physics: pieces', t0);
   }
 
-  /** Refills the pieces in the air now (none without gravity), for a `w` × `h` canvas. */
+  /** Refills the pieces physics moves (none without gravity), for a `w` × `h` canvas. */
   refreshAir(view: View | null, w: number, h: number): void {
-    const f = this.fracture;
-    if (!this.settings.gravity || !f || !view || this.owner.length === 0) {
+    const physics = this.physics;
+    if (!this.settings.gravity || !physics || !view) {
       this.air.clear();
       return;
     }
-    this.air.refill(f.time, this.flights, this.gravity, this.bodies(), view, w, h);
+    this.air.refill(physics, view, w, h);
   }
 
-  /** Whether a body is a fragment that has fallen away by now. */
+  /** Whether a body is a fragment that physics moves (with gravity on). */
   falling(body: number): boolean {
-    const fl = this.flights.get(body);
-    return fl !== undefined && this.fracture !== null && fl.birth < this.fracture.time;
+    return this.settings.gravity && this.physics?.bodies.piece(body) !== undefined;
   }
 
-  /** Whether playing should advance time: cracks moving, replays pending or pieces in the air. */
+  /** Whether playing should advance time: cracks moving, replays pending, or pieces or balls moving. */
   isActive(): boolean {
     const f = this.fracture;
     if (!f) return false;
@@ -276,7 +307,7 @@ export class Scene {
     if (h.strikes.some((k) => k.time > t)) return true;
     const quiet = 2.5 * this.settings.cell * h.maxFactor + 2 * f.stepSize;
     if (t - h.lastActivity < quiet) return true;
-    return this.settings.gravity && this.air.flying.length > 0;
+    return this.settings.gravity && (this.physics?.moving() ?? 0) > 0;
   }
 
   activeTips(): number {

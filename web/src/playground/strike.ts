@@ -1,29 +1,37 @@
-// A strike from the page: a canvas point turned into the engine's frame — a piece in the
-// air is struck where it is drawn — and handed to the scene, with a word for a miss.
+// A strike from the page: a canvas point turned into the engine's frame and handed to the
+// scene, with a word for a miss. With gravity on, any piece — in the air or at rest — is
+// struck where it is drawn: the click goes back through the piece's rigid motion into the
+// object, onto its surface if it lands just outside.
 
-import { MOTION, rigidOfMotion } from '../physics';
-import type { Airborne } from '../physics';
-import type { PiecePaths } from '../render';
-import { invertRigid } from '../view';
+import type { Landing } from 'kiretsu/rapier';
 import type { Messages } from './messages';
 import type { Scene } from './scene';
 import type { Screen } from './screen';
 
 export class Striker {
-  /** A context of its own for hit tests against the pieces' paths. */
-  private readonly hitCtx: CanvasRenderingContext2D;
-
   constructor(
     private readonly scene: Scene,
     private readonly screen: Screen,
-    private readonly paths: PiecePaths,
     private readonly messages: Messages,
     /** Called after a strike landed. */
     private readonly struck: () => void,
-  ) {
-    const hit = document.createElement('canvas').getContext('2d');
-    if (!hit) throw new Error('this browser has no 2D canvas');
-    this.hitCtx = hit;
+  ) {}
+
+  /** Where canvas pixel (px, py) lands on the object with gravity on (see `FractureBodies.locate`), else null. */
+  landing(px: number, py: number): Landing | null {
+    const scene = this.scene, view = this.screen.view, physics = scene.physics;
+    if (!view || !physics || !scene.settings.gravity) return null;
+    const [x, y] = view.toWorld(px, py);
+    return physics.bodies.locate(x, y);
+  }
+
+  /** Whether canvas pixel (px, py) is on the object or a piece (else a drag there throws a ball). */
+  onObject(px: number, py: number): boolean {
+    const scene = this.scene, view = this.screen.view;
+    if (!view || !scene.geometry) return false;
+    if (scene.settings.gravity && scene.physics) return this.landing(px, py) !== null;
+    const [x, y] = view.toWorld(px, py);
+    return scene.geometry.cellAt(x, y) >= 0;
   }
 
   /** Strikes at canvas pixel (px, py) with world direction (dx, dy). */
@@ -31,23 +39,15 @@ export class Striker {
     const scene = this.scene, view = this.screen.view;
     if (!scene.fracture || !view) return;
     let [x, y] = view.toWorld(px, py);
-    const flying = scene.air.flying;
-    // A piece in the air is struck where it is drawn: back into the engine's frame.
-    if (scene.settings.gravity && flying.length > 0) {
-      let hit: Airborne | null = null;
-      for (let i = flying.length - 1; i >= 0 && !hit; i--) {
-        const a = flying[i]!;
-        const [bx, by] = invertRigid(rigidOfMotion(scene.air.motion, MOTION * i, a.rigid), x, y);
-        if (this.hitCtx.isPointInPath(this.pathOf(a), bx, by)) hit = a;
-      }
-      if (hit) {
-        [x, y] = invertRigid(hit.rigid, x, y);
-        const c = hit.rigid.cos, s = hit.rigid.sin;
-        [dx, dy] = [c * dx + s * dy, -s * dx + c * dy];
-      } else if (flying.some((a) => this.hitCtx.isPointInPath(this.pathOf(a), x, y))) {
-        this.messages.show('Nothing there any more: that piece has fallen away.');
+    const physics = scene.physics;
+    if (physics && scene.settings.gravity) {
+      const at = physics.bodies.locate(x, y);
+      if (!at) {
+        this.messages.show('Missed: click on the object or a piece to strike it.', 'info', 2500);
         return;
       }
+      [dx, dy] = physics.bodies.directionToObject(at.body, dx, dy);
+      ({ x, y } = at);
     }
     const refused = scene.strike(x, y, dx, dy);
     if (refused !== null) {
@@ -56,11 +56,5 @@ export class Striker {
     }
     this.messages.hide();
     this.struck();
-  }
-
-  /** A piece's body as a path in the engine's frame. */
-  private pathOf(a: Airborne): Path2D {
-    const geo = this.scene.geometry;
-    return geo ? this.paths.cells(geo, a.flight, this.scene.bodies().cells(a.flight.body)) : new Path2D();
   }
 }

@@ -4,6 +4,7 @@
 
 import type { ModelName, RendererName } from '../settings';
 import type { Rect } from '../view';
+import type { Ground } from './overlay';
 import type { FrameSample, Probe } from './probe';
 
 export interface PlaygroundState {
@@ -20,9 +21,29 @@ export interface PlaygroundState {
   maxTime: number;
   renderer: RendererName;
   model: ModelName;
+  /** Pieces and balls moving (with gravity on). */
   flying: number;
+  /** Pieces with collisions, those asleep, debris still falling, balls. */
+  pieces: number;
+  resting: number;
+  debris: number;
+  balls: number;
   message: string | null;
   frames: number;
+}
+
+/** A piece physics moves: its body, cells, where its centroid is, its lowest point and a point inside it (world units). */
+export interface PieceState {
+  body: number;
+  cells: number;
+  x: number;
+  y: number;
+  minY: number;
+  /** The centre of its first cell. */
+  inside: [number, number];
+  resting: boolean;
+  debris: boolean;
+  gone: boolean;
 }
 
 export interface TestHook {
@@ -37,6 +58,10 @@ export interface TestHook {
   worldToClient(x: number, y: number): [number, number];
   /** The canvas rectangle holding the object, in canvas pixels. */
   stage(): Rect & { dpr: number };
+  /** Every piece physics moves (none with gravity off), in the order they broke off. */
+  pieces(): PieceState[];
+  /** The floor's height and the walls' x (world units), or null. */
+  ground(): Ground | null;
   /** Frame samples since the last call. */
   samples(): FrameSample[];
   /** Whether each drawn frame waits for its rasterisation (so render ms is the full cost). */
@@ -63,6 +88,8 @@ export interface HookTarget {
   state(): PlaygroundState;
   worldToClient(x: number, y: number): [number, number];
   stage(): Rect & { dpr: number };
+  pieces(): PieceState[];
+  ground(): Ground | null;
 }
 
 /** Puts the hook on `window.__kiretsu`, over `target` and its `probe`. */
@@ -88,6 +115,8 @@ export function installTestHook(target: HookTarget, probe: Probe): void {
     state: () => target.state(),
     worldToClient: (x, y) => target.worldToClient(x, y),
     stage: () => target.stage(),
+    pieces: () => target.pieces(),
+    ground: () => target.ground(),
     samples: () => probe.samples.splice(0, probe.samples.length),
     flushRaster: (on) => {
       probe.flushRaster = on;

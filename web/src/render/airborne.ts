@@ -1,5 +1,5 @@
-// The pieces in the air: small ones by hand, large ones as canvas paths with borders and
-// rims.
+// The pieces drawn moved (falling, or at rest where they fell): small ones by hand, large
+// ones as canvas paths with borders and rims.
 
 import { MOTION, rigidOfMotion } from '../physics';
 import type { Airborne } from '../physics';
@@ -44,13 +44,16 @@ export class Airborne2D {
       this.small.drawPieces(fr, fr.flying, SMALL_PIECE * dpr, this.largeList, tips);
     } else fr.flying.forEach((a, i) => rigidOfMotion(fr.motion, MOTION * i, a.rigid));
     if (large.length === 0) return;
+
     // Each piece's paths are kept in the engine's frame and drawn moved: rebuilt only when
     // the piece loses cells.
     const s = view.scale;
     for (const a of large) {
-      const cells = fr.bodies.cells(a.flight.body);
-      const polygons = this.paths.cells(geometry, a.flight, cells), rim = this.paths.rim(geometry, a.flight, cells);
+      const cells = fr.bodies.cells(a.piece.body);
+      const polygons = this.paths.cells(geometry, a.piece, cells), rim = this.paths.rim(geometry, a.piece, cells);
       view.apply(ctx, a.rigid);
+      // Debris fades out.
+      ctx.globalAlpha = a.alpha;
       ctx.fillStyle = COLORS.fragment;
       ctx.fill(rim); // the same area as its cells' polygons, with far fewer edges
       if (cells.length > 1) {
@@ -63,6 +66,7 @@ export class Airborne2D {
       ctx.lineCap = 'square';
       ctx.stroke(rim);
     }
+    ctx.globalAlpha = 1;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
   }
 }

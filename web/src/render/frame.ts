@@ -54,18 +54,20 @@ export interface Frame {
   bodies: BodyIndex;
   /** Whether fragments fall (then they leave holes), else they rest in place, yellow. */
   gravity: boolean;
+  /** The pieces drawn moved (in the air or at rest where they fell), on the canvas. */
   flying: readonly Airborne[];
-  /** Fragments that have left the canvas for good, where they left it. */
+  /** Pieces drawn nowhere: off the canvas, or gone (debris at the end of its life). */
   gone: readonly Airborne[];
   /**
-   * A row of `MOTION` numbers (see `M_BODY` … in physics.ts) for each entry of `flying`, then
-   * of `gone`, in their order: the body, its motion and its flight's constants, read from
-   * here rather than off the objects (thousands a frame, scattered over the heap).
+   * A row of `MOTION` numbers (see `M_BODY` … in physics/motion.ts) for each entry of
+   * `flying`, then of `gone`, in their order: the body, its motion, its centroid, reach
+   * and opacity, read from here rather than off the objects (thousands a frame, scattered
+   * over the heap).
    */
   motion: Float64Array;
   time: number;
   widths: Widths;
-  /** Whether a body is a fragment that has fallen away (it is drawn where it flew). */
+  /** Whether a body is a fragment that physics moves (it is drawn where physics has it). */
   falling: (body: number) => boolean;
   /** When set, each stage of the drawing is finished (rasterised) and timed into it (ms). */
   profile?: Record<string, number>;

@@ -1,6 +1,6 @@
 // The object's static cell geometry, copied out of wasm memory once, and what is found
 // from it: paths of cells and of a set's boundary, each side's neighbour, the cell at a
-// point, a set's centroid and reach.
+// point.
 
 import type { Fracture } from 'kiretsu';
 import type { Rigid } from '../view';
@@ -322,35 +322,6 @@ export class Geometry {
     const cells = new Uint32Array(start[nx * ny]!);
     boxes.forEach((list, k) => cells.set(list, start[k]!));
     return { x0, y0, size, nx, ny, start, cells };
-  }
-
-  /** The centre of mass of a set of cells (as the engine has it: area-weighted). */
-  centroid(cells: ArrayLike<number>): [number, number] {
-    const xy = this.coords;
-    let area = 0, mx = 0, my = 0;
-    for (let i = 0; i < cells.length; i++) {
-      const c = cells[i]!, a = this.offsets[c]!, b = this.offsets[c + 1]!;
-      for (let k = a; k < b; k++) {
-        const n = k + 1 < b ? k + 1 : a;
-        const x0 = xy[2 * k]!, y0 = xy[2 * k + 1]!, x1 = xy[2 * n]!, y1 = xy[2 * n + 1]!;
-        const cross = x0 * y1 - x1 * y0;
-        area += cross;
-        mx += (x0 + x1) * cross;
-        my += (y0 + y1) * cross;
-      }
-    }
-    return area !== 0 ? [mx / (3 * area), my / (3 * area)] : [0, 0];
-  }
-
-  radius(cells: ArrayLike<number>, cx: number, cy: number): number {
-    let r = 0;
-    for (let i = 0; i < cells.length; i++) {
-      const c = cells[i]!;
-      for (let k = this.offsets[c]!; k < this.offsets[c + 1]!; k++) {
-        r = Math.max(r, Math.hypot(this.coords[2 * k]! - cx, this.coords[2 * k + 1]! - cy));
-      }
-    }
-    return r;
   }
 }
 

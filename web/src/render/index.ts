@@ -1,7 +1,7 @@
 // The playground's two renderers and what they draw from. Canvas 2D draws from the
 // engine's query buffers and moves falling fragments itself; tiny-skia is the engine's own
 // picture, `render(w, h, transforms)`, falling fragments and all, put into the canvas as
-// ImageData. Render reads the physics (the flights and their motion rows); the physics
+// ImageData. Render reads the physics (the pieces and their motion rows); the physics
 // never reads render.
 //
 // - `style`: the paper's colours and the crack line widths.

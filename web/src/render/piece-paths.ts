@@ -1,7 +1,7 @@
-// Each piece in the air as paths in the engine's frame, kept between frames by body id:
+// Each piece drawn moved as paths in the engine's frame, kept between frames by body id:
 // drawn moved by the Canvas 2D renderer, and hit-tested by the page's clicks.
 
-import type { Flight } from '../physics';
+import type { Piece } from 'kiretsu/rapier';
 import type { Geometry } from './geometry';
 
 /** A path, and the cell count it was made for. */
@@ -10,9 +10,9 @@ interface Kept {
   cells: number;
 }
 
-/** One body's paths, for the flight they were made for. */
+/** One body's paths, for the piece they were made for. */
 interface Entry {
-  flight: Flight;
+  piece: Piece;
   polygons: Kept | null;
   rim: Kept | null;
 }
@@ -23,10 +23,11 @@ function keptFor(kept: Kept | null, cells: number, make: () => Path2D): Kept {
 }
 
 /**
- * The paths of the pieces in the air, by body. An entry holds for the flight it was made
- * for (a body launched again in a new branch of history is another flight) and the cell
- * count it had (a piece only loses cells, to pieces splitting off it); each path is
- * rebuilt when that changes, and the whole store is emptied with the object it is of.
+ * The paths of the pieces drawn moved, by body. An entry holds for the piece it was made
+ * for (a body put back by a seek, or broken off again in a new branch of history, is
+ * another piece) and the cell count it had (a piece only loses cells, to pieces splitting
+ * off it); each path is rebuilt when that changes, and the whole store is emptied with the
+ * object it is of.
  */
 export class PiecePaths {
   private readonly byBody = new Map<number, Entry>();
@@ -36,23 +37,23 @@ export class PiecePaths {
     this.byBody.clear();
   }
 
-  /** The polygons of `cells`, the cells `flight`'s body has now. */
-  cells(geometry: Geometry, flight: Flight, cells: Uint32Array): Path2D {
-    const e = this.entry(flight);
+  /** The polygons of `cells`, the cells `piece`'s body has now. */
+  cells(geometry: Geometry, piece: Piece, cells: Uint32Array): Path2D {
+    const e = this.entry(piece);
     return (e.polygons = keptFor(e.polygons, cells.length, () => geometry.cellsPath(cells))).path;
   }
 
-  /** The boundary of `cells`, the cells `flight`'s body has now (see `Geometry.boundaryPath`). */
-  rim(geometry: Geometry, flight: Flight, cells: Uint32Array): Path2D {
-    const e = this.entry(flight);
+  /** The boundary of `cells`, the cells `piece`'s body has now (see `Geometry.boundaryPath`). */
+  rim(geometry: Geometry, piece: Piece, cells: Uint32Array): Path2D {
+    const e = this.entry(piece);
     return (e.rim = keptFor(e.rim, cells.length, () => geometry.boundaryPath(cells))).path;
   }
 
-  private entry(flight: Flight): Entry {
-    let e = this.byBody.get(flight.body);
-    if (!e || e.flight !== flight) {
-      e = { flight, polygons: null, rim: null };
-      this.byBody.set(flight.body, e);
+  private entry(piece: Piece): Entry {
+    let e = this.byBody.get(piece.body);
+    if (!e || e.piece !== piece) {
+      e = { piece, polygons: null, rim: null };
+      this.byBody.set(piece.body, e);
     }
     return e;
   }

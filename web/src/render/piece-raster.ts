@@ -2,7 +2,7 @@
 // them: plain pixels, no canvas.
 
 import { grown } from '../arrays';
-import { M_BODY, M_COS, M_CX, M_CY, M_RADIUS, M_SIN, M_TX, M_TY, MOTION, rigidOfMotion } from '../physics';
+import { M_ALPHA, M_BODY, M_COS, M_CX, M_CY, M_RADIUS, M_SIN, M_TX, M_TY, MOTION, rigidOfMotion } from '../physics';
 import type { Airborne } from '../physics';
 import type { View } from '../view';
 import type { Frame } from './frame';
@@ -11,8 +11,8 @@ import { Spans } from './spans';
 
 /** Tiles of the hand-rasterised layer that are cleared and uploaded as a unit (px). */
 export const TILE = 32;
-const YELLOW32 = 0xff34ccf4; // RGBA 244,204,52,255 as little-endian u32
-const DARK32 = 0xff121418; // 24,20,18
+const YELLOW24 = 0x34ccf4; // RGB 244,204,52 as little-endian u32 (alpha in the top byte)
+const DARK24 = 0x121418; // 24,20,18
 const TIP24 = 0x2626d6; // COLORS.tip, RGB 214,38,38 as little-endian u32 (alpha in the top byte)
 
 /** A box of pixels, x0..x1 by y0..y1 (empty: x1 < x0). */
@@ -175,6 +175,9 @@ export class PieceRaster {
       const radius = mo[m + M_RADIUS]!, fcx = mo[m + M_CX]!, fcy = mo[m + M_CY]!;
       if (!(radius * sc < limit)) continue; // (a large piece: see `large`)
       const co = mo[m + M_COS]!, si = mo[m + M_SIN]!;
+      // Its colours at its opacity (debris fades; the layer's pixels are not premultiplied).
+      const opacity = Math.round(255 * mo[m + M_ALPHA]!) << 24;
+      const yellow = (opacity | YELLOW24) >>> 0, dark = (opacity | DARK24) >>> 0;
       // world → stage pixels: (ox + s·x', oy − s·y') − stage origin
       const ax = sc * co, bx = -sc * si, cx = sc * mo[m + M_TX]! + v.ox - st.x;
       const ay = -sc * si, by = -sc * co, cy = -sc * mo[m + M_TY]! + v.oy - st.y;
@@ -217,15 +220,15 @@ export class PieceRaster {
               lo = Math.max(lo, left[at - 1]!, left[at + 1]!);
               hi = Math.min(hi, right[at - 1]!, right[at + 1]!);
             } else hi = lo - 1;
-            if (hi < lo) for (let col = base + first, end = base + last; col <= end; col++) px[col] = DARK32;
+            if (hi < lo) for (let col = base + first, end = base + last; col <= end; col++) px[col] = dark;
             else {
-              for (let col = base + first, end = base + lo; col < end; col++) px[col] = DARK32;
-              for (let col = base + lo, end = base + hi; col <= end; col++) px[col] = YELLOW32;
-              for (let col = base + hi + 1, end = base + last; col <= end; col++) px[col] = DARK32;
+              for (let col = base + first, end = base + lo; col < end; col++) px[col] = dark;
+              for (let col = base + lo, end = base + hi; col <= end; col++) px[col] = yellow;
+              for (let col = base + hi + 1, end = base + last; col <= end; col++) px[col] = dark;
             }
             continue;
           }
-          for (let col = base + first, end = base + last; col <= end; col++) px[col] = YELLOW32;
+          for (let col = base + first, end = base + last; col <= end; col++) px[col] = yellow;
           if (keepRuns) {
             if (runCount + 2 > this.runs.length) this.runs = grown(this.runs, 2 * this.runs.length);
             this.runs[runCount++] = base + first;
@@ -234,7 +237,7 @@ export class PieceRaster {
         }
       }
       if (x1 < x0 || y1 < y0) continue;
-      if (keepRuns) this.rim(runCount, x0, y0, x1, y1);
+      if (keepRuns) this.rim(runCount, x0, y0, x1, y1, dark);
       this.written(this.box, x0, y0, x1, y1);
     }
   }
@@ -252,7 +255,7 @@ export class PieceRaster {
    * y0..y1): its pixels with a neighbour outside it or off the stage. Found in a mask of
    * the piece's own box, so the test stays in a few cache lines.
    */
-  private rim(count: number, x0: number, y0: number, x1: number, y1: number): void {
+  private rim(count: number, x0: number, y0: number, x1: number, y1: number, dark: number): void {
     const w = this.width, h = this.height, mw = x1 - x0 + 3, size = mw * (y1 - y0 + 3);
     if (size > this.mask.length) this.mask = new Uint8Array(2 * size);
     const mask = this.mask, runs = this.runs, px = this.pixels;
@@ -266,7 +269,7 @@ export class PieceRaster {
       const m = (row - y0 + 1) * mw + (from - base - x0 + 1);
       const edgeRow = row === 0 || row === h - 1;
       for (let i = from, j = m; i <= to; i++, j++) {
-        if (edgeRow || i === base || i === base + w - 1 || mask[j - 1] === 0 || mask[j + 1] === 0 || mask[j - mw] === 0 || mask[j + mw] === 0) px[i] = DARK32;
+        if (edgeRow || i === base || i === base + w - 1 || mask[j - 1] === 0 || mask[j + 1] === 0 || mask[j - mw] === 0 || mask[j + mw] === 0) px[i] = dark;
       }
     }
     mask.fill(0, 0, size);

@@ -1,0 +1,10 @@
+// The playground's physics: Rapier, through kiretsu/rapier. Physics never reads render.
+//
+// - `world`: the Rapier world (floor, walls, the fracture object's bodies, balls) and how
+//   physics time follows world time.
+// - `motion`: a frame's motion table, a row of numbers per piece drawn moved.
+
+export { M_ALPHA, M_ANGLE, M_BODY, M_COS, M_CX, M_CY, M_RADIUS, M_SIN, M_TX, M_TY, MOTION, rigidOfMotion } from './motion';
+export type { Airborne } from './motion';
+export { Physics } from './world';
+export type { RapierModule } from './world';

@@ -1,0 +1,128 @@
+// The playground's physics: one Rapier world with a floor under the object and a wall on
+// each side, and the fracture object's bodies in it (kiretsu/rapier's FractureBodies: the
+// main body fixed where it stands, every fragment a dynamic body). Physics time follows
+// world time: a step of Δd steps the world by Δd × `secondsPerUnit` seconds (1/60 s at
+// the default Δd on a 400-unit object), so pausing freezes it and stepping moves it one
+// frame; a seek builds the world again from the bodies at that time, every fragment back
+// in its place in the object, at rest.
+
+import type RAPIER from '@dimforge/rapier2d-compat';
+import type { Fracture, KiretsuEvent } from 'kiretsu';
+import { FractureBodies } from 'kiretsu/rapier';
+import type { Ball, Hit, Piece } from 'kiretsu/rapier';
+
+/** Rapier's module, initialised (`await RAPIER.init()`). */
+export type RapierModule = typeof RAPIER;
+
+/** Seconds a ball stays after it comes to rest, and the most balls at once (the oldest go first). */
+const BALL_REST_SECONDS = 4;
+const MAX_BALLS = 12;
+
+export class Physics {
+  /** Seconds of motion per unit of world time (weighted distance). */
+  readonly secondsPerUnit: number;
+  /** Downward acceleration, world units/s². */
+  readonly g: number;
+  /** The floor's height and the walls' x (world units). */
+  readonly floor: number;
+  readonly left: number;
+  readonly right: number;
+  readonly bodies: FractureBodies;
+  private readonly world: RAPIER.World;
+  /** Per ball: seconds it has been asleep. */
+  private readonly resting = new Map<Ball, number>();
+
+  /** `fracture`'s bodies in a new world; `maxPieces`: the debris budget. */
+  constructor(rapier: RapierModule, fracture: Fracture, cellSize: number, maxPieces: number) {
+    const b = fracture.bounds();
+    const [x0, y0, x1, y1] = [b[0]!, b[1]!, b[2]!, b[3]!];
+    const size = Math.max(x1 - x0, y1 - y0, 1e-9);
+    // 0.6 × size of world time a second: the speed cracks run at on screen.
+    this.secondsPerUnit = 1 / (0.6 * size);
+    this.g = 3 * size;
+    const world = (this.world = new rapier.World({ x: 0, y: -this.g }));
+    // Rapier's tolerances scale with its length unit: the world's metre (gravity 9.81 of
+    // them per s²), but no more than ten cells, so the smallest pieces still rest cleanly.
+    world.lengthUnit = Math.min(this.g / 9.81, 10 * cellSize);
+    world.timestep = 1 / 60;
+    this.floor = y0;
+    const margin = 0.03 * size;
+    this.left = x0 - margin;
+    this.right = x1 + margin;
+    const ground = world.createRigidBody(rapier.RigidBodyDesc.fixed());
+    const thick = size, cx = (x0 + x1) / 2, wallHeight = 4 * size;
+    world.createCollider(rapier.ColliderDesc.cuboid(size + margin + thick, thick / 2).setTranslation(cx, y0 - thick / 2).setFriction(0.6), ground);
+    for (const x of [this.left - thick / 2, this.right + thick / 2]) {
+      world.createCollider(rapier.ColliderDesc.cuboid(thick / 2, wallHeight).setTranslation(x, y0 + wallHeight - thick), ground);
+    }
+    this.bodies = new FractureBodies(rapier, world, fracture, { maxPieces });
+  }
+
+  get pieces(): readonly Piece[] {
+    return this.bodies.pieces;
+  }
+
+  /** The fragments that broke off in the fracture object's last change. */
+  update(events: readonly KiretsuEvent[]): void {
+    this.bodies.update(events);
+  }
+
+  /** The world again from the fracture object now, every fragment in its place, at rest. */
+  reset(): void {
+    this.bodies.reset();
+  }
+
+  /**
+   * Advances `worldTime` of world time (one step's Δd): the world steps by that many
+   * seconds; returns the balls' contacts with the object as strikes to make.
+   */
+  advance(worldTime: number): Hit[] {
+    const dt = worldTime * this.secondsPerUnit;
+    if (!(dt > 0)) return [];
+    this.world.timestep = dt;
+    const hits = this.bodies.step();
+    this.tidyBalls(dt);
+    return hits;
+  }
+
+  /** A ball at (x, y) moving at (vx, vy), world units. */
+  throwBall(x: number, y: number, vx: number, vy: number): Ball {
+    const ball = this.bodies.throwBall(x, y, vx, vy);
+    this.resting.set(ball, 0);
+    if (this.resting.size > MAX_BALLS) this.removeBall(this.resting.keys().next().value!);
+    return ball;
+  }
+
+  get balls(): IterableIterator<Ball> {
+    return this.resting.keys();
+  }
+
+  /** Pieces and balls moving now. */
+  moving(): number {
+    let n = this.bodies.moving();
+    for (const ball of this.resting.keys()) if (!ball.rigid.isSleeping()) n++;
+    return n;
+  }
+
+  /** Frees the world and everything in it. */
+  free(): void {
+    this.bodies.free();
+    this.world.free();
+  }
+
+  /** Balls at rest for a while, or fallen out past the walls, are taken away. */
+  private tidyBalls(dt: number): void {
+    for (const [ball, t] of this.resting) {
+      const p = ball.rigid.translation();
+      const out = p.y < this.floor - 1 || p.x < this.left - 1 || p.x > this.right + 1;
+      const rest = ball.rigid.isSleeping() ? t + dt : 0;
+      if (out || rest > BALL_REST_SECONDS) this.removeBall(ball);
+      else this.resting.set(ball, rest);
+    }
+  }
+
+  private removeBall(ball: Ball): void {
+    this.resting.delete(ball);
+    this.bodies.removeBall(ball);
+  }
+}
