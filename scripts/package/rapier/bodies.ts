@@ -144,6 +144,8 @@ export class FractureBodies {
   /** Per piece (by index): its row (`DEBRIS_ROW` numbers) while it is debris. */
   private debrisRows = new Float64Array(64 * DEBRIS_ROW);
   private pending: Piece[] = [];
+  /** Within `update`: the motion of each piece pieces broke off. */
+  private readonly parentMotions = new Map<Piece, Motion | null>();
   /** Rigid pieces made since the last step whose kick is still to come. */
   private kicks: Piece[] = [];
   private strikes: StrikeRecord[] = [];
@@ -232,6 +234,7 @@ export class FractureBodies {
     if (mainMoved) this.sync();
     else this.cells.changed();
     const split = new Map<Piece, Piece[]>(), offStand: Piece[] = [];
+    this.parentMotions.clear();
     for (const { ev, from } of broken) {
       const parent = from === null ? null : this.byBody.get(from) ?? null;
       const p = this.breakOff(ev, parent);
@@ -503,7 +506,12 @@ export class FractureBodies {
   private breakOff(ev: KiretsuEvent & { kind: 'fragment_detached' }, parent: Piece | null): Piece {
     const time = ev.time;
     const p = this.blank(ev.body, time, ev.cells, parent, ev.area, ev.centroid);
-    const from = parent ? this.motionOf(parent) : null;
+    // (A parent's motion once per update: a shattering piece sheds dozens of pieces a frame.)
+    let from: Motion | null = null;
+    if (parent) {
+      if (!this.parentMotions.has(parent)) this.parentMotions.set(parent, this.motionOf(parent));
+      from = this.parentMotions.get(parent)!;
+    }
     if (parent && !from) {
       p.gone = true;
       this.add(p, null);
