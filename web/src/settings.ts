@@ -65,7 +65,7 @@ export const DEFAULTS: Readonly<Settings> = {
   anchor: false,
   renderer: '2d',
   gravity: true,
-  budget: 150,
+  budget: 100,
   dir: -90,
   autoplay: true,
   strikes: [],

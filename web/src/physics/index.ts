@@ -6,5 +6,5 @@
 
 export { M_ALPHA, M_ANGLE, M_BODY, M_COS, M_CX, M_CY, M_RADIUS, M_SIN, M_TX, M_TY, MOTION, rigidOfMotion } from './motion';
 export type { Airborne } from './motion';
-export { Physics } from './world';
+export { Physics, warmRapier } from './world';
 export type { RapierModule } from './world';

@@ -14,6 +14,30 @@ import type { Ball, Hit, Piece } from 'kiretsu/rapier';
 /** Rapier's module, initialised (`await RAPIER.init()`). */
 export type RapierModule = typeof RAPIER;
 
+/** Whether Rapier's code has been run hot once on this page (see `warmRapier`). */
+let warmed = false;
+
+/**
+ * Runs a small pile of bodies in a world of its own for a moment, once a page: V8 compiles
+ * Rapier's WebAssembly with its optimising tier only once it runs hot, and a page's first
+ * shattering otherwise ran its physics in the baseline tier.
+ */
+export function warmRapier(rapier: RapierModule): void {
+  if (warmed) return;
+  warmed = true;
+  const world = new rapier.World({ x: 0, y: -9.81 });
+  const ground = world.createRigidBody(rapier.RigidBodyDesc.fixed());
+  world.createCollider(rapier.ColliderDesc.polyline(new Float32Array([-20, 0, 20, 0, 20, 40, -20, 40]), new Uint32Array([0, 1, 1, 2, 2, 3, 3, 0]), rapier.PolylineFlags.ORIENTED), ground);
+  const square = new Float32Array([-0.5, -0.5, 0.5, -0.5, 0.5, 0.5, -0.5, 0.5]);
+  for (let i = 0; i < 120; i++) {
+    const body = world.createRigidBody(rapier.RigidBodyDesc.dynamic().setTranslation(-15 + (i % 30), 2 + Math.floor(i / 30) * 1.5));
+    const parts = [new rapier.ConvexPolygon(square, true), new rapier.ConvexPolygon(square, true)];
+    world.createCollider(rapier.ColliderDesc.compound(parts, [{ x: 0, y: 0 }, { x: 0.4, y: 0 }], [0, 0]), body);
+  }
+  for (let i = 0; i < 120; i++) world.step();
+  world.free();
+}
+
 /** Seconds a ball stays after it comes to rest, and the most balls at once (the oldest go first). */
 const BALL_REST_SECONDS = 4;
 const MAX_BALLS = 12;

@@ -8,7 +8,7 @@
 import { Fracture } from 'kiretsu';
 import type { FractureOptions, KiretsuEvent } from 'kiretsu';
 import type { Hit } from 'kiretsu/rapier';
-import { Physics } from '../physics';
+import { Physics, warmRapier } from '../physics';
 import type { RapierModule } from '../physics';
 import { BodyIndex, Geometry } from '../render';
 import { cloneSettings } from '../settings';
@@ -104,9 +104,11 @@ export class Scene {
     this.fracture?.free();
     this.fracture = f;
     const geometry = (this.geometry = new Geometry(f));
-    // Its look-up tables are built after this task, not in a strike's first frame.
+    // Its look-up tables are built after this task, not in a strike's first frame; so is
+    // Rapier's optimised code.
     window.setTimeout(() => {
       if (this.geometry === geometry) geometry.warm();
+      warmRapier(this.rapier);
     }, 0);
     this.physics?.free();
     this.physics = new Physics(this.rapier, f, s.cell, s.budget);
