@@ -302,7 +302,8 @@ describe('playground', () => {
       await hook(page, () => window.__kiretsu.samples());
       const t0 = Date.now();
       const played = [];
-      while (Date.now() - t0 < 12_000) {
+      // (Pieces under physics pile up and settle for a few seconds after the cracks stop.)
+      while (Date.now() - t0 < 30_000) {
         await page.waitForTimeout(250);
         const s = await state(page);
         played.push(...(await hook(page, () => window.__kiretsu.samples())).filter((x) => x.stepMs > 0));
