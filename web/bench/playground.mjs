@@ -1,13 +1,16 @@
 // The playground's frame work on a fixed replay: the e2e test's 10k-cell scene (slab,
-// cell 2.2, reach ∞, gravity on, 1280×720 at DPR 1), struck once while paused and then
-// drawn frame by frame with the page's own "step" (one step() of Δd and a redraw,
-// rasterised before the clock stops). Every round plays the same frames, so per-frame
-// minima over rounds are a steadier figure than the e2e test's medians over real time.
+// cell 2.2, reach ∞, gravity on under the default debris budget, 1280×720 at DPR 1),
+// struck once while paused and then drawn frame by frame with the page's own "step" (one
+// step() of Δd, one step of Rapier and a redraw, rasterised before the clock stops) until
+// nothing moves. Every round plays the same frames (Rapier is deterministic), so
+// per-frame minima over rounds are a steadier figure than the e2e test's medians over
+// real time.
 //
 //   npm run bench:playground                      # both renderers, 5 rounds
 //   node web/bench/playground.mjs --rounds 9 --renderer 2d
 //   node web/bench/playground.mjs --dist web/dist,/tmp/old-dist   # builds side by side
 //   node web/bench/playground.mjs --profile       # ms per frame by stage (slower frames)
+//   node web/bench/playground.mjs --budget 150    # another debris budget (pieces with collisions)
 //   node web/bench/playground.mjs --warm          # the page's second strike, after a reset
 //                                                 # (the first warms V8's optimising tiers up)
 //   node web/bench/playground.mjs --cpu 20        # the 20 functions taking most time (V8's
@@ -23,7 +26,7 @@ import { chromium } from 'playwright-core';
 import { CHROMIUM, CHROMIUM_ARGS, root, serve } from '../../tests/wasm/harness.mjs';
 
 function parseArgs(argv) {
-  const o = { rounds: 5, renderers: ['2d', 'skia'], dists: null, frames: 200, profile: false, cpu: 0, warm: false };
+  const o = { rounds: 5, renderers: ['2d', 'skia'], dists: null, frames: 1500, profile: false, cpu: 0, warm: false, budget: null };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i], v = () => argv[++i] ?? '';
     if (a === '--rounds') o.rounds = Number(v());
@@ -32,6 +35,7 @@ function parseArgs(argv) {
     else if (a === '--frames') o.frames = Number(v());
     else if (a === '--profile') o.profile = true;
     else if (a === '--warm') o.warm = true;
+    else if (a === '--budget') o.budget = Number(v());
     else if (a === '--cpu') o.cpu = Number(v());
     else throw new Error(`unknown argument ${a}; see the head of web/bench/playground.mjs`);
   }
@@ -57,7 +61,7 @@ async function round(url, renderer, warm) {
   const errors = [];
   page.on('pageerror', (e) => errors.push(e.message));
   page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-  await page.goto(`${url}/?cell=2.2&reach=inf&renderer=${renderer}&gravity=1`);
+  await page.goto(`${url}/?cell=2.2&reach=inf&renderer=${renderer}&gravity=1${opts.budget === null ? '' : `&budget=${opts.budget}`}`);
   await page.waitForFunction(() => window.__kiretsu?.ready === true, null, { timeout: 30_000 });
   await page.evaluate(() => {
     window.__kiretsu.pause();
@@ -113,11 +117,12 @@ async function round(url, renderer, warm) {
 }
 
 const phases = [
-  ['while cracking, pieces falling', (f) => f.tips > 0],
-  ['after the cracks stop, pieces falling', (f) => f.tips === 0 && f.flying > 0],
+  ['while cracking, pieces moving', (f) => f.tips > 0],
+  ['after the cracks stop, pieces moving', (f) => f.tips === 0 && f.flying > 0],
 ];
 const sum = (xs) => xs.reduce((a, b) => a + b, 0);
-const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(0.5 * (xs.length - 1))];
+const quantile = (xs, q) => [...xs].sort((a, b) => a - b)[Math.floor(q * (xs.length - 1))];
+const median = (xs) => quantile(xs, 0.5);
 
 /** The `n` functions with the most samples of their own over the profiles, as [name, ms]. */
 function topFunctions(profiles, n) {
@@ -159,6 +164,7 @@ for (const renderer of opts.renderers) {
         flying: Math.max(...fs.map((f) => f.flying)),
         bestMean: sum(fs.map((f) => f.ms)) / fs.length,
         bestMedian: median(fs.map((f) => f.ms)),
+        bestP95: quantile(fs.map((f) => f.ms), 0.95),
         roundMedians: perRound,
         over16: fs.filter((f) => f.ms > 16).length,
       });
@@ -176,7 +182,7 @@ await Promise.all(servers.map((s) => s.close()));
 
 const name = (r) => (r === '2d' ? 'Canvas 2D' : 'tiny-skia');
 const load = `${load0.toFixed(1)} → ${os.loadavg()[0].toFixed(1)}`;
-console.log(`playground replay: ${results[0]?.cells ?? '?'}-cell slab struck once (reach ∞), gravity on, 1280×720 at DPR 1, headless Chromium (software raster), ${os.cpus().length} cores (${os.cpus()[0]?.model ?? '?'}), load average ${load}, ${opts.rounds} rounds; frame work = step() with its queries + the whole drawing, rasterised`);
+console.log(`playground replay: ${results[0]?.cells ?? '?'}-cell slab struck once (reach ∞), gravity on (Rapier, debris budget ${opts.budget ?? 'the default'}), 1280×720 at DPR 1, headless Chromium (software raster), ${os.cpus().length} cores (${os.cpus()[0]?.model ?? '?'}), load average ${load}, ${opts.rounds} rounds; frame work = step() with its queries + Rapier's step + the whole drawing, rasterised`);
 for (const r of results) {
   const where = opts.dists.length > 1 ? ` [${path.relative(process.cwd(), r.dist) || '.'}]` : '';
   if (r.cpu) {
@@ -190,6 +196,6 @@ for (const r of results) {
     continue;
   }
   console.log(
-    `  ${name(r.renderer).padEnd(10)} ${opts.warm ? 'second strike, ' : ''}${r.phase.padEnd(38)} least per frame: mean ${r.bestMean.toFixed(1).padStart(5)} ms, median ${r.bestMedian.toFixed(1).padStart(5)} ms, ${r.over16} of ${r.frames} frames over 16 ms (up to ${r.flying} pieces in the air); round medians ${r.roundMedians.map((x) => x.toFixed(1)).join(' ')}${where}`,
+    `  ${name(r.renderer).padEnd(10)} ${opts.warm ? 'second strike, ' : ''}${r.phase.padEnd(38)} least per frame: mean ${r.bestMean.toFixed(1).padStart(5)} ms, median ${r.bestMedian.toFixed(1).padStart(5)} ms, p95 ${r.bestP95.toFixed(1).padStart(5)} ms, ${r.over16} of ${r.frames} frames over 16 ms (up to ${r.flying} pieces in the air); round medians ${r.roundMedians.map((x) => x.toFixed(1)).join(' ')}${where}`,
   );
 }
