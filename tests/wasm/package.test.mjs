@@ -112,9 +112,13 @@ test('the tarball holds everything the module loads, the files its pages link to
   assert.equal(name, 'kiretsu');
   assert.match(version, /^\d+\.\d+\.\d+/);
   const { linked } = checkPages(join(unpacked, 'package'), packed);
-  // The entries (scripts/package/): browsers', Node's (ES module and CommonJS), inlined.
+  // The entries (scripts/package/): browsers', Node's (ES module and CommonJS), inlined;
+  // and kiretsu/rapier (scripts/package/rapier/), its declarations in rapier/.
+  const rapier = readdirSync(join(pkgDir, 'rapier')).map((f) => `rapier/${f}`);
+  assert.ok(rapier.includes('rapier/index.d.ts'));
   const entries = ['kiretsu.js', 'kiretsu.d.ts', 'kiretsu-node.js', 'kiretsu-node.cjs', 'kiretsu-node.d.ts', 'kiretsu-node.d.cts',
-    'kiretsu-inline.js', 'kiretsu-inline.d.ts', 'kiretsu-wasm-base64.js', 'kiretsu-load.js', 'kiretsu-glue.js'];
+    'kiretsu-inline.js', 'kiretsu-inline.d.ts', 'kiretsu-wasm-base64.js', 'kiretsu-load.js', 'kiretsu-glue.js',
+    'kiretsu-rapier.js', 'kiretsu-rapier.d.ts', ...rapier];
   assert.deepEqual(packed, [
     'README.md', ...entries, 'kiretsu_bg.wasm', 'kiretsu_bg.wasm.d.ts', 'package.json', ...snippets, ...linked,
   ].sort());
@@ -130,6 +134,7 @@ test('the tarball holds everything the module loads, the files its pages link to
     default: './kiretsu.js',
   });
   assert.deepEqual(pkg.exports['./inline'], { types: './kiretsu-inline.d.ts', default: './kiretsu-inline.js' });
+  assert.deepEqual(pkg.exports['./rapier'], { types: './kiretsu-rapier.d.ts', default: './kiretsu-rapier.js' });
   // The browsers' entry loads the .wasm next to itself, in the form bundlers recognise;
   // the glue the others share names no URL of its own.
   assert.match(readFileSync(join(pkgDir, 'kiretsu.js'), 'utf8'), /new URL\('kiretsu_bg\.wasm', import\.meta\.url\)/);
