@@ -108,18 +108,22 @@ describe('playground', () => {
   });
 
   test('fragments break off (yellow) and fall away while playing', async () => {
-    const { page, errors, close } = await open('');
+    // The L-beam's upright struck from the left: its pieces tumble down onto the beam.
+    const { page, errors, close } = await open('?shape=lbeam&reach=180&dir=0');
     await hook(page, () => window.__px.baseline());
     const start = await measure(page);
     assert.equal(start.yellow, 0);
-    await clickWorld(page, 200, 195);
+    await clickWorld(page, 2, 200);
     await page.waitForFunction(() => window.__kiretsu.state().fragments > 0, null, { timeout: 15_000 });
-    await page.waitForFunction(() => window.__kiretsu.state().time >= 150, null, { timeout: 15_000 });
+    await page.waitForFunction(() => window.__kiretsu.state().time >= 300, null, { timeout: 30_000 });
     const m = await measure(page);
     const s = await state(page);
-    console.log(`after ${s.time} of time: ${s.fragments} fragments, ${s.flying} in the air, ${m.yellow} yellow pixels`);
+    // Fallen: a piece's centroid more than two cells (12) below where it broke off.
+    const fallen = (await hook(page, () => window.__kiretsu.pieces())).filter((p) => !p.gone && p.home[1] - p.y > 24);
+    console.log(`after ${s.time} of time: ${s.fragments} fragments, ${s.flying} moving, ${fallen.length} fallen, ${m.yellow} yellow pixels`);
     assert.ok(m.yellow > 200, `yellow fragment pixels: ${m.yellow}`);
-    assert.ok(s.flying > 0, 'fragments are falling');
+    assert.ok(s.flying > 0, 'fragments are moving');
+    assert.ok(fallen.length >= 10, `fragments fell: ${fallen.length}`);
     await shot(page, 'playground-falling.png');
     assert.deepEqual(errors, []);
     await close();

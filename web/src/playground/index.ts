@@ -356,7 +356,7 @@ export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHo
         if (Number.isNaN(inside[0])) inside = world(mx, my);
       }
       return {
-        body: p.body, cells: p.cells, x: t.x, y: t.y, minY, inside, debris: p.debris, gone: p.gone,
+        body: p.body, cells: p.cells, x: t.x, y: t.y, home: [p.cx, p.cy], minY, inside, debris: p.debris, gone: p.gone,
         resting: r !== null && !p.debris && r.isSleeping(),
       };
     });

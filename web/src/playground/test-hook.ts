@@ -39,6 +39,8 @@ export interface PieceState {
   x: number;
   y: number;
   minY: number;
+  /** Where its centroid was in the object when it broke off (world units: the object's frame). */
+  home: [number, number];
   /** The centre of its first cell. */
   inside: [number, number];
   resting: boolean;
