@@ -109,12 +109,16 @@ test('examples/wall: balls crack the wall; the pieces come to rest above the flo
   }
   await page.waitForFunction(() => window.game.bodies.pieces.length > 0, null, { timeout: 15_000 });
   await shot(page, 'wall-falling.png');
-  // Until nothing moves (debris gone, every piece and ball asleep), at most 40 s.
+  // Until nothing moves (debris gone, every piece and ball asleep), within 15 s of the
+  // game's time (900 frames at 60 a second; counted in frames, as a loaded machine plays
+  // them slower than real time).
+  const start = await page.evaluate(() => window.game.frames());
   let s;
-  for (let t = 0; t < 160; t++) {
+  for (let waited = 0; waited < 240_000; waited += 250) {
     await page.waitForTimeout(250);
     s = await page.evaluate(pieces);
     if (s.debris === 0 && s.pieces.every((p) => p.asleep) && s.balls.every((b) => b)) break;
+    if ((await page.evaluate(() => window.game.frames())) - start > 900) break;
   }
   await shot(page, 'wall.png');
   const lowest = await page.evaluate(() => window.lowest);

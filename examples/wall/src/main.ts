@@ -72,7 +72,9 @@ function draw(): void {
 
 // One frame: the cracks advance a step, the pieces that broke off join the world, the
 // world steps, and a ball's contact with the wall or a piece strikes it there.
+let frames = 0;
 function frame(): void {
+  frames++;
   wall.step();
   bodies.update(wall.drainEvents());
   for (const hit of bodies.step()) bodies.strike(hit.x, hit.y, hit.dx, hit.dy, hit.reach);
@@ -81,5 +83,5 @@ function frame(): void {
 }
 requestAnimationFrame(frame);
 
-// For the console (and the example's test): the objects, and the view.
-Object.assign(window, { game: { wall, bodies, world, toScreen } });
+// For the console (and the example's test): the objects, the view and the frames played.
+Object.assign(window, { game: { wall, bodies, world, toScreen, frames: () => frames } });
