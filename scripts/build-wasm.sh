@@ -27,7 +27,8 @@ stamp=pkg/.build-stamp
 build=yes
 if [[ "${1:-}" != "--force" && -f $stamp && -f pkg/kiretsu_bg.wasm && -f pkg/core/kiretsu_bg.wasm ]]; then
   inputs=(crate/src crate/Cargo.toml Cargo.toml Cargo.lock .cargo scripts/build-wasm.sh scripts/wasm-guard.js scripts/package)
-  newer=$(find "${inputs[@]}" -newer "$stamp" -print -quit)
+  # (kiretsu/rapier, in scripts/package/rapier/, is built below every time.)
+  newer=$(find "${inputs[@]}" -path scripts/package/rapier -prune -o -newer "$stamp" -print -quit)
   if [[ -z $newer ]]; then build=no; fi
 fi
 
@@ -81,8 +82,9 @@ else
   echo "build-wasm: pkg/kiretsu_bg.wasm and pkg/core/kiretsu_bg.wasm are up to date"
 fi
 
-# Every time (it is quick, and the README or its pictures may have changed): package.json,
-# and the README with what it shows and links to.
+# Every time (it is quick, and the README or its pictures may have changed): kiretsu/rapier,
+# package.json, and the README with what it shows and links to.
+node scripts/package/rapier/build.mjs
 node --input-type=module - <<'JS'
 import fs from 'node:fs';
 import path from 'node:path';
@@ -94,7 +96,9 @@ const build = ['kiretsu_bg.wasm', 'kiretsu.js', 'kiretsu.d.ts', 'kiretsu_bg.wasm
   // scripts/package/entries.mjs
   'kiretsu-glue.js', 'kiretsu-load.js', 'kiretsu-node.js', 'kiretsu-node.cjs', 'kiretsu-node.d.ts', 'kiretsu-node.d.cts',
   'kiretsu-inline.js', 'kiretsu-inline.d.ts', 'kiretsu-wasm-base64.js'];
-const own = [...build, ...build.map((f) => `core/${f}`)];
+const own = [...build, ...build.map((f) => `core/${f}`),
+  // scripts/package/rapier/build.mjs
+  'kiretsu-rapier.js', 'kiretsu-rapier.d.ts', 'rapier/'];
 const absent = own.filter((f) => !fs.existsSync(path.join('pkg', f)));
 if (absent.length > 0) {
   console.error(`build-wasm: pkg/ lacks ${absent.join(', ')}: run \`npm run build -- --force\``);
@@ -149,6 +153,8 @@ const pkg = {
   exports: {
     ...buildExports('.'),
     ...buildExports('./core'),
+    // Rapier rigid bodies for the fracture object's bodies; the game passes its Rapier in.
+    './rapier': { types: './kiretsu-rapier.d.ts', default: './kiretsu-rapier.js' },
     './package.json': './package.json',
   },
   files: [...own, ...shipped],
