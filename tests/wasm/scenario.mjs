@@ -66,10 +66,10 @@ function inside(poly, [x, y]) {
 
 /**
  * A long random scenario for the determinism stress test: a notched slab, `count` actions —
- * strikes anywhere on it or just below its foot (whole object or fragments, any direction, some of limited
- * reach, some with huge or tiny direction vectors), steps, propagations, and seeks back and
- * forth (a strike after a seek back starts a new branch of history). Every action is valid,
- * so the CLI runs the whole file.
+ * strikes anywhere on it or just below its foot (whole object or fragments, any direction,
+ * some of limited reach, some with huge or tiny direction vectors), steps, propagations,
+ * and seeks back and forth (a strike after a seek back starts a new branch of history).
+ * Every action is valid, so the CLI runs the whole file.
  */
 export function randomScenario(seed, count = 1500) {
   const r = prng(seed);
