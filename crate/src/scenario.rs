@@ -4,19 +4,42 @@
 //! everything the engine knows after them. Ids in the state are array indices and times
 //! are world time in weighted distance. Numbers are written by `serde_json` (shortest
 //! round-trip form), so the same state gives the same bytes on every platform.
+//!
+//! Each of the state's `bodies` (indexed by body id) is what a physics engine needs to
+//! take the body over, in world coordinates (the outline's, y up):
+//!
+//! - `cells`: its cells, in increasing order;
+//! - `area`, `centroid` (`[x, y]`) and `inertia`: its mass properties at unit density —
+//!   `inertia` is the polar second moment of area about the centroid (Ixx + Iyy), what a
+//!   2D engine calls angular inertia; scale it by the density, as the area;
+//! - `main` (whether it is the main body) and `detached_at` (when it broke away, `null`
+//!   for the main body);
+//! - `outline`: its boundary rings, the outer ring counter-clockwise first, then any rings
+//!   around holes, clockwise (their signed areas sum to `area`);
+//! - `parts`: convex polygons covering it exactly without overlap, counter-clockwise, at
+//!   most [`DEFAULT_MAX_VERTICES`] corners each.
+//!
+//! A ring or part is a list of `[x, y]` points whose last point joins the first (none is
+//! repeated). They are [`Geometry`]'s outline, convex parts (in
+//! [`Frame::World`]) and mass properties of the body's cells.
 
+use std::fmt;
+
+use serde::de::{self, Deserializer, IgnoredAny, SeqAccess, Visitor};
 use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
 use crate::events::EventKind;
-use crate::fracture::{Anchor, Fracture, Material, Model, Options};
+use crate::fracture::{Anchor, BodyInfo, Fracture, Material, Model, Options};
+use crate::geometry::{Frame, Geometry, Polygons, DEFAULT_MAX_VERTICES};
+use crate::outline::{Outline, ToOutline};
 
 /// A scenario file: how to build an object and what to do with it.
 #[derive(Clone, Debug, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
-    /// The outline, a simple polygon.
-    pub outline: Vec<[f64; 2]>,
+    /// The outline: one ring of points, or rings (the outer one first, then the holes).
+    pub outline: OutlineSpec,
     /// Poisson-disk minimum distance between sites.
     pub cell_size: f64,
     /// Seed of the site sampler.
@@ -64,6 +87,163 @@ impl From<&AnchorSpec> for Anchor {
             AnchorSpec::Point(p) => Anchor::Point(*p),
             AnchorSpec::Polyline(points) => Anchor::Polyline(points.clone()),
         }
+    }
+}
+
+/// An outline as a scenario writes it: a list of `[x, y]` points (one ring, a simple
+/// polygon), or a list of such rings — the outer one first, then its holes. Each ring in
+/// either orientation. The first item of the list says which form it is.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum OutlineSpec {
+    /// One ring: an outline without holes.
+    Ring(Vec<[f64; 2]>),
+    /// The outer ring, then the holes.
+    Rings(Vec<Vec<[f64; 2]>>),
+}
+
+impl ToOutline for OutlineSpec {
+    fn to_outline(&self) -> Result<Outline, Error> {
+        match self {
+            OutlineSpec::Ring(points) => Outline::new(points),
+            OutlineSpec::Rings(rings) => Outline::from_rings(rings),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for OutlineSpec {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<OutlineSpec, D::Error> {
+        struct List;
+        impl<'de> Visitor<'de> for List {
+            type Value = OutlineSpec;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a list of [x, y] points or a list of rings of them")
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<OutlineSpec, A::Error> {
+                // The first item says which form the list is; the rest must follow it.
+                match seq.next_element::<Item>()? {
+                    None => Ok(OutlineSpec::Ring(Vec::new())),
+                    Some(Item::Point(p)) => {
+                        let mut ring = vec![p];
+                        while let Some(Point(p)) = seq.next_element::<Point>()? {
+                            ring.push(p);
+                        }
+                        Ok(OutlineSpec::Ring(ring))
+                    }
+                    Some(Item::Ring(first)) => {
+                        let mut rings = vec![first];
+                        while let Some(ring) = seq.next_element::<Vec<Point>>()? {
+                            rings.push(ring.into_iter().map(|Point(p)| p).collect());
+                        }
+                        Ok(OutlineSpec::Rings(rings))
+                    }
+                }
+            }
+        }
+        d.deserialize_seq(List)
+    }
+}
+
+/// One item of an outline's list: a point of its one ring, or a ring.
+enum Item {
+    Point([f64; 2]),
+    Ring(Vec<[f64; 2]>),
+}
+
+impl<'de> Deserialize<'de> for Item {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Item, D::Error> {
+        struct ItemVisitor;
+        impl<'de> Visitor<'de> for ItemVisitor {
+            type Value = Item;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a point [x, y] or a ring of points")
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Item, A::Error> {
+                // A number first makes a point; a point first, a ring.
+                match seq.next_element::<Coordinate>()? {
+                    None => Ok(Item::Ring(Vec::new())),
+                    Some(Coordinate::Number(x)) => Ok(Item::Point([x, rest_of_point(seq)?])),
+                    Some(Coordinate::Point(p)) => {
+                        let mut ring = vec![p];
+                        while let Some(Point(p)) = seq.next_element::<Point>()? {
+                            ring.push(p);
+                        }
+                        Ok(Item::Ring(ring))
+                    }
+                }
+            }
+        }
+        d.deserialize_seq(ItemVisitor)
+    }
+}
+
+/// A point of a ring, `[x, y]`: exactly two numbers.
+struct Point([f64; 2]);
+
+impl<'de> Deserialize<'de> for Point {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Point, D::Error> {
+        struct PointVisitor;
+        impl<'de> Visitor<'de> for PointVisitor {
+            type Value = Point;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a point [x, y]")
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<Point, A::Error> {
+                point(seq).map(Point)
+            }
+        }
+        d.deserialize_seq(PointVisitor)
+    }
+}
+
+/// The two numbers of a point `[x, y]`, and its end.
+fn point<'de, A: SeqAccess<'de>>(mut seq: A) -> Result<[f64; 2], A::Error> {
+    let x = seq
+        .next_element::<f64>()?
+        .ok_or_else(|| de::Error::invalid_length(0, &"a point [x, y]"))?;
+    Ok([x, rest_of_point(seq)?])
+}
+
+/// The `y` of a point whose `x` has been read, and the point's end.
+fn rest_of_point<'de, A: SeqAccess<'de>>(mut seq: A) -> Result<f64, A::Error> {
+    let y = seq
+        .next_element::<f64>()?
+        .ok_or_else(|| de::Error::invalid_length(1, &"a point [x, y]"))?;
+    if seq.next_element::<IgnoredAny>()?.is_some() {
+        return Err(de::Error::invalid_length(3, &"a point [x, y]"));
+    }
+    Ok(y)
+}
+
+/// The first thing inside an outline's item: a coordinate (the item is a point) or a
+/// point (the item is a ring).
+enum Coordinate {
+    Number(f64),
+    Point([f64; 2]),
+}
+
+impl<'de> Deserialize<'de> for Coordinate {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Coordinate, D::Error> {
+        struct CoordinateVisitor;
+        impl<'de> Visitor<'de> for CoordinateVisitor {
+            type Value = Coordinate;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a number or a point [x, y]")
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> Result<Coordinate, E> {
+                Ok(Coordinate::Number(v))
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<Coordinate, E> {
+                Ok(Coordinate::Number(v as f64))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<Coordinate, E> {
+                Ok(Coordinate::Number(v as f64))
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<Coordinate, A::Error> {
+                point(seq).map(Coordinate::Point)
+            }
+        }
+        d.deserialize_any(CoordinateVisitor)
     }
 }
 
@@ -256,17 +436,26 @@ pub struct TipState {
     pub pos: [f64; 2],
 }
 
-/// A body in the state.
+/// A body in the state (the fields are described in the [module docs](self)).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct BodyState {
-    /// Its cells.
+    /// Its cells, in increasing order.
     pub cells: Vec<u32>,
     /// Its area.
     pub area: f64,
+    /// Its centroid.
+    pub centroid: [f64; 2],
+    /// Its polar second moment of area about the centroid (unit density).
+    pub inertia: f64,
     /// Whether it is the main body.
     pub main: bool,
     /// When it detached, for fragments.
     pub detached_at: Option<f64>,
+    /// Its boundary rings: the outer ring counter-clockwise first, then holes, clockwise.
+    pub outline: Vec<Vec<[f64; 2]>>,
+    /// Convex polygons covering it, counter-clockwise, at most
+    /// [`DEFAULT_MAX_VERTICES`] corners each.
+    pub parts: Vec<Vec<[f64; 2]>>,
 }
 
 /// A strike in the state.
@@ -375,15 +564,12 @@ impl State {
                 pos: t.pos.into(),
             })
             .collect();
+        let mut geometry = Geometry::new();
+        let mut polygons = Polygons::new();
         let bodies = f
             .bodies()
             .into_iter()
-            .map(|b| BodyState {
-                cells: b.cells,
-                area: b.area,
-                main: b.main,
-                detached_at: b.detached_at,
-            })
+            .map(|b| body_state(&mut geometry, &mut polygons, f, b))
             .collect();
         let strikes = f
             .strikes()
@@ -443,7 +629,40 @@ impl State {
 
     /// The state as compact JSON text.
     pub fn to_json(&self) -> String {
-        serde_json::to_string(self).expect("a state always serialises")
+        // Not `expect`: formatting the error would pull serde_json's error messages and
+        // `Debug` into the wasm for a failure that cannot happen.
+        serde_json::to_string(self).unwrap_or_else(|_| unreachable!("a state always serialises"))
+    }
+}
+
+/// A body of `f` in the state, with its geometry.
+fn body_state(
+    geometry: &mut Geometry,
+    polygons: &mut Polygons,
+    f: &Fracture,
+    b: BodyInfo,
+) -> BodyState {
+    // A body's cells are never empty, out of range or repeated, which is all the geometry
+    // checks.
+    const VALID: &str = "a body's cells are a valid body";
+    let p = f.pattern();
+    let mass = geometry.mass_properties(p, &b.cells).expect(VALID);
+    let lists = |polygons: &Polygons| polygons.iter().map(<[_]>::to_vec).collect();
+    geometry.outline(p, &b.cells, polygons).expect(VALID);
+    let outline = lists(polygons);
+    let max = DEFAULT_MAX_VERTICES;
+    geometry
+        .convex_parts(p, &b.cells, max, Frame::World, polygons)
+        .expect(VALID);
+    BodyState {
+        area: b.area,
+        centroid: b.centroid.into(),
+        inertia: mass.inertia,
+        main: b.main,
+        detached_at: b.detached_at,
+        outline,
+        parts: lists(polygons),
+        cells: b.cells,
     }
 }
 

@@ -1,11 +1,12 @@
 // A game's use of every exported member of `kiretsu`, type-checked by types.test.mjs with
 // `tsc --noEmit --strict`. The `@ts-expect-error` lines prove the types are precise: each
 // must be rejected (tsc fails if one is accepted, as it would be with `any`).
-import init, { Fracture, initSync } from 'kiretsu';
-import type { BodyInfo, FractureOptions, KiretsuEvent, InitOutput } from 'kiretsu';
+import init, { Fracture, initSync, islandsFromAlpha, outlineFromAlpha } from 'kiretsu';
+import type { BodyInfo, BodyMesh, FractureOptions, KiretsuEvent, InitOutput, MassProperties, OutlineInput, OutlineRing, Polygons } from 'kiretsu';
 
 declare const canvas: { width: number; height: number };
 declare function draw(image: { data: Uint8ClampedArray; width: number; height: number }): void;
+declare const sprite: { data: Uint8ClampedArray; width: number; height: number };
 
 export async function main(bytes: Uint8Array): Promise<void> {
   await init();
@@ -21,6 +22,18 @@ export async function main(bytes: Uint8Array): Promise<void> {
   const f = new Fracture([[0, 0], [400, 0], [400, 200], [0, 200]], options);
   const g = new Fracture(new Float64Array([0, 0, 10, 0, 0, 10]));
   const h = new Fracture(new Float64Array(6), { model: 'nodes', anchors: new Float64Array([1, 1]) });
+  // Outlines with holes: rings, outer first; traced from a sprite's alpha.
+  const window: OutlineRing = [[150, 60], [250, 60], [250, 140], [150, 140]];
+  const framed: OutlineInput = [[[0, 0], [400, 0], [400, 200], [0, 200]], window];
+  const w = new Fracture(framed);
+  const rings: Float64Array[] = w.outlineRings();
+  const traced: Float64Array[] = outlineFromAlpha(sprite.data, sprite.width, sprite.height);
+  const islands: Float64Array[][] = islandsFromAlpha(sprite.data, sprite.width, sprite.height, 64, 0.5);
+  const t2 = new Fracture(traced, { cellSize: 8 });
+  outlineFromAlpha(new Uint8Array(16), 2, 2, null, null);
+  w.free();
+  t2.free();
+  void [rings, islands];
 
   const id: number = f.strike(200, 195, 0, -1);
   const onPiece: number = f.strikeMoved([0, 10, -5, 0.3], 200, 195, 0, -1);
@@ -71,6 +84,23 @@ export async function main(bytes: Uint8Array): Promise<void> {
     const time: number = ev.time;
     void time;
   }
+  // Body geometry for a physics engine and a renderer: fresh typed arrays.
+  const ring: Polygons = f.bodyOutline(0);
+  const ringArrays: [Float64Array, Uint32Array] = [ring.coords, ring.offsets];
+  const parts: Polygons = f.convexParts(0, 8, 'centroid');
+  f.convexParts(0);
+  f.convexParts(0, 4);
+  f.convexParts(0, undefined, 'world');
+  const mass: MassProperties = f.massProperties(0);
+  const [mx, my]: [number, number] = mass.centroid;
+  const inertia: number = mass.inertia + mass.area;
+  const mesh: BodyMesh = f.mesh();
+  f.mesh(0);
+  f.mesh(undefined, [0, 0, 400, 200]);
+  f.mesh(0, f.bounds());
+  const meshArrays: [Float64Array, Float32Array, Uint32Array, Uint32Array, Uint32Array] =
+    [mesh.positions, mesh.uvs, mesh.indices, mesh.ranges, mesh.bodies];
+  void [ringArrays, parts, mx, my, inertia, meshArrays];
   const json: string = f.stateJson();
   const pixels: Uint8ClampedArray = f.render(canvas.width, canvas.height);
   draw({ data: pixels, width: canvas.width, height: canvas.height });
@@ -96,6 +126,10 @@ export async function main(bytes: Uint8Array): Promise<void> {
   new Fracture([[0, 0], [1, 0], [0, 1]], { model: 'fast' });
   // @ts-expect-error: an outline is pairs or a Float64Array
   new Fracture([0, 0, 1, 0, 0, 1]);
+  // @ts-expect-error: a ring of rings is no outline
+  new Fracture([[[[0, 0], [1, 0], [0, 1]]]]);
+  // @ts-expect-error: the pixels are bytes
+  outlineFromAlpha(new Float32Array(4), 1, 1);
   // @ts-expect-error: time is read-only
   f.time = 3;
   // @ts-expect-error: strike needs a direction
@@ -106,6 +140,15 @@ export async function main(bytes: Uint8Array): Promise<void> {
   if (events[0]?.kind === 'edge_crack') void wrong;
   // @ts-expect-error: transforms are flat rows in a Float64Array, not objects
   f.render(10, 10, [{ body: 1, dx: 0, dy: 0, angle: 0 }]);
+  // @ts-expect-error: the frame is one of two names
+  f.convexParts(0, 8, 'local');
+  // @ts-expect-error: a body id is a number
+  f.massProperties('0');
+  // @ts-expect-error: a UV rectangle is 4 numbers
+  f.mesh(0, [0, 0, 1]);
+  // @ts-expect-error: UVs are 32-bit floats
+  const wideUvs: Float64Array = mesh.uvs;
+  void wideUvs;
   // @ts-expect-error: a transform row is 4 numbers
   f.strikeMoved([0, 10, -5], 1, 2, 0, -1);
   // @ts-expect-error: cellAt may be null

@@ -29,13 +29,17 @@ mod cracks; // `crackSegments` and `tips`: the crack front, whole cracks kept be
 mod events; // `drainEvents` and `bodies`: items handed to JS as flat numbers
 mod fracture; // the exported `Fracture` class: made from JS values, struck, moved in time
 mod frame; // one frame's views made together, so no query of the frame detaches another's
+mod geometry; // `bodyOutline`, `convexParts`, `massProperties`, `mesh`: body geometry as fresh arrays
 mod glue; // core errors and bad JS values as thrown JS `Error`s; why no panic reaches JS
 mod js; // the JS functions imported: inline helpers, and standard ones that may throw
 mod options; // `FractureOptions` read from a JS object
 mod queries; // counts, the outline, the state JSON: numbers and copies
 mod read; // the caller's values read without a throw reaching wasm: numbers, points
+#[cfg(feature = "render")]
 mod render; // `render` and `transformBuffer`: the kept picture and the moved bodies
+mod trace; // `outlineFromAlpha` and `islandsFromAlpha`: rings traced from a sprite
 mod types; // the TypeScript types of the JS objects taken and returned
 mod views; // zero-copy typed-array views into wasm memory
 
 pub use fracture::Fracture;
+pub use trace::{islands_from_alpha, outline_from_alpha};

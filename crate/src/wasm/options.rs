@@ -8,7 +8,7 @@ use wasm_bindgen::JsCast;
 
 use super::glue::bad;
 use super::js::{is_array, object_keys};
-use super::read::{describe, expect_number, length, pair, points, read, reason, too_many};
+use super::read::{describe, expect_number, length, pair, points, quoted, read, reason, too_many};
 use crate::fracture::{Anchor, Model, Options};
 
 /// The largest seed a JS number holds exactly.
@@ -36,7 +36,8 @@ pub(super) fn options(v: &JsValue) -> Result<Options, JsError> {
         let key = key.as_string().unwrap_or_default();
         if !OPTION_FIELDS.contains(&key.as_str()) {
             return Err(bad(format!(
-                "unknown option {key:?} (known: {})",
+                "unknown option {} (known: {})",
+                quoted(&key),
                 OPTION_FIELDS.join(", ")
             )));
         }
@@ -113,7 +114,7 @@ fn anchors(v: &JsValue) -> Result<Vec<Anchor>, JsError> {
         )));
     }
     let n = length(v, || "the anchors".into())?;
-    too_many("anchors", n)?;
+    too_many("the anchors", n)?;
     let mut out = Vec::new();
     let mut total = 0u32;
     for i in 0..n {
@@ -148,7 +149,7 @@ fn anchors(v: &JsValue) -> Result<Vec<Anchor>, JsError> {
             Anchor::Point(_) => 1,
             Anchor::Polyline(points) => points.len() as u32,
         });
-        too_many("anchors", total)?;
+        too_many("the anchors", total)?;
         out.push(anchor);
     }
     Ok(out)
