@@ -135,8 +135,9 @@ pub enum Error {
         /// The value given.
         value: f64,
     },
-    /// A point (strike or anchor) lies outside the object, farther than
-    /// [`SURFACE_TOLERANCE`](crate::SURFACE_TOLERANCE) cell sizes from its surface.
+    /// A point (strike or anchor) lies outside the object: farther than
+    /// [`SURFACE_TOLERANCE`](crate::SURFACE_TOLERANCE) cell sizes outside its outer ring,
+    /// or inside a hole off its rim.
     Outside {
         /// What the point was for ("strike", "anchor 2").
         what: String,

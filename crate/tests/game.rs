@@ -103,6 +103,43 @@ fn a_strike_on_the_outline_or_just_outside_lands_at_the_nearest_surface_point() 
 }
 
 #[test]
+fn a_strike_on_a_holes_rim_lands_there_but_one_inside_the_hole_is_a_miss() {
+    let rings = [
+        rect(400.0, 200.0),
+        vec![[150.0, 50.0], [250.0, 50.0], [250.0, 150.0], [150.0, 150.0]],
+    ];
+    let mut f = Fracture::new(&rings[..], &options(Model::BreakPoints)).unwrap();
+    let before = state_json(&f);
+    for (point, text) in [
+        (
+            [200.0, 51.0],
+            "the strike point (200, 51) is outside the object",
+        ),
+        (
+            [200.0, 100.0],
+            "the strike point (200, 100) is outside the object",
+        ),
+    ] {
+        let e = f.strike(point, [0.0, -1.0], None).unwrap_err();
+        assert_eq!(e.to_string(), text);
+    }
+    assert!(state_json(&f) == before);
+    // On the hole's top rim, struck upward: cracks run into the material above it.
+    f.strike([200.0, 150.0], [0.0, 1.0], Some(40.0)).unwrap();
+    f.propagate(60.0).unwrap();
+    let p = f.pattern();
+    let cracked = f.cracked_edges();
+    assert!(!cracked.is_empty());
+    for e in cracked {
+        let [a, b] = p.edges()[e as usize].nodes.map(|n| p.node(n));
+        assert!(
+            a.y >= 150.0 - 1e-9 && b.y >= 150.0 - 1e-9,
+            "edge {e} below the rim"
+        );
+    }
+}
+
+#[test]
 fn the_cell_and_body_at_a_point_are_those_a_strike_there_hits() {
     let mut f = wall(Model::BreakPoints);
     f.strike([200.0, 199.0], [0.0, -1.0], None).unwrap();

@@ -12,7 +12,7 @@ use glam::DVec2;
 use crate::error::Error;
 use crate::pattern::Pattern;
 
-use super::locate::{closest_on_segment, landing};
+use super::locate::{closest_on_segment, landing, rounding};
 use super::options::Anchor;
 
 /// The anchored cells of `pattern` (a flag per cell) for `anchors` (checked already by
@@ -77,11 +77,10 @@ pub(super) fn anchored_cells(pattern: &Pattern, anchors: &[Anchor]) -> Result<Ve
     Ok(anchored)
 }
 
-/// How near a segment must come to a cell to touch it: a billionth of a cell size, or the
-/// rounding of coordinates as large as the segment's.
+/// How near a segment must come to a cell to touch it: what rounding leaves for
+/// coordinates as large as the segment's.
 fn touch_tolerance(pattern: &Pattern, a: DVec2, b: DVec2) -> f64 {
-    let magnitude = a.abs().max(b.abs()).max_element();
-    (1e-9 * pattern.cell_size()).max(8.0 * f64::EPSILON * magnitude)
+    rounding(pattern, a.abs().max(b.abs()).max_element())
 }
 
 /// The squared distance from segment `a`–`b` to the rim of cell `c`.

@@ -2,21 +2,22 @@
 //! it (SPEC §2), and the cell of a given body nearest a point.
 //!
 //! Physics contacts and clicks on an edge pixel fall on the outline or a little outside
-//! it, so a point within [`SURFACE_TOLERANCE`] cell sizes of the surface lands at the
-//! nearest surface point, in the cell there. The surface is every ring of the outline,
-//! searched segment by segment.
+//! it, so a point within [`SURFACE_TOLERANCE`] cell sizes outside the outer ring lands at
+//! the nearest point of that ring, in the cell there. A hole's rim is a surface too, but a
+//! point inside a hole is a miss (SPEC §2): one there lands only on a rim it lies on, up
+//! to rounding. The rings are searched segment by segment.
 
 use glam::DVec2;
 
-use crate::outline::Outline;
 use crate::pattern::Pattern;
 
 use super::strike::unit;
 use super::Fracture;
 
 /// How far outside the object a point still lands on its surface, in cell sizes: a
-/// point on the outline, or at most half a cell size from it, hits the cell at the
-/// nearest surface point. Points farther out are outside.
+/// point on the outline, or at most half a cell size outside its outer ring, hits the
+/// cell at the nearest surface point. Points farther out, or inside a hole (off its rim),
+/// are outside.
 pub const SURFACE_TOLERANCE: f64 = 0.5;
 
 /// Where a point landed: the cell, and the point in it (the point itself when it lies
@@ -27,9 +28,11 @@ pub(super) struct Landing {
     pub(super) point: DVec2,
 }
 
-/// The nearest point of a polyline's segments to a point.
+/// The nearest point of the rings' segments to a point.
 #[derive(Clone, Copy, Debug)]
 struct Nearest {
+    /// Which ring it is on.
+    ring: usize,
     point: DVec2,
     distance2: f64,
     /// The segment's direction there (the sum of both at a corner), so a point exactly on
@@ -56,7 +59,7 @@ pub(super) fn closest_on_segment(p: DVec2, a: DVec2, b: DVec2) -> DVec2 {
 /// The nearest point to `p` on any ring (each closed: its last point joins its first).
 fn nearest_on_rings<'a>(rings: impl IntoIterator<Item = &'a [DVec2]>, p: DVec2) -> Option<Nearest> {
     let mut best: Option<Nearest> = None;
-    for ring in rings {
+    for (r, ring) in rings.into_iter().enumerate() {
         let n = ring.len();
         for i in 0..n {
             let (a, b) = (ring[i], ring[(i + 1) % n]);
@@ -74,6 +77,7 @@ fn nearest_on_rings<'a>(rings: impl IntoIterator<Item = &'a [DVec2]>, p: DVec2) 
                 b - a
             };
             best = Some(Nearest {
+                ring: r,
                 point: q,
                 distance2,
                 along,
@@ -83,9 +87,10 @@ fn nearest_on_rings<'a>(rings: impl IntoIterator<Item = &'a [DVec2]>, p: DVec2) 
     best
 }
 
-/// The rings of the outline's surface.
-fn surface_rings(outline: &Outline) -> impl Iterator<Item = &[DVec2]> {
-    std::iter::once(outline.points())
+/// How near two points count as one where only rounding parts them: a billionth of a
+/// cell size, or a few ulps of coordinates of `magnitude`.
+pub(super) fn rounding(pattern: &Pattern, magnitude: f64) -> f64 {
+    (1e-9 * pattern.cell_size()).max(8.0 * f64::EPSILON * magnitude)
 }
 
 /// The cell just inside the surface at `q`, probing along `inward` at growing depths
@@ -98,14 +103,21 @@ fn cell_inside(pattern: &Pattern, q: DVec2, inward: DVec2) -> Option<u32> {
         .find_map(|depth| pattern.cell_at(q + inward * (depth * r)))
 }
 
-/// Where `p` lands on `pattern`: in the cell containing it, or at the nearest point of
-/// the surface if that is within [`SURFACE_TOLERANCE`] cell sizes.
+/// Where `p` lands on `pattern`: in the cell containing it, else at the nearest point of
+/// the outline's rings — if that is on the outer ring within [`SURFACE_TOLERANCE`] cell
+/// sizes, or on a hole's rim with only rounding between them. (Outside the object, the
+/// nearest ring says where `p` is: the way from a hole to the outer ring crosses the
+/// hole's rim, and the way from outside to a hole crosses the outer ring.)
 pub(super) fn landing(pattern: &Pattern, p: DVec2) -> Option<Landing> {
     if let Some(cell) = pattern.cell_at(p) {
         return Some(Landing { cell, point: p });
     }
-    let tolerance = SURFACE_TOLERANCE * pattern.cell_size();
-    let near = nearest_on_rings(surface_rings(pattern.outline()), p)?;
+    let near = nearest_on_rings(pattern.outline().rings(), p)?;
+    let tolerance = if near.ring == 0 {
+        SURFACE_TOLERANCE * pattern.cell_size()
+    } else {
+        rounding(pattern, p.abs().max_element()) // in a hole: a miss unless on its rim
+    };
     // Finite points are never NaN apart (∞ at worst, which is too far).
     if near.distance2 > tolerance * tolerance {
         return None;
@@ -125,8 +137,9 @@ pub(super) fn landing(pattern: &Pattern, p: DVec2) -> Option<Landing> {
 
 impl Fracture {
     /// The cell a strike at `point` would hit now: the cell containing it, or, for a point
-    /// on the outline or at most [`SURFACE_TOLERANCE`] cell sizes outside it, the cell at
-    /// the nearest surface point. `None` farther out (or for a non-finite point).
+    /// on the outline (a hole's rim included) or at most [`SURFACE_TOLERANCE`] cell sizes
+    /// outside its outer ring, the cell at the nearest surface point. `None` farther out,
+    /// inside a hole, or for a non-finite point.
     ///
     /// Unlike [`Pattern::cell_at`], which takes only points strictly inside, this is the
     /// rule strikes and point anchors follow.
@@ -189,10 +202,28 @@ mod tests {
         Fracture::new(&rect, &options).unwrap()
     }
 
+    /// Checks that `point` lands at `surface`, in the cell whose polygon comes nearest it.
+    fn lands_at(f: &Fracture, point: [f64; 2], surface: [f64; 2]) {
+        let p = f.pattern();
+        let l = landing(p, DVec2::from(point)).unwrap_or_else(|| panic!("{point:?} missed"));
+        assert_eq!(l.point, DVec2::from(surface), "{point:?}");
+        let distance = |c: u32| {
+            let poly = p.polygon(c);
+            (0..poly.len())
+                .map(|i| {
+                    let a = p.points()[poly[i] as usize];
+                    let b = p.points()[poly[(i + 1) % poly.len()] as usize];
+                    closest_on_segment(l.point, a, b).distance(l.point)
+                })
+                .fold(f64::INFINITY, f64::min)
+        };
+        assert!(distance(l.cell) < 1e-9, "{point:?}: cell {}", l.cell);
+        assert_eq!(f.cell_at(point), Some(l.cell));
+    }
+
     #[test]
     fn points_on_and_just_outside_the_outline_land_on_it() {
         let f = wall();
-        let p = f.pattern();
         for (point, surface) in [
             ([200.0, 200.0], [200.0, 200.0]),
             ([400.0, 100.0], [400.0, 100.0]),
@@ -202,21 +233,7 @@ mod tests {
             ([-3.0, 50.0], [0.0, 50.0]),
             ([404.0, -4.0], [400.0, 0.0]),
         ] {
-            let l = landing(p, DVec2::from(point)).unwrap_or_else(|| panic!("{point:?} missed"));
-            assert_eq!(l.point, DVec2::from(surface), "{point:?}");
-            // The cell there is the cell whose polygon comes nearest the surface point.
-            let distance = |c: u32| {
-                let poly = p.polygon(c);
-                (0..poly.len())
-                    .map(|i| {
-                        let a = p.points()[poly[i] as usize];
-                        let b = p.points()[poly[(i + 1) % poly.len()] as usize];
-                        closest_on_segment(l.point, a, b).distance(l.point)
-                    })
-                    .fold(f64::INFINITY, f64::min)
-            };
-            assert!(distance(l.cell) < 1e-9, "{point:?}: cell {}", l.cell);
-            assert_eq!(f.cell_at(point), Some(l.cell));
+            lands_at(&f, point, surface);
         }
         for point in [
             [200.0, 206.1],
@@ -224,6 +241,32 @@ mod tests {
             [405.0, -5.0],
             [200.0, f64::NAN],
         ] {
+            assert_eq!(f.cell_at(point), None, "{point:?}");
+        }
+    }
+
+    #[test]
+    fn a_holes_rim_is_a_surface_but_inside_a_hole_is_a_miss() {
+        let rings = [
+            vec![[0.0, 0.0], [400.0, 0.0], [400.0, 200.0], [0.0, 200.0]],
+            vec![[150.0, 50.0], [250.0, 50.0], [250.0, 150.0], [150.0, 150.0]],
+        ];
+        let options = Options {
+            cell_size: 12.0,
+            seed: 7,
+            ..Options::default()
+        };
+        let f = Fracture::new(&rings[..], &options).unwrap();
+        for (point, surface) in [
+            ([200.0, 50.0], [200.0, 50.0]),
+            ([150.0, 100.0], [150.0, 100.0]),
+            ([250.0, 150.0], [250.0, 150.0]),
+            ([-3.0, 100.0], [0.0, 100.0]),
+        ] {
+            lands_at(&f, point, surface);
+        }
+        // A little inside the hole, well within half a cell of its rim: a miss.
+        for point in [[200.0, 51.0], [200.0, 100.0], [249.0, 149.0]] {
             assert_eq!(f.cell_at(point), None, "{point:?}");
         }
     }

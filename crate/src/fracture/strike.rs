@@ -101,12 +101,14 @@ pub(super) fn check_strike(direction: [f64; 2], reach: Option<f64>) -> Result<DV
 impl Fracture {
     /// Strikes at `point` with force `direction` and an optional `reach` (the largest
     /// propagation distance; `None` for unlimited). The strike lands at the current time
-    /// on the body containing the point and cracks only that body. A point on the outline,
-    /// or at most [`SURFACE_TOLERANCE`](crate::SURFACE_TOLERANCE) cell sizes outside it
-    /// (half a cell), lands at the nearest surface point — where physics contacts are.
+    /// on the body containing the point and cracks only that body. A point on the outline
+    /// (a hole's rim included), or at most
+    /// [`SURFACE_TOLERANCE`](crate::SURFACE_TOLERANCE) cell sizes (half a cell) outside its
+    /// outer ring, lands at the nearest surface point — where physics contacts are.
     ///
     /// Errors (and nothing changes) for a non-finite point, a zero or non-finite
-    /// direction, a reach that is NaN or ≤ 0, or a point farther outside the object.
+    /// direction, a reach that is NaN or ≤ 0, or a point farther outside the object or
+    /// inside a hole.
     pub fn strike(
         &mut self,
         point: [f64; 2],

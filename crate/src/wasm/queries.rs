@@ -54,9 +54,9 @@ impl Fracture {
     }
 
     /// The cell a strike at `(x, y)` would hit now: the cell containing the point, or,
-    /// for a point on the outline or at most half a cell size outside it, the cell at the
-    /// nearest surface point; `null` farther out (or for NaN). Throws for a coordinate
-    /// that is not a number.
+    /// for a point on the outline (a hole's rim included) or at most half a cell size
+    /// outside its outer ring, the cell at the nearest surface point; `null` farther out,
+    /// inside a hole, or for NaN. Throws for a coordinate that is not a number.
     #[wasm_bindgen(js_name = cellAt, unchecked_return_type = "number | null")]
     pub fn cell_at(
         &self,
