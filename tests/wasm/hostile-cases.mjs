@@ -129,9 +129,9 @@ export const BUILD = [
   ['anchors: a polyline with a NaN', () => [SLAB, opts({ anchors: [[[0, 0], [200, 0], [NaN, 5]]] })], 'anchor 0 point 2 x is not a finite number'],
   ['anchors: a polyline with a string', () => [SLAB, opts({ anchors: [[[0, 0], [200, 'x']]] })], 'anchor 0 point 1 y must be a number, got "x"'],
   ['anchors: a polyline with a bad point', () => [SLAB, opts({ anchors: [[[0, 0], 5]] })], 'anchor 0 point 1 must be an [x, y] pair of numbers, got 5'],
-  ['anchors: a polyline Float64Array of odd length', () => [SLAB, opts({ anchors: [new Float64Array(3)] })], 'the anchor 0 must hold x,y pairs, but its Float64Array has an odd length 3'],
+  ['anchors: a polyline Float64Array of odd length', () => [SLAB, opts({ anchors: [new Float64Array(3)] })], 'anchor 0 must hold x,y pairs, but its Float64Array has an odd length 3'],
   ['anchors: a polyline that misses the object', () => [SLAB, opts({ anchors: [[[0, -1], [200, -1]]] })], 'anchor 0 touches no cell of the object'],
-  ['anchors: a polyline of length 2³¹', () => [SLAB, opts({ anchors: [new Array(2 ** 31)] })], 'the anchor 0 must have at most 16777216 points, got 2147483648'],
+  ['anchors: a polyline of length 2³¹', () => [SLAB, opts({ anchors: [new Array(2 ** 31)] })], 'anchor 0 must have at most 16777216 points, got 2147483648'],
 ];
 
 const DIRECTION = 'the strike direction must be a non-zero, finite vector';

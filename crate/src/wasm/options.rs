@@ -103,7 +103,7 @@ pub(super) fn options(v: &JsValue) -> Result<Options, JsError> {
 /// flat x,y). An item is a point when its first element is a number.
 fn anchors(v: &JsValue) -> Result<Vec<Anchor>, JsError> {
     if v.is_instance_of::<Float64Array>() {
-        let points = points(v, "anchors", "anchor")?;
+        let points = points(v, "the anchors", "anchor")?;
         return Ok(points.into_iter().map(Anchor::Point).collect());
     }
     let unreadable = |e: JsValue| bad(format!("cannot read the anchors: {}", reason(&e)));
