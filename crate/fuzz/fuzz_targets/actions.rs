@@ -7,7 +7,7 @@
 #![no_main]
 
 use arbitrary::{Arbitrary, Unstructured};
-use kiretsu::scenario::state_json;
+use kiretsu::scenario::{state_json, OutlineSpec};
 use kiretsu::{Fracture, Material, Model, Options};
 use kiretsu_fuzz::{
     check_fracture, check_pattern, cracked_set, refused_changes_nothing, small_enough, MAX_ACTIONS,
@@ -132,7 +132,7 @@ fuzz_target!(|input: Input| {
     let points = outline(&input.shape, scale);
     let size = 200.0 * scale;
     let cell_size = input.cell.within(size / 24.0, size / 3.0);
-    if !small_enough(&points, cell_size) || input.actions.len() > MAX_ACTIONS {
+    if !small_enough(&OutlineSpec::Ring(points.clone()), cell_size) || input.actions.len() > MAX_ACTIONS {
         return;
     }
     let material = |(a, b, c): (Num, Num, Num)| Material {

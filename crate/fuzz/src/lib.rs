@@ -3,10 +3,10 @@
 
 use std::collections::HashSet;
 
-use kiretsu::scenario::state_json;
-use kiretsu::{Fracture, Model, Outline};
+use kiretsu::scenario::{state_json, OutlineSpec};
+use kiretsu::{Fracture, Model, ToOutline};
 
-/// The most outline points a fuzz input may have.
+/// The most outline points a fuzz input may have (all rings together).
 pub const MAX_POINTS: usize = 64;
 /// The most cells a fuzz input may ask for (estimated as the core does, before building).
 pub const MAX_FUZZ_CELLS: f64 = 5_000.0;
@@ -15,14 +15,18 @@ pub const MAX_STEPS: u64 = 200;
 /// The most actions one input may have.
 pub const MAX_ACTIONS: usize = 64;
 
-/// Whether an outline and cell size are small enough to fuzz quickly: at most
-/// [`MAX_POINTS`] points and about [`MAX_FUZZ_CELLS`] cells. Inputs that are not valid
-/// outlines or cell sizes pass (they are refused quickly by the core itself).
-pub fn small_enough(outline: &[[f64; 2]], cell_size: f64) -> bool {
-    if outline.len() > MAX_POINTS {
+/// Whether an outline (one ring or rings) and cell size are small enough to fuzz
+/// quickly: at most [`MAX_POINTS`] points and about [`MAX_FUZZ_CELLS`] cells. Inputs that
+/// are not valid outlines or cell sizes pass (they are refused quickly by the core itself).
+pub fn small_enough(outline: &OutlineSpec, cell_size: f64) -> bool {
+    let points = match outline {
+        OutlineSpec::Ring(ring) => ring.len(),
+        OutlineSpec::Rings(rings) => rings.iter().map(Vec::len).sum(),
+    };
+    if points > MAX_POINTS {
         return false;
     }
-    let Ok(o) = Outline::new(outline) else {
+    let Ok(o) = outline.to_outline() else {
         return true;
     };
     if !(cell_size.is_finite() && cell_size > 0.0) {
