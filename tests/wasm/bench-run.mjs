@@ -13,8 +13,35 @@ const stats = (xs) => {
   return { n: s.length, mean: s.reduce((a, b) => a + b, 0) / s.length, p50: q(0.5), p95: q(0.95), max: s[s.length - 1], min: s[0] };
 };
 
+/**
+ * crate/benches/trace.rs's pane: a 512 × 512 sprite (rows from the top, y up in the
+ * shape), each pixel's alpha the covered fraction of 4 × 4 samples — a frame with a round
+ * window and a star-shaped hole.
+ */
+function pane() {
+  const side = 512, samples = 4, all = samples * samples;
+  const inside = (x, y) => {
+    const frame = x >= 16 && x < 496 && y >= 16 && y < 496;
+    const window = (x - 256) ** 2 + (y - 330) ** 2 < 110 * 110;
+    const dx = x - 256, dy = y - 130;
+    const star = Math.hypot(dx, dy) < 50 + 22 * Math.cos(5 * Math.atan2(dy, dx));
+    return frame && !window && !star;
+  };
+  const rgba = new Uint8ClampedArray(4 * side * side);
+  for (let j = 0; j < side; j++) {
+    for (let i = 0; i < side; i++) {
+      let n = 0;
+      for (let s = 0; s < samples; s++) {
+        for (let t = 0; t < samples; t++) n += inside(i + (s + 0.5) / samples, side - j - (t + 0.5) / samples) ? 1 : 0;
+      }
+      rgba.set([120, 160, 200, Math.floor((255 * n + all / 2) / all)], 4 * (j * side + i));
+    }
+  }
+  return rgba;
+}
+
 /** Runs every measurement with the `kiretsu` module; times in milliseconds. */
-export function run({ Fracture }, { buildRuns = 5, frameCells = 10_000, frameRuns = 5 } = {}) {
+export function run({ Fracture, outlineFromAlpha }, { buildRuns = 5, frameCells = 10_000, frameRuns = 5, traceRuns = 20 } = {}) {
   const now = () => performance.now();
   // 1. Building a 100k-cell object (sampling, Voronoi, clipping, graph, timeline).
   const builds = [];
@@ -78,6 +105,22 @@ export function run({ Fracture }, { buildRuns = 5, frameCells = 10_000, frameRun
     }
     f.free();
   }
+  // 4. outlineFromAlpha on the 512 × 512 pane, at tolerances of 0.5 and 2 pixels.
+  const trace512 = [];
+  {
+    const rgba = pane();
+    for (const tolerance of [0.5, 2]) {
+      const times = [];
+      let rings = [];
+      for (let i = 0; i < traceRuns; i++) {
+        const t0 = now();
+        rings = outlineFromAlpha(rgba, 512, 512, 128, tolerance);
+        times.push(now() - t0);
+      }
+      const points = rings.reduce((n, r) => n + r.length / 2, 0);
+      trace512.push({ tolerance, rings: rings.length, points, ...stats(times) });
+    }
+  }
   const minOver = (key) => runs[0][key].map((_, i) => Math.min(...runs.map((r) => r[key][i])));
   const result = {
     build100k: { cells: cells100k, ...stats(builds) },
@@ -85,6 +128,7 @@ export function run({ Fracture }, { buildRuns = 5, frameCells = 10_000, frameRun
     queries10k: stats(minOver('queries')),
     frame10kRaw: stats(runs.flatMap((r) => r.frames)),
     render10k: { width: 960, height: 540, ...stats(renders) },
+    trace512,
   };
   return result;
 }

@@ -51,5 +51,9 @@ console.log(`  frame at ${c.frame10k.cells} cells (step + cellBodies, bodyMain, 
   `mean ${ms(c.frame10k.mean)}, p95 ${ms(c.frame10k.p95)}, max ${ms(c.frame10k.max)}; queries alone mean ${ms(c.queries10k.mean)}, p95 ${ms(c.queries10k.p95)}` +
   (native ? `; native frame mean ${ms(native.frame10k.mean)}, p95 ${ms(native.frame10k.p95)}` : ''));
 console.log(`  render(960, 540) at ${c.frame10k.cells} cells, each frame of a run: mean ${ms(c.render10k.mean)}, p95 ${ms(c.render10k.p95)}`);
+c.trace512.forEach((t, i) => {
+  console.log(`  outlineFromAlpha of a 512×512 sprite (a pane with two holes), tolerance ${t.tolerance}: ${t.rings} rings, ` +
+    `${t.points} points; min ${ms(t.min)}, median ${ms(t.p50)} (${t.n} runs; Node min ${ms(node.trace512[i].min)})`);
+});
 console.log(`  (raw, all runs: frame mean ${ms(c.frame10kRaw.mean)}, p95 ${ms(c.frame10kRaw.p95)}, max ${ms(c.frame10kRaw.max)})`);
 console.log(`  (Node ${process.version}: build min ${ms(node.build100k.min)}, frame mean ${ms(node.frame10k.mean)}, p95 ${ms(node.frame10k.p95)})`);
