@@ -68,7 +68,7 @@ fn cell_polygon(p: &Pattern, c: u32) -> Vec<DVec2> {
 fn assert_partition(p: &Pattern) {
     p.check_invariants().unwrap();
     let o = p.outline();
-    let holes: f64 = o.rings().skip(1).map(|r| area(r)).sum();
+    let holes: f64 = o.rings().skip(1).map(area).sum();
     let total: f64 = p.cells().iter().map(|c| c.area).sum();
     let expected = area(o.ring(0)) - holes;
     assert!(
@@ -328,4 +328,36 @@ fn bodies_split_as_a_search_finds_them_around_holes() {
         }
         assert!(f.body_count() > 3);
     }
+}
+
+#[test]
+fn body_geometry_sees_the_holes() {
+    // The whole object's rings are its outer ring and its holes (in area), and a mesh of
+    // its cells covers the material only.
+    let p = pattern(&holed_slab(), 15.0, 2);
+    let cells: Vec<u32> = (0..p.cells().len() as u32).collect();
+    let mut g = kiretsu::Geometry::new();
+    let mut rings = kiretsu::Polygons::new();
+    g.outline(&p, &cells, &mut rings).unwrap();
+    assert_eq!(rings.len(), p.outline().ring_count());
+    let signed = |ring: &[[f64; 2]]| {
+        let pts: Vec<DVec2> = ring.iter().map(|&q| DVec2::from(q)).collect();
+        let a = area(&pts);
+        let turn: f64 = (0..pts.len())
+            .map(|i| pts[i].perp_dot(pts[(i + 1) % pts.len()]))
+            .sum();
+        a.copysign(turn)
+    };
+    let total: f64 = rings.iter().map(signed).sum();
+    assert!(
+        (total - p.outline().area()).abs() < 1e-9 * p.outline().area(),
+        "{total}"
+    );
+    assert_eq!(
+        rings.iter().filter(|r| signed(r) < 0.0).count(),
+        4,
+        "four holes"
+    );
+    let mass = g.mass_properties(&p, &cells).unwrap();
+    assert!((mass.area - p.outline().area()).abs() < 1e-9 * p.outline().area());
 }
