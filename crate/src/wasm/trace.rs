@@ -37,15 +37,8 @@ pub fn outline_from_alpha(
     #[wasm_bindgen(unchecked_optional_param_type = "number | null")] threshold: Option<JsValue>,
     #[wasm_bindgen(unchecked_optional_param_type = "number | null")] tolerance: Option<JsValue>,
 ) -> Result<Array, JsError> {
-    let image = Image::read(&rgba, &width, &height, threshold, tolerance)?;
-    let rings = trace::outline_from_alpha(
-        &image.rgba,
-        image.width,
-        image.height,
-        image.threshold,
-        image.tolerance,
-    )
-    .map_err(js_error)?;
+    let rings = Image::read(&rgba, &width, &height, threshold, tolerance)?
+        .trace(trace::outline_from_alpha)?;
     Ok(to_js(&rings))
 }
 
@@ -60,15 +53,8 @@ pub fn islands_from_alpha(
     #[wasm_bindgen(unchecked_optional_param_type = "number | null")] threshold: Option<JsValue>,
     #[wasm_bindgen(unchecked_optional_param_type = "number | null")] tolerance: Option<JsValue>,
 ) -> Result<Array, JsError> {
-    let image = Image::read(&rgba, &width, &height, threshold, tolerance)?;
-    let islands = trace::islands_from_alpha(
-        &image.rgba,
-        image.width,
-        image.height,
-        image.threshold,
-        image.tolerance,
-    )
-    .map_err(js_error)?;
+    let islands = Image::read(&rgba, &width, &height, threshold, tolerance)?
+        .trace(trace::islands_from_alpha)?;
     Ok(islands
         .iter()
         .map(|rings| JsValue::from(to_js(rings)))
@@ -86,6 +72,9 @@ fn to_js(rings: &Rings) -> Array {
         .collect()
 }
 
+/// One of the core's tracers: RGBA bytes, width, height, threshold, tolerance.
+type Tracer<T> = fn(&[u8], u32, u32, u8, f64) -> Result<T, crate::Error>;
+
 /// The arguments of a trace, read and checked as far as JS types go (the sizes against
 /// the bytes are the core's check).
 struct Image {
@@ -97,6 +86,18 @@ struct Image {
 }
 
 impl Image {
+    /// `tracer` (one of the core's two) over this image.
+    fn trace<T>(&self, tracer: Tracer<T>) -> Result<T, JsError> {
+        tracer(
+            &self.rgba,
+            self.width,
+            self.height,
+            self.threshold,
+            self.tolerance,
+        )
+        .map_err(js_error)
+    }
+
     fn read(
         rgba: &JsValue,
         width: &JsValue,
