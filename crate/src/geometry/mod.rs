@@ -115,9 +115,7 @@ impl Geometry {
     ) -> Result<(), Error> {
         self.check_body(pattern, cells)?;
         let points = self.shapes.for_pattern(pattern);
-        if let Some(c) = self.convex_cell(pattern, points, cells, usize::MAX) {
-            out.clear();
-            out.push(points.at, pattern.polygon(c), DVec2::ZERO);
+        if self.convex_cell(pattern, points, cells, usize::MAX, DVec2::ZERO, out) {
             return Ok(());
         }
         let body = Body {
@@ -151,9 +149,7 @@ impl Geometry {
             Frame::Centroid => mass::area_centroid(pattern, cells).1,
         };
         let points = self.shapes.for_pattern(pattern);
-        if let Some(c) = self.convex_cell(pattern, points, cells, max_vertices) {
-            out.clear();
-            out.push(points.at, pattern.polygon(c), origin);
+        if self.convex_cell(pattern, points, cells, max_vertices, origin, out) {
             return Ok(());
         }
         let body = Body {
@@ -207,22 +203,30 @@ impl Geometry {
         Ok(())
     }
 
-    /// The one cell of a one-cell body if it is strictly convex with at most `max`
-    /// corners: then it is the body's only ring and only part, as it is.
+    /// A one-cell body whose cell is strictly convex with at most `max` corners is that
+    /// cell as it is, its only ring and only part: then `out` holds it (relative to
+    /// `origin`) and the answer is true.
     fn convex_cell(
         &mut self,
         pattern: &Pattern,
         points: Points,
         cells: &[u32],
         max: usize,
-    ) -> Option<u32> {
+        origin: DVec2,
+        out: &mut Polygons,
+    ) -> bool {
         let &[c] = cells else {
-            return None;
+            return false;
         };
-        self.shapes
+        let convex = self
+            .shapes
             .convex_corners(pattern, points, c)
-            .filter(|&n| n <= max)
-            .map(|_| c)
+            .is_some_and(|n| n <= max);
+        if convex {
+            out.clear();
+            out.push(points.at, pattern.polygon(c), origin);
+        }
+        convex
     }
 
     /// Checks that `cells` is a non-empty list of distinct cells of `pattern`, and marks
