@@ -7,7 +7,8 @@ import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { loadPkg, openPage, root, serve } from './harness.mjs';
+import { loadPkg, root } from './harness.mjs';
+import { blankPage } from './chromium.mjs';
 import { randomScenario, runScenario, sha256 } from './scenario.mjs';
 
 const dir = join(root, 'tests/determinism');
@@ -15,22 +16,15 @@ const files = readdirSync(dir).filter((f) => f.endsWith('.json')).sort();
 const cli = process.env.KIRETSU_CLI ?? join(root, 'target/release/kiretsu');
 const scratch = mkdtempSync(join(tmpdir(), 'kiretsu-det-'));
 
-let server, browser;
 const native = {}, node = {}, chromium = {};
 
-before(async () => {
+before(() => {
   if (!process.env.KIRETSU_CLI) {
     execFileSync('cargo', ['build', '--quiet', '--release', '--bin', 'kiretsu'], { cwd: root, stdio: 'inherit' });
   }
-  server = await serve(root);
-  browser = await openPage(`${server.url}/tests/wasm/blank.html`);
 });
-
-after(async () => {
-  await browser?.close();
-  await server?.close();
-  rmSync(scratch, { recursive: true, force: true });
-});
+after(() => rmSync(scratch, { recursive: true, force: true }));
+const browser = blankPage();
 
 test('there are scenarios covering both models, concave outlines, holes, several strikes, seek back', () => {
   const all = files.map((f) => JSON.parse(readFileSync(join(dir, f), 'utf8')));

@@ -2,11 +2,12 @@
 // query's allocation grew wasm memory), run as written for hundreds of frames of a
 // shattering, in Node and in headless Chromium: every view a frame fetched is still
 // attached, whole and up to date when the frame draws with it.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { loadPkg, openPage, root, serve } from './harness.mjs';
+import { loadPkg, root } from './harness.mjs';
+import { blankPage } from './chromium.mjs';
 import { runFrames } from './frames.mjs';
 
 /** The first `js` block of the README's "Drawing" section: the per-frame order. */
@@ -35,15 +36,7 @@ test("Node: the README's frame, 400 frames of a shattering, every view valid whe
   meaningful(runFrames(Fracture, block));
 });
 
-let server, browser;
-before(async () => {
-  server = await serve(root);
-  browser = await openPage(`${server.url}/tests/wasm/blank.html`);
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const browser = blankPage();
 
 test("Chromium: the README's frame, 400 frames of a shattering, every view valid when drawn", async () => {
   const result = await browser.page.evaluate(async (block) => {

@@ -3,12 +3,13 @@
 // and in wasm in headless Chromium, for every body of every scenario in tests/determinism/
 // (full shatterings, seeks back, rewritten history); the layout the .d.ts promises; fresh
 // copies that outlive later calls; the state JSON's bodies carrying the same geometry.
-import { test, before, after } from 'node:test';
+import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { readFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
-import { loadPkg, openPage, pkgDir, root, serve } from './harness.mjs';
+import { loadPkg, pkgDir, root } from './harness.mjs';
+import { blankPage } from './chromium.mjs';
 import { runScenario } from './scenario.mjs';
 import { arrays, dump, hash } from './geometry-dump.mjs';
 
@@ -19,16 +20,10 @@ const dir = join(root, 'tests/determinism');
 const files = readdirSync(dir).filter((f) => f.endsWith('.json')).sort();
 const scenario = (file) => JSON.parse(readFileSync(join(dir, file), 'utf8'));
 
-let server, browser;
-before(async () => {
+before(() => {
   execFileSync('cargo', ['build', '--quiet', '--release', '--example', 'geometry_peer'], { cwd: root, stdio: 'inherit' });
-  server = await serve(root);
-  browser = await openPage(`${server.url}/tests/wasm/blank.html`);
 });
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const browser = blankPage();
 
 const native = (file) => JSON.parse(execFileSync(join(root, 'target/release/examples/geometry_peer'), [join(dir, file)],
   { encoding: 'utf8', maxBuffer: 1 << 30 }));

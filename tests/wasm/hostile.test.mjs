@@ -3,11 +3,12 @@
 // throws an `Error` with the exact message, leaves stateJson() byte-identical and the
 // object working exactly like a twin that never saw the call; every member of a freed
 // object says so by name; refused calls leak nothing.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { loadPkg, openPage, pkgDir, root, serve } from './harness.mjs';
+import { loadPkg, pkgDir, root } from './harness.mjs';
+import { blankPage } from './chromium.mjs';
 import { BUILD, CALLS, TRACE, barrage, checkBuild, checkCall, checkFreed, checkTrace, members, object, useIt } from './hostile-cases.mjs';
 
 const kiretsu = await loadPkg();
@@ -87,15 +88,7 @@ test('20000 refused calls leak nothing and the module keeps working', () => {
   assert.ok(r.same, 'the object behaves as before');
 });
 
-let server, browser;
-before(async () => {
-  server = await serve(root);
-  browser = await openPage(`${server.url}/tests/wasm/blank.html`);
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const browser = blankPage();
 
 test('Chromium: the same table, the freed members and the barrage', async () => {
   const result = await browser.page.evaluate(async () => {
