@@ -92,7 +92,7 @@ export class Scene {
       beta: s.beta,
       gamma: s.gamma,
       model: s.model,
-      step: s.dd * s.slow,
+      stepSize: s.dd * s.slow,
     };
     if (s.anchor) options.anchors = bottomAnchors(outline, s.cell);
     let f: Fracture;
