@@ -11,6 +11,7 @@ mod build; // the builder: sites → Delaunay → clipped Voronoi → faces → 
 mod csr; // compressed sparse rows: the adjacency lists' layout
 mod invariants; // the partition and graph invariants, checked
 mod node_grid; // the nodes binned on a grid, for nearest-node queries
+mod parts; // what a pattern is made of, and the indexes derived from it
 mod polygon; // polygons as point indices: containment, area and centroid
 mod queries; // the cell at a point, the nearest node, an edge's other end
 

@@ -2,7 +2,7 @@
 //! are sampled, triangulated and turned into Voronoi segments; the segments are cut
 //! against the outline into the crack graph, which is renumbered; the graph and the
 //! outline split at its surface nodes form a planar arrangement whose faces are walked
-//! into the cells; last come the adjacency lists and the node grid.
+//! into the cells; last come the adjacency lists and the node grid (`parts.rs`).
 
 mod cells; // the faces as cells, and each edge's two cells
 mod clip; // the Voronoi segments cut against the outline: the crack graph
@@ -10,8 +10,7 @@ mod faces; // the arrangement's half-edges and the faces they bound
 mod renumber; // nodes tile by tile, edges by their first node
 mod voronoi; // the Delaunay triangulation's dual: Voronoi segments and their ends
 
-use super::csr::{csr, row_starts};
-use super::node_grid::NodeGrid;
+use super::parts::Parts;
 use super::Pattern;
 use crate::error::Error;
 use crate::outline::Outline;
@@ -22,10 +21,6 @@ use clip::Graph;
 use faces::{Faces, HalfEdges};
 use renumber::renumber;
 use voronoi::Voronoi;
-
-/// Hands out pattern identities: every built pattern gets a number no other pattern of
-/// this process has, so caches keyed on it cannot mistake one pattern for another.
-static NEXT_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
 
 /// Builds the pattern of `outline` (the cell size already checked).
 pub(super) fn build(outline: Outline, cell_size: f64, seed: u64) -> Result<Pattern, Error> {
@@ -48,23 +43,6 @@ pub(super) fn build(outline: Outline, cell_size: f64, seed: u64) -> Result<Patte
         cell_of_face,
     } = Cells::new(&faces, &half, sites.len(), outline.points().len());
     let edges = cells::edges(&graph, &face_of, &cell_of_face)?;
-    let (node_edge_starts, node_edges) = csr(
-        node_count as usize,
-        edges
-            .iter()
-            .enumerate()
-            .flat_map(|(e, ed)| ed.nodes.map(|n| (n, e as u32))),
-    );
-    let (cell_edge_starts, cell_edges) = csr(
-        cells.len(),
-        edges
-            .iter()
-            .enumerate()
-            .flat_map(|(e, ed)| ed.cells.map(|c| (c, e as u32))),
-    );
-    let site_cell_starts = row_starts(sites.len(), cells.iter().map(|c| c.site));
-    let (min, max) = outline.bounds();
-    let node_grid = NodeGrid::new(&graph.points[..node_count as usize], min, max, cell_size);
     let Graph {
         mut points,
         mut surface,
@@ -72,14 +50,11 @@ pub(super) fn build(outline: Outline, cell_size: f64, seed: u64) -> Result<Patte
     } = graph;
     surface.shrink_to_fit();
     points.shrink_to_fit();
-    Ok(Pattern {
-        id: NEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
+    let parts = Parts {
         outline,
         cell_size,
         seed,
         sites,
-        site_grid,
-        site_cell_starts,
         points,
         node_count,
         surface,
@@ -87,12 +62,8 @@ pub(super) fn build(outline: Outline, cell_size: f64, seed: u64) -> Result<Patte
         cells,
         poly_starts,
         poly,
-        node_edge_starts,
-        node_edges,
-        cell_edge_starts,
-        cell_edges,
-        node_grid,
-    })
+    };
+    Ok(parts.index(site_grid))
 }
 
 /// A pattern that cannot be built from this arrangement (rounding in a degenerate one).
