@@ -113,6 +113,9 @@ impl Outline {
         if area < 0.0 {
             pts.reverse();
         }
+        // The area of the points as stored, not as given: an outline made again from its
+        // own points (a baked pattern's) then has the same area to the last bit.
+        let area = signed_area(&pts);
         let grid = EdgeGrid::new(&pts, min, max);
         Ok(Outline {
             points: pts,
