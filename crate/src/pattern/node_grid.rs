@@ -2,7 +2,7 @@
 
 use glam::DVec2;
 
-use super::csr::csr;
+use super::csr::csr_of;
 use crate::grid::Grid;
 
 /// A uniform grid of nodes for nearest-node queries.
@@ -17,13 +17,9 @@ impl NodeGrid {
     /// Bins `points` on squares of side `cell` over the box `min..max`.
     pub fn new(points: &[DVec2], min: DVec2, max: DVec2, cell: f64) -> NodeGrid {
         let grid = Grid::square(min, max, cell);
-        let (starts, items) = csr(
-            grid.len(),
-            points
-                .iter()
-                .enumerate()
-                .map(|(i, &p)| (grid.slot(p) as u32, i as u32)),
-        );
+        // Each slot once: the rows are read twice.
+        let slots: Vec<u32> = points.iter().map(|&p| grid.slot(p) as u32).collect();
+        let (starts, items) = csr_of(grid.len(), &slots, |&s| [s]);
         NodeGrid {
             grid,
             starts,

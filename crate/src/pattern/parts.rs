@@ -3,7 +3,7 @@
 
 use glam::DVec2;
 
-use super::csr::{csr, row_starts};
+use super::csr::{csr_of, row_starts};
 use super::node_grid::NodeGrid;
 use super::{Cell, Edge, Pattern};
 use crate::outline::Outline;
@@ -47,20 +47,8 @@ impl Parts {
             poly_starts,
             poly,
         } = self;
-        let (node_edge_starts, node_edges) = csr(
-            node_count as usize,
-            edges
-                .iter()
-                .enumerate()
-                .flat_map(|(e, ed)| ed.nodes.map(|n| (n, e as u32))),
-        );
-        let (cell_edge_starts, cell_edges) = csr(
-            cells.len(),
-            edges
-                .iter()
-                .enumerate()
-                .flat_map(|(e, ed)| ed.cells.map(|c| (c, e as u32))),
-        );
+        let (node_edge_starts, node_edges) = csr_of(node_count as usize, &edges, |e| e.nodes);
+        let (cell_edge_starts, cell_edges) = csr_of(cells.len(), &edges, |e| e.cells);
         let site_cell_starts = row_starts(sites.len(), cells.iter().map(|c| c.site));
         let (min, max) = outline.bounds();
         let node_grid = NodeGrid::new(&points[..node_count as usize], min, max, cell_size);
