@@ -193,6 +193,15 @@ pub enum Error {
         /// Its upper corner.
         max: [f64; 2],
     },
+    /// Bytes that are not a baked pattern [`Pattern::from_bytes`](crate::Pattern::from_bytes)
+    /// can load: not the format, another version, cut short, or a pattern that breaks one
+    /// of its rules.
+    BadPatternBytes {
+        /// Where in the bytes it went wrong.
+        offset: usize,
+        /// What is wrong there.
+        reason: String,
+    },
 }
 
 impl fmt::Display for Error {
@@ -357,6 +366,9 @@ impl fmt::Display for Error {
                 Num(max[0]),
                 Num(max[1])
             ),
+            Error::BadPatternBytes { offset, reason } => {
+                write!(f, "not a baked pattern this build can load: at byte {offset}, {reason}")
+            }
         }
     }
 }

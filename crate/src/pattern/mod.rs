@@ -7,6 +7,7 @@
 //! becomes one cell per piece.
 
 mod accessors; // what a pattern holds, read as stored
+mod baked; // the pattern as bytes and back: the baked format, checked on load
 mod build; // the builder: sites → Delaunay → clipped Voronoi → faces → cells, graph
 mod csr; // compressed sparse rows: the adjacency lists' layout
 mod invariants; // the partition and graph invariants, checked

@@ -116,6 +116,17 @@ impl SiteGrid {
         };
         self.grid.nearest(sites, p, items, |_| true)
     }
+
+    /// Puts site `i` at `p` in its cell; if another site holds that cell already, leaves
+    /// it and returns that site.
+    pub fn place(&mut self, i: u32, p: DVec2) -> Result<(), u32> {
+        let slot = &mut self.slots[self.grid.slot(p)];
+        if *slot != EMPTY {
+            return Err(*slot);
+        }
+        *slot = i;
+        Ok(())
+    }
 }
 
 /// Poisson-disk samples inside `outline` with minimum distance `r`, reproducible from

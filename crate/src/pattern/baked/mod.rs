@@ -1,0 +1,83 @@
+//! Baked patterns: a [`Pattern`] as bytes and back. A pattern takes a few hundred
+//! milliseconds to build at 100k cells; baked (on the CLI, or in a worker) it loads in a
+//! few milliseconds, and behaves exactly as the pattern it was baked from.
+//!
+//! # The format, version 1
+//!
+//! Little-endian throughout; every array's length comes before it. Only what cannot be
+//! recomputed cheaply is stored: each cell's area and centroid and each edge's length
+//! are recomputed from the points (by the same arithmetic as the builder's, so bit for
+//! bit), and the adjacency lists and grids are rebuilt.
+//!
+//! | bytes | field |
+//! | --- | --- |
+//! | 4 | magic: `KPAT` |
+//! | 4 | `u32` format version: 1 |
+//! | 8 | `f64` cell size |
+//! | 8 | `u64` seed |
+//! | 4 | `u32` ring count `R` (the outer ring, then the holes) |
+//! | 4 `R` | `u32` points per ring |
+//! | 16 per point | the rings' points, `f64` x then y, ring after ring, as the outline stores them (outer ring counter-clockwise) |
+//! | 4 | `u32` site count `S` |
+//! | 16 `S` | the sites, `f64` x then y |
+//! | 4 | `u32` node count `N` |
+//! | 16 `N` | the nodes, `f64` x then y |
+//! | `N` | per node: 1 if it lies on the outline, else 0 |
+//! | 4 | `u32` cell count `C` |
+//! | 4 `C` | `u32` each cell's site (non-decreasing) |
+//! | 4 `C` | `u32` each cell's polygon length (≥ 3) |
+//! | 4 per corner | `u32` the polygons' points, cell after cell, counter-clockwise: `0..N` a node, `N + k` the outline's corner `k` (rings in order) |
+//! | 4 | `u32` edge count `E` |
+//! | 16 `E` | per edge `u32`s: its two nodes, the cell on the left of the first → second, the cell on its right |
+//!
+//! Nothing follows the last edge.
+//!
+//! # Loading untrusted bytes
+//!
+//! [`Pattern::from_bytes`] refuses bytes that break a rule of the format or of a pattern
+//! with [`Error::BadPatternBytes`] (the byte where it went wrong, and why), never a panic:
+//! every count is checked against the bytes that remain before anything is allocated (so
+//! memory stays within a small multiple of the input's size), and against the limits of
+//! building (the cell size as [`Pattern::new`] checks it, at most one site per square of
+//! the sampler's grid). What is loaded satisfies [`Pattern::check_invariants`], checked
+//! in time linear in the input: the outline is valid and stored as the outline keeps it;
+//! every number is finite, the sites within the outline's bounding box and the nodes near
+//! it; every index is in range; no polygon repeats a point; every cell has positive area
+//! and together they cover the outline's; every edge joins two distinct nodes at a
+//! positive length, lies between two distinct cells, and runs along both their polygons
+//! (forwards for the left one). That suffices for every query, strike and step to run as
+//! on a built pattern.
+
+mod check; // the checks that need the whole pattern: areas, edges along polygons
+mod load; // reading the sections in order, each value checked as it is read
+mod read; // the cursor: little-endian numbers, counts checked against what remains
+mod write; // `Pattern::to_bytes`
+
+use glam::DVec2;
+
+use super::Pattern;
+use crate::error::Error;
+use crate::outline::Outline;
+
+/// The first four bytes of a baked pattern.
+const MAGIC: [u8; 4] = *b"KPAT";
+
+/// The format version this build writes and reads.
+const VERSION: u32 = 1;
+
+/// The outline's rings as the format stores them, the outer one first.
+fn rings(outline: &Outline) -> impl ExactSizeIterator<Item = &[DVec2]> {
+    std::iter::once(outline.points())
+}
+
+impl Pattern {
+    /// Loads a pattern from bytes [`Pattern::to_bytes`] wrote. The pattern behaves exactly
+    /// as the one baked: the same cells, nodes and edges bit for bit, so the same strikes
+    /// give the same states. Any other bytes give [`Error::BadPatternBytes`]; see
+    /// `docs/baked-format.md` for the format and what is checked.
+    pub fn from_bytes(bytes: &[u8]) -> Result<Pattern, Error> {
+        let (pattern, layout) = load::load(bytes)?;
+        check::check(&pattern, &layout)?;
+        Ok(pattern)
+    }
+}
