@@ -658,3 +658,46 @@ refuses!(
         )
     }
 );
+
+const SCENARIO: &str = r#"{"outline": [[0,0],[200,0],[200,100],[0,100]], "cell_size": 9,
+ "seed": 7, "material": {"alpha": 2, "beta": 0.2, "gamma": 1}, "anchors": [[5,5]],
+ "actions": [{"strike": {"point": [100,99], "direction": [0,-1], "reach": null}},
+             {"steps": 30}, {"seek": 50.0}]}"#;
+
+#[test]
+fn the_cli_bakes_a_scenarios_pattern() {
+    let input = scratch_file("baked", "wall.json", SCENARIO);
+    let out = scratch_file("baked", "wall.kpat", "");
+    let (code, stdout, stderr) = kiretsu(&["bake", &input, "--out", &out]);
+    assert_eq!((code, stdout.as_str()), (0, ""), "{stderr}");
+    let scenario = kiretsu::scenario::Scenario::from_json(SCENARIO).unwrap();
+    let built = scenario.build().unwrap();
+    let bytes = std::fs::read(&out).unwrap();
+    assert!(bytes == built.pattern().to_bytes());
+    // The scenario run over the baked pattern ends where `simulate` does.
+    let mut f =
+        Fracture::from_pattern(Pattern::from_bytes(&bytes).unwrap(), &scenario.options()).unwrap();
+    for i in 0..scenario.actions.len() {
+        scenario.apply(&mut f, i).unwrap();
+    }
+    let (_, simulated, _) = kiretsu(&["simulate", &input]);
+    assert_eq!(state_json(&f), simulated.trim_end());
+    let bad = scratch_file(
+        "baked",
+        "bad.json",
+        r#"{"outline": [[0,0],[1,0]], "cell_size": 1}"#,
+    );
+    for (args, exit, needle) in [
+        (vec!["bake", &input], 2, "bake needs --out FILE.kpat"),
+        (vec!["bake", &bad, "--out", &out], 1, "at least 3 points"),
+        (
+            vec!["bake", &input, "--out", "/nonexistent/x.kpat"],
+            1,
+            "cannot write",
+        ),
+    ] {
+        let (code, _, stderr) = kiretsu(&args);
+        assert_eq!(code, exit, "{args:?}: {stderr}");
+        assert!(stderr.contains(needle), "{stderr}");
+    }
+}

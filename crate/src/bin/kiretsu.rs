@@ -4,6 +4,7 @@
 //! ```text
 //! kiretsu simulate SCENARIO.json [--out STATE.json] [--frames DIR --every N] [--size WxH]
 //! kiretsu render SCENARIO.json --out FILE.png [--size WxH]
+//! kiretsu bake SCENARIO.json --out FILE.kpat
 //! ```
 
 use std::process::ExitCode;
@@ -18,7 +19,10 @@ const USAGE: &str = "usage:
       without --out); with --frames, also write DIR/frame_00000.png, ... : one picture
       every N steps (default 1) and one after each propagate or seek
   kiretsu render SCENARIO.json --out FILE.png [--size WxH]
-      run the scenario's actions and draw the final state as a PNG (default 1280x720)";
+      run the scenario's actions and draw the final state as a PNG (default 1280x720)
+  kiretsu bake SCENARIO.json --out FILE.kpat
+      build the scenario's pattern (its outline, cell size and seed) and write it baked,
+      for Fracture.fromPattern (JS) or Pattern::from_bytes (Rust) to load in milliseconds";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -208,6 +212,18 @@ fn run(args: &[String]) -> Result<(), Failure> {
                 .run()
                 .map_err(|e| Failure::Input(format!("{}: {e}", a.input)))?;
             save_png(&f, (w, h), &View::of(&f, w, h), out)
+        }
+        "bake" => {
+            let a = Args::parse(rest, &["out"])?;
+            let out = a
+                .flag("out")
+                .ok_or_else(|| Failure::Usage("bake needs --out FILE.kpat".into()))?;
+            let f = a
+                .scenario()?
+                .build()
+                .map_err(|e| Failure::Input(format!("{}: {e}", a.input)))?;
+            std::fs::write(out, f.pattern().to_bytes())
+                .map_err(|e| Failure::Input(format!("cannot write {out}: {e}")))
         }
         "help" | "--help" | "-h" => {
             println!("{USAGE}");
