@@ -73,6 +73,12 @@ export async function main(bytes: Uint8Array): Promise<void> {
     using scoped = new Fracture([[0, 0], [1, 0], [0, 1]]);
     scoped.step();
   }
+  // Baked patterns: the bytes of a pattern, and an object over them.
+  const baked: Uint8Array = Fracture.bakePattern([[0, 0], [400, 0], [400, 200], [0, 200]], options);
+  const again: Uint8Array = f.patternBytes();
+  const over: Fracture = Fracture.fromPattern(baked, { alpha: 2 });
+  over.free();
+  Fracture.fromPattern(again).free();
   f[Symbol.dispose]();
   g.free();
   h.free();
@@ -94,6 +100,8 @@ export async function main(bytes: Uint8Array): Promise<void> {
   if (events[0]?.kind === 'edge_crack') void wrong;
   // @ts-expect-error: transforms are flat rows in a Float64Array, not objects
   f.render(10, 10, [{ body: 1, dx: 0, dy: 0, angle: 0 }]);
+  // @ts-expect-error: fromPattern takes the bytes, not an ArrayBuffer
+  Fracture.fromPattern(new ArrayBuffer(8));
   // @ts-expect-error: detachedAt may be null
   const d: number = bodies[0].detachedAt;
   void d;

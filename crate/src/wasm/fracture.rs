@@ -36,6 +36,17 @@ pub struct Fracture {
 }
 
 impl Fracture {
+    /// The JS object around a core one, its buffers empty.
+    pub(super) fn wrap(inner: fracture::Fracture) -> Fracture {
+        Fracture {
+            inner,
+            cells: CellViews::default(),
+            cracks: Cracks::default(),
+            items: Items::default(),
+            picture: Picture::new(),
+        }
+    }
+
     /// [`js_strike`](Self::js_strike) with typed arguments (for Rust callers).
     pub fn strike(
         &mut self,
@@ -91,13 +102,7 @@ impl Fracture {
         let outline = points(&outline, "outline", "outline point")?;
         let options = self::options(&options.unwrap_or(JsValue::UNDEFINED))?;
         let inner = fracture::Fracture::new(&outline, &options).map_err(js_error)?;
-        Ok(Fracture {
-            inner,
-            cells: CellViews::default(),
-            cracks: Cracks::default(),
-            items: Items::default(),
-            picture: Picture::new(),
-        })
+        Ok(Fracture::wrap(inner))
     }
 
     /// Strikes at `(x, y)` with force direction `(dx, dy)` and an optional reach (the

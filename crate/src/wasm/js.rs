@@ -2,7 +2,7 @@
 //! functions that may throw, imported with `catch` so a throw comes back as an `Err`
 //! instead of unwinding through wasm.
 
-use js_sys::{Array, Float64Array};
+use js_sys::{Array, Float64Array, Uint8Array};
 use wasm_bindgen::prelude::*;
 
 // Events and bodies are built into JS objects by JS itself, from flat numbers the wrapper
@@ -26,6 +26,9 @@ export function kiretsu_events(num, cells) {
 export function kiretsu_copy_f64(v) {
   return new Float64Array(v);
 }
+export function kiretsu_view_u8(v) {
+  return new Uint8Array(v.buffer, v.byteOffset, v.byteLength);
+}
 export function kiretsu_views(v, memory, ptr, len) {
   return v.buffer === memory.buffer && v.byteOffset === ptr && v.length === len;
 }
@@ -43,6 +46,10 @@ extern "C" {
     /// the caller's (a Proxy of one or a subclass with its own getters fails here, caught).
     #[wasm_bindgen(catch)]
     pub(super) fn kiretsu_copy_f64(v: &JsValue) -> Result<Float64Array, JsValue>;
+    /// A `Uint8Array` of our own over the bytes `Uint8Array` `v` views, so copying them
+    /// runs nothing of the caller's (`v`'s getters may be a subclass's: a throw is caught).
+    #[wasm_bindgen(catch)]
+    pub(super) fn kiretsu_view_u8(v: &JsValue) -> Result<Uint8Array, JsValue>;
     /// Whether typed array `v` views `len` numbers at byte `ptr` of `memory` (its getters
     /// may be a Proxy's or a subclass's: a throw is caught).
     #[wasm_bindgen(catch)]

@@ -23,6 +23,7 @@
 //! memory detaches every view of it. Fetch them again every frame; copy (`.slice()`) what
 //! must live longer.
 
+mod baked; // baked patterns: bytes from a pattern, an object from bytes
 mod cells; // the cells' polygons and bodies as zero-copy views
 mod cracks; // `crackSegments` and `tips`: the crack front, whole cracks kept between frames
 mod events; // `drainEvents` and `bodies`: items handed to JS as flat numbers
