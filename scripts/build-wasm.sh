@@ -76,7 +76,8 @@ const { shippedFiles } = await import(pathToFileURL(path.resolve('scripts/markdo
 const own = ['kiretsu_bg.wasm', 'kiretsu.js', 'kiretsu.d.ts', 'kiretsu_bg.wasm.d.ts', 'snippets/',
   // scripts/package/entries.mjs
   'kiretsu-glue.js', 'kiretsu-load.js', 'kiretsu-node.js', 'kiretsu-node.cjs', 'kiretsu-node.d.ts', 'kiretsu-node.d.cts',
-  'kiretsu-inline.js', 'kiretsu-inline.d.ts', 'kiretsu-wasm-base64.js'];
+  'kiretsu-inline.js', 'kiretsu-inline.d.ts', 'kiretsu-wasm-base64.js',
+  'kiretsu-glue.d.ts', 'kiretsu-build-pattern.js', 'kiretsu-worker.js'];
 const absent = own.filter((f) => !fs.existsSync(path.join('pkg', f)));
 if (absent.length > 0) {
   console.error(`build-wasm: pkg/ lacks ${absent.join(', ')}: run \`npm run build -- --force\``);

@@ -6,6 +6,7 @@
 //   kiretsu-node.js / .cjs / .d.ts / .d.cts    Node (ESM and CommonJS): reads the file
 //   kiretsu-inline.js / .d.ts                  the .wasm inlined as base64 (kiretsu-wasm-base64.js)
 //   kiretsu-load.js                            what they share
+//   kiretsu-build-pattern.js, kiretsu-worker.js  buildPattern (browsers' entry): a pattern built in a Web Worker
 import fs from 'node:fs';
 import { build } from 'esbuild';
 
@@ -26,6 +27,9 @@ for (const line of [glueDefault, glueFetch]) if (glue.split(line).length !== 2) 
 glue = glue.replace(glueDefault, "throw new Error('kiretsu: kiretsu-glue.js loads no .wasm of its own; import kiretsu');")
   .replace(glueFetch, 'module_or_path = kiretsuFetchWasm(module_or_path);');
 if (glue.includes('import.meta')) fail('the glue still names import.meta');
+// buildPattern hands its worker the module init() compiled, which the glue keeps to itself.
+if (!/^ {4}wasmModule = module;$/m.test(glue)) fail('the glue keeps no `wasmModule`');
+glue += '\n// The compiled module, for buildPattern\'s worker (kiretsu-build-pattern.js).\n__wbg_init.kiretsuModule = () => wasmModule;\n';
 write('kiretsu-glue.js', glue + read(`${here}/wasm-fetch.js`));
 
 // ---- Declarations without the `dom` lib. wasm-bindgen's name DOM and WebAssembly types
@@ -70,8 +74,8 @@ const initSyncOptional = `export function initSync(${initSyncDecl[1]}?: ${initSy
 
 function selfLoadingTypes(about, from) {
   return `// ${about}
-import type { InitInput, InitOutput, SyncInitInput } from './kiretsu.js';
-export * from './kiretsu.js';
+import type { InitInput, InitOutput, SyncInitInput } from './kiretsu-glue.js';
+export * from './kiretsu-glue.js';
 
 /**
  * Instantiates kiretsu's WebAssembly; later calls resolve to the same output.
@@ -93,6 +97,20 @@ write('kiretsu-inline.d.ts', selfLoadingTypes('`kiretsu/inline`: the .wasm inlin
 // A CommonJS declaration file may not re-export an ES module's, so the whole of it.
 write('kiretsu-node.d.cts', dts.replace(initSyncDecl[0], initSyncOptional));
 
+// ---- buildPattern, the browsers' entry's alone: kiretsu.d.ts declares it, and
+// kiretsu-glue.d.ts, what the other entries' declarations re-export, is the glue's.
+write('kiretsu-glue.d.ts', read('pkg/kiretsu.d.ts'));
+write('kiretsu.d.ts', `${read('pkg/kiretsu.d.ts')}
+/**
+ * Builds the pattern \`Fracture.bakePattern(outline, options)\` would, in a Web Worker (off
+ * this thread: the page keeps drawing), and resolves to its bytes for
+ * \`Fracture.fromPattern(bytes, options)\`. Needs \`init()\` first: the worker is given the
+ * compiled module. Rejects with the \`Error\` \`bakePattern\` would throw.
+ */
+export function buildPattern(outline: Float64Array | [number, number][], options?: FractureOptions): Promise<Uint8Array>;
+`);
+fs.copyFileSync(`${here}/build-pattern.js`, 'pkg/kiretsu-build-pattern.js');
+fs.copyFileSync(`${here}/worker.js`, 'pkg/kiretsu-worker.js');
 fs.copyFileSync(`${here}/browser.js`, 'pkg/kiretsu.js');
 fs.copyFileSync(`${here}/load.js`, 'pkg/kiretsu-load.js');
 fs.copyFileSync(`${here}/node.js`, 'pkg/kiretsu-node.js');

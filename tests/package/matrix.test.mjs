@@ -3,7 +3,8 @@
 // throwaway project (tests/package/app/ copied there); then, in sequence:
 //   - webpack, Vite (build and dev server), esbuild and Rollup build its pages with their
 //     defaults, and headless Chromium loads each: init(), a scenario's pattern and strikes,
-//     a picture, no console error, and the state's hash equal to Node's;
+//     a picture, no console error, and the state's hash equal to Node's; webpack and Vite
+//     also a page whose pattern buildPattern builds in the package's worker;
 //   - esbuild bundles the default entry without the .wasm: the page's error names the
 //     README's "Bundlers" section, and copying the file (the section's one line) mends it;
 //   - Node runs ES-module and CommonJS scripts that call init() or initSync() with nothing;
@@ -112,6 +113,42 @@ test('Vite dev server: the default entry, pre-bundled', async () => {
   await server.listen();
   try {
     assertWorked(await load(`${server.resolvedUrls.local[0]}index.html`));
+  } finally {
+    await server.close();
+  }
+});
+
+test('webpack 5, its defaults: buildPattern, its worker emitted as a chunk', async () => {
+  const { default: webpack } = await import('webpack');
+  const stats = await new Promise((ok, fail) => {
+    webpack({ mode: 'production', context: app, entry: './src/worker.js', output: { path: out('webpack-worker') } },
+      (e, s) => (e ? fail(e) : ok(s)));
+  });
+  assert.ok(!stats.hasErrors(), stats.toString('errors-only'));
+  writeFileSync(join(out('webpack-worker'), 'index.html'), page('<script src="main.js"></script>'));
+  assertWorked(await loadServed(out('webpack-worker')));
+});
+
+test('Vite build: buildPattern, its worker bundled', async () => {
+  const { build } = await import('vite');
+  await build({
+    root: app, configFile: false, logLevel: 'error',
+    build: { outDir: out('vite-worker'), emptyOutDir: true, rollupOptions: { input: join(app, 'worker.html') } },
+  });
+  const server = await serve(out('vite-worker'));
+  try {
+    assertWorked(await load(`${server.url}/worker.html`));
+  } finally {
+    await server.close();
+  }
+});
+
+test('Vite dev server: buildPattern, pre-bundled', async () => {
+  const { createServer } = await import('vite');
+  const server = await createServer({ root: app, configFile: false, logLevel: 'error', server: { host: '127.0.0.1', port: 0 } });
+  await server.listen();
+  try {
+    assertWorked(await load(`${server.resolvedUrls.local[0]}worker.html`));
   } finally {
     await server.close();
   }

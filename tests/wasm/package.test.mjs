@@ -112,9 +112,11 @@ test('the tarball holds everything the module loads, the files its pages link to
   assert.equal(name, 'kiretsu');
   assert.match(version, /^\d+\.\d+\.\d+/);
   const { linked } = checkPages(join(unpacked, 'package'), packed);
-  // The entries (scripts/package/): browsers', Node's (ES module and CommonJS), inlined.
+  // The entries (scripts/package/): browsers', Node's (ES module and CommonJS), inlined;
+  // the browsers' buildPattern and its worker.
   const entries = ['kiretsu.js', 'kiretsu.d.ts', 'kiretsu-node.js', 'kiretsu-node.cjs', 'kiretsu-node.d.ts', 'kiretsu-node.d.cts',
-    'kiretsu-inline.js', 'kiretsu-inline.d.ts', 'kiretsu-wasm-base64.js', 'kiretsu-load.js', 'kiretsu-glue.js'];
+    'kiretsu-inline.js', 'kiretsu-inline.d.ts', 'kiretsu-wasm-base64.js', 'kiretsu-load.js', 'kiretsu-glue.js', 'kiretsu-glue.d.ts',
+    'kiretsu-build-pattern.js', 'kiretsu-worker.js'];
   assert.deepEqual(packed, [
     'README.md', ...entries, 'kiretsu_bg.wasm', 'kiretsu_bg.wasm.d.ts', 'package.json', ...snippets, ...linked,
   ].sort());
@@ -134,6 +136,9 @@ test('the tarball holds everything the module loads, the files its pages link to
   // the glue the others share names no URL of its own.
   assert.match(readFileSync(join(pkgDir, 'kiretsu.js'), 'utf8'), /new URL\('kiretsu_bg\.wasm', import\.meta\.url\)/);
   assert.doesNotMatch(readFileSync(join(pkgDir, 'kiretsu-glue.js'), 'utf8'), /import\.meta/);
+  // buildPattern makes its worker in the form webpack 5 and Vite bundle on their own.
+  assert.match(readFileSync(join(pkgDir, 'kiretsu-build-pattern.js'), 'utf8'),
+    /new Worker\(new URL\('\.\/kiretsu-worker\.js', import\.meta\.url\), \{ type: 'module' \}\)/);
 });
 
 test('installs from the tarball into a fresh project', () => {

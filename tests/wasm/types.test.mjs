@@ -29,6 +29,9 @@ test('the declarations name the contract: FractureOptions, KiretsuEvent, BodyInf
     'transformBuffer(rows: number): Float64Array;', 'stepSize: number;',
     'readonly time: number;', 'readonly cellCount: number;',
     'export function initSync(', 'export default function',
+    'static fromPattern(bytes: Uint8Array, options?: FractureOptions): Fracture;', 'patternBytes(): Uint8Array;',
+    'static bakePattern(outline: Float64Array | [number, number][], options?: FractureOptions): Uint8Array;',
+    'export function buildPattern(outline: Float64Array | [number, number][], options?: FractureOptions): Promise<Uint8Array>;',
   ]) {
     assert.ok(dts.includes(want), `missing: ${want}`);
   }

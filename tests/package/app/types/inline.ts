@@ -9,3 +9,8 @@ export async function start(): Promise<number> {
   wall.strike(200, 195, 0, '-1');
   return wall.bodyCount;
 }
+
+// buildPattern is the default entry's alone: its worker is a file esbuild and Rollup do
+// not ship.
+// @ts-expect-error: not exported here
+export { buildPattern } from 'kiretsu/inline';
