@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Issue 7's long checks, kept out of `npm test` (they take minutes, not seconds):
 #
-#   scripts/fuzz.sh run [TARGET...] [--time SECONDS]   fuzz (default: both targets, 600 s each)
+#   scripts/fuzz.sh run [TARGET...] [--time SECONDS]   fuzz (default: every target, 600 s each)
 #   scripts/fuzz.sh check                               replay the corpora once, no fuzzing
 #   scripts/fuzz.sh scale                               the 1M-cell object (release example)
 #
-# Targets (crate/fuzz/fuzz_targets/): `scenario_json` (bytes → scenario → run → state) and
-# `actions` (random outline + random calls, NaN and ∞ included). One process on one core
+# Targets (crate/fuzz/fuzz_targets/): `scenario_json` (bytes → scenario → run → state),
+# `actions` (random outline + random calls, NaN and ∞ included) and `pattern_bytes` (bytes,
+# or a valid baked pattern changed, → Pattern::from_bytes → strike and steps). One process on one core
 # (-jobs=1 -workers=1): the machine is shared. Debug assertions and overflow checks are on
 # (-a). Corpora, crash artifacts and logs stay in crate/fuzz/{corpus,artifacts,target/logs}
 # (gitignored);
@@ -20,7 +21,7 @@ export PATH="$HOME/.cargo/bin:$PATH"
 command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz --locked
 rustup toolchain list | grep -q '^nightly' || rustup toolchain install nightly --profile minimal
 
-TARGETS=(scenario_json actions)
+TARGETS=(scenario_json actions pattern_bytes)
 cmd="${1:-run}"
 [ $# -gt 0 ] && shift
 
@@ -28,6 +29,7 @@ flags_for() {
   case "$1" in
     scenario_json) echo "-dict=fuzz/scenario_json.dict -max_len=2048" ;;
     actions) echo "-max_len=4096 -len_control=20" ;;
+    pattern_bytes) echo "-max_len=8192" ;;
   esac
 }
 
@@ -49,6 +51,10 @@ case "$cmd" in
         for f in ../tests/scenarios/*.json ../tests/determinism/*.json; do
           [ -f "$f" ] && cp -n "$f" "fuzz/corpus/$t/seed_$(basename "$f")"
         done
+      fi
+      # The pattern corpus starts from the valid pattern unchanged (mode byte 1, no edits).
+      if [ "$t" = pattern_bytes ]; then
+        printf '\001' > "fuzz/corpus/$t/seed_valid"
       fi
       echo "fuzz: $t for ${secs}s (log: crate/fuzz/target/logs/$t.log)" >&2
       # The timeout is generous: with -a, spade's own debug checks run too, and its
