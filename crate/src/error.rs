@@ -48,6 +48,37 @@ pub enum Error {
         /// The second edge.
         second: usize,
     },
+    /// A hole of the outline is not a valid ring: `error` says why, as it would for the
+    /// outer ring ([`TooFewPoints`](Error::TooFewPoints),
+    /// [`RepeatedPoint`](Error::RepeatedPoint), [`ZeroArea`](Error::ZeroArea),
+    /// [`SelfIntersecting`](Error::SelfIntersecting), with point and edge numbers within
+    /// the hole).
+    BadHole {
+        /// The hole's ring number (1 for the first hole; ring 0 is the outer ring).
+        hole: usize,
+        /// What is wrong with it.
+        error: Box<Error>,
+    },
+    /// Two rings of the outline cross or touch (holes must lie strictly inside the outer
+    /// ring, apart from it and from each other).
+    RingsTouch {
+        /// The first ring (0 for the outer ring).
+        first: usize,
+        /// The second ring, a hole, after `first`.
+        second: usize,
+    },
+    /// A hole of the outline is not inside the outer ring.
+    HoleOutside {
+        /// The hole's ring number.
+        hole: usize,
+    },
+    /// A hole of the outline lies inside another hole.
+    HoleInHole {
+        /// The hole's ring number.
+        hole: usize,
+        /// The hole around it.
+        other: usize,
+    },
     /// The cell size is not a positive number.
     BadCellSize {
         /// The value given.
@@ -78,8 +109,8 @@ pub enum Error {
         /// The value given.
         value: f64,
     },
-    /// The propagation step Δd is not a positive number.
-    BadStep {
+    /// The step size Δd is not a positive number.
+    BadStepSize {
         /// The value given.
         value: f64,
     },
@@ -104,7 +135,8 @@ pub enum Error {
         /// The value given.
         value: f64,
     },
-    /// A point (strike or anchor) lies outside the object.
+    /// A point (strike or anchor) lies outside the object, farther than
+    /// [`SURFACE_TOLERANCE`](crate::SURFACE_TOLERANCE) cell sizes from its surface.
     Outside {
         /// What the point was for ("strike", "anchor 2").
         what: String,
@@ -112,6 +144,28 @@ pub enum Error {
         x: f64,
         /// Its y coordinate.
         y: f64,
+    },
+    /// A strike on a moved body whose point, mapped back through the body's transform,
+    /// lies neither on the body nor within the surface tolerance of it.
+    NotOnBody {
+        /// The body.
+        body: u32,
+        /// The point's x coordinate as given (world).
+        x: f64,
+        /// Its y coordinate.
+        y: f64,
+    },
+    /// An anchor polyline with fewer than two points.
+    ShortAnchor {
+        /// Which anchor.
+        index: usize,
+        /// How many points it has.
+        count: usize,
+    },
+    /// An anchor polyline that touches no cell of the object.
+    AnchorMisses {
+        /// Which anchor.
+        index: usize,
     },
     /// The pattern could not be built consistently (a numerically degenerate site set).
     Pattern {
@@ -186,8 +240,32 @@ pub enum Error {
         /// The cell.
         cell: u32,
     },
+    /// A body id that the object does not have now.
+    NoSuchBody {
+        /// The id given.
+        body: u32,
+        /// How many bodies there are now (ids `0..count`).
+        count: usize,
+    },
     /// A UV rectangle that is not finite or has no area.
     BadUvRect {
+        /// Its lower corner (x, y) as given.
+        min: [f64; 2],
+        /// Its upper corner.
+        max: [f64; 2],
+    },
+    /// A texture's image with a side of no pixel, or longer than the limit
+    /// ([`MAX_TEXTURE_SIDE`](crate::render::MAX_TEXTURE_SIDE)).
+    TextureSize {
+        /// Its width in pixels.
+        width: u32,
+        /// Its height in pixels.
+        height: u32,
+        /// The longest side taken.
+        limit: u32,
+    },
+    /// A texture rectangle that is not finite or has no area.
+    BadTextureRect {
         /// Its lower corner (x, y) as given.
         min: [f64; 2],
         /// Its upper corner.
@@ -230,6 +308,31 @@ impl fmt::Display for Error {
                 f,
                 "the outline intersects itself: edge {first} crosses edge {second}"
             ),
+            Error::BadHole { hole, error } => match **error {
+                Error::TooFewPoints { count } => {
+                    write!(f, "hole {hole} needs at least 3 points, it has {count}")
+                }
+                Error::RepeatedPoint { first, second } => write!(
+                    f,
+                    "points {first} and {second} of hole {hole} are the same point"
+                ),
+                Error::ZeroArea => write!(f, "hole {hole} encloses no area"),
+                Error::SelfIntersecting { first, second } => write!(
+                    f,
+                    "hole {hole} intersects itself: edge {first} crosses edge {second}"
+                ),
+                ref other => write!(f, "hole {hole}: {other}"),
+            },
+            Error::RingsTouch { first: 0, second } => {
+                write!(f, "hole {second} crosses or touches the outer ring")
+            }
+            Error::RingsTouch { first, second } => {
+                write!(f, "holes {first} and {second} cross or touch")
+            }
+            Error::HoleOutside { hole } => {
+                write!(f, "hole {hole} is not inside the outer ring")
+            }
+            Error::HoleInHole { hole, other } => write!(f, "hole {hole} lies inside hole {other}"),
             Error::BadCellSize { value } => {
                 write!(
                     f,
@@ -262,10 +365,10 @@ impl fmt::Display for Error {
             Error::BadMaterial { name, value } => {
                 write!(f, "{name} must be a positive number, got {}", Num(*value))
             }
-            Error::BadStep { value } => {
+            Error::BadStepSize { value } => {
                 write!(
                     f,
-                    "the step Δd must be a positive number, got {}",
+                    "the step size Δd must be a positive number, got {}",
                     Num(*value)
                 )
             }
@@ -299,6 +402,20 @@ impl fmt::Display for Error {
                 Num(*x),
                 Num(*y)
             ),
+            Error::NotOnBody { body, x, y } => write!(
+                f,
+                "the strike point ({}, {}) is not on body {body} where its transform puts it",
+                Num(*x),
+                Num(*y)
+            ),
+            Error::ShortAnchor { index, count } => write!(
+                f,
+                "anchor {index} must be a point or a polyline of at least 2 points, got {count} point{}",
+                if *count == 1 { "" } else { "s" }
+            ),
+            Error::AnchorMisses { index } => {
+                write!(f, "anchor {index} touches no cell of the object")
+            }
             Error::Pattern { message } => write!(f, "could not build the pattern: {message}"),
             Error::Scenario { message } => write!(f, "bad scenario: {message}"),
             Error::ImageSize {
@@ -358,6 +475,14 @@ impl fmt::Display for Error {
             Error::RepeatedCell { cell } => {
                 write!(f, "cell {cell} is listed twice in the body's cells")
             }
+            Error::NoSuchBody { body, count } => match count {
+                1 => write!(f, "body {body} does not exist: there is 1 body now (id 0)"),
+                _ => write!(
+                    f,
+                    "body {body} does not exist: there are {count} bodies now (ids 0 to {})",
+                    count.saturating_sub(1)
+                ),
+            },
             Error::BadUvRect { min, max } => write!(
                 f,
                 "the UV rectangle must be finite with a positive width and height, got ({}, {}) to ({}, {})",
@@ -366,6 +491,22 @@ impl fmt::Display for Error {
                 Num(max[0]),
                 Num(max[1])
             ),
+            Error::TextureSize {
+                width,
+                height,
+                limit,
+            } => write!(
+                f,
+                "the texture's image is {width}×{height} pixels: each side must be 1 to {limit} pixels"
+            ),
+            Error::BadTextureRect { min, max } => {
+                let [x0, y0, x1, y1] = [min[0], min[1], max[0], max[1]].map(Num);
+                write!(
+                    f,
+                    "the texture rectangle must be finite with a positive width and height, \
+                     got ({x0}, {y0}) to ({x1}, {y1})"
+                )
+            }
             Error::BadPatternBytes { offset, reason } => {
                 write!(f, "not a baked pattern this build can load: at byte {offset}, {reason}")
             }

@@ -9,7 +9,7 @@
 //!
 //! let slab = [[0.0, 0.0], [400.0, 0.0], [400.0, 200.0], [0.0, 200.0]];
 //! let mut f = Fracture::new(&slab, &Options { cell_size: 20.0, seed: 7,
-//!     model: Model::BreakPoints, step: 4.0, ..Options::default() })?;
+//!     model: Model::BreakPoints, step_size: 4.0, ..Options::default() })?;
 //! f.strike([200.0, 195.0], [0.0, -1.0], None)?;   // at the top, downward (y up)
 //! for _ in 0..20 {
 //!     f.step();                                   // one frame: advance by Δd
@@ -30,10 +30,12 @@ mod grid;
 mod nonmax;
 mod outline;
 mod pattern;
+#[cfg(feature = "render")]
 pub mod render;
 mod rng;
 mod sampling;
 pub mod scenario;
+mod sin_cos;
 mod trace;
 mod union_find;
 #[cfg(target_arch = "wasm32")]
@@ -42,16 +44,18 @@ pub mod wasm;
 pub use error::Error;
 pub use events::{Event, EventKind};
 pub use fracture::{
-    BodyInfo, EventIter, Events, Fracture, Material, Model, Options, StrikeInfo, Tip,
+    Anchor, BodyInfo, EventIter, Events, Fracture, Material, Model, Options, StrikeInfo, Tip,
+    SURFACE_TOLERANCE,
 };
 pub use geometry::{Frame, Geometry, MassProperties, Mesh, Polygons, DEFAULT_MAX_VERTICES};
-pub use outline::{Outline, MIN_EXTENT};
+pub use outline::{Outline, ToOutline, MIN_EXTENT};
 pub use pattern::{Cell, Edge, Pattern, MAX_CELLS, MAX_GRID};
 pub use rng::Rng;
 pub use sampling::Sampler;
 pub use trace::{islands_from_alpha, outline_from_alpha, Rings, MAX_TRACE_PIXELS, MIN_TRACE_AREA};
 
-/// The README's Rust example is compiled and run as a doctest, so it stays true.
-#[cfg(doctest)]
+/// The README's Rust example is compiled and run as a doctest, so it stays true (it draws
+/// with the renderer).
+#[cfg(all(doctest, feature = "render"))]
 #[doc = include_str!("../../README.md")]
 struct ReadmeDoctests;

@@ -16,14 +16,14 @@ use kiretsu::render::{render, Style, View};
 use kiretsu::scenario::state_json;
 use kiretsu::{Fracture, Material, Model, Options, Outline, Pattern};
 
-fn build(outline: &[[f64; 2]], r: f64, seed: u64) -> Pattern {
-    Pattern::new(Outline::new(outline).unwrap(), r, seed).unwrap()
+fn build(rings: &[Vec<[f64; 2]>], r: f64, seed: u64) -> Pattern {
+    Pattern::new(Outline::from_rings(rings).unwrap(), r, seed).unwrap()
 }
 
 /// A small pattern whose bytes the hostile cases change (a few dozen cells, both kinds of
 /// node, cells cut by a concave outline).
 fn small() -> Pattern {
-    build(&l_shape(), 60.0, 3)
+    build(&[l_shape()], 60.0, 3)
 }
 
 /// Everything a pattern answers, as text that shows every bit of every number.
@@ -76,15 +76,16 @@ fn options() -> Options {
             gamma: 1.0,
         },
         model: Model::BreakPoints,
-        step: 3.0,
+        step_size: 3.0,
         anchors: Vec::new(),
     }
 }
 
 /// Strikes, steps and a seek back and forth, then the state and a picture of it.
 fn run(mut f: Fracture) -> (String, Vec<u8>) {
-    let cells = f.pattern().cells();
-    let [p, q] = [cells.len() / 3, 2 * cells.len() / 3].map(|c| cells[c].centroid.to_array());
+    let (cells, sites) = (f.pattern().cells(), f.pattern().sites());
+    let [p, q] =
+        [cells.len() / 3, 2 * cells.len() / 3].map(|c| sites[cells[c].site as usize].to_array());
     f.strike(p, [0.3, 1.0], None).unwrap();
     for _ in 0..25 {
         f.step();
@@ -96,7 +97,10 @@ fn run(mut f: Fracture) -> (String, Vec<u8>) {
     (state_json(&f), picture.data().to_vec())
 }
 
-fn shapes() -> Vec<(&'static str, Vec<[f64; 2]>, f64)> {
+/// A named outline (its rings) and a cell size.
+type Shape = (&'static str, Vec<Vec<[f64; 2]>>, f64);
+
+fn shapes() -> Vec<Shape> {
     let mut clockwise = star(7, 170.0, 60.0);
     clockwise.reverse();
     let mut comb = vec![[0.0, 0.0], [200.0, 0.0], [200.0, 60.0]];
@@ -110,14 +114,27 @@ fn shapes() -> Vec<(&'static str, Vec<[f64; 2]>, f64)> {
         ]);
     }
     comb.push([0.0, 60.0]);
+    let square = |x: f64, y: f64, side: f64| {
+        vec![[x, y], [x + side, y], [x + side, y + side], [x, y + side]]
+    };
+    // Holes given either way round, one far smaller than a cell (cut to its cell's rim).
+    let mut hole = square(60.0, 40.0, 50.0);
+    hole.reverse();
+    let plate = vec![
+        rect(400.0, 200.0),
+        hole,
+        square(250.0, 90.0, 60.0),
+        square(330.0, 30.0, 2.0),
+    ];
     vec![
-        ("rectangle", rect(400.0, 200.0), 12.0),
-        ("L", l_shape(), 15.0),
-        ("U", u_shape(), 9.0),
-        ("clockwise star", clockwise, 11.0),
-        ("comb", comb, 30.0),
-        ("disc", disc(90, 100.0), 7.0),
-        ("one cell", rect(50.0, 20.0), 500.0),
+        ("rectangle", vec![rect(400.0, 200.0)], 12.0),
+        ("L", vec![l_shape()], 15.0),
+        ("U", vec![u_shape()], 9.0),
+        ("clockwise star", vec![clockwise], 11.0),
+        ("comb", vec![comb], 30.0),
+        ("disc", vec![disc(90, 100.0)], 7.0),
+        ("one cell", vec![rect(50.0, 20.0)], 500.0),
+        ("plate with holes", plate, 10.0),
     ]
 }
 
@@ -155,7 +172,7 @@ fn a_loaded_pattern_cracks_as_the_built_one() {
             cell_size: r,
             ..options()
         };
-        let built = Fracture::new(&outline, &options).unwrap();
+        let built = Fracture::new(&outline[..], &options).unwrap();
         let loaded = Pattern::from_bytes(&built.pattern().to_bytes()).unwrap();
         let loaded = Fracture::from_pattern(loaded, &options).unwrap();
         let (state, picture) = run(built);
@@ -181,13 +198,7 @@ fn the_format_is_as_documented() {
     assert_eq!(l.site_count, p.sites().len());
     assert_eq!(f64_at(&b, l.sites + 8), p.sites()[0].y);
     assert_eq!(l.node_count, p.node_count());
-    let surface = (0..p.node_count()).filter(|&n| b[l.flags + n] == 1).count();
-    assert_eq!(
-        surface,
-        (0..p.node_count() as u32)
-            .filter(|&n| p.is_surface(n))
-            .count()
-    );
+    assert_eq!(f64_at(&b, l.nodes + 16 * 4), p.node(4).x);
     assert_eq!(l.cell_count, p.cells().len());
     let last = p.cells().len() - 1;
     assert_eq!(u32_at(&b, l.cell_sites + 4 * last), p.cells()[last].site);
@@ -211,7 +222,6 @@ struct Layout {
     site_count: usize,
     nodes: usize,
     node_count: usize,
-    flags: usize,
     cell_sites: usize,
     cell_count: usize,
     lengths: usize,
@@ -230,9 +240,8 @@ impl Layout {
         let sites = outline + 16 * corner_count + 4;
         let node_count = u32_at(b, sites + 16 * site_count) as usize;
         let nodes = sites + 16 * site_count + 4;
-        let flags = nodes + 16 * node_count;
-        let cell_count = u32_at(b, flags + node_count) as usize;
-        let cell_sites = flags + node_count + 4;
+        let cell_count = u32_at(b, nodes + 16 * node_count) as usize;
+        let cell_sites = nodes + 16 * node_count + 4;
         let lengths = cell_sites + 4 * cell_count;
         let polygons = lengths + 4 * cell_count;
         let corners: usize = (0..cell_count)
@@ -247,7 +256,6 @@ impl Layout {
             site_count,
             nodes,
             node_count,
-            flags,
             cell_sites,
             cell_count,
             lengths,
@@ -438,8 +446,8 @@ refuses!(
          350000000 cells, more than the limit of 2000000"
     )
 );
-refuses!(two_rings, |b, _, _| put_u32(b, 24, 2), |_, _| format!(
-    "{PREFIX} 24, the outline has 2 rings; this build of kiretsu takes outlines of one ring"
+refuses!(no_rings, |b, _, _| put_u32(b, 24, 0), |_, _| format!(
+    "{PREFIX} 24, an outline has at least one ring, this has none"
 ));
 refuses!(
     an_outline_that_crosses_itself,
@@ -467,7 +475,8 @@ refuses!(
     },
     |l: &Layout, _| format!(
         "{PREFIX} {}, the outline is not stored as an outline keeps it (its outer ring \
-         counter-clockwise, its last point not a repeat of the first)",
+         counter-clockwise and its holes clockwise, no ring's last point a repeat of its \
+         first)",
         l.outline
     )
 );
@@ -496,14 +505,6 @@ refuses!(
         "{PREFIX} {}, node 5 at ({}, NaN) is far outside the outline",
         l.nodes + 80,
         p.node(5).x
-    )
-);
-refuses!(
-    a_surface_flag_of_two,
-    |b, l, _| b[l.flags + 4] = 2,
-    |l: &Layout, _| format!(
-        "{PREFIX} {}, node 4's surface flag is 2, not 0 or 1",
-        l.flags + 4
     )
 );
 refuses!(
@@ -572,8 +573,9 @@ refuses!(
 
 #[test]
 fn a_cell_run_clockwise() {
-    // One cell, the outline's corners: no edge to run along it, so its area tells.
-    let p = build(&rect(50.0, 20.0), 500.0, 0);
+    // One cell, the outline's corners: no edge runs along it, and its sides, the outline's
+    // pieces, run round the ring the wrong way.
+    let p = build(&[rect(50.0, 20.0)], 500.0, 0);
     let mut b = p.to_bytes();
     let l = Layout::of(&b);
     for (k, &v) in p.polygon(0).iter().rev().enumerate() {
@@ -582,7 +584,8 @@ fn a_cell_run_clockwise() {
     assert_eq!(
         Pattern::from_bytes(&b).unwrap_err().to_string(),
         format!(
-            "{PREFIX} {}, cell 0's polygon has area -1000 (a cell's runs counter-clockwise)",
+            "{PREFIX} {}, the outline's pieces reach corner 3 of the outline where corner 1 \
+             comes next",
             l.polygons
         )
     );
@@ -700,4 +703,25 @@ fn the_cli_bakes_a_scenarios_pattern() {
         assert_eq!(code, exit, "{args:?}: {stderr}");
         assert!(stderr.contains(needle), "{stderr}");
     }
+}
+
+#[test]
+fn a_hole_moved_out_of_its_outline() {
+    let p = &shapes()[7];
+    let pattern = build(&p.1, p.2, 0);
+    let mut b = pattern.to_bytes();
+    let l = Layout::of(&b);
+    // The first hole's points start after the outer ring's four.
+    for k in 0..4 {
+        let at = l.outline + 16 * (4 + k);
+        let x = f64_at(&b, at);
+        put_f64(&mut b, at, x + 1000.0);
+    }
+    assert_eq!(
+        Pattern::from_bytes(&b).unwrap_err().to_string(),
+        format!(
+            "{PREFIX} {}, the outline: hole 1 is not inside the outer ring",
+            l.outline
+        )
+    );
 }

@@ -19,26 +19,41 @@ mod common;
 
 use common::kiretsu;
 
+use glam::DVec2;
 use kiretsu::scenario::state_json;
-use kiretsu::{Fracture, Material, Model, Options, Outline, Sampler};
+use kiretsu::{
+    Anchor, Fracture, Frame, Geometry, Material, Mesh, Model, Options, Outline, Polygons, Sampler,
+};
 
 /// One call into the API, with its arguments.
 #[derive(Clone, Debug)]
 enum Call {
     /// `Fracture::new(outline, options)`.
     New(Vec<[f64; 2]>, Options),
+    /// `Fracture::new(rings, options)`: the outer ring, then the holes.
+    NewRings(Vec<Vec<[f64; 2]>>, Options),
     /// `sampler.sites(outline, cell_size, seed)` for both samplers (a valid outline).
     Sites(Vec<[f64; 2]>, f64),
     /// `strike(point, direction, reach)` on [`object`].
     Strike([f64; 2], [f64; 2], Option<f64>),
+    /// `strike_moved(body, offset, angle, point, direction, reach)` on [`object`].
+    StrikeMoved(u32, [f64; 2], f64, [f64; 2], [f64; 2], Option<f64>),
     /// `propagate(distance)` on [`object`].
     Propagate(f64),
     /// `seek(time)` on [`object`].
     Seek(f64),
-    /// `set_step(Δd)` on [`object`].
-    SetStep(f64),
+    /// `set_step_size(Δd)` on [`object`].
+    SetStepSize(f64),
     /// `set_material(material)` on [`object`].
     SetMaterial(Material),
+    /// `Geometry::body_outline` of a body of [`object`].
+    BodyOutline(u32),
+    /// `Geometry::body_mass_properties` of a body of [`object`].
+    BodyMass(u32),
+    /// `Geometry::body_convex_parts(body, max_vertices, Frame::World)` on [`object`].
+    BodyParts(u32, usize),
+    /// `Geometry::body_mesh(body, uv_rect)` on [`object`].
+    BodyMesh(Option<u32>, Option<(DVec2, DVec2)>),
 }
 
 /// The expected outcome: the exact error text, or [`VALID`].
@@ -57,8 +72,8 @@ fn options(cell_size: f64) -> Options {
             gamma: 1.0,
         },
         model: Model::BreakPoints,
-        step: 4.0,
-        anchors: vec![[5.0, 5.0]],
+        step_size: 4.0,
+        anchors: vec![[5.0, 5.0].into()],
     }
 }
 
@@ -94,12 +109,20 @@ fn use_it(f: &mut Fracture) -> String {
 
 fn apply(f: &mut Fracture, call: &Call) -> Result<(), kiretsu::Error> {
     match *call {
-        Call::New(..) | Call::Sites(..) => unreachable!("not a method call"),
+        Call::New(..) | Call::NewRings(..) | Call::Sites(..) => unreachable!("not a method call"),
         Call::Strike(p, d, r) => f.strike(p, d, r).map(|_| ()),
+        Call::StrikeMoved(b, o, a, p, d, r) => f.strike_moved(b, o, a, p, d, r).map(|_| ()),
         Call::Propagate(d) => f.propagate(d),
         Call::Seek(t) => f.seek(t),
-        Call::SetStep(s) => f.set_step(s),
+        Call::SetStepSize(s) => f.set_step_size(s),
         Call::SetMaterial(m) => f.set_material(m),
+        Call::BodyOutline(b) => Geometry::new().body_outline(f, b, &mut Polygons::new()),
+        Call::BodyMass(b) => Geometry::new().body_mass_properties(f, b).map(|_| ()),
+        Call::BodyParts(b, max) => {
+            let mut parts = Polygons::new();
+            Geometry::new().body_convex_parts(f, b, max, Frame::World, &mut parts)
+        }
+        Call::BodyMesh(b, rect) => Geometry::new().body_mesh(f, b, rect, &mut Mesh::new()),
     }
 }
 
@@ -122,8 +145,12 @@ fn check(call: Call, expect: Expect) {
         }
         return;
     }
-    if let Call::New(outline, options) = &call {
-        let result = Fracture::new(outline, options);
+    let built = match &call {
+        Call::New(outline, options) => Some(Fracture::new(outline, options)),
+        Call::NewRings(rings, options) => Some(Fracture::new(rings, options)),
+        _ => None,
+    };
+    if let Some(result) = built {
         match (result, expect) {
             (Ok(mut f), VALID) => {
                 f.pattern()
@@ -168,6 +195,17 @@ fn new(outline: Vec<[f64; 2]>) -> Call {
     Call::New(outline, options(12.0))
 }
 
+/// The slab with these holes.
+fn holed(holes: &[&[[f64; 2]]]) -> Call {
+    let rings = std::iter::once(slab())
+        .chain(holes.iter().map(|h| h.to_vec()))
+        .collect();
+    Call::NewRings(rings, options(12.0))
+}
+
+/// A hole well inside the slab.
+const HOLE: &[[f64; 2]] = &[[40.0, 30.0], [80.0, 30.0], [80.0, 70.0], [40.0, 70.0]];
+
 fn with(f: impl FnOnce(&mut Options)) -> Call {
     let mut o = options(12.0);
     f(&mut o);
@@ -184,6 +222,137 @@ fn material(alpha: f64, beta: f64, gamma: f64) -> Material {
 
 const NAN: f64 = f64::NAN;
 const INF: f64 = f64::INFINITY;
+
+// ---- Outlines with holes ----
+
+#[test]
+fn holes_either_way_round_and_closed_build() {
+    check(holed(&[HOLE]), VALID);
+    let reversed: Vec<[f64; 2]> = HOLE.iter().rev().copied().collect();
+    let closed = [HOLE, &HOLE[..1]].concat();
+    check(
+        holed(&[&reversed, &[[120.0, 20.0], [160.0, 20.0], [140.0, 60.0]]]),
+        VALID,
+    );
+    check(holed(&[&closed]), VALID);
+}
+
+#[test]
+fn hole_smaller_than_a_cell_builds() {
+    check(
+        holed(&[&[[100.0, 50.0], [101.0, 50.0], [101.0, 51.0]]]),
+        VALID,
+    );
+}
+
+#[test]
+fn outline_of_no_rings() {
+    check(
+        Call::NewRings(vec![], options(12.0)),
+        "the outline needs at least 3 points, it has 0",
+    );
+}
+
+#[test]
+fn hole_crossing_the_outer_ring() {
+    check(
+        holed(&[&[[180.0, 40.0], [220.0, 40.0], [220.0, 60.0], [180.0, 60.0]]]),
+        "hole 1 crosses or touches the outer ring",
+    );
+}
+
+#[test]
+fn hole_touching_the_outer_ring_at_a_point() {
+    check(
+        holed(&[&[[0.0, 50.0], [30.0, 40.0], [30.0, 60.0]]]),
+        "hole 1 crosses or touches the outer ring",
+    );
+}
+
+#[test]
+fn hole_touching_another_hole() {
+    check(
+        holed(&[HOLE, &[[80.0, 50.0], [120.0, 40.0], [120.0, 60.0]]]),
+        "holes 1 and 2 cross or touch",
+    );
+}
+
+#[test]
+fn holes_overlapping() {
+    check(
+        holed(&[HOLE, &[[60.0, 50.0], [120.0, 40.0], [120.0, 60.0]]]),
+        "holes 1 and 2 cross or touch",
+    );
+}
+
+#[test]
+fn hole_not_simple() {
+    check(
+        holed(&[&[[120.0, 20.0], [160.0, 60.0], [160.0, 20.0], [120.0, 60.0]]]),
+        "hole 1 intersects itself: edge 0 crosses edge 2",
+    );
+}
+
+#[test]
+fn hole_outside_the_outer_ring() {
+    check(
+        holed(&[&[[300.0, 20.0], [340.0, 20.0], [320.0, 60.0]]]),
+        "hole 1 is not inside the outer ring",
+    );
+}
+
+#[test]
+fn hole_around_the_outer_ring() {
+    check(
+        holed(&[&[
+            [-10.0, -10.0],
+            [210.0, -10.0],
+            [210.0, 110.0],
+            [-10.0, 110.0],
+        ]]),
+        "hole 1 is not inside the outer ring",
+    );
+}
+
+#[test]
+fn hole_inside_another_hole() {
+    check(
+        holed(&[HOLE, &[[50.0, 40.0], [60.0, 40.0], [55.0, 50.0]]]),
+        "hole 2 lies inside hole 1",
+    );
+}
+
+#[test]
+fn hole_of_two_points() {
+    check(
+        holed(&[&[[120.0, 20.0], [160.0, 60.0]]]),
+        "hole 1 needs at least 3 points, it has 2",
+    );
+}
+
+#[test]
+fn hole_of_zero_area() {
+    check(
+        holed(&[HOLE, &[[120.0, 20.0], [140.0, 40.0], [160.0, 60.0]]]),
+        "hole 2 encloses no area",
+    );
+}
+
+#[test]
+fn hole_with_a_repeated_point() {
+    check(
+        holed(&[&[[120.0, 20.0], [160.0, 20.0], [160.0, 60.0], [160.0, 20.0]]]),
+        "points 1 and 3 of hole 1 are the same point",
+    );
+}
+
+#[test]
+fn hole_with_a_nan_coordinate() {
+    check(
+        holed(&[&[[120.0, 20.0], [NAN, 20.0], [160.0, 60.0]]]),
+        "hole 1 point 1 x is not a finite number",
+    );
+}
 
 // ---- Outlines ----
 
@@ -355,7 +524,7 @@ fn outline_far_from_the_origin_loses_precision() {
     opts.seed = 0;
     check(
         Call::New(triangle, opts),
-        "could not build the pattern: a Voronoi edge lies on the outer face; \
+        "could not build the pattern: the Voronoi arrangement has more than one outer face; \
          another seed or cell size avoids it",
     );
 }
@@ -569,31 +738,31 @@ fn alpha_infinite() {
 #[test]
 fn step_zero() {
     check(
-        with(|o| o.step = 0.0),
-        "the step Δd must be a positive number, got 0",
+        with(|o| o.step_size = 0.0),
+        "the step size Δd must be a positive number, got 0",
     );
 }
 
 #[test]
 fn step_negative() {
     check(
-        with(|o| o.step = -4.0),
-        "the step Δd must be a positive number, got -4",
+        with(|o| o.step_size = -4.0),
+        "the step size Δd must be a positive number, got -4",
     );
 }
 
 #[test]
 fn step_nan() {
     check(
-        with(|o| o.step = NAN),
-        "the step Δd must be a positive number, got NaN",
+        with(|o| o.step_size = NAN),
+        "the step size Δd must be a positive number, got NaN",
     );
 }
 
 #[test]
 fn anchor_nan() {
     check(
-        with(|o| o.anchors = vec![[5.0, 5.0], [NAN, 1.0]]),
+        with(|o| o.anchors = vec![[5.0, 5.0].into(), [NAN, 1.0].into()]),
         "anchor 1 x is not a finite number",
     );
 }
@@ -601,8 +770,66 @@ fn anchor_nan() {
 #[test]
 fn anchor_outside() {
     check(
-        with(|o| o.anchors = vec![[500.0, 5.0]]),
+        with(|o| o.anchors = vec![[500.0, 5.0].into()]),
         "the anchor 0 point (500, 5) is outside the object",
+    );
+}
+
+#[test]
+fn anchor_just_outside_anchors_the_cell_at_the_surface() {
+    // Within half a cell (6) of the outline, as a strike there lands.
+    check(with(|o| o.anchors = vec![[-5.0, 50.0].into()]), VALID);
+}
+
+fn polyline(points: &[[f64; 2]]) -> Anchor {
+    Anchor::Polyline(points.to_vec())
+}
+
+#[test]
+fn anchor_polyline_of_one_point() {
+    check(
+        with(|o| o.anchors = vec![polyline(&[[5.0, 5.0]])]),
+        "anchor 0 must be a point or a polyline of at least 2 points, got 1 point",
+    );
+    check(
+        with(|o| o.anchors = vec![[5.0, 5.0].into(), polyline(&[])]),
+        "anchor 1 must be a point or a polyline of at least 2 points, got 0 points",
+    );
+}
+
+#[test]
+fn anchor_polyline_nan() {
+    check(
+        with(|o| o.anchors = vec![polyline(&[[0.0, 0.0], [200.0, 0.0], [NAN, 1.0]])]),
+        "anchor 0 point 2 x is not a finite number",
+    );
+    check(
+        with(|o| o.anchors = vec![polyline(&[[0.0, 0.0], [200.0, INF]])]),
+        "anchor 0 point 1 y is not a finite number",
+    );
+}
+
+#[test]
+fn anchor_polyline_that_misses_the_object() {
+    check(
+        with(|o| o.anchors = vec![polyline(&[[0.0, -1.0], [200.0, -1.0]])]),
+        "anchor 0 touches no cell of the object",
+    );
+    check(
+        with(|o| o.anchors = vec![polyline(&[[1e300, 0.0], [-1e300, 1e300]])]),
+        "anchor 0 touches no cell of the object",
+    );
+}
+
+#[test]
+fn anchor_polyline_along_the_foot_and_beyond_it() {
+    check(
+        with(|o| o.anchors = vec![polyline(&[[0.0, 0.0], [200.0, 0.0]])]),
+        VALID,
+    );
+    check(
+        with(|o| o.anchors = vec![polyline(&[[-50.0, 0.0], [250.0, 0.0], [250.0, 100.0]])]),
+        VALID,
     );
 }
 
@@ -631,34 +858,34 @@ fn set_material_gamma_negative_infinite() {
 }
 
 #[test]
-fn set_step_zero() {
+fn set_step_size_zero() {
     check(
-        Call::SetStep(0.0),
-        "the step Δd must be a positive number, got 0",
+        Call::SetStepSize(0.0),
+        "the step size Δd must be a positive number, got 0",
     );
 }
 
 #[test]
-fn set_step_negative() {
+fn set_step_size_negative() {
     check(
-        Call::SetStep(-0.5),
-        "the step Δd must be a positive number, got -0.5",
+        Call::SetStepSize(-0.5),
+        "the step size Δd must be a positive number, got -0.5",
     );
 }
 
 #[test]
-fn set_step_nan() {
+fn set_step_size_nan() {
     check(
-        Call::SetStep(NAN),
-        "the step Δd must be a positive number, got NaN",
+        Call::SetStepSize(NAN),
+        "the step size Δd must be a positive number, got NaN",
     );
 }
 
 #[test]
-fn set_step_infinite() {
+fn set_step_size_infinite() {
     check(
-        Call::SetStep(INF),
-        "the step Δd must be a positive number, got ∞",
+        Call::SetStepSize(INF),
+        "the step size Δd must be a positive number, got ∞",
     );
 }
 
@@ -738,10 +965,22 @@ fn strike_infinite_reach_means_unlimited() {
 
 #[test]
 fn strike_outside_the_object() {
+    // Farther than half a cell (6) from the outline.
     check(
-        Call::Strike([-1.0, 50.0], [0.0, -1.0], None),
-        "the strike point (-1, 50) is outside the object",
+        Call::Strike([-7.0, 50.0], [0.0, -1.0], None),
+        "the strike point (-7, 50) is outside the object",
     );
+}
+
+#[test]
+fn strike_just_outside_lands_on_the_surface() {
+    check(Call::Strike([-1.0, 50.0], [0.0, -1.0], None), VALID);
+    check(Call::Strike([100.0, 105.9], [0.0, -1.0], None), VALID);
+    // Exactly the strike at the nearest surface point.
+    let (mut a, mut b) = (object(), object());
+    a.strike([-1.0, 50.0], [1.0, 0.0], None).unwrap();
+    b.strike([0.0, 50.0], [1.0, 0.0], None).unwrap();
+    assert_eq!(use_it(&mut a), use_it(&mut b));
 }
 
 #[test]
@@ -759,21 +998,70 @@ fn strike_far_outside_the_object() {
 
 #[test]
 fn strike_on_the_outline_corner() {
-    // Exactly on the boundary: either a strike or "outside", never a panic.
-    let mut f = object();
-    let before = state_json(&f);
-    match f.strike([0.0, 0.0], [1.0, 1.0], None) {
-        Ok(_) => {
-            use_it(&mut f);
-        }
-        Err(e) => {
-            assert_eq!(
-                e.to_string(),
-                "the strike point (0, 0) is outside the object"
-            );
-            assert!(state_json(&f) == before);
-        }
+    // On the surface: the corner cell.
+    for corner in [[0.0, 0.0], [200.0, 0.0], [200.0, 100.0], [0.0, 100.0]] {
+        check(Call::Strike(corner, [1.0, 1.0], None), VALID);
     }
+}
+
+// ---- Strikes on a moved body ----
+
+#[test]
+fn strike_moved_on_a_body_that_does_not_exist() {
+    assert_eq!(object().body_count(), 1);
+    check(
+        Call::StrikeMoved(1, [0.0, 0.0], 0.0, [50.0, 50.0], [0.0, -1.0], None),
+        "body 1 does not exist: there is 1 body now (id 0)",
+    );
+    check(
+        Call::StrikeMoved(u32::MAX, [0.0, 0.0], 0.0, [50.0, 50.0], [0.0, -1.0], None),
+        "body 4294967295 does not exist: there is 1 body now (id 0)",
+    );
+}
+
+#[test]
+fn strike_moved_with_a_transform_that_is_not_finite() {
+    check(
+        Call::StrikeMoved(0, [NAN, 0.0], 0.0, [50.0, 50.0], [0.0, -1.0], None),
+        "transform dx is not a finite number",
+    );
+    check(
+        Call::StrikeMoved(0, [0.0, -INF], 0.0, [50.0, 50.0], [0.0, -1.0], None),
+        "transform dy is not a finite number",
+    );
+    check(
+        Call::StrikeMoved(0, [0.0, 0.0], INF, [50.0, 50.0], [0.0, -1.0], None),
+        "transform angle is not a finite number",
+    );
+}
+
+#[test]
+fn strike_moved_with_a_bad_point_direction_or_reach() {
+    check(
+        Call::StrikeMoved(0, [10.0, 0.0], 0.5, [NAN, 50.0], [0.0, -1.0], None),
+        "strike x is not a finite number",
+    );
+    check(
+        Call::StrikeMoved(0, [10.0, 0.0], 0.5, [50.0, 50.0], [0.0, 0.0], None),
+        "the strike direction must be a non-zero, finite vector",
+    );
+    check(
+        Call::StrikeMoved(0, [10.0, 0.0], 0.5, [50.0, 50.0], [0.0, 1.0], Some(-1.0)),
+        "the reach must be a positive number (or none), got -1",
+    );
+}
+
+#[test]
+fn strike_moved_off_the_body() {
+    // The body moved 1000 to the right: the old place is off it, the new one on it.
+    check(
+        Call::StrikeMoved(0, [1000.0, 0.0], 0.0, [50.0, 50.0], [0.0, -1.0], None),
+        "the strike point (50, 50) is not on body 0 where its transform puts it",
+    );
+    check(
+        Call::StrikeMoved(0, [1000.0, 0.0], 0.0, [1050.0, 50.0], [0.0, -1.0], None),
+        VALID,
+    );
 }
 
 /// Strikes `object()` with `direction` and with `same`, which points the same way.
@@ -896,7 +1184,7 @@ fn steps_stop_at_the_largest_time() {
     // Huge steps: time saturates at f64::MAX instead of overflowing to ∞ (the state's
     // "time" would not be a number), and further steps change nothing.
     let mut f = object();
-    f.set_step(1e308).unwrap();
+    f.set_step_size(1e308).unwrap();
     f.step();
     f.step();
     assert_eq!(f.time(), f64::MAX);
@@ -926,6 +1214,70 @@ fn many_steps_at_once_equal_single_steps() {
     assert!(state_json(&a) == state_json(&b));
 }
 
+// ---- Body geometry by body id ----
+
+/// The object has one body at the time it is looked at.
+const ONE_BODY: &str = "body 1 does not exist: there is 1 body now (id 0)";
+
+#[test]
+fn body_outline_of_a_body_that_does_not_exist() {
+    check(Call::BodyOutline(1), ONE_BODY);
+}
+
+#[test]
+fn body_mass_of_the_largest_body_id() {
+    check(
+        Call::BodyMass(u32::MAX),
+        "body 4294967295 does not exist: there is 1 body now (id 0)",
+    );
+}
+
+#[test]
+fn body_parts_of_a_body_that_does_not_exist() {
+    check(Call::BodyParts(1, 8), ONE_BODY);
+}
+
+#[test]
+fn body_parts_below_three_vertices() {
+    check(
+        Call::BodyParts(0, 2),
+        "max_vertices must be at least 3, got 2",
+    );
+    check(
+        Call::BodyParts(7, 0),
+        "max_vertices must be at least 3, got 0",
+    );
+}
+
+#[test]
+fn body_mesh_of_a_body_that_does_not_exist() {
+    check(Call::BodyMesh(Some(1), None), ONE_BODY);
+}
+
+#[test]
+fn body_mesh_with_a_bad_uv_rectangle() {
+    let rect = |a: [f64; 2], b: [f64; 2]| Some((DVec2::from(a), DVec2::from(b)));
+    check(
+        Call::BodyMesh(None, rect([0.0, 0.0], [0.0, 10.0])),
+        "the UV rectangle must be finite with a positive width and height, got (0, 0) to (0, 10)",
+    );
+    check(
+        Call::BodyMesh(Some(0), rect([0.0, NAN], [10.0, 10.0])),
+        "the UV rectangle must be finite with a positive width and height, got (0, NaN) to (10, 10)",
+    );
+    check(
+        Call::BodyMesh(None, rect([0.0, 5.0], [INF, 1.0])),
+        "the UV rectangle must be finite with a positive width and height, got (0, 5) to (∞, 1)",
+    );
+}
+
+#[test]
+fn body_geometry_of_every_body_is_accepted() {
+    check(Call::BodyOutline(0), VALID);
+    check(Call::BodyParts(0, 3), VALID);
+    check(Call::BodyMesh(None, None), VALID);
+}
+
 // ---- Many bad calls in a row change nothing ----
 
 #[test]
@@ -936,8 +1288,10 @@ fn a_barrage_of_bad_calls_changes_nothing() {
         Call::Strike([50.0, 50.0], [0.0, 0.0], None),
         Call::Seek(-INF),
         Call::Propagate(NAN),
-        Call::SetStep(-0.0),
+        Call::SetStepSize(-0.0),
         Call::SetMaterial(material(NAN, NAN, NAN)),
+        Call::BodyParts(5, 1),
+        Call::BodyMesh(Some(9), None),
     ];
     let mut f = object();
     let before = state_json(&f);
@@ -965,7 +1319,7 @@ fn check_trace(image: &[u8], w: u32, h: u32, threshold: u8, tolerance: f64, expe
     match (one, all, expect) {
         (Ok(rings), Ok(islands), VALID) => {
             assert_eq!(rings, islands[0]);
-            kiretsu::Outline::new(&rings[0]).unwrap();
+            kiretsu::Outline::from_rings(&rings).unwrap();
         }
         (Err(a), Err(b), _) => {
             assert_eq!(a.to_string(), expect);
@@ -1174,11 +1528,11 @@ fn cli_cases() {
         ("null_coordinate", r#"{"outline": [[0,0],[10,0],[null,10]], "cell_size": 1}"#.into(),
             "bad scenario: invalid type: null, expected f64 at line 1 column 31"),
         ("three_coordinates", r#"{"outline": [[0,0,0],[10,0],[0,10]], "cell_size": 1}"#.into(),
-            "bad scenario: trailing characters at line 1 column 19"),
+            "bad scenario: invalid length 3, expected a point [x, y] at line 1 column 20"),
         ("missing_cell_size", r#"{"outline": [[0,0],[10,0],[0,10]]}"#.into(),
             "bad scenario: missing field `cell_size` at line 1 column 34"),
         ("unknown_field", scenario(r#""colour": 3"#),
-            "bad scenario: unknown field `colour`, expected one of `outline`, `cell_size`, `seed`, `material`, `model`, `step`, `anchors`, `actions` at line 1 column 72"),
+            "bad scenario: unknown field `colour`, expected one of `outline`, `cell_size`, `seed`, `material`, `model`, `step`, `step_size`, `anchors`, `actions` at line 1 column 72"),
         ("unknown_model", scenario(r#""model": "springs""#),
             "bad scenario: unknown variant `springs`, expected `nodes` or `breakpoints` at line 1 column 82"),
         ("negative_seed", scenario(r#""seed": -1"#),
@@ -1191,6 +1545,11 @@ fn cli_cases() {
             "the outline encloses no area"),
         ("self_intersecting", r#"{"outline": [[0,0],[100,100],[100,0],[0,100]], "cell_size": 10}"#.into(),
             "the outline intersects itself: edge 0 crosses edge 2"),
+        ("rings", r#"{"outline": [[[0,0],[100,0],[100,50],[0,50]], [[40,20],[60,20],[50,30]]], "cell_size": 10}"#.into(), VALID),
+        ("hole_outside", r#"{"outline": [[[0,0],[100,0],[100,50],[0,50]], [[140,20],[160,20],[150,30]]], "cell_size": 10}"#.into(),
+            "hole 1 is not inside the outer ring"),
+        ("ring_mixed_with_points", r#"{"outline": [[[0,0],[100,0],[100,50]], [5,5]], "cell_size": 10}"#.into(),
+            "bad scenario: invalid type: integer `5`, expected a point [x, y] at line 1 column 41"),
         ("repeated_point", r#"{"outline": [[0,0],[100,0],[100,0],[0,100]], "cell_size": 10}"#.into(),
             "outline points 1 and 2 are the same point"),
         ("huge_outline", r#"{"outline": [[0,0],[1e300,0],[1e300,1e300],[0,1e300]], "cell_size": 1e299}"#.into(),
@@ -1207,10 +1566,20 @@ fn cli_cases() {
             "gamma must be a positive number, got -2"),
         ("material_incomplete", scenario(r#""material": {"alpha": 1}"#),
             "bad scenario: missing field `beta` at line 1 column 88"),
-        ("step_zero", scenario(r#""step": 0"#), "the step Δd must be a positive number, got 0"),
-        ("step_negative", scenario(r#""step": -4"#), "the step Δd must be a positive number, got -4"),
+        ("step_zero", scenario(r#""step_size": 0"#), "the step size Δd must be a positive number, got 0"),
+        ("step_negative", scenario(r#""step_size": -4"#), "the step size Δd must be a positive number, got -4"),
+        ("step_by_its_old_name", scenario(r#""step": -4"#), "the step size Δd must be a positive number, got -4"),
+        ("step_under_both_names", scenario(r#""step": 4, "step_size": 4"#),
+            "bad scenario: duplicate field `step_size` at line 1 column 86"),
         ("anchor_outside", scenario(r#""anchors": [[500, 5]]"#),
             "the anchor 0 point (500, 5) is outside the object"),
+        ("anchor_foot_polyline", scenario(r#""anchors": [[[0, 0], [200, 0]], [5, 5]]"#), VALID),
+        ("anchor_polyline_of_one_point", scenario(r#""anchors": [[[0, 0]]]"#),
+            "anchor 0 must be a point or a polyline of at least 2 points, got 1 point"),
+        ("anchor_not_a_point_or_polyline", scenario(r#""anchors": [[[0, 0], 5]]"#),
+            "bad scenario: an anchor: a point [x, y] or a polyline [[x, y], [x, y], ...] at line 1 column 88"),
+        ("anchor_polyline_missing", scenario(r#""anchors": [[[0, -1], [200, -1]]]"#),
+            "anchor 0 touches no cell of the object"),
         ("strike_zero_direction", strike(r#""point": [50,50], "direction": [0,0]"#),
             action!("1", "the strike direction must be a non-zero, finite vector")),
         ("strike_zero_reach", strike(r#""point": [50,50], "direction": [0,1], "reach": 0"#),
@@ -1218,8 +1587,9 @@ fn cli_cases() {
         ("strike_negative_reach", strike(r#""point": [50,50], "direction": [0,1], "reach": -1"#),
             action!("1", "the reach must be a positive number (or none), got -1")),
         ("strike_null_reach_is_unlimited", strike(r#""point": [50,50], "direction": [0,1], "reach": null"#), VALID),
-        ("strike_outside", strike(r#""point": [-1,50], "direction": [0,1]"#),
-            action!("1", "the strike point (-1, 50) is outside the object")),
+        ("strike_outside", strike(r#""point": [-7,50], "direction": [0,1]"#),
+            action!("1", "the strike point (-7, 50) is outside the object")),
+        ("strike_on_the_surface", strike(r#""point": [-1,50], "direction": [1,0]"#), VALID),
         ("strike_missing_direction", strike(r#""point": [50,50]"#),
             "bad scenario: missing field `direction` at line 1 column 119"),
         ("seek_negative", scenario(r#""actions": [{"seek": -2}]"#),

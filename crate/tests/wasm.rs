@@ -6,7 +6,7 @@
 //! object surviving a caught error) is checked again from JS by `tests/wasm/*.test.mjs`.
 #![cfg(target_arch = "wasm32")]
 
-use js_sys::{Array, Float64Array, Object, Reflect, Uint32Array};
+use js_sys::{Array, Float64Array, Object, Reflect, Uint32Array, Uint8Array};
 use kiretsu::wasm::Fracture;
 use wasm_bindgen::{JsCast, JsError, JsValue};
 use wasm_bindgen_test::*;
@@ -89,7 +89,7 @@ fn options_default_when_absent_and_are_read_when_given() {
         ("beta", 0.2.into()),
         ("gamma", 1.5.into()),
         ("model", "nodes".into()),
-        ("step", 2.5.into()),
+        ("stepSize", 2.5.into()),
         ("anchors", pairs(&[200.0, 5.0])),
     ]);
     let mut f = Fracture::new(flat(&SLAB), Some(all)).unwrap();
@@ -152,7 +152,8 @@ fn bad_inputs_throw_errors_that_name_the_problem() {
             obj(&[("model", "fast".into())]),
             "model must be",
         ),
-        (flat(&SLAB), obj(&[("step", 0.0.into())]), "step"),
+        (flat(&SLAB), obj(&[("stepSize", 0.0.into())]), "step size"),
+        (flat(&SLAB), obj(&[("step", 0.0.into())]), "step size"),
         (
             flat(&SLAB),
             obj(&[("anchors", pairs(&[900.0, 5.0]))]),
@@ -456,7 +457,7 @@ fn render_fills_an_rgba_picture() {
 }
 
 #[wasm_bindgen_test]
-fn crack_segments_kept_between_frames_match_a_fresh_object_through_seeks_and_strikes() {
+fn views_kept_between_frames_match_a_fresh_object_through_seeks_and_strikes() {
     type Act = fn(&mut Fracture);
     let acts: [Act; 8] = [
         |f| {
@@ -482,7 +483,8 @@ fn crack_segments_kept_between_frames_match_a_fresh_object_through_seeks_and_str
         for _ in 0..3 {
             watched.step();
             log.push(None);
-            let seen = watched.crack_segments().to_vec();
+            // Views are copied on the JS side before Rust allocates (see `views` below).
+            let seen = Float64Array::new(&watched.crack_segments()).to_vec();
             let mut fresh = slab();
             for op in &log {
                 match op {
@@ -491,7 +493,25 @@ fn crack_segments_kept_between_frames_match_a_fresh_object_through_seeks_and_str
                 }
             }
             assert_eq!(fresh.time(), watched.time());
-            assert_eq!(fresh.crack_segments().to_vec(), seen, "after action {i}");
+            let now = Float64Array::new(&fresh.crack_segments()).to_vec();
+            assert_eq!(now, seen, "after action {i}");
+            let views = |f: &mut Fracture| {
+                // Copied on the JS side first: a Rust copy allocates, which may grow the
+                // memory under the views it has yet to read.
+                let edges = Uint32Array::new(&f.crack_edges());
+                let bodies = Uint32Array::new(&f.crack_bodies());
+                let cells = Uint32Array::new(&f.cell_bodies());
+                let main = Uint8Array::new(&f.body_main());
+                let tips = Float64Array::new(&f.tips());
+                (
+                    edges.to_vec(),
+                    bodies.to_vec(),
+                    cells.to_vec(),
+                    main.to_vec(),
+                    tips.to_vec(),
+                )
+            };
+            assert_eq!(views(&mut fresh), views(&mut watched), "after action {i}");
         }
     }
 }
@@ -526,4 +546,59 @@ fn frames_rendered_in_a_sequence_equal_a_fresh_render() {
             "frame {i}"
         );
     }
+}
+
+#[wasm_bindgen_test]
+fn holes_build_from_rings_and_come_back_as_rings() {
+    let window = [150.0, 60.0, 250.0, 60.0, 250.0, 140.0, 150.0, 140.0];
+    let rings: JsValue = Array::of2(&flat(&SLAB), &pairs(&window)).into();
+    let opts = obj(&[("cellSize", 20.0.into()), ("seed", 7.0.into())]);
+    let f = Fracture::new(rings, Some(opts.clone())).expect("the framed slab builds");
+    let back = f.outline_rings();
+    assert_eq!(back.length(), 2);
+    let hole = Float64Array::from(back.get(1)).to_vec();
+    assert_eq!(hole.len(), 8);
+    assert_eq!(
+        f.outline().to_vec(),
+        Float64Array::from(back.get(0)).to_vec()
+    );
+    let g = Fracture::new(back.into(), Some(opts)).expect("the rings build again");
+    assert_eq!(f.state_json(), g.state_json());
+    let e = build_error(
+        Array::of2(
+            &flat(&SLAB),
+            &pairs(&[500.0, 50.0, 510.0, 50.0, 510.0, 60.0]),
+        )
+        .into(),
+        obj(&[]),
+    );
+    assert_eq!(e, "hole 1 is not inside the outer ring");
+}
+
+#[wasm_bindgen_test]
+fn outline_from_alpha_traces_a_ring_with_its_hole() {
+    // A 40 × 30 sprite: an opaque frame two pixels wide around a transparent middle.
+    let (w, h) = (40u32, 30u32);
+    let mut rgba = vec![0u8; (4 * w * h) as usize];
+    for y in 0..h {
+        for x in 0..w {
+            let frame = x < 8 || x >= 32 || y < 8 || y >= 22;
+            rgba[(4 * (y * w + x) + 3) as usize] = if frame { 255 } else { 0 };
+        }
+    }
+    let bytes: JsValue = js_sys::Uint8Array::from(&rgba[..]).into();
+    let rings = kiretsu::wasm::outline_from_alpha(bytes.clone(), w.into(), h.into(), None, None)
+        .expect("the frame traces");
+    assert_eq!(rings.length(), 2);
+    let f = Fracture::new(rings.into(), Some(obj(&[("cellSize", 3.0.into())])))
+        .expect("the traced frame builds");
+    assert_eq!(f.outline_rings().length(), 2);
+    let e = kiretsu::wasm::outline_from_alpha(bytes, w.into(), (h + 1).into(), None, None)
+        .map(|_| ())
+        .map_err(message)
+        .unwrap_err();
+    assert_eq!(
+        e,
+        "the RGBA buffer has 4800 bytes, a 40×31 image needs 4 × 40 × 31 = 4960"
+    );
 }

@@ -105,7 +105,7 @@ const REFUSED = [
   ['options: another seed', () => [slabBytes(), { seed: 8 }],
     "option seed is 8, but the pattern was baked with 7: leave it out, or give the pattern's"],
   ['options: an unknown field', () => [slabBytes(), { cellsize: 12 }],
-    'unknown option "cellsize" (known: cellSize, seed, alpha, beta, gamma, model, step, anchors)'],
+    'unknown option "cellsize" (known: cellSize, seed, alpha, beta, gamma, model, stepSize, step, anchors)'],
   ['options: a bad material', () => [slabBytes(), { alpha: -1 }], 'alpha must be a positive number, got -1'],
   ['options: an anchor outside', () => [slabBytes(), { anchors: [[500, 5]] }], 'the anchor 0 point (500, 5) is outside the object'],
 ];

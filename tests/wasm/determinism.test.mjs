@@ -32,9 +32,10 @@ after(async () => {
   rmSync(scratch, { recursive: true, force: true });
 });
 
-test('there are scenarios covering both models, concave outlines, several strikes, seek back', () => {
+test('there are scenarios covering both models, concave outlines, holes, several strikes, seek back', () => {
   const all = files.map((f) => JSON.parse(readFileSync(join(dir, f), 'utf8')));
   assert.ok(all.length >= 4);
+  assert.ok(all.some((s) => Array.isArray(s.outline[0][0])), 'an outline with holes (a list of rings)');
   assert.ok(all.some((s) => s.model === 'nodes') && all.some((s) => s.model === 'breakpoints'));
   assert.ok(all.some((s) => s.actions.filter((a) => a.strike).length >= 3));
   assert.ok(all.some((s) => s.anchors?.length));
@@ -42,7 +43,7 @@ test('there are scenarios covering both models, concave outlines, several strike
     // A seek to a time below the largest time reached so far (steps counted with Δd).
     let t = 0, top = 0;
     for (const a of s.actions) {
-      if (a.steps) t += a.steps * (s.step ?? 4);
+      if (a.steps) t += a.steps * (s.step_size ?? s.step ?? 4);
       if (a.propagate) t += a.propagate;
       if (a.seek !== undefined) { if (a.seek < top) return true; t = a.seek; }
       top = Math.max(top, t);

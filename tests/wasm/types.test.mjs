@@ -18,17 +18,28 @@ test('the declarations have no `any`', () => {
   }
 });
 
-test('the declarations name the contract: FractureOptions, KiretsuEvent, BodyInfo, Symbol.dispose', () => {
+test('the declarations name the contract: FractureOptions, KiretsuEvent, BodyInfo, body geometry, outlines with holes, Symbol.dispose', () => {
   const dts = readFileSync(join(pkgDir, 'kiretsu.d.ts'), 'utf8');
   for (const want of [
     'export interface FractureOptions', 'export type KiretsuEvent', 'export interface BodyInfo',
-    'constructor(outline: Float64Array | [number, number][], options?: FractureOptions);',
+    'constructor(outline: OutlineInput, options?: FractureOptions);',
+    'export type OutlineInput = OutlineRing | OutlineRing[];', 'outlineRings(): Float64Array[];',
+    'export function outlineFromAlpha(rgba: Uint8Array | Uint8ClampedArray, width: number, height: number, threshold?: number | null, tolerance?: number | null): Float64Array[];',
+    'export function islandsFromAlpha(rgba: Uint8Array | Uint8ClampedArray, width: number, height: number, threshold?: number | null, tolerance?: number | null): Float64Array[][];',
     'strike(x: number, y: number, dx: number, dy: number, reach?: number | null): number;',
     'drainEvents(): KiretsuEvent[];', 'bodies(): BodyInfo[];', '[Symbol.dispose](): void;',
     'render(width: number, height: number, transforms?: Float64Array | null): Uint8ClampedArray;',
     'transformBuffer(rows: number): Float64Array;', 'stepSize: number;',
     'readonly time: number;', 'readonly cellCount: number;',
+    'cellAt(x: number, y: number): number | null;', 'body(id: number): BodyInfo | null;',
+    'crackEdges(): Uint32Array;', 'crackBodies(): Uint32Array;', 'stepSize?: number;', 'parent: number;',
+    'strikeMoved(transform: Float64Array | [number, number, number, number], x: number, y: number, dx: number, dy: number, reach?: number | null): number;',
     'export function initSync(', 'export default function',
+    'export interface Polygons', 'export interface MassProperties', 'export interface BodyMesh',
+    'bodyOutline(body: number): Polygons;',
+    "convexParts(body: number, maxVertices?: number, frame?: 'world' | 'centroid'): Polygons;",
+    'massProperties(body: number): MassProperties;',
+    'mesh(body?: number, uvRect?: [number, number, number, number] | Float64Array): BodyMesh;',
     'static fromPattern(bytes: Uint8Array, options?: FractureOptions): Fracture;', 'patternBytes(): Uint8Array;',
     'static bakePattern(outline: Float64Array | [number, number][], options?: FractureOptions): Uint8Array;',
     'export function buildPattern(outline: Float64Array | [number, number][], options?: FractureOptions): Promise<Uint8Array>;',

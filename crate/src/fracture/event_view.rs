@@ -152,8 +152,11 @@ impl Fracture {
             Kind::Fragment => {
                 let cells = self.world.log.cells(r.aux).to_vec();
                 let (area, centroid) = self.area_centroid(&cells);
+                let origin = self.world.log.origin(r.aux);
                 EventKind::FragmentDetached {
                     body: id,
+                    parent: origin.parent,
+                    strike: origin.strike,
                     cells,
                     area,
                     centroid,
@@ -176,7 +179,7 @@ mod tests {
             let options = Options {
                 cell_size: 15.0,
                 model,
-                step: 15.0,
+                step_size: 15.0,
                 ..Options::default()
             };
             let mut f = Fracture::new(&square, &options).unwrap();

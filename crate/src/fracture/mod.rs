@@ -8,6 +8,8 @@
 //! costs O(1). Everything computed is stamped with its time, so looking at an earlier
 //! time ([`Fracture::seek`] backwards) is a view, not a recomputation.
 
+/// Anchors to cells: the cell at a point, the cells a polyline touches.
+mod anchors;
 /// A set of indices, one bit each.
 mod bit_set;
 /// Bodies: cracking an edge, and splitting a body when a crack closes a loop.
@@ -22,10 +24,14 @@ mod distances;
 mod event_log;
 /// The log read as events.
 mod event_view;
-/// The crack graph laid out for the Dijkstra.
+/// The crack graph laid out for the Dijkstra, with the links along the surface into the corners.
 mod graph;
 /// Distances and times as integer heap keys.
 mod key;
+/// Where a point lands: in a cell, on the surface within a tolerance, on a given body.
+mod locate;
+/// Strikes on a body the app has moved, mapped back through its transform.
+mod moved;
 /// The fracture object: its parts, building it, what it was built with.
 mod object;
 /// The model, the material and the options, with their checks.
@@ -40,7 +46,8 @@ mod timeline;
 mod world;
 
 pub use event_view::{EventIter, Events};
+pub use locate::SURFACE_TOLERANCE;
 pub use object::Fracture;
-pub use options::{Material, Model, Options};
+pub use options::{Anchor, Material, Model, Options};
 pub use queries::{BodyInfo, Tip};
 pub use strike::StrikeInfo;

@@ -86,30 +86,32 @@ impl Fracture {
 
     /// The crack tips now (break-point model only), ordered by edge then node.
     pub fn tips(&self) -> Vec<Tip> {
-        let mut tips = Vec::new();
-        if self.model == Model::Nodes {
-            return tips;
-        }
+        let mut tips: Vec<Tip> = self.unordered_tips().collect();
+        tips.sort_by_key(|tip| (tip.edge, tip.from));
+        tips
+    }
+
+    /// The crack tips now, in no particular order (counting them allocates nothing).
+    pub(crate) fn unordered_tips(&self) -> impl Iterator<Item = Tip> + '_ {
         let t = self.time();
-        for e in self.uncracked_touched() {
+        let edges = (self.model == Model::BreakPoints).then(|| self.uncracked_touched());
+        edges.into_iter().flatten().flat_map(move |e| {
             let edge = self.pattern.edges()[e as usize];
-            for (i, &n) in edge.nodes.iter().enumerate() {
+            (0..2).filter_map(move |i| {
+                let n = edge.nodes[i];
                 let f = self.front_from(e, n);
-                if f > 0.0 && f < 1.0 {
+                (f > 0.0 && f < 1.0).then(|| {
                     let other = self.pattern.node(edge.nodes[1 - i]);
                     let p = self.pattern.node(n);
-                    let moving = self.tip_moving(e, n, t);
-                    tips.push(Tip {
+                    Tip {
                         edge: e,
                         from: n,
                         pos: p + (other - p) * f,
-                        moving,
-                    });
-                }
-            }
-        }
-        tips.sort_by_key(|tip| (tip.edge, tip.from));
-        tips
+                        moving: self.tip_moving(e, n, t),
+                    }
+                })
+            })
+        })
     }
 
     fn tip_moving(&self, e: u32, n: u32, t: f64) -> bool {
@@ -184,6 +186,38 @@ impl Fracture {
         self.world.bodies[b as usize].detached >= self.time()
     }
 
+    /// The cells of body `b` now, in increasing order (none for a body that does not
+    /// exist now).
+    pub(super) fn cells_of(&self, b: u32) -> Vec<u32> {
+        let t = self.time();
+        (0..self.pattern.cells().len() as u32)
+            .filter(|&c| self.world.body_at(c, t) == b)
+            .collect()
+    }
+
+    /// Body `b` now, as [`bodies`](Self::bodies) lists it (`None` if there is no such body
+    /// now): after a fragment breaks off, its parent's new area and centroid in one call.
+    pub fn body(&self, b: u32) -> Option<BodyInfo> {
+        if b as usize >= self.body_count() {
+            return None;
+        }
+        Some(self.body_info(b, self.cells_of(b)))
+    }
+
+    /// Body `b` now, made of `cells` (its cells in increasing order).
+    fn body_info(&self, b: u32, cells: Vec<u32>) -> BodyInfo {
+        let (area, centroid) = self.area_centroid(&cells);
+        let detached = self.world.bodies[b as usize].detached;
+        let t = self.time();
+        BodyInfo {
+            cells,
+            area,
+            centroid,
+            main: detached >= t,
+            detached_at: (detached < t).then_some(detached),
+        }
+    }
+
     /// Every body now, by id.
     pub fn bodies(&self) -> Vec<BodyInfo> {
         let n = self.body_count();
@@ -191,21 +225,10 @@ impl Fracture {
         for (c, b) in self.cell_bodies().into_iter().enumerate() {
             cells[b as usize].push(c as u32);
         }
-        let t = self.time();
         cells
             .into_iter()
             .enumerate()
-            .map(|(b, cells)| {
-                let (area, centroid) = self.area_centroid(&cells);
-                let detached = self.world.bodies[b].detached;
-                BodyInfo {
-                    cells,
-                    area,
-                    centroid,
-                    main: detached >= t,
-                    detached_at: (detached < t).then_some(detached),
-                }
-            })
+            .map(|(b, cells)| self.body_info(b as u32, cells))
             .collect()
     }
 

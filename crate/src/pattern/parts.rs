@@ -5,6 +5,7 @@ use glam::DVec2;
 
 use super::csr::{csr_of, row_starts};
 use super::node_grid::NodeGrid;
+use super::rims::Rims;
 use super::{Cell, Edge, Pattern};
 use crate::outline::Outline;
 use crate::sampling::SiteGrid;
@@ -28,6 +29,7 @@ pub(super) struct Parts {
     pub cells: Vec<Cell>,
     pub poly_starts: Vec<u32>,
     pub poly: Vec<u32>,
+    pub rims: Rims,
 }
 
 impl Parts {
@@ -46,6 +48,7 @@ impl Parts {
             cells,
             poly_starts,
             poly,
+            rims,
         } = self;
         let (node_edge_starts, node_edges) = csr_of(node_count as usize, &edges, |e| e.nodes);
         let (cell_edge_starts, cell_edges) = csr_of(cells.len(), &edges, |e| e.cells);
@@ -72,6 +75,7 @@ impl Parts {
             cell_edge_starts,
             cell_edges,
             node_grid,
+            rims,
         }
     }
 }

@@ -19,7 +19,7 @@ const MAX_POINTS: u32 = 1 << 24;
 /// code (no getters, no Proxy traps), so it cannot throw.
 pub(super) fn describe(v: &JsValue) -> String {
     if let Some(s) = v.as_string() {
-        format!("{s:?}")
+        quoted(&s)
     } else if let Some(x) = v.as_f64() {
         Num(x).to_string()
     } else if let Some(b) = v.as_bool() {
@@ -40,6 +40,13 @@ pub(super) fn describe(v: &JsValue) -> String {
             _ => "an object".into(),
         }
     }
+}
+
+/// `s` in double quotes, escaped as JSON escapes it: with serde_json's escaper, which the
+/// state JSON needs anyway (Rust's `{:?}` would bring its own and Unicode's tables of
+/// printable characters, about 3.5 KB of the gzipped wasm).
+pub(super) fn quoted(s: &str) -> String {
+    serde_json::to_string(s).unwrap_or_else(|_| unreachable!("a string always serialises"))
 }
 
 /// Why reading a value failed: the thrown `Error`'s message, or the thrown value.
@@ -72,66 +79,166 @@ pub(super) fn expect_number(v: &JsValue, what: impl FnOnce() -> String) -> Resul
         .ok_or_else(|| bad(format!("{} must be a number, got {}", what(), describe(v))))
 }
 
-/// Refuses more than [`MAX_POINTS`] points.
-fn too_many(what: &str, n: u32) -> Result<(), JsError> {
+/// Refuses more than [`MAX_POINTS`] points; `what` names the whole, with its article.
+pub(super) fn too_many(what: &str, n: u32) -> Result<(), JsError> {
     if n > MAX_POINTS {
         return Err(bad(format!(
-            "the {what} must have at most {MAX_POINTS} points, got {n}"
+            "{what} must have at most {MAX_POINTS} points, got {n}"
         )));
     }
     Ok(())
 }
 
 /// Points from a `Float64Array` of flat x,y pairs or an array of `[x, y]` pairs. `what`
-/// names the whole ("outline"), `item` one point ("outline point", "anchor").
+/// names the whole with its article ("the outline", "hole 2"), `item` one point
+/// ("outline point", "anchor").
 pub(super) fn points(v: &JsValue, what: &str, item: &str) -> Result<Vec<[f64; 2]>, JsError> {
     if v.is_instance_of::<Float64Array>() {
-        let copy = kiretsu_copy_f64(v)
-            .map_err(|e| bad(format!("cannot read the {what}: {}", reason(&e))))?;
+        let copy =
+            kiretsu_copy_f64(v).map_err(|e| bad(format!("cannot read {what}: {}", reason(&e))))?;
         too_many(what, copy.length() / 2)?;
         let flat = copy.to_vec();
         if flat.len() % 2 != 0 {
             return Err(bad(format!(
-                "the {what} must hold x,y pairs, but its Float64Array has an odd length {}",
+                "{what} must hold x,y pairs, but its Float64Array has an odd length {}",
                 flat.len()
             )));
         }
         return Ok(flat.chunks_exact(2).map(|p| [p[0], p[1]]).collect());
     }
-    let array = is_array(v).map_err(|e| bad(format!("cannot read the {what}: {}", reason(&e))))?;
+    let array = is_array(v).map_err(|e| bad(format!("cannot read {what}: {}", reason(&e))))?;
     if !array {
         return Err(bad(format!(
-            "the {what} must be a Float64Array or an array of [x, y] pairs, got {}",
+            "{what} must be a Float64Array or an array of [x, y] pairs, got {}",
             describe(v)
         )));
     }
-    let n = length(v, || format!("the {what}"))?;
+    let n = length(v, || what.to_string())?;
     too_many(what, n)?;
     let mut out = Vec::new();
     for i in 0..n {
         let p = read(v, &i.into(), || format!("{item} {i}"))?;
-        let pair = is_array(&p).unwrap_or(false);
-        let len = if pair {
-            length(&p, || format!("{item} {i}"))?
+        out.push(pair(&p, &format!("{item} {i}"))?);
+    }
+    Ok(out)
+}
+
+/// An `[x, y]` pair of numbers; `what` names it ("outline point 3").
+pub(super) fn pair(p: &JsValue, what: &str) -> Result<[f64; 2], JsError> {
+    let is_pair = is_array(p).unwrap_or(false);
+    let len = if is_pair {
+        length(p, || what.into())?
+    } else {
+        0
+    };
+    if len != 2 {
+        let got = if is_pair {
+            format!("an array of {len}")
         } else {
-            0
+            describe(p)
         };
-        if len != 2 {
-            let got = if pair {
-                format!("an array of {len}")
-            } else {
-                describe(&p)
-            };
+        return Err(bad(format!(
+            "{what} must be an [x, y] pair of numbers, got {got}"
+        )));
+    }
+    let x = read(p, &0.into(), || what.into())?;
+    let y = read(p, &1.into(), || what.into())?;
+    Ok([
+        expect_number(&x, || format!("{what} x"))?,
+        expect_number(&y, || format!("{what} y"))?,
+    ])
+}
+
+/// A transform row `body, dx, dy, angle` from a `Float64Array` or an array of 4 numbers;
+/// `what` names it ("the transform").
+pub(super) fn row(v: &JsValue, what: &str) -> Result<[f64; 4], JsError> {
+    const NAMES: [&str; 4] = ["body", "dx", "dy", "angle"];
+    let numbers: Vec<f64> = if v.is_instance_of::<Float64Array>() {
+        let copy =
+            kiretsu_copy_f64(v).map_err(|e| bad(format!("cannot read {what}: {}", reason(&e))))?;
+        if copy.length() != 4 {
             return Err(bad(format!(
-                "{item} {i} must be an [x, y] pair of numbers, got {got}"
+                "{what} must be 4 numbers (body, dx, dy, angle), got a Float64Array of {}",
+                copy.length()
             )));
         }
-        let x = read(&p, &0.into(), || format!("{item} {i}"))?;
-        let y = read(&p, &1.into(), || format!("{item} {i}"))?;
-        out.push([
-            expect_number(&x, || format!("{item} {i} x"))?,
-            expect_number(&y, || format!("{item} {i} y"))?,
-        ]);
+        copy.to_vec()
+    } else if is_array(v).map_err(|e| bad(format!("cannot read {what}: {}", reason(&e))))? {
+        let n = length(v, || what.into())?;
+        if n != 4 {
+            return Err(bad(format!(
+                "{what} must be 4 numbers (body, dx, dy, angle), got an array of {n}"
+            )));
+        }
+        let mut numbers = Vec::with_capacity(4);
+        for (i, name) in NAMES.iter().enumerate() {
+            let x = read(v, &(i as u32).into(), || what.into())?;
+            numbers.push(expect_number(&x, || format!("{what}'s {name}"))?);
+        }
+        numbers
+    } else {
+        return Err(bad(format!(
+            "{what} must be a Float64Array or an array of 4 numbers (body, dx, dy, angle), got {}",
+            describe(v)
+        )));
+    };
+    Ok([numbers[0], numbers[1], numbers[2], numbers[3]])
+}
+
+/// An outline from JS: one ring (a `Float64Array` of flat x,y pairs or an array of
+/// `[x, y]` pairs), or an array of rings, each of those forms — the outer ring first,
+/// then the holes. An array whose first item is a `Float64Array`, or an array whose own
+/// first item is an array, is a list of rings.
+pub(super) fn outline(v: &JsValue) -> Result<Vec<Vec<[f64; 2]>>, JsError> {
+    if !v.is_instance_of::<Float64Array>() {
+        let array =
+            is_array(v).map_err(|e| bad(format!("cannot read the outline: {}", reason(&e))))?;
+        if !array {
+            return Err(bad(format!(
+                "the outline must be a Float64Array, an array of [x, y] pairs or an array of \
+                 rings, got {}",
+                describe(v)
+            )));
+        }
+        if is_list_of_rings(v)? {
+            return rings(v);
+        }
+    }
+    Ok(vec![points(v, "the outline", "outline point")?])
+}
+
+/// Whether the array `v` holds rings rather than points (see [`outline`]).
+fn is_list_of_rings(v: &JsValue) -> Result<bool, JsError> {
+    let first = read(v, &0.into(), || "outline point 0".into())?;
+    if first.is_instance_of::<Float64Array>() {
+        return Ok(true);
+    }
+    if !is_array(&first).unwrap_or(false) {
+        return Ok(false);
+    }
+    let inner = read(&first, &0.into(), || "outline point 0".into())?;
+    Ok(inner.is_instance_of::<Float64Array>() || is_array(&inner).unwrap_or(false))
+}
+
+/// The rings of the array `v`: the outer one, then the holes.
+fn rings(v: &JsValue) -> Result<Vec<Vec<[f64; 2]>>, JsError> {
+    let n = length(v, || "the outline".into())?;
+    if n > MAX_POINTS {
+        return Err(bad(format!(
+            "the outline must have at most {MAX_POINTS} rings, got {n}"
+        )));
+    }
+    let mut out = Vec::new();
+    let mut total = 0u32;
+    for r in 0..n {
+        let ring = read(v, &r.into(), || format!("ring {r} of the outline"))?;
+        let points = match r {
+            0 => points(&ring, "the outer ring", "outline point")?,
+            _ => points(&ring, &format!("hole {r}"), &format!("hole {r} point"))?,
+        };
+        total = total.saturating_add(points.len() as u32);
+        too_many("the outline", total)?;
+        out.push(points);
     }
     Ok(out)
 }

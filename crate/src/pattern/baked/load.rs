@@ -4,11 +4,12 @@
 use glam::DVec2;
 
 use super::read::{bad, u32_at, Reader};
-use super::{rings, MAGIC, VERSION};
+use super::{MAGIC, VERSION};
 use crate::error::Error;
 use crate::error::Num;
 use crate::outline::Outline;
 use crate::pattern::parts::Parts;
+use crate::pattern::rims::Rims;
 use crate::pattern::{area_centroid, Cell, Edge, Pattern};
 use crate::sampling::{check_size, SiteGrid};
 
@@ -21,7 +22,7 @@ pub(super) struct Layout {
 }
 
 /// The pattern in `bytes`, with every value in range; [`check`](super::check) does the
-/// rest.
+/// rest, and finds the surface nodes and the rims.
 pub(super) fn load(bytes: &[u8]) -> Result<(Pattern, Layout), Error> {
     let mut r = Reader::new(bytes);
     let magic = r.take(4, "the magic")?;
@@ -43,7 +44,7 @@ pub(super) fn load(bytes: &[u8]) -> Result<(Pattern, Layout), Error> {
     let outline = outline(&mut r)?;
     check_size(&outline, cell_size).map_err(|e| bad(8, format!("the cell size: {e}")))?;
     let (sites, site_grid) = sites(&mut r, &outline, cell_size)?;
-    let (points, node_count, surface) = nodes(&mut r, &outline)?;
+    let (points, node_count) = nodes(&mut r, &outline)?;
     let Polygons {
         cells,
         poly_starts,
@@ -65,11 +66,13 @@ pub(super) fn load(bytes: &[u8]) -> Result<(Pattern, Layout), Error> {
         sites,
         points,
         node_count,
-        surface,
+        // Found by `check`, walking the outline's pieces.
+        surface: vec![false; node_count as usize],
         edges,
         cells,
         poly_starts,
         poly,
+        rims: Rims::default(),
     };
     let layout = Layout {
         poly: poly_at,
@@ -83,10 +86,10 @@ pub(super) fn load(bytes: &[u8]) -> Result<(Pattern, Layout), Error> {
 fn outline(r: &mut Reader) -> Result<Outline, Error> {
     let at = r.at;
     let ring_count = r.count("rings", 4)?;
-    if ring_count != 1 {
+    if ring_count == 0 {
         return Err(bad(
             at,
-            format!("the outline has {ring_count} rings; this build of kiretsu takes outlines of one ring"),
+            "an outline has at least one ring, this has none".into(),
         ));
     }
     let lengths: Vec<usize> = r
@@ -95,7 +98,7 @@ fn outline(r: &mut Reader) -> Result<Outline, Error> {
         .collect();
     let points_at = r.at;
     let total: u64 = lengths.iter().map(|&n| n as u64).sum();
-    if total * 16 > r.remaining() as u64 {
+    if total.saturating_mul(16) > r.remaining() as u64 {
         return Err(bad(
             points_at,
             format!(
@@ -106,20 +109,29 @@ fn outline(r: &mut Reader) -> Result<Outline, Error> {
         ));
     }
     let stored: Vec<DVec2> = r.points(total as usize, "the outline")?.collect();
-    let as_arrays: Vec<[f64; 2]> = stored.iter().map(|p| p.to_array()).collect();
+    let mut rings = Vec::with_capacity(ring_count);
+    let mut start = 0;
+    for n in lengths {
+        rings.push(
+            stored[start..start + n]
+                .iter()
+                .map(|p| p.to_array())
+                .collect::<Vec<_>>(),
+        );
+        start += n;
+    }
     let outline =
-        Outline::new(&as_arrays).map_err(|e| bad(points_at, format!("the outline: {e}")))?;
+        Outline::from_rings(&rings).map_err(|e| bad(points_at, format!("the outline: {e}")))?;
     let bits = |p: &DVec2| p.to_array().map(f64::to_bits);
-    let kept = rings(&outline).map(<[DVec2]>::len).sum::<usize>();
-    let same = rings(&outline)
-        .flatten()
-        .zip(&stored)
-        .all(|(a, b)| bits(a) == bits(b));
-    if kept != stored.len() || !same {
+    let corners = outline.corners();
+    let same = outline.ring_count() == ring_count
+        && corners.len() == stored.len()
+        && corners.iter().zip(&stored).all(|(a, b)| bits(a) == bits(b));
+    if !same {
         return Err(bad(
             points_at,
-            "the outline is not stored as an outline keeps it (its outer ring counter-clockwise, \
-             its last point not a repeat of the first)"
+            "the outline is not stored as an outline keeps it (its outer ring counter-clockwise \
+             and its holes clockwise, no ring's last point a repeat of its first)"
                 .into(),
         ));
     }
@@ -182,16 +194,18 @@ fn sites(
     Ok((sites, grid))
 }
 
-/// The nodes, each a finite point near the outline, then the outline's corners, and the
-/// nodes' surface flags.
-fn nodes(r: &mut Reader, outline: &Outline) -> Result<(Vec<DVec2>, u32, Vec<bool>), Error> {
+/// The nodes, each a finite point near the outline, then the outline's corners.
+fn nodes(r: &mut Reader, outline: &Outline) -> Result<(Vec<DVec2>, u32), Error> {
     let at = r.at;
-    let count = r.count("nodes", 17)?;
-    let corners: usize = rings(outline).map(|r| r.len()).sum();
-    if count as u64 + corners as u64 > u32::MAX as u64 {
+    let count = r.count("nodes", 16)?;
+    let corners = outline.corners();
+    if count as u64 + corners.len() as u64 > u32::MAX as u64 {
         return Err(bad(
             at,
-            format!("{count} nodes and {corners} corners cannot be numbered in 32 bits"),
+            format!(
+                "{count} nodes and {} corners cannot be numbered in 32 bits",
+                corners.len()
+            ),
         ));
     }
     // Near: within the outline's bounding box grown by its size, so lengths are finite.
@@ -199,7 +213,7 @@ fn nodes(r: &mut Reader, outline: &Outline) -> Result<(Vec<DVec2>, u32, Vec<bool
     let margin = (max - min).max_element();
     let (lo, hi) = (min - margin, max + margin);
     let first = r.at;
-    let mut points = Vec::with_capacity(count + corners);
+    let mut points = Vec::with_capacity(count + corners.len());
     for (i, p) in r.points(count, "the nodes")?.enumerate() {
         if !(p.cmpge(lo).all() && p.cmple(hi).all()) {
             return Err(bad(
@@ -213,19 +227,8 @@ fn nodes(r: &mut Reader, outline: &Outline) -> Result<(Vec<DVec2>, u32, Vec<bool
         }
         points.push(p);
     }
-    points.extend(rings(outline).flatten());
-    let flags_at = r.at;
-    let mut surface = Vec::with_capacity(count);
-    for (i, &b) in r.take(count, "the surface flags")?.iter().enumerate() {
-        if b > 1 {
-            return Err(bad(
-                flags_at + i,
-                format!("node {i}'s surface flag is {b}, not 0 or 1"),
-            ));
-        }
-        surface.push(b == 1);
-    }
-    Ok((points, count as u32, surface))
+    points.extend_from_slice(corners);
+    Ok((points, count as u32))
 }
 
 /// The cells and their polygons.
@@ -281,7 +284,7 @@ fn cells(r: &mut Reader, points: &[DVec2], site_count: usize) -> Result<Polygons
             ));
         }
         total += len as u64;
-        if total * 4 > r.remaining() as u64 {
+        if total.saturating_mul(4) > r.remaining() as u64 {
             return Err(bad(
                 lengths_at + 4 * c,
                 format!(

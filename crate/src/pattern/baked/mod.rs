@@ -7,7 +7,9 @@
 //! Little-endian throughout; every array's length comes before it. Only what cannot be
 //! recomputed cheaply is stored: each cell's area and centroid and each edge's length
 //! are recomputed from the points (by the same arithmetic as the builder's, so bit for
-//! bit), and the adjacency lists and grids are rebuilt.
+//! bit); the adjacency lists and grids are rebuilt; the rims (the surface nodes along
+//! each ring, and the cells between) are walked from the polygons' sides that are no
+//! edge, which also tells which nodes lie on the outline.
 //!
 //! | bytes | field |
 //! | --- | --- |
@@ -17,12 +19,11 @@
 //! | 8 | `u64` seed |
 //! | 4 | `u32` ring count `R` (the outer ring, then the holes) |
 //! | 4 `R` | `u32` points per ring |
-//! | 16 per point | the rings' points, `f64` x then y, ring after ring, as the outline stores them (outer ring counter-clockwise) |
+//! | 16 per point | the rings' points, `f64` x then y, ring after ring, as the outline stores them (the outer ring counter-clockwise, holes clockwise) |
 //! | 4 | `u32` site count `S` |
 //! | 16 `S` | the sites, `f64` x then y |
 //! | 4 | `u32` node count `N` |
 //! | 16 `N` | the nodes, `f64` x then y |
-//! | `N` | per node: 1 if it lies on the outline, else 0 |
 //! | 4 | `u32` cell count `C` |
 //! | 4 `C` | `u32` each cell's site (non-decreasing) |
 //! | 4 `C` | `u32` each cell's polygon length (≥ 3) |
@@ -45,19 +46,17 @@
 //! it; every index is in range; no polygon repeats a point; every cell has positive area
 //! and together they cover the outline's; every edge joins two distinct nodes at a
 //! positive length, lies between two distinct cells, and runs along both their polygons
-//! (forwards for the left one). That suffices for every query, strike and step to run as
-//! on a built pattern.
+//! (forwards for the left one); every other side of a polygon is a piece of the outline,
+//! and the pieces run round each ring once, through its corners in order. That suffices
+//! for every query, strike and step to run as on a built pattern.
 
-mod check; // the checks that need the whole pattern: areas, edges along polygons
+mod check; // what needs the whole pattern: edges along polygons, the rims, the areas
 mod load; // reading the sections in order, each value checked as it is read
 mod read; // the cursor: little-endian numbers, counts checked against what remains
 mod write; // `Pattern::to_bytes`
 
-use glam::DVec2;
-
 use super::Pattern;
 use crate::error::Error;
-use crate::outline::Outline;
 
 /// The first four bytes of a baked pattern.
 const MAGIC: [u8; 4] = *b"KPAT";
@@ -65,19 +64,14 @@ const MAGIC: [u8; 4] = *b"KPAT";
 /// The format version this build writes and reads.
 const VERSION: u32 = 1;
 
-/// The outline's rings as the format stores them, the outer one first.
-fn rings(outline: &Outline) -> impl ExactSizeIterator<Item = &[DVec2]> {
-    std::iter::once(outline.points())
-}
-
 impl Pattern {
     /// Loads a pattern from bytes [`Pattern::to_bytes`] wrote. The pattern behaves exactly
     /// as the one baked: the same cells, nodes and edges bit for bit, so the same strikes
     /// give the same states. Any other bytes give [`Error::BadPatternBytes`]; see
     /// `docs/baked-format.md` for the format and what is checked.
     pub fn from_bytes(bytes: &[u8]) -> Result<Pattern, Error> {
-        let (pattern, layout) = load::load(bytes)?;
-        check::check(&pattern, &layout)?;
+        let (mut pattern, layout) = load::load(bytes)?;
+        check::check(&mut pattern, &layout)?;
         Ok(pattern)
     }
 }

@@ -2,7 +2,7 @@
 
 use glam::DVec2;
 
-use super::{rings, MAGIC, VERSION};
+use super::{MAGIC, VERSION};
 use crate::pattern::Pattern;
 
 impl Pattern {
@@ -11,14 +11,14 @@ impl Pattern {
     /// one does.
     pub fn to_bytes(&self) -> Vec<u8> {
         let nodes = &self.points[..self.node_count as usize];
-        let corners: usize = rings(&self.outline).map(|r| r.len()).sum();
+        let rings = || self.outline.rings();
         let len = 28
-            + 4 * rings(&self.outline).len()
-            + 16 * corners
+            + 4 * rings().len()
+            + 16 * self.outline.corners().len()
             + 4
             + 16 * self.sites.len()
             + 4
-            + 17 * nodes.len()
+            + 16 * nodes.len()
             + 4
             + 8 * self.cells.len()
             + 4 * self.poly.len()
@@ -30,14 +30,13 @@ impl Pattern {
         out.extend_from_slice(&self.cell_size.to_le_bytes());
         out.extend_from_slice(&self.seed.to_le_bytes());
         // Every count is below 2³² (the pattern numbers everything with u32).
-        put_u32s(&mut out, [rings(&self.outline).len() as u32]);
-        put_u32s(&mut out, rings(&self.outline).map(|r| r.len() as u32));
-        put_points(&mut out, rings(&self.outline).flatten().copied());
+        put_u32s(&mut out, [rings().len() as u32]);
+        put_u32s(&mut out, rings().map(|r| r.len() as u32));
+        put_points(&mut out, self.outline.corners().iter().copied());
         put_u32s(&mut out, [self.sites.len() as u32]);
         put_points(&mut out, self.sites.iter().copied());
         put_u32s(&mut out, [self.node_count]);
         put_points(&mut out, nodes.iter().copied());
-        out.extend(self.surface.iter().map(|&s| s as u8));
         put_u32s(&mut out, [self.cells.len() as u32]);
         put_u32s(&mut out, self.cells.iter().map(|c| c.site));
         put_u32s(&mut out, self.poly_starts.windows(2).map(|w| w[1] - w[0]));

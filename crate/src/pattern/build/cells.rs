@@ -5,6 +5,7 @@ use super::clip::Graph;
 use super::faces::{Face, HalfEdges};
 use crate::error::Error;
 use crate::pattern::csr::csr;
+use crate::pattern::rims::Rims;
 use crate::pattern::{Cell, Edge};
 
 /// The cells with their polygons.
@@ -18,13 +19,13 @@ pub(super) struct Cells {
 }
 
 impl Cells {
-    /// The faces of positive area as cells, in site order (a site's pieces in face
+    /// The faces inside the object as cells, in site order (a site's pieces in face
     /// order); `corner_count` is the outline's.
     pub fn new(faces: &[Face], half: &HalfEdges, site_count: usize, corner_count: usize) -> Cells {
         let (_, order) = csr(
             site_count.max(1),
             (0..faces.len() as u32)
-                .filter(|&f| faces[f as usize].area > 0.0)
+                .filter(|&f| !faces[f as usize].outside)
                 .map(|f| (faces[f as usize].site, f)),
         );
         let mut cell_of_face = vec![None; faces.len()];
@@ -38,6 +39,7 @@ impl Cells {
                 first,
                 area,
                 centroid,
+                ..
             } = faces[f as usize];
             cell_of_face[f as usize] = Some(c as u32);
             let mut h = first;
@@ -65,8 +67,25 @@ impl Cells {
     }
 }
 
+/// The rims with the cell along the ring after each of their nodes (the cell on the left
+/// of the half-edge leaving it along the ring).
+pub(super) fn rims(
+    half: &HalfEdges,
+    face_of: &[Option<u32>],
+    cell_of_face: &[Option<u32>],
+) -> Result<Rims, Error> {
+    let mut rims = half.rims.clone();
+    rims.cells = half
+        .rim_half
+        .iter()
+        .map(|&h| face_of[h as usize].and_then(|f| cell_of_face[f as usize]))
+        .collect::<Option<Vec<u32>>>()
+        .ok_or_else(|| arrangement_error("a piece of the outline lies on no cell"))?;
+    Ok(rims)
+}
+
 /// The graph's edges with the cells on their left and right (half-edges 2e and 2e + 1).
-/// Errors if one lies on the outer face.
+/// Errors if one lies on a face beyond the outline, or has one cell on both sides.
 pub(super) fn edges(
     graph: &Graph,
     face_of: &[Option<u32>],
@@ -79,6 +98,9 @@ pub(super) fn edges(
         let (Some(cl), Some(cr)) = (cell(2 * e), cell(2 * e + 1)) else {
             return Err(arrangement_error("a Voronoi edge lies on the outer face"));
         };
+        if cl == cr {
+            return Err(arrangement_error("an edge has one cell on both sides"));
+        }
         edges.push(Edge {
             nodes: [u, v],
             cells: [cl, cr],
