@@ -115,7 +115,7 @@ write('kiretsu.d.ts', `${read(`${dir}/kiretsu.d.ts`)}
  * \`Fracture.fromPattern(bytes, options)\`. Needs \`init()\` first: the worker is given the
  * compiled module. Rejects with the \`Error\` \`bakePattern\` would throw.
  */
-export function buildPattern(outline: Float64Array | [number, number][], options?: FractureOptions): Promise<Uint8Array>;
+export function buildPattern(outline: OutlineInput, options?: FractureOptions): Promise<Uint8Array>;
 `);
 write('kiretsu-build-pattern.js', ours('build-pattern.js'));
 write('kiretsu-worker.js', ours('worker.js'));

@@ -41,8 +41,8 @@ test('the declarations name the contract: FractureOptions, KiretsuEvent, BodyInf
     'massProperties(body: number): MassProperties;',
     'mesh(body?: number, uvRect?: [number, number, number, number] | Float64Array): BodyMesh;',
     'static fromPattern(bytes: Uint8Array, options?: FractureOptions): Fracture;', 'patternBytes(): Uint8Array;',
-    'static bakePattern(outline: Float64Array | [number, number][], options?: FractureOptions): Uint8Array;',
-    'export function buildPattern(outline: Float64Array | [number, number][], options?: FractureOptions): Promise<Uint8Array>;',
+    'static bakePattern(outline: OutlineInput, options?: FractureOptions): Uint8Array;',
+    'export function buildPattern(outline: OutlineInput, options?: FractureOptions): Promise<Uint8Array>;',
   ]) {
     assert.ok(dts.includes(want), `missing: ${want}`);
   }

@@ -9,7 +9,7 @@ use wasm_bindgen::prelude::*;
 use super::glue::{bad, js_error};
 use super::js::kiretsu_view_u8;
 use super::options::options;
-use super::read::{describe, points, read, reason};
+use super::read::{describe, outline as read_outline, read, reason};
 use super::Fracture;
 use crate::error::Num;
 use crate::fracture;
@@ -25,13 +25,12 @@ impl Fracture {
     /// Fracture` does for a bad outline or cell size.
     #[wasm_bindgen(js_name = bakePattern)]
     pub fn bake_pattern(
-        #[wasm_bindgen(unchecked_param_type = "Float64Array | [number, number][]")]
-        outline: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "OutlineInput")] outline: JsValue,
         #[wasm_bindgen(unchecked_optional_param_type = "FractureOptions")] options: Option<JsValue>,
     ) -> Result<Vec<u8>, JsError> {
-        let outline = points(&outline, "outline", "outline point")?;
+        let outline = read_outline(&outline)?;
         let options = self::options(&options.unwrap_or(JsValue::UNDEFINED))?;
-        let outline = Outline::new(&outline).map_err(js_error)?;
+        let outline = Outline::from_rings(&outline).map_err(js_error)?;
         let pattern = Pattern::new(outline, options.cell_size, options.seed).map_err(js_error)?;
         Ok(pattern.to_bytes())
     }
