@@ -9,7 +9,7 @@
 
 use std::time::Instant;
 
-use kiretsu::{EventKind, Fracture, Frame, Geometry, Model, Options, Polygons};
+use kiretsu::{EventKind, Fracture, Frame, Geometry, Model, Options, Pattern, Polygons};
 
 const CELL: f64 = 10.0;
 
@@ -57,12 +57,26 @@ fn stats(xs: &[f64]) -> String {
 fn main() {
     let mut builds = Vec::new();
     let mut cells100k = 0;
+    let mut baked = Vec::new();
     for _ in 0..5 {
         let t = Instant::now();
         let f = Fracture::new(&square(100_000.0), &options()).expect("the square builds");
         builds.push(ms(t));
         cells100k = f.pattern().cells().len();
+        baked = f.pattern().to_bytes();
     }
+    // The same object over its baked pattern, as Fracture.fromPattern makes it; and the
+    // pattern's load alone.
+    let (mut loads, mut patterns) = (Vec::new(), Vec::new());
+    for _ in 0..9 {
+        let t = Instant::now();
+        let pattern = Pattern::from_bytes(&baked).expect("the baked pattern loads");
+        patterns.push(ms(t));
+        let f = Fracture::from_pattern(pattern, &options()).expect("the object over it");
+        loads.push(ms(t));
+        assert_eq!(f.pattern().cells().len(), cells100k);
+    }
+    let pattern_min = patterns.iter().copied().fold(f64::INFINITY, f64::min);
 
     // The same deterministic run five times; the per-frame minimum filters out the noise
     // of a busy machine (as tests/wasm/bench-run.mjs does).
@@ -91,8 +105,9 @@ fn main() {
     let frames = min_over(|r| &r.0);
     let queries = min_over(|r| &r.1);
     println!(
-        r#"{{"build100k":{{"cells":{cells100k},{}}},"frame10k":{{"cells":{},"crackSegments":{},"events":{events},"bodies":{},"runs":5,{}}},"queries10k":{{{}}},"geometry10k":{{{geometry}}}}}"#,
+        r#"{{"build100k":{{"cells":{cells100k},{}}},"load100k":{{"cells":{cells100k},"pattern":{pattern_min},{}}},"frame10k":{{"cells":{},"crackSegments":{},"events":{events},"bodies":{},"runs":5,{}}},"queries10k":{{{}}},"geometry10k":{{{geometry}}}}}"#,
         stats(&builds),
+        stats(&loads),
         cells,
         segment_count,
         body_count,

@@ -14,16 +14,28 @@ const stats = (xs) => {
 };
 
 /** Runs every measurement with the `kiretsu` module; times in milliseconds. */
-export function run({ Fracture }, { buildRuns = 5, frameCells = 10_000, frameRuns = 5, geometryRuns = 7 } = {}) {
+export function run({ Fracture }, { buildRuns = 5, frameCells = 10_000, frameRuns = 5, geometryRuns = 7, loadRuns = 9 } = {}) {
   const now = () => performance.now();
   // 1. Building a 100k-cell object (sampling, Voronoi, clipping, graph, timeline).
   const builds = [];
-  let cells100k = 0;
+  let cells100k = 0, baked;
   for (let i = 0; i < buildRuns; i++) {
     const t0 = now();
     const f = new Fracture(square(100_000), options);
     builds.push(now() - t0);
     cells100k = f.cellCount;
+    baked ??= f.patternBytes();
+    f.free();
+  }
+  // 1b. The same object made over its baked pattern: Fracture.fromPattern (the bytes
+  //     checked and loaded, the lookups rebuilt, then the object over the pattern). The
+  //     first load grows wasm memory; it is kept apart.
+  const loads = [];
+  for (let i = 0; i < loadRuns; i++) {
+    const t0 = now();
+    const f = Fracture.fromPattern(baked, options);
+    loads.push(now() - t0);
+    if (f.cellCount !== cells100k) throw new Error('bad load');
     f.free();
   }
 
@@ -114,6 +126,7 @@ export function run({ Fracture }, { buildRuns = 5, frameCells = 10_000, frameRun
   const minOver = (key) => runs[0][key].map((_, i) => Math.min(...runs.map((r) => r[key][i])));
   const result = {
     build100k: { cells: cells100k, ...stats(builds) },
+    load100k: { cells: cells100k, bytes: baked.length, first: loads[0], ...stats(loads.slice(1)) },
     frame10k: { cells: cells10k, crackSegments: segments, events, bodies: bodyCount, runs: frameRuns, ...stats(minOver('frames')) },
     queries10k: stats(minOver('queries')),
     frame10kRaw: stats(runs.flatMap((r) => r.frames)),

@@ -38,7 +38,8 @@ let native = null;
 if (nativeBefore && nativeAfter) {
   const better = (key, by) => (nativeBefore[key][by] <= nativeAfter[key][by] ? nativeBefore : nativeAfter)[key];
   native = {
-    build100k: better('build100k', 'min'), frame10k: better('frame10k', 'mean'), queries10k: better('queries10k', 'mean'),
+    build100k: better('build100k', 'min'), load100k: better('load100k', 'min'), frame10k: better('frame10k', 'mean'),
+    queries10k: better('queries10k', 'mean'),
     geometry10k: better('geometry10k', 'total'),
   };
 }
@@ -49,6 +50,9 @@ const c = chromium;
 console.log(`wasm in ${c.agent.match(/Chrome\/[\d.]+/)?.[0] ?? 'Chromium'} (headless${c.isolated ? ', cross-origin isolated' : ''}):`);
 console.log(`  build ${c.build100k.cells} cells: min ${ms(c.build100k.min)}, median ${ms(c.build100k.p50)} (${c.build100k.n} runs)` +
   (native ? `; native min ${ms(native.build100k.min)} → wasm/native ${(c.build100k.min / native.build100k.min).toFixed(2)}×` : ''));
+console.log(`  load ${c.load100k.cells} cells baked (${(c.load100k.bytes / 1e6).toFixed(1)} MB, Fracture.fromPattern): ` +
+  `min ${ms(c.load100k.min)}, median ${ms(c.load100k.p50)} (${c.load100k.n} runs; the first, growing memory, ${ms(c.load100k.first)})` +
+  (native ? `; native min ${ms(native.load100k.min)} (Pattern::from_bytes alone ${ms(native.load100k.pattern)})` : ''));
 console.log(`  frame at ${c.frame10k.cells} cells (step + cellBodies, bodyMain, crackSegments, tips, drainEvents), ` +
   `${c.frame10k.n} frames from the strike to full shattering, per-frame min of ${c.frame10k.runs} runs: ` +
   `mean ${ms(c.frame10k.mean)}, p95 ${ms(c.frame10k.p95)}, max ${ms(c.frame10k.max)}; queries alone mean ${ms(c.queries10k.mean)}, p95 ${ms(c.queries10k.p95)}` +
