@@ -395,7 +395,7 @@ refuses!(
     another_format,
     |b, _, _| b[..4].copy_from_slice(b"\x89PNG"),
     |_, _| format!(
-        "{PREFIX} 0, not a baked kiretsu pattern: it starts with [89, 50, 4e, 47], not \"KPAT\""
+        "{PREFIX} 0, not a baked kiretsu pattern: it starts with 89 50 4e 47, not \"KPAT\""
     )
 );
 refuses!(another_version, |b, _, _| put_u32(b, 4, 2), |_, _| format!(

@@ -93,7 +93,7 @@ const REFUSED = [
   ['bytes: empty', () => [new Uint8Array(0)],
     'not a baked pattern this build can load: at byte 0, the bytes end in the magic: 4 bytes are needed, 0 remain'],
   ['bytes: a PNG', () => [new Uint8Array([0x89, 0x50, 0x4e, 0x47, 13, 10, 26, 10])],
-    'not a baked pattern this build can load: at byte 0, not a baked kiretsu pattern: it starts with [89, 50, 4e, 47], not "KPAT"'],
+    'not a baked pattern this build can load: at byte 0, not a baked kiretsu pattern: it starts with 89 50 4e 47, not "KPAT"'],
   ['bytes: another version', () => { const b = slabBytes(); b[4] = 2; return [b]; },
     'not a baked pattern this build can load: at byte 4, format version 2; this build of kiretsu reads version 1'],
   ['bytes: one byte short', () => [slabBytes().subarray(0, -1)], () => {

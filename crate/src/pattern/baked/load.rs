@@ -29,7 +29,11 @@ pub(super) fn load(bytes: &[u8]) -> Result<(Pattern, Layout), Error> {
     if magic != MAGIC {
         return Err(bad(
             0,
-            format!("not a baked kiretsu pattern: it starts with {magic:02x?}, not \"KPAT\""),
+            format!(
+                "not a baked kiretsu pattern: it starts with {:02x} {:02x} {:02x} {:02x}, \
+                 not \"KPAT\"",
+                magic[0], magic[1], magic[2], magic[3]
+            ),
         ));
     }
     let version = r.u32("the version")?;
