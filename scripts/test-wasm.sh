@@ -4,7 +4,8 @@
 #   2. `wasm-pack test --headless --chrome crate`: crate/tests/wasm.rs over the whole
 #      JS-facing API in headless Chromium (the other test files are native only);
 #   3. tests/wasm/*.test.mjs with node's test runner: the API through the JS glue in Node,
-#      the TypeScript declarations, hostile input (Node and Chromium),
+#      the TypeScript declarations, hostile input (Node and Chromium), baked patterns
+#      (Node) and buildPattern's worker (Chromium),
 #      native-vs-Node-vs-Chromium determinism, and installing
 #      the packed package into a fresh project (Node and Chromium), the links and pictures
 #      of the README inside it, and the README's JavaScript quick start in Chromium;
