@@ -3,7 +3,7 @@
 // of the scenario made over those bytes with Fracture.fromPattern — which must end where
 // the default page ends.
 import init, { Fracture, buildPattern } from 'kiretsu';
-import { run } from './run.mjs';
+import { picture, run } from './run.mjs';
 import { scenarioOptions } from './scenario.mjs';
 import scenario from './scenario-data.js';
 
@@ -15,4 +15,4 @@ run(async () => {
   constructor(_outline, options) {
     return Fracture.fromPattern(bytes, options);
   }
-});
+}, picture);
