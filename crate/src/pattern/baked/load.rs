@@ -5,8 +5,7 @@ use glam::DVec2;
 
 use super::read::{bad, u32_at, Reader};
 use super::{MAGIC, VERSION};
-use crate::error::Error;
-use crate::error::Num;
+use crate::error::{Error, Num};
 use crate::outline::Outline;
 use crate::pattern::parts::Parts;
 use crate::pattern::rims::Rims;

@@ -38,9 +38,10 @@
 //! [`Pattern::from_bytes`] refuses bytes that break a rule of the format or of a pattern
 //! with [`Error::BadPatternBytes`] (the byte where it went wrong, and why), never a panic:
 //! every count is checked against the bytes that remain before anything is allocated (so
-//! memory stays within a small multiple of the input's size), and against the limits of
-//! building (the cell size as [`Pattern::new`] checks it, at most one site per square of
-//! the sampler's grid). What is loaded satisfies [`Pattern::check_invariants`], checked
+//! memory stays within a small multiple of the input's size, besides the grids the
+//! outline and cell size call for, as large as building them would make: at most
+//! [`MAX_GRID`](crate::MAX_GRID) squares), and against the limits of building (the cell
+//! size as [`Pattern::new`] checks it, at most one site per square of the sampler's grid). What is loaded satisfies [`Pattern::check_invariants`], checked
 //! in time linear in the input: the outline is valid and stored as the outline keeps it;
 //! every number is finite, the sites within the outline's bounding box and the nodes near
 //! it; every index is in range; no polygon repeats a point; every cell has positive area
