@@ -95,7 +95,8 @@ const { shippedFiles } = await import(pathToFileURL(path.resolve('scripts/markdo
 const build = ['kiretsu_bg.wasm', 'kiretsu.js', 'kiretsu.d.ts', 'kiretsu_bg.wasm.d.ts', 'snippets/',
   // scripts/package/entries.mjs
   'kiretsu-glue.js', 'kiretsu-load.js', 'kiretsu-node.js', 'kiretsu-node.cjs', 'kiretsu-node.d.ts', 'kiretsu-node.d.cts',
-  'kiretsu-inline.js', 'kiretsu-inline.d.ts', 'kiretsu-wasm-base64.js'];
+  'kiretsu-inline.js', 'kiretsu-inline.d.ts', 'kiretsu-wasm-base64.js',
+  'kiretsu-glue.d.ts', 'kiretsu-build-pattern.js', 'kiretsu-worker.js'];
 const own = [...build, ...build.map((f) => `core/${f}`),
   // scripts/package/rapier/build.mjs
   'kiretsu-rapier.js', 'kiretsu-rapier.d.ts', 'rapier/'];

@@ -114,6 +114,12 @@ export async function main(bytes: Uint8Array): Promise<void> {
     using scoped = new Fracture([[0, 0], [1, 0], [0, 1]]);
     scoped.step();
   }
+  // Baked patterns: the bytes of a pattern, and an object over them.
+  const baked: Uint8Array = Fracture.bakePattern([[0, 0], [400, 0], [400, 200], [0, 200]], options);
+  const again: Uint8Array = f.patternBytes();
+  const over: Fracture = Fracture.fromPattern(baked, { alpha: 2 });
+  over.free();
+  Fracture.fromPattern(again).free();
   f[Symbol.dispose]();
   g.free();
   h.free();
@@ -156,6 +162,8 @@ export async function main(bytes: Uint8Array): Promise<void> {
   void c;
   // @ts-expect-error: an anchor is a point or a polyline of points, not a bare number
   new Fracture([[0, 0], [1, 0], [0, 1]], { anchors: [[[0, 0], 5]] });
+  // @ts-expect-error: fromPattern takes the bytes, not an ArrayBuffer
+  Fracture.fromPattern(new ArrayBuffer(8));
   // @ts-expect-error: detachedAt may be null
   const d: number = bodies[0].detachedAt;
   void d;
