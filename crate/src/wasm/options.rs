@@ -123,7 +123,7 @@ fn anchors(v: &JsValue) -> Result<Vec<Anchor>, JsError> {
         let polyline = |a: &JsValue| -> Result<Anchor, JsError> {
             Ok(Anchor::Polyline(points(
                 a,
-                &format!("the {what}"),
+                &what,
                 &format!("{what} point"),
             )?))
         };
