@@ -7,8 +7,9 @@
 #
 # Targets (crate/fuzz/fuzz_targets/): `scenario_json` (bytes → scenario → run → state; the
 # corpus is seeded with the project's scenarios, outlines with holes among them),
-# `actions` (random outline + random calls, NaN and ∞ included) and `trace_alpha` (bytes →
-# image → traced rings → fracture object). One process on one core
+# `actions` (random outline + random calls, NaN and ∞ included), `trace_alpha` (bytes →
+# image → traced rings → fracture object) and `pattern_bytes` (bytes, or a valid baked
+# pattern changed, → Pattern::from_bytes → strike and steps). One process on one core
 # (-jobs=1 -workers=1): the machine is shared. Debug assertions and overflow checks are on
 # (-a). Corpora, crash artifacts and logs stay in crate/fuzz/{corpus,artifacts,target/logs}
 # (gitignored);
@@ -22,7 +23,7 @@ export PATH="$HOME/.cargo/bin:$PATH"
 command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz --locked
 rustup toolchain list | grep -q '^nightly' || rustup toolchain install nightly --profile minimal
 
-TARGETS=(scenario_json actions trace_alpha)
+TARGETS=(scenario_json actions trace_alpha pattern_bytes)
 cmd="${1:-run}"
 [ $# -gt 0 ] && shift
 
@@ -31,6 +32,7 @@ flags_for() {
     scenario_json) echo "-dict=fuzz/scenario_json.dict -max_len=2048" ;;
     actions) echo "-max_len=4096 -len_control=20" ;;
     trace_alpha) echo "-max_len=20000" ;;
+    pattern_bytes) echo "-max_len=8192" ;;
   esac
 }
 
@@ -52,6 +54,10 @@ case "$cmd" in
         for f in ../tests/scenarios/*.json ../tests/determinism/*.json; do
           [ -f "$f" ] && cp -n "$f" "fuzz/corpus/$t/seed_$(basename "$f")"
         done
+      fi
+      # The pattern corpus starts from the valid pattern unchanged (mode byte 1, no edits).
+      if [ "$t" = pattern_bytes ]; then
+        printf '\001' > "fuzz/corpus/$t/seed_valid"
       fi
       echo "fuzz: $t for ${secs}s (log: crate/fuzz/target/logs/$t.log)" >&2
       # The timeout is generous: with -a, spade's own debug checks run too, and its

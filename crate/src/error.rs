@@ -272,6 +272,15 @@ pub enum Error {
         /// Its upper corner.
         max: [f64; 2],
     },
+    /// Bytes that are not a baked pattern [`Pattern::from_bytes`](crate::Pattern::from_bytes)
+    /// can load: not the format, another version, cut short, or a pattern that breaks one
+    /// of its rules.
+    BadPatternBytes {
+        /// Where in the bytes it went wrong.
+        offset: usize,
+        /// What is wrong there.
+        reason: String,
+    },
 }
 
 impl fmt::Display for Error {
@@ -340,7 +349,7 @@ fn outline(e: &Error, f: &mut fmt::Formatter<'_>) -> Option<fmt::Result> {
     })
 }
 
-/// The message of an error about an object: its pattern, material, strikes, times, anchors; a scenario; `None` for the others.
+/// The message of an error about an object: its pattern (built or baked), material, strikes, times, anchors; a scenario; `None` for the others.
 fn object(e: &Error, f: &mut fmt::Formatter<'_>) -> Option<fmt::Result> {
     Some(match e {
         Error::BadCellSize { value } => {
@@ -428,6 +437,9 @@ fn object(e: &Error, f: &mut fmt::Formatter<'_>) -> Option<fmt::Result> {
         }
         Error::Pattern { message } => write!(f, "could not build the pattern: {message}"),
         Error::Scenario { message } => write!(f, "bad scenario: {message}"),
+        Error::BadPatternBytes { offset, reason } => {
+            write!(f, "not a baked pattern this build can load: at byte {offset}, {reason}")
+        }
         _ => return None,
     })
 }

@@ -114,12 +114,13 @@ test('the tarball holds everything the module loads, the files its pages link to
   assert.match(version, /^\d+\.\d+\.\d+/);
   const { linked } = checkPages(join(unpacked, 'package'), packed);
   // The entries (scripts/package/): browsers', Node's (ES module and CommonJS), inlined;
-  // and kiretsu/rapier (scripts/package/rapier/), its declarations in rapier/.
+  // the browsers' buildPattern and its worker; and kiretsu/rapier (scripts/package/rapier/),
+  // its declarations in rapier/.
   const rapier = readdirSync(join(pkgDir, 'rapier')).map((f) => `rapier/${f}`);
   assert.ok(rapier.includes('rapier/index.d.ts'));
   const build = ['kiretsu.js', 'kiretsu.d.ts', 'kiretsu-node.js', 'kiretsu-node.cjs', 'kiretsu-node.d.ts', 'kiretsu-node.d.cts',
-    'kiretsu-inline.js', 'kiretsu-inline.d.ts', 'kiretsu-wasm-base64.js', 'kiretsu-load.js', 'kiretsu-glue.js',
-    'kiretsu_bg.wasm', 'kiretsu_bg.wasm.d.ts'];
+    'kiretsu-inline.js', 'kiretsu-inline.d.ts', 'kiretsu-wasm-base64.js', 'kiretsu-load.js', 'kiretsu-glue.js', 'kiretsu-glue.d.ts',
+    'kiretsu-build-pattern.js', 'kiretsu-worker.js', 'kiretsu_bg.wasm', 'kiretsu_bg.wasm.d.ts'];
   assert.deepEqual(packed, [
     'README.md', ...build, ...build.map((f) => `core/${f}`), 'kiretsu-rapier.js', 'kiretsu-rapier.d.ts', ...rapier, 'package.json', ...snippets, ...linked,
   ].sort());
@@ -154,6 +155,9 @@ test('the tarball holds everything the module loads, the files its pages link to
   // the glue the others share names no URL of its own.
   assert.match(readFileSync(join(pkgDir, 'kiretsu.js'), 'utf8'), /new URL\('kiretsu_bg\.wasm', import\.meta\.url\)/);
   assert.doesNotMatch(readFileSync(join(pkgDir, 'kiretsu-glue.js'), 'utf8'), /import\.meta/);
+  // buildPattern makes its worker in the form webpack 5 and Vite bundle on their own.
+  assert.match(readFileSync(join(pkgDir, 'kiretsu-build-pattern.js'), 'utf8'),
+    /new Worker\(new URL\('\.\/kiretsu-worker\.js', import\.meta\.url\), \{ type: 'module' \}\)/);
 });
 
 test('installs from the tarball into a fresh project', () => {

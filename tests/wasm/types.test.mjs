@@ -40,6 +40,9 @@ test('the declarations name the contract: FractureOptions, KiretsuEvent, BodyInf
     "convexParts(body: number, maxVertices?: number, frame?: 'world' | 'centroid'): Polygons;",
     'massProperties(body: number): MassProperties;',
     'mesh(body?: number, uvRect?: [number, number, number, number] | Float64Array): BodyMesh;',
+    'static fromPattern(bytes: Uint8Array, options?: FractureOptions): Fracture;', 'patternBytes(): Uint8Array;',
+    'static bakePattern(outline: OutlineInput, options?: FractureOptions): Uint8Array;',
+    'export function buildPattern(outline: OutlineInput, options?: FractureOptions): Promise<Uint8Array>;',
   ]) {
     assert.ok(dts.includes(want), `missing: ${want}`);
   }

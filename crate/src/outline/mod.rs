@@ -146,6 +146,9 @@ impl Outline {
             // The outer ring counter-clockwise, the holes clockwise.
             if (areas[r] < 0.0) == (r == 0) {
                 ring.reverse();
+                // The area of the points as stored, not as given: an outline made again
+                // from its own rings (a baked pattern's) has the same area to the last bit.
+                areas[r] = signed_area(ring);
             }
         }
         let (min, max) = ring::bounds(&points[..ring_starts[1] as usize]);

@@ -7,10 +7,12 @@
 //! becomes one cell per piece.
 
 mod accessors; // what a pattern holds, read as stored
+mod baked; // the pattern as bytes and back: the baked format, checked on load
 mod build; // the builder: sites → Delaunay → clipped Voronoi → faces → cells, graph
 mod csr; // compressed sparse rows: the adjacency lists' layout
 mod invariants; // the partition and graph invariants, checked
 mod node_grid; // the nodes binned on a grid, for nearest-node queries
+mod parts; // what a pattern is made of, and the indexes derived from it
 mod polygon; // polygons as point indices: containment, area and centroid
 mod queries; // the cell at a point, the nearest node, an edge's other end
 mod rims; // the surface nodes along each ring of the outline, and the cells between

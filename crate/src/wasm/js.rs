@@ -29,6 +29,9 @@ export function kiretsu_copy_f64(v) {
 export function kiretsu_copy_u8(v) {
   return new Uint8Array(v);
 }
+export function kiretsu_view_u8(v) {
+  return new Uint8Array(v.buffer, v.byteOffset, v.byteLength);
+}
 export function kiretsu_views(v, memory, ptr, len) {
   return v.buffer === memory.buffer && v.byteOffset === ptr && v.length === len;
 }
@@ -50,6 +53,10 @@ extern "C" {
     /// `Uint8ClampedArray`), as [`kiretsu_copy_f64`] copies numbers.
     #[wasm_bindgen(catch)]
     pub(super) fn kiretsu_copy_u8(v: &JsValue) -> Result<Uint8Array, JsValue>;
+    /// A `Uint8Array` of our own over the bytes `Uint8Array` `v` views, so copying them
+    /// runs nothing of the caller's (`v`'s getters may be a subclass's: a throw is caught).
+    #[wasm_bindgen(catch)]
+    pub(super) fn kiretsu_view_u8(v: &JsValue) -> Result<Uint8Array, JsValue>;
     /// Whether typed array `v` views `len` numbers at byte `ptr` of `memory` (its getters
     /// may be a Proxy's or a subclass's: a throw is caught).
     #[wasm_bindgen(catch)]
