@@ -4,21 +4,11 @@
 // thread stops them for the whole build — and the object `Fracture.fromPattern` makes from
 // the bytes is the one `new Fracture` makes on the page (the same state JSON after a
 // strike and steps). A bad outline rejects with the words `new Fracture` throws.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { openPage, root, serve } from './harness.mjs';
+import { blankPage } from './chromium.mjs';
 
-let server, browser;
-
-before(async () => {
-  server = await serve(root);
-  browser = await openPage(`${server.url}/tests/wasm/blank.html`);
-});
-
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const browser = blankPage();
 
 test('buildPattern builds 100k cells in a worker while frames keep coming, and the object equals one built here', async () => {
   const r = await browser.page.evaluate(async () => {
@@ -27,7 +17,7 @@ test('buildPattern builds 100k cells in a worker while frames keep coming, and t
     const { Fracture, buildPattern } = kiretsu;
     const side = Math.sqrt(100_000 / 0.6495) * 10;
     const outline = [[0, 0], [side, 0], [side, side], [0, side]];
-    const options = { cellSize: 10, seed: 1, step: 10 };
+    const options = { cellSize: 10, seed: 1, stepSize: 10 };
 
     // Frames are counted from a few before the build starts until it resolves.
     const frames = [];
@@ -76,7 +66,7 @@ test('buildPattern builds 100k cells in a worker while frames keep coming, and t
 });
 
 test('buildPattern before init() rejects, saying so', async () => {
-  await browser.page.goto(`${server.url}/tests/wasm/blank.html`); // a fresh module
+  await browser.page.goto(`${browser.url}/tests/wasm/blank.html`); // a fresh module
   const message = await browser.page.evaluate(async () => {
     const { buildPattern } = await import('/pkg/kiretsu.js');
     return buildPattern([[0, 0], [1, 0], [0, 1]], {}).then(() => 'resolved', (e) => e.message);

@@ -6,7 +6,8 @@ import { openPage, root, serve } from './harness.mjs';
 /**
  * Registers the file's `before` (serve the repository, open tests/wasm/blank.html in
  * headless Chromium) and `after` (close both) hooks; hooks the file registered earlier
- * run first. The handle's `page` and `errors` are the open page's, read inside tests.
+ * run first. The handle's `page` and `errors` are the open page's and `url` the server's,
+ * read inside tests.
  */
 export function blankPage() {
   let server, browser;
@@ -24,6 +25,9 @@ export function blankPage() {
     },
     get errors() {
       return browser.errors;
+    },
+    get url() {
+      return server.url;
     },
   };
 }
