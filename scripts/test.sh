@@ -15,6 +15,8 @@ CARGO_TARGET_DIR=target/wasm cargo clippy -p kiretsu --lib --target wasm32-unkno
 step "clippy without the renderer (the core: --no-default-features), native and wasm32"
 cargo clippy -p kiretsu --all-targets --no-default-features -- -D warnings
 CARGO_TARGET_DIR=target/wasm cargo clippy -p kiretsu --lib --target wasm32-unknown-unknown --no-default-features -- -D warnings
+step "the fuzz targets compile (crate/fuzz, a workspace of its own; scripts/fuzz.sh runs them)"
+(cd crate/fuzz && cargo check --quiet --bins)
 step "rustdoc, warnings denied"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 step "no fused multiply-add in the engine (cross-platform determinism)"
