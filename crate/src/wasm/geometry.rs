@@ -13,13 +13,10 @@
 
 use std::cell::RefCell;
 
-use glam::DVec2;
 use wasm_bindgen::prelude::*;
-use wasm_bindgen::JsCast;
 
 use super::glue::{bad, js_error};
-use super::js::{is_array, kiretsu_copy_f64};
-use super::read::{describe, expect_number, length, read, reason};
+use super::read::{describe, expect_number, rect};
 use super::Fracture;
 use crate::error::Num;
 use crate::{Frame, Geometry, Mesh, Polygons, DEFAULT_MAX_VERTICES};
@@ -234,43 +231,6 @@ fn frame(v: Option<JsValue>) -> Result<Frame, JsError> {
     }
 }
 
-/// The UV rectangle `[minX, minY, maxX, maxY]` (an array or a `Float64Array`, as `bounds()`
-/// gives it); `None` when absent. Whether it is finite and has an area is the core's to say.
-fn uv_rect(v: Option<JsValue>) -> Result<Option<(DVec2, DVec2)>, JsError> {
-    let Some(v) = v else {
-        return Ok(None);
-    };
-    let cannot = |e: JsValue| bad(format!("cannot read the UV rectangle: {}", reason(&e)));
-    let numbers: Vec<f64> = if v.is_instance_of::<js_sys::Float64Array>() {
-        kiretsu_copy_f64(&v).map_err(cannot)?.to_vec()
-    } else if is_array(&v).map_err(cannot)? {
-        let n = length(&v, || "the UV rectangle".into())?;
-        if n != 4 {
-            return Err(not_a_rect(&format!("an array of {n}")));
-        }
-        let mut out = Vec::with_capacity(4);
-        for (i, name) in ["minX", "minY", "maxX", "maxY"].into_iter().enumerate() {
-            let x = read(&v, &(i as u32).into(), || {
-                format!("the UV rectangle's {name}")
-            })?;
-            out.push(expect_number(&x, || format!("the UV rectangle's {name}"))?);
-        }
-        out
-    } else {
-        return Err(not_a_rect(&describe(&v)));
-    };
-    let &[min_x, min_y, max_x, max_y] = numbers.as_slice() else {
-        return Err(not_a_rect(&format!("a Float64Array of {}", numbers.len())));
-    };
-    Ok(Some((DVec2::new(min_x, min_y), DVec2::new(max_x, max_y))))
-}
-
-fn not_a_rect(got: &str) -> JsError {
-    bad(format!(
-        "the UV rectangle must be [minX, minY, maxX, maxY], got {got}"
-    ))
-}
-
 #[wasm_bindgen]
 impl Fracture {
     /// The boundary of body `body` (an id of `cellBodies()` / `bodies()`) now, as rings in
@@ -356,7 +316,7 @@ impl Fracture {
         uv_rect: Option<JsValue>,
     ) -> Result<JsValue, JsError> {
         let body = body.as_ref().map(body_id).transpose()?;
-        let rect = self::uv_rect(uv_rect)?;
+        let rect = rect(uv_rect, "the UV rectangle")?;
         with_scratch(|s| {
             s.geometry
                 .body_mesh(&self.inner, body, rect, &mut s.mesh)

@@ -2,12 +2,13 @@
 //! docs): reads that can run the caller's code go through `Reflect` or an import marked
 //! `catch`, and numbers must be numbers.
 
-use js_sys::{ArrayBuffer, Float64Array, Reflect};
+use glam::DVec2;
+use js_sys::{ArrayBuffer, Float64Array, Reflect, Uint8Array, Uint8ClampedArray};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
 use super::glue::bad;
-use super::js::{is_array, kiretsu_copy_f64};
+use super::js::{is_array, kiretsu_copy_f64, kiretsu_copy_u8};
 use crate::error::Num;
 
 /// The most points an outline or the anchors may have from JS: far beyond any real
@@ -241,4 +242,84 @@ fn rings(v: &JsValue) -> Result<Vec<Vec<[f64; 2]>>, JsError> {
         out.push(points);
     }
     Ok(out)
+}
+
+/// A rectangle `[minX, minY, maxX, maxY]` (an array or a `Float64Array`, as `bounds()`
+/// gives it) as its lower and upper corners; `None` when absent.
+/// `what` names it with its article ("the UV rectangle"). Whether it is finite and has an
+/// area is the core's to say.
+pub(super) fn rect(v: Option<JsValue>, what: &str) -> Result<Option<(DVec2, DVec2)>, JsError> {
+    let Some(v) = v else {
+        return Ok(None);
+    };
+    let not_a_rect = |got: &str| {
+        bad(format!(
+            "{what} must be [minX, minY, maxX, maxY], got {got}"
+        ))
+    };
+    let cannot = |e: JsValue| bad(format!("cannot read {what}: {}", reason(&e)));
+    let numbers: Vec<f64> = if v.is_instance_of::<Float64Array>() {
+        kiretsu_copy_f64(&v).map_err(cannot)?.to_vec()
+    } else if is_array(&v).map_err(cannot)? {
+        let n = length(&v, || what.into())?;
+        if n != 4 {
+            return Err(not_a_rect(&format!("an array of {n}")));
+        }
+        let mut out = Vec::with_capacity(4);
+        for (i, name) in ["minX", "minY", "maxX", "maxY"].into_iter().enumerate() {
+            let x = read(&v, &(i as u32).into(), || format!("{what}'s {name}"))?;
+            out.push(expect_number(&x, || format!("{what}'s {name}"))?);
+        }
+        out
+    } else {
+        return Err(not_a_rect(&describe(&v)));
+    };
+    let &[min_x, min_y, max_x, max_y] = numbers.as_slice() else {
+        return Err(not_a_rect(&format!("a Float64Array of {}", numbers.len())));
+    };
+    Ok(Some((DVec2::new(min_x, min_y), DVec2::new(max_x, max_y))))
+}
+
+/// An image as JS gives it: RGBA bytes (4 a pixel, rows from the top, as `ImageData.data`
+/// holds them) and its sizes, read as far as JS types go (the sizes against the bytes are
+/// the core's check).
+pub(super) struct RgbaImage {
+    pub bytes: Vec<u8>,
+    pub width: u32,
+    pub height: u32,
+}
+
+/// Reads an [`RgbaImage`]: the bytes a `Uint8Array` or `Uint8ClampedArray` (copied, so
+/// nothing of the caller's runs), the sizes whole numbers of pixels.
+pub(super) fn rgba_image(
+    rgba: &JsValue,
+    width: &JsValue,
+    height: &JsValue,
+) -> Result<RgbaImage, JsError> {
+    if !(rgba.is_instance_of::<Uint8Array>() || rgba.is_instance_of::<Uint8ClampedArray>()) {
+        return Err(bad(format!(
+            "the RGBA pixels must be a Uint8Array or a Uint8ClampedArray (4 bytes a pixel), \
+             got {}",
+            describe(rgba)
+        )));
+    }
+    let copy = kiretsu_copy_u8(rgba)
+        .map_err(|e| bad(format!("cannot read the RGBA pixels: {}", reason(&e))))?;
+    let size = |v: &JsValue, what: &str| -> Result<u32, JsError> {
+        let x = expect_number(v, || format!("the {what}"))?;
+        if x.fract() == 0.0 && (0.0..=f64::from(u32::MAX)).contains(&x) {
+            Ok(x as u32)
+        } else {
+            Err(bad(format!(
+                "the {what} must be a whole number of pixels from 0 to {}, got {}",
+                u32::MAX,
+                describe(v)
+            )))
+        }
+    };
+    Ok(RgbaImage {
+        width: size(width, "width")?,
+        height: size(height, "height")?,
+        bytes: copy.to_vec(),
+    })
 }

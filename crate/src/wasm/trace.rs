@@ -2,13 +2,12 @@
 //! channel, as rings of flat x,y pairs — the outer ring first, then the holes — which is
 //! a form `new Fracture` takes.
 
-use js_sys::{Array, Uint8Array, Uint8ClampedArray};
+use js_sys::Array;
 use wasm_bindgen::prelude::*;
 
 use super::glue::{bad, js_error};
-use super::js::kiretsu_copy_u8;
 use super::queries::flat;
-use super::read::{describe, expect_number, reason};
+use super::read::{describe, expect_number, rgba_image};
 use crate::trace::{self, Rings};
 
 /// The alpha threshold when none is given: half opacity.
@@ -105,28 +104,7 @@ impl Image {
         threshold: Option<JsValue>,
         tolerance: Option<JsValue>,
     ) -> Result<Image, JsError> {
-        if !(rgba.is_instance_of::<Uint8Array>() || rgba.is_instance_of::<Uint8ClampedArray>()) {
-            return Err(bad(format!(
-                "the RGBA pixels must be a Uint8Array or a Uint8ClampedArray (4 bytes a \
-                 pixel), got {}",
-                describe(rgba)
-            )));
-        }
-        let copy = kiretsu_copy_u8(rgba)
-            .map_err(|e| bad(format!("cannot read the RGBA pixels: {}", reason(&e))))?;
-        let size = |v: &JsValue, what: &str| -> Result<u32, JsError> {
-            let x = expect_number(v, || format!("the {what}"))?;
-            if x.fract() == 0.0 && (0.0..=f64::from(u32::MAX)).contains(&x) {
-                Ok(x as u32)
-            } else {
-                Err(bad(format!(
-                    "the {what} must be a whole number of pixels from 0 to {}, got {}",
-                    u32::MAX,
-                    describe(v)
-                )))
-            }
-        };
-        let (width, height) = (size(width, "width")?, size(height, "height")?);
+        let image = rgba_image(rgba, width, height)?;
         let threshold = match threshold.filter(|t| !t.is_undefined()) {
             None => DEFAULT_THRESHOLD,
             Some(t) => {
@@ -145,9 +123,9 @@ impl Image {
             Some(t) => expect_number(&t, || "the tolerance".into())?,
         };
         Ok(Image {
-            rgba: copy.to_vec(),
-            width,
-            height,
+            rgba: image.bytes,
+            width: image.width,
+            height: image.height,
             threshold,
             tolerance,
         })
