@@ -64,6 +64,9 @@ fn every_golden_belongs_to_a_scene() {
     for (time, _) in textured::frames(&Style::textured()) {
         expected.insert(format!("texture_{}.png", scenes::moment_name(time)));
     }
+    for (time, _) in textured::fitted_frames() {
+        expected.insert(format!("texture_fitted_{}.png", scenes::moment_name(time)));
+    }
     let mut stale = Vec::new();
     for entry in std::fs::read_dir(&dir).expect("tests/golden") {
         let name = entry.unwrap().file_name().to_string_lossy().into_owned();

@@ -44,6 +44,14 @@ fn golden_textured_shattering() {
     assert!(textured::falling(&f).len() > 20, "fragments falling");
 }
 
+#[test]
+fn golden_textured_shattering_fitted_as_the_js_api_draws_it() {
+    let named = textured::fitted_frames()
+        .into_iter()
+        .map(|(time, pixmap)| (scenes::moment_name(time), pixmap));
+    scenes::check_goldens("texture_fitted", named);
+}
+
 /// A straight RGBA image of `w × h` pixels, each from `colour(x, y)`.
 fn image(w: u32, h: u32, colour: impl Fn(u32, u32) -> [u8; 4]) -> Vec<u8> {
     (0..h)

@@ -110,6 +110,12 @@ export async function main(bytes: Uint8Array): Promise<void> {
   rows.set([1, 10, -5, 0.3]);
   f.render(canvas.width, canvas.height, rows);
   f.render(canvas.width, canvas.height, null);
+  // The object's own image as its texture (ImageData's bytes), on a rectangle or its bounds; null: flat again.
+  const pixel4 = new Uint8ClampedArray(4 * 2 * 2);
+  f.setTexture(sprite.data, sprite.width, sprite.height);
+  f.setTexture(new Uint8Array(pixel4), 2, 2, [0, 0, 400, 200]);
+  f.setTexture(pixel4, 2, 2, f.bounds());
+  f.setTexture(null);
   {
     using scoped = new Fracture([[0, 0], [1, 0], [0, 1]]);
     scoped.step();
@@ -146,6 +152,12 @@ export async function main(bytes: Uint8Array): Promise<void> {
   f.massProperties('0');
   // @ts-expect-error: a UV rectangle is 4 numbers
   f.mesh(0, [0, 0, 1]);
+  // @ts-expect-error: a texture needs its size
+  f.setTexture(pixel4);
+  // @ts-expect-error: a texture's pixels are bytes
+  f.setTexture(new Float32Array(16), 2, 2);
+  // @ts-expect-error: a texture rectangle is 4 numbers
+  f.setTexture(pixel4, 2, 2, [0, 0, 1]);
   // @ts-expect-error: UVs are 32-bit floats
   const wideUvs: Float64Array = mesh.uvs;
   void wideUvs;

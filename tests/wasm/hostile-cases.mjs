@@ -149,6 +149,9 @@ const NO_BODY = (body) => `body ${body} does not exist: there is 1 body now (id 
 const BODY_ID = (got) => `the body id must be an integer from 0 to 2^32 − 1, got ${got}`;
 const MAX_VERTICES = (got) => `maxVertices must be an integer ≥ 3, got ${got}`;
 const UV_RECT = (got) => `the UV rectangle must be finite with a positive width and height, got ${got}`;
+const TRACE_TYPE = (got) => `the RGBA pixels must be a Uint8Array or a Uint8ClampedArray (4 bytes a pixel), got ${got}`;
+const TEXTURE_SIZE = (got) => `the texture's image is ${got} pixels: each side must be 1 to 8192 pixels`;
+const TEXTURE_RECT = (got) => `the texture rectangle must be finite with a positive width and height, got ${got}`;
 const NOT_RECT = (got) => `the UV rectangle must be [minX, minY, maxX, maxY], got ${got}`;
 
 /** Calls on the object of object(): [name, (f, Fracture) => call, expect]. */
@@ -259,6 +262,25 @@ export const CALLS = [
   ['render transforms: a Proxy whose traps throw', (f) => f.render(40, 20, new Proxy(new Float64Array(4), { get: boom })), 'cannot read the transforms: boom'],
   ['render transforms: null draws nothing moved', (f) => f.render(40, 20, null), { like: (g) => g.render(40, 20) }],
   ['render transforms: an empty Float64Array draws nothing moved', (f) => f.render(40, 20, new Float64Array(0)), { like: (g) => g.render(40, 20) }],
+  // setTexture(rgba, width, height, rect?): the image as ImageData gives it, or null.
+  ['setTexture with a length that is not 4 × w × h', (f) => f.setTexture(new Uint8Array(12), 2, 2), 'the RGBA buffer has 12 bytes, a 2×2 image needs 4 × 2 × 2 = 16'],
+  ['setTexture of 0 × 0 pixels', (f) => f.setTexture(new Uint8Array(0), 0, 0), TEXTURE_SIZE('0×0')],
+  ['setTexture wider than 8192 pixels', (f) => f.setTexture(new Uint8Array(4 * 8193), 8193, 1), TEXTURE_SIZE('8193×1')],
+  ['setTexture with bytes in a plain array', (f) => f.setTexture([0, 0, 0, 255], 1, 1), TRACE_TYPE('an array')],
+  ['setTexture with bytes in a Float32Array', (f) => f.setTexture(new Float32Array(4), 1, 1), TRACE_TYPE('a typed array')],
+  ['setTexture with no arguments', (f) => f.setTexture(), TRACE_TYPE('undefined')],
+  ['setTexture with a Proxy of a Uint8Array', (f) => f.setTexture(new Proxy(new Uint8Array(4), {}), 1, 1), 'cannot read the RGBA pixels: this is not a typed array.'],
+  ['setTexture with no sizes', (f) => f.setTexture(new Uint8Array(4)), 'the width must be a number, got undefined'],
+  ['setTexture with a width of 1.5', (f) => f.setTexture(new Uint8Array(4), 1.5, 1), 'the width must be a whole number of pixels from 0 to 4294967295, got 1.5'],
+  ['setTexture with a string height', (f) => f.setTexture(new Uint8Array(4), 1, '1'), 'the height must be a number, got "1"'],
+  ['setTexture with an empty rectangle', (f) => f.setTexture(new Uint8Array(4), 1, 1, [0, 0, 0, 10]), TEXTURE_RECT('(0, 0) to (0, 10)')],
+  ['setTexture with an upside-down rectangle', (f) => f.setTexture(new Uint8Array(4), 1, 1, [0, 5, 10, 1]), TEXTURE_RECT('(0, 5) to (10, 1)')],
+  ['setTexture with a NaN in the rectangle', (f) => f.setTexture(new Uint8Array(4), 1, 1, new Float64Array([0, NaN, 10, 10])), TEXTURE_RECT('(0, NaN) to (10, 10)')],
+  ['setTexture with a rectangle of 3 numbers', (f) => f.setTexture(new Uint8Array(4), 1, 1, [0, 0, 10]), 'the texture rectangle must be [minX, minY, maxX, maxY], got an array of 3'],
+  ['setTexture with a string rectangle', (f) => f.setTexture(new Uint8Array(4), 1, 1, 'all'), 'the texture rectangle must be [minX, minY, maxX, maxY], got "all"'],
+  ['setTexture with a rectangle whose getter throws', (f) => f.setTexture(new Uint8Array(4), 1, 1, Object.defineProperty([0, 0, 1, 1], 2, { get: boom })), "cannot read the texture rectangle's maxX: boom"],
+  ['setTexture(null) goes back to the flat colours', (f) => { f.setTexture(new Uint8Array(4), 1, 1); f.setTexture(null); }, { like: () => {} }],
+  ['setTexture with a null rectangle is the bounds', (f) => f.setTexture(new Uint8Array(4), 1, 1, null), { like: (g) => g.setTexture(new Uint8Array(4), 1, 1) }],
   ['transformBuffer of 2³¹ rows', (f) => f.transformBuffer(2 ** 31), 'a transform buffer holds at most 2000000 rows, asked for 2147483648'],
   ['transformBuffer of −1 rows (JS: 2³² − 1)', (f) => f.transformBuffer(-1), 'a transform buffer holds at most 2000000 rows, asked for 4294967295'],
   // Body geometry: the body id.
@@ -312,7 +334,6 @@ function image(w, h, solid, Bytes = Uint8ClampedArray) {
   return rgba;
 }
 const RING = (x, y) => Math.hypot(x - 16, y - 12) < 10 && Math.hypot(x - 16, y - 12) > 4;
-const TRACE_TYPE = (got) => `the RGBA pixels must be a Uint8Array or a Uint8ClampedArray (4 bytes a pixel), got ${got}`;
 
 /**
  * `outlineFromAlpha(rgba, width, height, threshold, tolerance)`, and `islandsFromAlpha` with

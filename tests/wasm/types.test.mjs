@@ -30,6 +30,8 @@ test('the declarations name the contract: FractureOptions, KiretsuEvent, BodyInf
     'drainEvents(): KiretsuEvent[];', 'bodies(): BodyInfo[];', '[Symbol.dispose](): void;',
     'render(width: number, height: number, transforms?: Float64Array | null): Uint8ClampedArray;',
     'transformBuffer(rows: number): Float64Array;', 'stepSize: number;',
+    'setTexture(rgba: Uint8Array | Uint8ClampedArray, width: number, height: number, rect?: [number, number, number, number] | Float64Array | null): void;',
+    'setTexture(texture: null): void;',
     'readonly time: number;', 'readonly cellCount: number;',
     'cellAt(x: number, y: number): number | null;', 'body(id: number): BodyInfo | null;',
     'crackEdges(): Uint32Array;', 'crackBodies(): Uint32Array;', 'stepSize?: number;', 'parent: number;',

@@ -37,6 +37,8 @@ mod queries; // counts, the outline, the state JSON: numbers and copies
 mod read; // the caller's values read without a throw reaching wasm: numbers, points
 #[cfg(feature = "render")]
 mod render; // `render` and `transformBuffer`: the kept picture and the moved bodies
+#[cfg(feature = "render")]
+mod texture; // `setTexture`: the object's image drawn under the cells
 mod trace; // `outlineFromAlpha` and `islandsFromAlpha`: rings traced from a sprite
 mod types; // the TypeScript types of the JS objects taken and returned
 mod views; // zero-copy typed-array views into wasm memory

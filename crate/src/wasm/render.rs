@@ -13,7 +13,7 @@ use super::views::{view_clamped, view_f64};
 use super::Fracture;
 use crate::error::Num;
 use crate::fracture;
-use crate::render::{BodyTransform, Pixmap, Renderer, Style, View};
+use crate::render::{BodyTransform, Pixmap, Renderer, Style, Texture, View};
 
 /// The largest picture [`Fracture::render`] makes, in pixels (an 8K screen's worth).
 const MAX_PIXELS: u64 = 1 << 25;
@@ -45,6 +45,11 @@ impl Picture {
             transforms: Vec::new(),
             copied_rows: Vec::new(),
         }
+    }
+
+    /// Draws with `texture` from now on (`None`: the flat colours).
+    pub fn set_texture(&mut self, texture: Option<Texture>) {
+        self.renderer.set_texture(texture);
     }
 
     /// Whether `v` is a view of exactly `transform_rows` (made by `transformBuffer` and
@@ -90,14 +95,20 @@ impl Picture {
         if !reuse {
             self.pixmap = None; // free the old picture before making the new one
             self.pixmap = Pixmap::new(width, height);
+            let texture = self.renderer.texture().cloned();
             self.renderer = Renderer::new();
+            self.renderer.set_texture(texture);
         }
         let Some(pixmap) = self.pixmap.as_mut() else {
             return Err(bad(format!("cannot make a {width}×{height} picture")));
         };
         let view = View::of(fracture, width, height);
+        let style = match self.renderer.texture() {
+            Some(_) => Style::textured(),
+            None => Style::default(),
+        };
         self.renderer
-            .render_into(pixmap, fracture, &Style::default(), &view, &self.transforms);
+            .render_into(pixmap, fracture, &style, &view, &self.transforms);
         Ok(view_clamped(pixmap.data()))
     }
 }
@@ -105,14 +116,15 @@ impl Picture {
 #[wasm_bindgen]
 impl Fracture {
     /// Draws the current state (green main body, yellow fragments, dark cracks, tips as
-    /// dots), the outline fitted into `width × height` pixels, y flipped. `transforms`
-    /// moves bodies: rows of `body, dx, dy, angle` (turned by `angle` radians
-    /// counter-clockwise about the body's centroid, then moved by `(dx, dy)`, world units);
-    /// a body without a row stays in place. A `Float64Array` from `transformBuffer` is read
-    /// in place; any other is copied once into that buffer (no allocation per frame).
-    /// Returns RGBA bytes (opaque, so straight alpha as `ImageData` wants) as a zero-copy
-    /// view, valid until the next call that can allocate. Throws, drawing nothing, for a
-    /// bad size or a bad row.
+    /// dots; with a texture from `setTexture`, each piece its part of the image with a
+    /// darker rim along its broken edges), the outline fitted into `width × height`
+    /// pixels, y flipped. `transforms` moves bodies: rows of `body, dx, dy, angle`
+    /// (turned by `angle` radians counter-clockwise about the body's centroid, then moved
+    /// by `(dx, dy)`, world units); a body without a row stays in place. A `Float64Array`
+    /// from `transformBuffer` is read in place; any other is copied once into that buffer
+    /// (no allocation per frame). Returns RGBA bytes (opaque, so straight alpha as
+    /// `ImageData` wants) as a zero-copy view, valid until the next call that can
+    /// allocate. Throws, drawing nothing, for a bad size or a bad row.
     pub fn render(
         &mut self,
         width: u32,

@@ -92,9 +92,15 @@ pub fn falling(f: &Fracture) -> Vec<BodyTransform> {
 /// The scene's frames, one after every action that moves time: `(time, picture)`,
 /// each drawn by a fresh renderer with the brick texture, the fragments falling.
 pub fn frames(style: &Style) -> Vec<(f64, Pixmap)> {
+    frames_in(style, |_| view())
+}
+
+/// The scene's frames as [`frames`] draws them, in the view `view_of` gives for the object
+/// (`WIDTH × HEIGHT` pixels).
+pub fn frames_in(style: &Style, view_of: impl Fn(&Fracture) -> View) -> Vec<(f64, Pixmap)> {
     let scenario = Scenario::from_json(SCENARIO).expect("the scenario parses");
     let mut f = scenario.build().expect("the scenario builds");
-    let (view, texture) = (view(), texture());
+    let (view, texture) = (view_of(&f), texture());
     let mut out = Vec::new();
     for (i, action) in scenario.actions.iter().enumerate() {
         scenario.apply(&mut f, i).expect("the action applies");
@@ -107,4 +113,12 @@ pub fn frames(style: &Style) -> Vec<(f64, Pixmap)> {
         }
     }
     out
+}
+
+/// The scene's frames as the JS API's `render(WIDTH, HEIGHT, transforms)` draws them with
+/// the brick texture set: the object fitted into the picture (`View::of`). Their goldens,
+/// `tests/golden/texture_fitted_*.png`, are what `tests/wasm/texture.test.mjs` compares
+/// the wasm package's pictures with.
+pub fn fitted_frames() -> Vec<(f64, Pixmap)> {
+    frames_in(&Style::textured(), |f| View::of(f, WIDTH, HEIGHT))
 }
