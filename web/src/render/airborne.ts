@@ -1,5 +1,5 @@
 // The pieces drawn moved (falling, or at rest where they fell): small ones by hand, large
-// ones as canvas paths with borders and rims.
+// ones as canvas paths with borders and rims (or, with an image, their part of it).
 
 import { MOTION, rigidOfMotion } from '../physics';
 import type { Airborne } from '../physics';
@@ -7,10 +7,16 @@ import type { Frame } from './frame';
 import type { Points } from './front';
 import type { PiecePaths } from './piece-paths';
 import { SmallPieces } from './small-pieces';
-import { COLORS } from './style';
+import { COLORS, RIM_WIDTH } from './style';
+import { paintImage } from './texture';
 
 /** With many pieces in the air, one smaller than this (radius, CSS px) is rasterised by hand. */
 const SMALL_PIECE = 30;
+/**
+ * With an image, only pieces smaller than this are rasterised by hand (in their colour
+ * under the image): a larger one shows its part of the image, as the engine draws it.
+ */
+const SMALL_TEXTURED_PIECE = 8;
 /** Beyond this many pieces in the air, the small ones are rasterised by hand. */
 const MANY_PIECES = 80;
 
@@ -41,7 +47,8 @@ export class Airborne2D {
     if (Airborne2D.byHand(fr)) {
       large = this.largeList;
       this.largeList.length = 0;
-      this.small.drawPieces(fr, fr.flying, SMALL_PIECE * dpr, this.largeList, tips);
+      const small = fr.texture ? SMALL_TEXTURED_PIECE : SMALL_PIECE;
+      this.small.drawPieces(fr, fr.flying, small * dpr, this.largeList, tips);
     } else fr.flying.forEach((a, i) => rigidOfMotion(fr.motion, MOTION * i, a.rigid));
     if (large.length === 0) return;
 
@@ -50,16 +57,29 @@ export class Airborne2D {
     const s = view.scale;
     for (const a of large) {
       const cells = fr.bodies.cells(a.piece.body);
-      const polygons = this.paths.cells(geometry, a.piece, cells), rim = this.paths.rim(geometry, a.piece, cells);
+      const rim = this.paths.rim(geometry, a.piece, cells);
       view.apply(ctx, a.rigid);
       // Debris fades out.
       ctx.globalAlpha = a.alpha;
-      ctx.fillStyle = COLORS.fragment;
-      ctx.fill(rim); // the same area as its cells' polygons, with far fewer edges
-      if (cells.length > 1) {
-        ctx.strokeStyle = COLORS.border;
-        ctx.lineWidth = (0.8 * dpr) / s;
-        ctx.stroke(polygons);
+      if (fr.texture) {
+        // Its part of the image, and its rim along the edges it broke off along: a line
+        // twice the rim's width, clipped to the piece.
+        ctx.save();
+        ctx.clip(rim);
+        paintImage(ctx, fr.texture);
+        ctx.strokeStyle = COLORS.rim;
+        ctx.lineWidth = (2 * RIM_WIDTH * dpr) / s;
+        ctx.lineCap = 'round';
+        ctx.stroke(this.paths.broken(geometry, a.piece, cells));
+        ctx.restore();
+      } else {
+        ctx.fillStyle = COLORS.fragment;
+        ctx.fill(rim); // the same area as its cells' polygons, with far fewer edges
+        if (cells.length > 1) {
+          ctx.strokeStyle = COLORS.border;
+          ctx.lineWidth = (0.8 * dpr) / s;
+          ctx.stroke(this.paths.cells(geometry, a.piece, cells));
+        }
       }
       ctx.strokeStyle = COLORS.crack;
       ctx.lineWidth = Math.min(1.5 * dpr, fr.widths.crack) / s;

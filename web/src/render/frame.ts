@@ -7,6 +7,7 @@ import type { View } from '../view';
 import type { BodyIndex } from './body-index';
 import type { Geometry } from './geometry';
 import { COLORS } from './style';
+import type { SpriteTexture } from './texture';
 import type { Widths } from './style';
 
 /** A `fragment_detached` event, as the page logs it. */
@@ -66,6 +67,11 @@ export interface Frame {
    */
   motion: Float64Array;
   time: number;
+  /**
+   * The object's image, or null for the flat colours: with one, every piece is filled with
+   * its part of the image, cell borders are left out and broken edges get a darker rim.
+   */
+  texture: SpriteTexture | null;
   widths: Widths;
   /** Whether a body is a fragment that physics moves (it is drawn where physics has it). */
   falling: (body: number) => boolean;

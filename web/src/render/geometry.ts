@@ -149,6 +149,29 @@ export class Geometry {
   }
 
   /**
+   * The sides of a set of cells towards cells not in it — the edges it broke off along,
+   * not the outline — as separate segments (a textured piece's rim is drawn along them).
+   */
+  brokenPath(cells: ArrayLike<number>): Path2D {
+    const sides = this.sides(), xy = this.coords, off = this.offsets;
+    const mine = (this.marked ??= new Uint8Array(this.cellCount));
+    for (let i = 0; i < cells.length; i++) mine[cells[i]!] = 1;
+    const p = new Path2D();
+    for (let i = 0; i < cells.length; i++) {
+      const c = cells[i]!, a = off[c]!, b = off[c + 1]!;
+      for (let k = a; k < b; k++) {
+        const other = sides[k]!;
+        if (other < 0 || mine[other]) continue;
+        const n = k + 1 < b ? k + 1 : a;
+        p.moveTo(xy[2 * k]!, xy[2 * k + 1]!);
+        p.lineTo(xy[2 * n]!, xy[2 * n + 1]!);
+      }
+    }
+    for (let i = 0; i < cells.length; i++) mine[cells[i]!] = 0;
+    return p;
+  }
+
+  /**
    * For every polygon side (indexed like the points: side k runs from point k to the
    * next point of its cell) the cell on its other side, or −1 on the outline. Neighbouring
    * cells share their corner points exactly; corners are matched by a hash of their bits.

@@ -14,6 +14,7 @@
 // - `spans`, `piece-raster`: the hand rasteriser of the small pieces in the air.
 // - `small-pieces`: its layer, put onto the canvas tile by tile.
 // - `piece-paths`: each piece's paths, kept by body id.
+// - `texture`: the object's image, how it lies on the pieces, each cell's colour under it.
 // - `airborne`: the pieces in the air, small ones by hand, large ones as paths.
 // - `canvas2d`: the Canvas 2D renderer.
 // - `skia`: the tiny-skia renderer.
@@ -26,3 +27,5 @@ export { Geometry } from './geometry';
 export { PiecePaths } from './piece-paths';
 export { SkiaRenderer } from './skia';
 export { COLORS, widthsFor } from './style';
+export { spriteTexture } from './texture';
+export type { SpriteTexture } from './texture';

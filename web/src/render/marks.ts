@@ -1,6 +1,7 @@
-// The marks layer: what only grows as time runs forward — the object, its cell borders
-// and outline, whole cracks and each fragment (yellow at rest, or the hole it leaves when
-// it falls) — painted once into a sheet in the order the engine reported them. Seeking
+// The marks layer: what only grows as time runs forward — the object (flat green with its
+// cell borders, or its image), its outline, whole cracks and each fragment (yellow at
+// rest, or the hole it leaves when it falls; with an image, a darker rim along the broken
+// edges instead of the yellow) — painted once into a sheet in the order the engine reported them. Seeking
 // back repaints the sheet from the log in the same order, so a picture is the same
 // however its time was reached.
 
@@ -8,7 +9,8 @@ import { stage } from './frame';
 import type { Frame, Mark } from './frame';
 import type { Geometry } from './geometry';
 import { Sheet } from './layers';
-import { COLORS } from './style';
+import { COLORS, RIM_WIDTH } from './style';
+import { paintImage } from './texture';
 
 /** Marks painted into the layer together: whole buckets of this many, counted in log order. */
 const BUCKET = 24;
@@ -133,10 +135,22 @@ function batch(fr: Frame, marks: readonly Mark[], from: number, to: number, pain
   return out;
 }
 
-/** Paints a batch: fragment cells (yellow with borders, or holes), rims, cracks. */
+/**
+ * Paints a batch: fragment cells (yellow with borders, or holes), rims, cracks. With an
+ * image the fragments keep it, and the rims are shaded first, twice the rim's width: at
+ * rest both pieces' rims; with gravity the holes, filled after, cover the half on their
+ * side, leaving the rim of what remains.
+ */
 function paintBatch(ctx: CanvasRenderingContext2D, fr: Frame, b: Batch): void {
   const s = fr.view.scale;
-  if (b.cells) {
+  if (fr.texture && b.rim) {
+    ctx.strokeStyle = COLORS.rim;
+    ctx.lineWidth = (2 * RIM_WIDTH * fr.dpr) / s;
+    ctx.lineCap = 'butt';
+    ctx.stroke(b.rim);
+  }
+  // (At rest with an image, fragments keep it: their cells are not filled.)
+  if (b.cells && (fr.gravity || !fr.texture)) {
     if (fr.gravity) {
       ctx.fillStyle = COLORS.background;
       ctx.fill(b.cells);
@@ -194,12 +208,20 @@ export class Marks {
     ctx.fillRect(0, 0, st.w, st.h);
     this.sheet.world(fr);
     const s = fr.view.scale;
-    ctx.fillStyle = COLORS.main;
-    ctx.fill(fr.geometry.outlinePath2D(), 'evenodd');
-    ctx.strokeStyle = COLORS.border;
-    ctx.lineWidth = (0.8 * fr.dpr) / s;
-    ctx.lineJoin = 'round';
-    ctx.stroke(fr.geometry.bordersPath());
+    if (fr.texture) {
+      // The image, and no cell borders: the pattern is not seen until it cracks.
+      ctx.save();
+      ctx.clip(fr.geometry.outlinePath2D(), 'evenodd');
+      paintImage(ctx, fr.texture);
+      ctx.restore();
+    } else {
+      ctx.fillStyle = COLORS.main;
+      ctx.fill(fr.geometry.outlinePath2D(), 'evenodd');
+      ctx.strokeStyle = COLORS.border;
+      ctx.lineWidth = (0.8 * fr.dpr) / s;
+      ctx.lineJoin = 'round';
+      ctx.stroke(fr.geometry.bordersPath());
+    }
     ctx.strokeStyle = COLORS.outline;
     ctx.lineWidth = (1.5 * fr.dpr) / s;
     ctx.stroke(fr.geometry.outlinePath2D());
@@ -215,7 +237,7 @@ export class Marks {
       else hi = mid;
     }
     const v = fr.view, st = v.stage;
-    const key = `${st.w}x${st.h}:${v.scale}:${v.ox}:${v.oy}:${fr.geometry.id}:${fr.logEpoch}:${fr.gravity ? 1 : 0}:${fr.widths.crack}`;
+    const key = `${st.w}x${st.h}:${v.scale}:${v.ox}:${v.oy}:${fr.geometry.id}:${fr.logEpoch}:${fr.gravity ? 1 : 0}:${fr.widths.crack}:${fr.texture?.id ?? 0}`;
     if (key !== this.key || this.upTo > n) {
       this.reset(fr);
       this.key = key;

@@ -15,6 +15,7 @@ interface Entry {
   piece: Piece;
   polygons: Kept | null;
   rim: Kept | null;
+  broken: Kept | null;
 }
 
 /** `kept` if it was made for `cells` cells, else a new path from `make`. */
@@ -49,10 +50,16 @@ export class PiecePaths {
     return (e.rim = keptFor(e.rim, cells.length, () => geometry.boundaryPath(cells))).path;
   }
 
+  /** The sides `cells` (the cells `piece`'s body has now) broke off along (see `Geometry.brokenPath`). */
+  broken(geometry: Geometry, piece: Piece, cells: Uint32Array): Path2D {
+    const e = this.entry(piece);
+    return (e.broken = keptFor(e.broken, cells.length, () => geometry.brokenPath(cells))).path;
+  }
+
   private entry(piece: Piece): Entry {
     let e = this.byBody.get(piece.body);
     if (!e || e.piece !== piece) {
-      e = { piece, polygons: null, rim: null };
+      e = { piece, polygons: null, rim: null, broken: null };
       this.byBody.set(piece.body, e);
     }
     return e;

@@ -8,6 +8,7 @@ import type { View } from '../view';
 import type { Frame } from './frame';
 import type { Points } from './front';
 import { Spans } from './spans';
+import { cellColours } from './texture';
 
 /** Tiles of the hand-rasterised layer that are cleared and uploaded as a unit (px). */
 export const TILE = 32;
@@ -139,7 +140,7 @@ export class PieceRaster {
    * others into `large`. A pixel is a piece's if its centre is between the leftmost and
    * rightmost crossing of its row's centre line with the cell's sides.
    */
-  paint(fr: Pick<Frame, 'view' | 'geometry' | 'bodies' | 'dpr' | 'motion'>, pieces: readonly Airborne[], limit: number, large: Airborne[]): void {
+  paint(fr: Pick<Frame, 'view' | 'geometry' | 'bodies' | 'dpr' | 'motion' | 'texture'>, pieces: readonly Airborne[], limit: number, large: Airborne[]): void {
     PieceRaster.large(fr.motion, pieces, fr.view.scale, limit, large);
     this.small(fr, pieces.length, limit);
   }
@@ -161,12 +162,14 @@ export class PieceRaster {
   }
 
   /** Rasterises the first `count` pieces of the frame's motion rows smaller than `limit` (radius, canvas px). */
-  private small(fr: Pick<Frame, 'view' | 'geometry' | 'bodies' | 'dpr' | 'motion'>, count: number, limit: number): void {
+  private small(fr: Pick<Frame, 'view' | 'geometry' | 'bodies' | 'dpr' | 'motion' | 'texture'>, count: number, limit: number): void {
     const st = fr.view.stage, w = this.width, h = this.height;
     const px = this.pixels, v = fr.view;
     const coords = fr.geometry.coords, offsets = fr.geometry.offsets;
     const start = fr.bodies.start, list = fr.bodies.list;
     const mo = fr.motion, sc = v.scale, rimFrom = 5 * fr.dpr, sp = this.spans;
+    // With an image, a piece takes the colour of the image under its first cell.
+    const colours = fr.texture ? cellColours(fr.geometry, fr.texture) : null;
     for (let p = 0; p < count; p++) {
       // The piece's body, motion and flight constants from its row (the objects lie
       // scattered over the heap, their numbers boxed: reading them cost more than
@@ -176,8 +179,9 @@ export class PieceRaster {
       if (!(radius * sc < limit)) continue; // (a large piece: see `large`)
       const co = mo[m + M_COS]!, si = mo[m + M_SIN]!;
       // Its colours at its opacity (debris fades; the layer's pixels are not premultiplied).
+      const from = start[body]!, to = start[body + 1]!;
       const opacity = Math.round(255 * mo[m + M_ALPHA]!) << 24;
-      const yellow = (opacity | YELLOW24) >>> 0, dark = (opacity | DARK24) >>> 0;
+      const fill = (opacity | (colours ? colours[list[from]!]! : YELLOW24)) >>> 0, dark = (opacity | DARK24) >>> 0;
       // world → stage pixels: (ox + s·x', oy − s·y') − stage origin
       const ax = sc * co, bx = -sc * si, cx = sc * mo[m + M_TX]! + v.ox - st.x;
       const ay = -sc * si, by = -sc * co, cy = -sc * mo[m + M_TY]! + v.oy - st.y;
@@ -185,8 +189,7 @@ export class PieceRaster {
       // Wholly off the stage (its cells are all within `radius` of where it broke off's centre): nothing to write.
       const mx = ax * fcx + bx * fcy + cx, my = ay * fcx + by * fcy + cy;
       if (my - reach > h || my + reach < 0 || mx - reach > w || mx + reach < 0) continue;
-      const from = start[body]!, to = start[body + 1]!;
-      // A piece a few pixels wide is a yellow speck; larger ones get a dark rim, worked out
+      // A piece a few pixels wide is a speck of its colour; larger ones get a dark rim, worked out
       // from the spans of its rows if it is one cell, else in a mask of its box.
       const rimmed = radius * sc >= rimFrom, oneCell = to - from === 1, rimRows = rimmed && oneCell;
       const keepRuns = rimmed && !oneCell;
@@ -223,12 +226,12 @@ export class PieceRaster {
             if (hi < lo) for (let col = base + first, end = base + last; col <= end; col++) px[col] = dark;
             else {
               for (let col = base + first, end = base + lo; col < end; col++) px[col] = dark;
-              for (let col = base + lo, end = base + hi; col <= end; col++) px[col] = yellow;
+              for (let col = base + lo, end = base + hi; col <= end; col++) px[col] = fill;
               for (let col = base + hi + 1, end = base + last; col <= end; col++) px[col] = dark;
             }
             continue;
           }
-          for (let col = base + first, end = base + last; col <= end; col++) px[col] = yellow;
+          for (let col = base + first, end = base + last; col <= end; col++) px[col] = fill;
           if (keepRuns) {
             if (runCount + 2 > this.runs.length) this.runs = grown(this.runs, 2 * this.runs.length);
             this.runs[runCount++] = base + first;

@@ -10,7 +10,12 @@ export const COLORS = {
   crack: 'rgb(24,20,18)',
   tip: 'rgb(214,38,38)',
   arrow: 'rgb(225,90,20)',
+  /** A textured piece's rim along its broken edges: its cross-section, shading the image (the engine's `Style::textured()`). */
+  rim: 'rgba(16,10,6,0.47)',
 } as const;
+
+/** Width of a textured piece's rim, inward from the broken edge, in CSS px (the engine's 3 px). */
+export const RIM_WIDTH = 3;
 
 /** Line widths in canvas pixels. */
 export interface Widths {
