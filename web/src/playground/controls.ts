@@ -11,11 +11,15 @@ import { byId, errorText } from './dom';
 import type { DrawingMode } from './drawing';
 import type { Messages } from './messages';
 import type { Scene } from './scene';
+import type { Sprite } from './sprite';
 
 /** What the controls ask of the page. */
 export interface ControlsHost {
-  /** Makes a new object for `s`; on failure reports it (into `problems` if given) and keeps the old one. */
-  rebuild(s: Settings, problems?: string[]): boolean;
+  /**
+   * Makes a new object for `s` (from `sprite` if given, null: the shape; the sprite shown
+   * now when left out); on failure reports it (into `problems` if given) and keeps the old one.
+   */
+  rebuild(s: Settings, problems?: string[], sprite?: Sprite | null): boolean;
   isPlaying(): boolean;
   setPlaying(on: boolean): void;
   stepForward(): void;
@@ -127,12 +131,12 @@ export class Controls {
     return v;
   }
 
-  /** Rebuilds with one setting changed; the control shows the outcome. */
-  private rebuildWith(el: HTMLElement, change: (s: Settings) => void): void {
+  /** Rebuilds with one setting changed (and the sprite, if given); the control shows the outcome. */
+  private rebuildWith(el: HTMLElement, change: (s: Settings) => void, sprite?: Sprite | null): void {
     const s = cloneSettings(this.settings);
     change(s);
     const problems: string[] = [];
-    if (this.host.rebuild(s, problems)) {
+    if (this.host.rebuild(s, problems, sprite)) {
       this.verdict(el, null);
       this.messages.hide();
     } else {
@@ -152,7 +156,8 @@ export class Controls {
         this.drawing.start();
         return;
       }
-      this.rebuildWith(shape, (s) => (s.shape = name));
+      // (A shape replaces the sprite.)
+      this.rebuildWith(shape, (s) => (s.shape = name), null);
     });
     button('draw').addEventListener('click', () => (this.drawing.active ? this.drawing.finish() : this.drawing.start()));
     const cell = input('cell');

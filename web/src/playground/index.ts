@@ -9,6 +9,8 @@
 // - `frame-loop`: stepping and drawing once per animation frame, and their timings.
 // - `picture`: the renderers and the `Frame` each draws; `overlay`: what is drawn over it.
 // - `controls`: the panel; `readout`: the readout strip and the timeline.
+// - `sprite-picker`: the sprite controls and a dropped PNG; `sprite`: a sprite as the
+//   object (its traced outline, its image); `sprites`: the samples, drawn at load.
 // - `input`: the pointer and the keys; `strike`: a strike from the page (through a
 //   piece's motion onto the piece); `drawing`: drawing an outline of one's own.
 // - `messages`: the message line; `url`: the address that reproduces the scene; `png`:
@@ -22,6 +24,7 @@ import type { Settings } from '../settings';
 import type { Pt } from '../shapes';
 import type { Rect } from '../view';
 import { Controls, directionOf } from './controls';
+import { errorText } from './dom';
 import type { ControlsHost } from './controls';
 import { DrawingMode } from './drawing';
 import type { DrawingHost } from './drawing';
@@ -38,6 +41,10 @@ import { Probe } from './probe';
 import { Readout } from './readout';
 import { Scene } from './scene';
 import { Screen } from './screen';
+import { isSampleName, sampleSprite } from './sprite';
+import type { Sprite } from './sprite';
+import { SpritePicker } from './sprite-picker';
+import type { SpriteHost } from './sprite-picker';
 import { Striker } from './strike';
 import { installTestHook } from './test-hook';
 import type { HookTarget, PieceState, PlaygroundState } from './test-hook';
@@ -46,7 +53,23 @@ import { UrlSync } from './url';
 /** A ball thrown by a drag flies at this many world units per second per world unit dragged. */
 const THROW_PER_SECOND = 8;
 
-export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHost, HookTarget {
+/** The sprite a query string names (`sprite=`, and `texture=0` for the flat colours), or null. */
+function spriteFromQuery(search: string, problems: string[]): { sprite: Sprite | null; textured: boolean } {
+  const q = new URLSearchParams(search), name = q.get('sprite'), textured = q.get('texture') !== '0';
+  if (name === null) return { sprite: null, textured };
+  if (!isSampleName(name)) {
+    problems.push(`unknown sprite "${name}" (glass, bricks or tablet; a dropped image cannot be in a URL)`);
+    return { sprite: null, textured };
+  }
+  try {
+    return { sprite: sampleSprite(name), textured };
+  } catch (e) {
+    problems.push(`sprite "${name}": ${errorText(e)}`);
+    return { sprite: null, textured };
+  }
+}
+
+export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHost, SpriteHost, HookTarget {
   private readonly screen = new Screen();
   private readonly probe = new Probe();
   private readonly messages = new Messages(() => this.drawing.active);
@@ -57,6 +80,7 @@ export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHo
   private readonly input: Input;
   private readonly striker: Striker;
   private readonly controls: Controls;
+  private readonly picker: SpritePicker;
   private readonly readout: Readout;
   private readonly url: UrlSync;
 
@@ -71,20 +95,24 @@ export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHo
     this.url = new UrlSync(this.scene, () => this.loop.playing);
     this.striker = new Striker(this.scene, this.screen, this.messages, () => this.url.schedule());
     this.controls = new Controls(this.scene, this.messages, this.drawing, this);
+    this.picker = new SpritePicker(this.scene, this.messages, this);
     this.readout = new Readout(this.scene, this.loop);
 
     this.controls.build();
+    this.picker.build();
     this.resize();
     new ResizeObserver(() => this.resize()).observe(this.screen.canvas);
     window.addEventListener('resize', () => this.resize());
 
     const problems = [...parsed.problems];
-    if (!this.rebuild(this.scene.settings, problems)) {
+    const linked = spriteFromQuery(location.search, problems);
+    this.scene.textured = linked.textured;
+    if (!this.rebuild(this.scene.settings, problems, linked.sprite)) {
       const fallback = cloneSettings(DEFAULTS);
       fallback.renderer = this.scene.settings.renderer;
       fallback.autoplay = this.scene.settings.autoplay;
       this.scene.settings = fallback;
-      this.rebuild(fallback, problems);
+      this.rebuild(fallback, problems, null);
     } else {
       this.scene.restoreStrikes(parsed.settings.strikes, parsed.settings.t, problems);
     }
@@ -98,8 +126,8 @@ export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHo
 
   // ---------------------------------------------------------------- the object and time
 
-  rebuild(s: Settings, problems?: string[]): boolean {
-    const problem = this.scene.build(s);
+  rebuild(s: Settings, problems?: string[], sprite: Sprite | null = this.scene.sprite): boolean {
+    const problem = this.scene.build(s, sprite);
     if (problem !== null) {
       if (problems) problems.push(problem);
       else this.messages.show(problem);
@@ -109,14 +137,19 @@ export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHo
     this.updateView();
     this.scene.afterTimeChange('seek');
     this.url.schedule();
+    this.picker.sync();
     return true;
+  }
+
+  useSprite(sprite: Sprite | null): boolean {
+    return this.rebuild(this.scene.settings, undefined, sprite);
   }
 
   useOutline(outline: Pt[]): boolean {
     const s = cloneSettings(this.scene.settings);
     s.shape = 'custom';
     s.custom = outline;
-    return this.rebuild(s);
+    return this.rebuild(s, undefined, null);
   }
 
   reset(): void {
@@ -276,8 +309,9 @@ export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHo
   copyLink(): void {
     this.url.write();
     const url = location.href;
+    const dropped = this.scene.sprite !== null && this.scene.sprite.sample === null;
     navigator.clipboard.writeText(url).then(
-      () => this.messages.show('Link copied: it reproduces this scene.', 'info'),
+      () => this.messages.show(dropped ? 'Link copied, without the dropped image: an image cannot be in a URL.' : 'Link copied: it reproduces this scene.', 'info'),
       () => this.messages.show(`Copy this link: ${url}`, 'info', 0),
     );
   }
@@ -285,7 +319,7 @@ export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHo
   exportPng(): void {
     const view = this.screen.view;
     if (!view) return;
-    const name = `kiretsu-${this.scene.settings.shape}-t${Math.round(this.scene.fracture?.time ?? 0)}.png`;
+    const name = `kiretsu-${this.scene.sprite?.sample ?? (this.scene.sprite ? 'sprite' : this.scene.settings.shape)}-t${Math.round(this.scene.fracture?.time ?? 0)}.png`;
     exportPng(this.screen.canvas, view.stage, name, () => this.messages.show('Could not make the PNG.'));
   }
 
@@ -332,6 +366,9 @@ export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHo
       balls: physics ? [...physics.balls].length : 0,
       message: this.messages.text,
       frames: this.loop.frames,
+      sprite: this.scene.sprite ? (this.scene.sprite.sample ?? 'dropped') : null,
+      textured: this.scene.texture() !== null,
+      rings: f?.outlineRings().length ?? 0,
     };
   }
 

@@ -70,6 +70,7 @@ export class Picture {
       gone: air.gone,
       motion: air.motion,
       time: f.time,
+      texture: scene.texture(),
       widths: widthsFor((s.cell * view.scale) / screen.dpr, screen.dpr),
       falling: (body) => scene.falling(body),
       ...(probe.profile ? { profile: probe.profile } : {}),

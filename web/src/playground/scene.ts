@@ -1,5 +1,5 @@
 // The object and what happens to it: the engine's fracture object built from the
-// settings, its geometry, the history of strikes, cracks and fragments, the physics that
+// settings (or from a sprite: its traced outline, its image as the texture), its geometry, the history of strikes, cracks and fragments, the physics that
 // moves the pieces that broke off, and the body of every cell now. Every change of world
 // time goes through here (step, seek, strike, replay), so the page's logs and the physics
 // follow the engine's: a step steps physics too (and a ball's contact becomes a strike),
@@ -11,6 +11,7 @@ import type { Hit } from 'kiretsu/rapier';
 import { Physics, warmRapier } from '../physics';
 import type { RapierModule } from '../physics';
 import { BodyIndex, Geometry } from '../render';
+import type { SpriteTexture } from '../render';
 import { cloneSettings } from '../settings';
 import type { Settings, StrikeRecord } from '../settings';
 import { bottomAnchors, counterClockwise, shapeOutline } from '../shapes';
@@ -20,6 +21,7 @@ import { errorText, fmt } from './dom';
 import { History } from './history';
 import { InFlight } from './in-flight';
 import type { Probe } from './probe';
+import type { Sprite } from './sprite';
 
 /** The most cells the playground builds (the engine allows far more; a page should not). */
 const MAX_PLAYGROUND_CELLS = 250_000;
@@ -35,7 +37,13 @@ export interface SceneEvents {
   report(text: string): void;
 }
 
-function outlineOf(s: Settings): Pt[] {
+/** The outer ring of the object: the sprite's, else the settings' shape. */
+function outlineOf(s: Settings, sprite: Sprite | null): Pt[] {
+  if (sprite) {
+    const ring = sprite.rings[0]!, out: Pt[] = [];
+    for (let i = 0; i + 1 < ring.length; i += 2) out.push([ring[i]!, ring[i + 1]!]);
+    return out;
+  }
   return s.shape === 'custom' ? counterClockwise(s.custom) : shapeOutline(s.shape);
 }
 
@@ -58,6 +66,10 @@ export class Scene {
   settings: Settings;
   fracture: Fracture | null = null;
   geometry: Geometry | null = null;
+  /** The sprite the object was made from, or null (the settings' shape). */
+  sprite: Sprite | null = null;
+  /** Whether a sprite's object is drawn with its image (else in the flat colours). */
+  textured = true;
   /** The physics of the pieces (stepped and kept up to date only with gravity on). */
   physics: Physics | null = null;
   readonly history = new History();
@@ -80,9 +92,12 @@ export class Scene {
     this.settings = settings;
   }
 
-  /** Makes a new fracture object for `s`; on failure says why and keeps the old one. */
-  build(s: Settings): string | null {
-    const outline = outlineOf(s);
+  /**
+   * Makes a new fracture object for `s`, from `sprite` if given (its outline instead of
+   * the shape's); on failure says why and keeps the old one.
+   */
+  build(s: Settings, sprite: Sprite | null): string | null {
+    const outline = outlineOf(s, sprite);
     const tooMany = tooManyCells(s, outline);
     if (tooMany !== null) return tooMany;
     const options: FractureOptions = {
@@ -97,12 +112,14 @@ export class Scene {
     if (s.anchor) options.anchors = bottomAnchors(outline, s.cell);
     let f: Fracture;
     try {
-      f = new Fracture(outline, options);
+      f = new Fracture(sprite ? sprite.rings : outline, options);
     } catch (e) {
       return errorText(e);
     }
     this.fracture?.free();
     this.fracture = f;
+    this.sprite = sprite;
+    this.applyTexture();
     const geometry = (this.geometry = new Geometry(f));
     // Its look-up tables are built after this task, not in a strike's first frame; so is
     // Rapier's optimised code.
@@ -119,6 +136,26 @@ export class Scene {
     this.history.reset(Math.max(s.alpha, s.beta, s.gamma));
     this.owner = f.cellBodies().slice();
     return null;
+  }
+
+  /** The texture drawn now: the sprite's image when it is shown, else null. */
+  texture(): SpriteTexture | null {
+    return this.sprite && this.textured ? this.sprite.texture : null;
+  }
+
+  /** Shows the sprite's image on the object, or the flat colours. */
+  setTextured(on: boolean): void {
+    this.textured = on;
+    this.applyTexture();
+    this.events.changed();
+  }
+
+  /** Gives the engine's picture (the tiny-skia renderer) the texture drawn now. */
+  private applyTexture(): void {
+    const f = this.fracture, tex = this.texture();
+    if (!f) return;
+    if (tex) f.setTexture(tex.pixels.data, tex.pixels.width, tex.pixels.height, new Float64Array(tex.rect));
+    else f.setTexture(null);
   }
 
   /** Turns gravity on or off: on, the physics is built again from the bodies now, every piece in its place. */

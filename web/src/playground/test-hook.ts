@@ -30,6 +30,12 @@ export interface PlaygroundState {
   balls: number;
   message: string | null;
   frames: number;
+  /** The sample sprite the object is made from, 'dropped' for a dropped image, or null (a shape). */
+  sprite: string | null;
+  /** Whether the object is drawn with its sprite's image. */
+  textured: boolean;
+  /** The object's outline rings: the outer one and its holes. */
+  rings: number;
 }
 
 /** A piece physics moves: its body, cells, where its centroid is, its lowest point and a point inside it (world units). */

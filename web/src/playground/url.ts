@@ -1,5 +1,7 @@
 // The page's address follows the scene (a moment after each change), so a link
-// reproduces it: the settings, the strikes and, when paused, the time shown.
+// reproduces it: the settings, a sample sprite's name, the strikes and, when paused, the
+// time shown. A dropped image cannot be in it: then the link holds the settings alone
+// (its strikes were on the image's outline).
 
 import { cloneSettings, toQuery } from '../settings';
 import type { Scene } from './scene';
@@ -17,11 +19,17 @@ export class UrlSync {
 
   write(): void {
     const scene = this.scene, strikes = scene.history.strikes;
-    const s = cloneSettings(scene.settings);
-    s.strikes = strikes.map((k) => ({ ...k }));
-    s.t = this.playing() || !scene.fracture || strikes.length === 0 ? null : scene.fracture.time;
+    const s = cloneSettings(scene.settings), sprite = scene.sprite, dropped = sprite !== null && sprite.sample === null;
+    s.strikes = dropped ? [] : strikes.map((k) => ({ ...k }));
+    s.t = dropped || this.playing() || !scene.fracture || strikes.length === 0 ? null : scene.fracture.time;
     s.autoplay = scene.settings.autoplay;
-    const q = toQuery(s);
+    const params = new URLSearchParams(toQuery(s));
+    if (sprite?.sample) {
+      params.set('sprite', sprite.sample);
+      if (!scene.textured) params.set('texture', '0');
+    }
+    const text = params.toString().replace(/%2C/g, ',').replace(/%3B/g, ';');
+    const q = text.length > 0 ? `?${text}` : '';
     if (q !== location.search) history.replaceState(null, '', `${location.pathname}${q}${location.hash}`);
   }
 }
