@@ -368,7 +368,7 @@ export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHo
       frames: this.loop.frames,
       sprite: this.scene.sprite ? (this.scene.sprite.sample ?? 'dropped') : null,
       textured: this.scene.texture() !== null,
-      rings: f?.outlineRings().length ?? 0,
+      rings: this.scene.geometry?.outline.length ?? 0,
     };
   }
 
