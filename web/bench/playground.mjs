@@ -15,9 +15,13 @@
 //                                                 # (the first warms V8's optimising tiers up)
 //   node web/bench/playground.mjs --cpu 20        # the 20 functions taking most time (V8's
 //                                                 # sampling profiler over every round)
+//   node web/bench/playground.mjs --query 'sprite=bricks&cell=2.4'   # another scene: the
+//                                                 # page's URL parameters, over these
+//   node web/bench/playground.mjs --query 'sprite=bricks&texture=0' --query 'sprite=bricks'
+//                                                 # two scenes side by side
 //
-// With several --dist directories the rounds alternate between them (A B A B …), so
-// load that comes and goes falls on both alike. Without --dist the page is built first
+// With several --dist directories (or --query scenes) the rounds alternate between them
+// (A B A B …), so load that comes and goes falls on both alike. Without --dist the page is built first
 // (tsc + vite into web/dist; the wasm package must be in pkg/).
 import { execFileSync } from 'node:child_process';
 import os from 'node:os';
@@ -26,7 +30,7 @@ import { chromium } from 'playwright-core';
 import { CHROMIUM, CHROMIUM_ARGS, root, serve } from '../../tests/wasm/harness.mjs';
 
 function parseArgs(argv) {
-  const o = { rounds: 5, renderers: ['2d', 'skia'], dists: null, frames: 1500, profile: false, cpu: 0, warm: false, budget: null };
+  const o = { rounds: 5, renderers: ['2d', 'skia'], dists: null, frames: 1500, profile: false, cpu: 0, warm: false, budget: null, queries: [] };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i], v = () => argv[++i] ?? '';
     if (a === '--rounds') o.rounds = Number(v());
@@ -37,6 +41,7 @@ function parseArgs(argv) {
     else if (a === '--warm') o.warm = true;
     else if (a === '--budget') o.budget = Number(v());
     else if (a === '--cpu') o.cpu = Number(v());
+    else if (a === '--query') o.queries.push(v());
     else throw new Error(`unknown argument ${a}; see the head of web/bench/playground.mjs`);
   }
   if (!(o.rounds >= 1 && o.frames >= 1)) throw new Error('--rounds and --frames take positive numbers');
@@ -52,16 +57,20 @@ if (!opts.dists) {
 }
 
 const servers = await Promise.all(opts.dists.map((d) => serve(d)));
+/** What the rounds alternate between: each build with each scene. */
+const variants = opts.dists.flatMap((dist, d) => (opts.queries.length > 0 ? opts.queries : ['']).map((query) => ({ dist, url: () => servers[d].url, query })));
 const browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS, headless: true });
 
 /** One round: a fresh page, the strike, then every frame until nothing moves (or `frames`). */
-async function round(url, renderer, warm) {
+async function round(url, renderer, warm, extra) {
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, deviceScaleFactor: 1 });
   const page = await context.newPage();
   const errors = [];
   page.on('pageerror', (e) => errors.push(e.message));
   page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-  await page.goto(`${url}/?cell=2.2&reach=inf&renderer=${renderer}&gravity=1${opts.budget === null ? '' : `&budget=${opts.budget}`}`);
+  const query = new URLSearchParams(`cell=2.2&reach=inf&renderer=${renderer}&gravity=1${opts.budget === null ? '' : `&budget=${opts.budget}`}`);
+  for (const [k, v] of new URLSearchParams(extra)) query.set(k, v);
+  await page.goto(`${url}/?${query}`);
   await page.waitForFunction(() => window.__kiretsu?.ready === true, null, { timeout: 30_000 });
   await page.evaluate(() => {
     window.__kiretsu.pause();
@@ -145,12 +154,12 @@ function topFunctions(profiles, n) {
 const load0 = os.loadavg()[0];
 const results = [];
 for (const renderer of opts.renderers) {
-  const runs = opts.dists.map(() => []);
+  const runs = variants.map(() => []);
   for (let r = 0; r < opts.rounds; r++) {
-    for (let d = 0; d < opts.dists.length; d++) runs[d].push(await round(servers[d].url, renderer, opts.warm));
+    for (let d = 0; d < variants.length; d++) runs[d].push(await round(variants[d].url(), renderer, opts.warm, variants[d].query));
   }
-  for (let d = 0; d < opts.dists.length; d++) {
-    const rs = runs[d];
+  for (let d = 0; d < variants.length; d++) {
+    const rs = runs[d], { dist, query } = variants[d];
     const n = Math.min(...rs.map((x) => x.frames.length));
     if (Math.max(...rs.map((x) => x.frames.length)) !== n) throw new Error('rounds played different numbers of frames: the replay is not deterministic');
     // Frame i's least time over the rounds: what it costs when the machine leaves it alone.
@@ -160,7 +169,7 @@ for (const renderer of opts.renderers) {
       if (fs.length === 0) continue;
       const perRound = rs.map((x) => x.frames.filter(pick)).map((xs) => median(xs.map((f) => f.ms)));
       results.push({
-        renderer, dist: opts.dists[d], phase, frames: fs.length, cells: best[0].cells,
+        renderer, dist, query, phase, frames: fs.length, cells: best[0].cells,
         flying: Math.max(...fs.map((f) => f.flying)),
         bestMean: sum(fs.map((f) => f.ms)) / fs.length,
         bestMedian: median(fs.map((f) => f.ms)),
@@ -169,11 +178,11 @@ for (const renderer of opts.renderers) {
         over16: fs.filter((f) => f.ms > 16).length,
       });
     }
-    if (opts.cpu > 0) results.push({ renderer, dist: opts.dists[d], cpu: topFunctions(rs.map((x) => x.cpu), opts.cpu) });
+    if (opts.cpu > 0) results.push({ renderer, dist, query, cpu: topFunctions(rs.map((x) => x.cpu), opts.cpu) });
     if (opts.profile) {
       const keys = Object.keys(rs[0].profile ?? {}).filter((k) => k !== 'frames');
       const prof = Object.fromEntries(keys.map((k) => [k, Math.min(...rs.map((x) => x.profile[k] ?? Infinity))]));
-      results.push({ renderer, dist: opts.dists[d], profile: prof });
+      results.push({ renderer, dist, query, profile: prof });
     }
   }
 }
@@ -182,9 +191,10 @@ await Promise.all(servers.map((s) => s.close()));
 
 const name = (r) => (r === '2d' ? 'Canvas 2D' : 'tiny-skia');
 const load = `${load0.toFixed(1)} → ${os.loadavg()[0].toFixed(1)}`;
-console.log(`playground replay: ${results[0]?.cells ?? '?'}-cell slab struck once (reach ∞), gravity on (Rapier, debris budget ${opts.budget ?? 'the default'}), 1280×720 at DPR 1, headless Chromium (software raster), ${os.cpus().length} cores (${os.cpus()[0]?.model ?? '?'}), load average ${load}, ${opts.rounds} rounds; frame work = step() with its queries + Rapier's step + the whole drawing, rasterised`);
+console.log(`playground replay: ${results[0]?.cells ?? '?'}-cell ${opts.queries.length > 0 ? `scene (${opts.queries.join(' | ')})` : 'slab'} struck once (reach ∞), gravity on (Rapier, debris budget ${opts.budget ?? 'the default'}), 1280×720 at DPR 1, headless Chromium (software raster), ${os.cpus().length} cores (${os.cpus()[0]?.model ?? '?'}), load average ${load}, ${opts.rounds} rounds; frame work = step() with its queries + Rapier's step + the whole drawing, rasterised`);
 for (const r of results) {
-  const where = opts.dists.length > 1 ? ` [${path.relative(process.cwd(), r.dist) || '.'}]` : '';
+  const where = [opts.dists.length > 1 ? path.relative(process.cwd(), r.dist) || '.' : '', opts.queries.length > 1 ? r.query : '']
+    .filter((x) => x !== '').map((x) => ` [${x}]`).join('');
   if (r.cpu) {
     console.log(`  ${name(r.renderer)} sampled CPU time by function (self), ms per round of ${r.cpu.total.toFixed(0)} ms${where}:`);
     for (const [k, ms] of r.cpu.rows) console.log(`    ${ms.toFixed(1).padStart(7)}  ${k}`);
