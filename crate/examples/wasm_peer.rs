@@ -9,7 +9,9 @@
 
 use std::time::Instant;
 
-use kiretsu::{EventKind, Fracture, Frame, Geometry, Model, Options, Pattern, Polygons};
+use kiretsu::{
+    BodiesGeometry, EventKind, Fracture, Frame, Geometry, Model, Options, Pattern, Polygons,
+};
 
 const CELL: f64 = 10.0;
 
@@ -135,7 +137,18 @@ fn geometry(f: &Fracture) -> String {
         }
         best = best.min(ms(t));
     }
-    format!(r#""fragments":{},"runs":7,"total":{best}"#, fragments.len())
+    let mut all = BodiesGeometry::new();
+    let mut batch = f64::INFINITY;
+    for _ in 0..7 {
+        let t = Instant::now();
+        g.bodies_geometry(f, Some(&fragments), 8, Frame::Centroid, &mut all)
+            .expect("bodies");
+        batch = batch.min(ms(t));
+    }
+    format!(
+        r#""fragments":{},"runs":7,"total":{best},"batch":{batch}"#,
+        fragments.len()
+    )
 }
 
 /// One run of frames at 10k cells: the strike, then step + queries until the tips stop.

@@ -47,7 +47,9 @@ pub use fracture::{
     Anchor, BodyInfo, EventIter, Events, Fracture, Material, Model, Options, StrikeInfo, Tip,
     SURFACE_TOLERANCE,
 };
-pub use geometry::{Frame, Geometry, MassProperties, Mesh, Polygons, DEFAULT_MAX_VERTICES};
+pub use geometry::{
+    BodiesGeometry, Frame, Geometry, MassProperties, Mesh, Polygons, DEFAULT_MAX_VERTICES,
+};
 pub use outline::{Outline, ToOutline, MIN_EXTENT};
 pub use pattern::{Cell, Edge, Pattern, MAX_CELLS, MAX_GRID};
 pub use rng::Rng;

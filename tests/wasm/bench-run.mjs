@@ -130,7 +130,8 @@ export function run({ Fracture, outlineFromAlpha }, { buildRuns = 5, frameCells 
     const main = f.bodyMain();
     const fragments = [];
     for (let b = 0; b < main.length; b++) if (!main[b]) fragments.push(b);
-    const best = { total: Infinity, mass: Infinity, outline: Infinity, parts: Infinity };
+    const best = { total: Infinity, mass: Infinity, outline: Infinity, parts: Infinity, batch: Infinity };
+    const ids = new Uint32Array(fragments);
     const time = (key, fn) => {
       const t0 = now();
       for (const b of fragments) fn(b);
@@ -145,6 +146,10 @@ export function run({ Fracture, outlineFromAlpha }, { buildRuns = 5, frameCells 
       time('mass', (b) => f.massProperties(b));
       time('outline', (b) => f.bodyOutline(b));
       time('parts', (b) => f.convexParts(b, 8, 'centroid'));
+      const t0 = now();
+      const all = f.bodiesGeometry(ids, 8, 'centroid');
+      best.batch = Math.min(best.batch, now() - t0);
+      corners += all.parts.offsets.length + all.ringStarts.length;
     }
     if (!(corners > 0)) throw new Error('bad geometry');
     geometry = { cells: f.cellCount, fragments: fragments.length, runs: geometryRuns, ...best };

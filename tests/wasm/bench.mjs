@@ -62,6 +62,8 @@ const g = c.geometry10k;
 console.log(`  body geometry of every fragment at ${g.cells} cells (${g.fragments} fragments; massProperties, bodyOutline, ` +
   `convexParts(b, 8, 'centroid') each), fastest of ${g.runs}: ${ms(g.total)} in total (alone: mass ${ms(g.mass)}, ` +
   `outline ${ms(g.outline)}, parts ${ms(g.parts)})` + (native ? `; native ${ms(native.geometry10k.total)}` : ''));
+console.log(`  the same in one bodiesGeometry(fragments, 8, 'centroid') call, fastest of ${g.runs}: ${ms(g.batch)}` +
+  (native ? `; native ${ms(native.geometry10k.batch)}` : ''));
 c.trace512.forEach((t, i) => {
   console.log(`  outlineFromAlpha of a 512×512 sprite (a pane with two holes), tolerance ${t.tolerance}: ${t.rings} rings, ` +
     `${t.points} points; min ${ms(t.min)}, median ${ms(t.p50)} (${t.n} runs; Node min ${ms(node.trace512[i].min)})`);

@@ -128,6 +128,35 @@ test('the arrays are laid out as the .d.ts says, and the main body is the whole 
   g.free();
 });
 
+test('bodiesGeometry gives each body what massProperties, convexParts and bodyOutline give it, in one call', () => {
+  const g = shattered();
+  g.seek(200); // partly broken: bodies of one cell and of many
+  const slice = (p, from, to) => {
+    const offsets = p.offsets.slice(from, to + 1);
+    return { coords: p.coords.slice(2 * offsets[0], 2 * offsets.at(-1)), offsets: offsets.map((o) => o - offsets[0]) };
+  };
+  const main = g.bodyMain();
+  const fragments = new Uint32Array([...main.keys()].filter((b) => !main[b]));
+  assert.ok(fragments.length > 20 && fragments.length === g.bodyCount - 1);
+  for (const [ids, max, frame] of [[undefined, undefined, undefined], [fragments, 4, 'centroid'], [[...fragments].reverse().concat([0]), 8, 'world']]) {
+    const all = g.bodiesGeometry(ids, max, frame);
+    const want = ids ?? g.bodies().map((_, i) => i);
+    assert.deepEqual([...all.bodies], [...want]);
+    assert.equal(all.partStarts.length, want.length + 1);
+    assert.equal(all.ringStarts.length, want.length + 1);
+    for (const [i, b] of [...all.bodies].entries()) {
+      const m = g.massProperties(b);
+      assert.deepEqual([all.area[i], all.centroids[2 * i], all.centroids[2 * i + 1], all.inertia[i]], [m.area, ...m.centroid, m.inertia]);
+      assert.deepEqual(slice(all.parts, all.partStarts[i], all.partStarts[i + 1]), g.convexParts(b, max, frame), `body ${b}'s parts`);
+      assert.deepEqual(slice(all.outlines, all.ringStarts[i], all.ringStarts[i + 1]), g.bodyOutline(b), `body ${b}'s rings`);
+    }
+  }
+  const none = g.bodiesGeometry([]);
+  assert.deepEqual([none.bodies.length, none.parts.offsets.length, none.partStarts.length], [0, 1, 1]);
+  assert.deepEqual(g.bodiesGeometry(null), g.bodiesGeometry());
+  g.free();
+});
+
 test('the arrays are fresh copies: not views of wasm memory, unchanged by later calls and by memory growth', () => {
   const f = shattered();
   const ring = f.bodyOutline(3), parts = f.convexParts(3), mesh = f.mesh();

@@ -111,6 +111,22 @@ impl BodyFinder {
             fill[b as usize] += 1;
         }
     }
+
+    /// Every cell of `f` grouped by body now, and where each body's group starts (one
+    /// entry more than there are bodies), taken out of the finder so the `Geometry` can be
+    /// used while they are read; [`put_groups`](Self::put_groups) gives their memory back.
+    pub(super) fn take_groups(&mut self, f: &Fracture) -> (Vec<u32>, Vec<u32>) {
+        self.group_all(f);
+        (
+            std::mem::take(&mut self.grouped),
+            std::mem::take(&mut self.group_starts),
+        )
+    }
+
+    /// Gives back what [`take_groups`](Self::take_groups) took.
+    pub(super) fn put_groups(&mut self, grouped: Vec<u32>, starts: Vec<u32>) {
+        (self.grouped, self.group_starts) = (grouped, starts);
+    }
 }
 
 /// Whether cell `c` exists and is in `body` now.
@@ -179,16 +195,14 @@ impl Geometry {
     ) -> Result<(), Error> {
         let p = fracture.pattern();
         let Some(body) = body else {
-            self.bodies.group_all(fracture);
-            let grouped = std::mem::take(&mut self.bodies.grouped);
-            let starts = std::mem::take(&mut self.bodies.group_starts);
+            let (grouped, starts) = self.bodies.take_groups(fracture);
             let bodies: Vec<&[u32]> = starts
                 .windows(2)
                 .map(|w| &grouped[w[0] as usize..w[1] as usize])
                 .collect();
             let result = self.mesh(p, &bodies, uv_rect, out);
             drop(bodies);
-            (self.bodies.grouped, self.bodies.group_starts) = (grouped, starts);
+            self.bodies.put_groups(grouped, starts);
             return result;
         };
         self.with_body(fracture, body, |g, cells| g.mesh(p, &[cells], uv_rect, out))

@@ -24,6 +24,7 @@
 //! # Ok::<(), kiretsu::Error>(())
 //! ```
 
+mod batch;
 mod bodies;
 mod mass;
 mod mesh;
@@ -37,6 +38,7 @@ mod turn;
 
 use glam::DVec2;
 
+pub use batch::BodiesGeometry;
 pub use mass::MassProperties;
 pub use mesh::Mesh;
 pub use polygons::Polygons;

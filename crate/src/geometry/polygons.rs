@@ -59,6 +59,14 @@ impl Polygons {
         self.offsets.push(0);
     }
 
+    /// Appends every polygon of `other`.
+    pub(super) fn append(&mut self, other: &Polygons) {
+        let base = self.points.len() as u32;
+        self.points.extend_from_slice(&other.points);
+        self.offsets
+            .extend(other.offsets.iter().skip(1).map(|&o| base + o));
+    }
+
     /// Appends the polygon of point indices `poly`, shifted by `-origin`.
     #[inline]
     pub(super) fn push(&mut self, points: &[DVec2], poly: &[u32], origin: DVec2) {

@@ -22,7 +22,7 @@ use super::js::{is_array, kiretsu_copy_f64};
 use super::read::{describe, expect_number, length, read, reason};
 use super::Fracture;
 use crate::error::Num;
-use crate::{Frame, Geometry, Mesh, Polygons, DEFAULT_MAX_VERTICES};
+use crate::{BodiesGeometry, Frame, Geometry, Mesh, Polygons, DEFAULT_MAX_VERTICES};
 
 #[wasm_bindgen(typescript_custom_section)]
 const TYPES: &'static str = r#"
@@ -72,6 +72,24 @@ export interface BodyMesh {
   /** The body ids, in mesh order. */
   bodies: Uint32Array;
 }
+
+/**
+ * What a physics engine takes of many bodies, from one call: body `bodies[i]` has area
+ * `area[i]`, centroid `centroids[2i], centroids[2i + 1]` and polar moment of area
+ * `inertia[i]` (as `massProperties`), its convex parts are polygons `partStarts[i] ..
+ * partStarts[i + 1]` of `parts` (as `convexParts`) and its outline rings polygons
+ * `ringStarts[i] .. ringStarts[i + 1]` of `outlines` (as `bodyOutline`). Fresh copies.
+ */
+export interface BodiesGeometry {
+  bodies: Uint32Array;
+  area: Float64Array;
+  centroids: Float64Array;
+  inertia: Float64Array;
+  parts: Polygons;
+  partStarts: Uint32Array;
+  outlines: Polygons;
+  ringStarts: Uint32Array;
+}
 "#;
 
 // The outputs are handed over as one object each, built by JS, which copies each array out
@@ -106,6 +124,17 @@ export function kiretsu_polygons(memory, coords, coordCount, offsets, offsetCoun
   const v = memoryViews(memory);
   return { coords: copyF64(v.f64, coords >>> 3, coordCount), offsets: copyU32(v.u32, offsets >>> 2, offsetCount) };
 }
+export function kiretsu_bodies_geometry(memory, at) {
+  const v = memoryViews(memory);
+  const d = v.u32.subarray(at >>> 2, (at >>> 2) + 20);
+  const polygons = (k) => ({ coords: copyF64(v.f64, d[k] >>> 3, d[k + 1]), offsets: copyU32(v.u32, d[k + 2] >>> 2, d[k + 3]) });
+  return {
+    bodies: copyU32(v.u32, d[0] >>> 2, d[1]), area: copyF64(v.f64, d[2] >>> 3, d[3]),
+    centroids: copyF64(v.f64, d[4] >>> 3, d[5]), inertia: copyF64(v.f64, d[6] >>> 3, d[7]),
+    parts: polygons(8), partStarts: copyU32(v.u32, d[12] >>> 2, d[13]),
+    outlines: polygons(14), ringStarts: copyU32(v.u32, d[18] >>> 2, d[19]),
+  };
+}
 export function kiretsu_mass(area, x, y, inertia) {
   return { area, centroid: [x, y], inertia };
 }
@@ -129,6 +158,9 @@ extern "C" {
         offsets: u32,
         offset_count: u32,
     ) -> JsValue;
+    /// A `BodiesGeometry` object holding copies of the arrays whose byte addresses and
+    /// lengths are the 20 `u32`s at byte `at` of `memory` (see `Scratch::batch_to_js`).
+    fn kiretsu_bodies_geometry(memory: &JsValue, at: u32) -> JsValue;
     /// A `MassProperties` object.
     fn kiretsu_mass(area: f64, x: f64, y: f64, inertia: f64) -> JsValue;
     /// A `BodyMesh` object holding copies of the arrays at the given byte addresses of
@@ -166,6 +198,12 @@ struct Scratch {
     uvs: Vec<f32>,
     ranges: Vec<u32>,
     ids: Vec<u32>,
+    batch: BodiesGeometry,
+    /// The batch's mass properties as `BodiesGeometry` has them, and where each array is.
+    area: Vec<f64>,
+    centroids: Vec<f64>,
+    inertia: Vec<f64>,
+    descriptor: Vec<u32>,
 }
 
 impl Scratch {
@@ -175,6 +213,36 @@ impl Scratch {
         let (coords, coord_count) = place(self.polygons.coords());
         let (offsets, offset_count) = place(&self.polygons.offsets);
         kiretsu_polygons(memory, coords, coord_count, offsets, offset_count)
+    }
+
+    /// A `BodiesGeometry` object holding copies of `self.batch`.
+    fn batch_to_js(&mut self) -> JsValue {
+        let b = &self.batch;
+        self.area.clear();
+        self.centroids.clear();
+        self.inertia.clear();
+        for m in &b.mass {
+            self.area.push(m.area);
+            self.centroids.extend([m.centroid.x, m.centroid.y]);
+            self.inertia.push(m.inertia);
+        }
+        let places = [
+            place(&b.bodies),
+            place(&self.area),
+            place(&self.centroids),
+            place(&self.inertia),
+            place(b.parts.coords()),
+            place(&b.parts.offsets),
+            place(&b.part_starts),
+            place(b.outlines.coords()),
+            place(&b.outlines.offsets),
+            place(&b.ring_starts),
+        ];
+        self.descriptor.clear();
+        self.descriptor
+            .extend(places.iter().flat_map(|&(at, n)| [at, n]));
+        let memory = self.memory.get_or_insert_with(wasm_bindgen::memory);
+        kiretsu_bodies_geometry(memory, place(&self.descriptor).0)
     }
 }
 
@@ -203,6 +271,35 @@ fn body_id(v: &JsValue) -> Result<u32, JsError> {
     }
     Ok(x as u32)
 }
+
+/// Body ids: a `Uint32Array`, or an array whose items are each a body id.
+fn body_ids(v: &JsValue) -> Result<Vec<u32>, JsError> {
+    let cannot = |e: JsValue| bad(format!("cannot read the bodies: {}", reason(&e)));
+    let ids: Vec<u32> = if v.is_instance_of::<js_sys::Uint32Array>() {
+        let copy = kiretsu_copy_f64(v).map_err(cannot)?;
+        copy.to_vec().into_iter().map(|x| x as u32).collect()
+    } else if is_array(v).map_err(cannot)? {
+        let n = length(v, || "the bodies".into())?;
+        if n > MAX_BODY_IDS {
+            return Err(bad(format!(
+                "the bodies must be at most {MAX_BODY_IDS} ids, got {n}"
+            )));
+        }
+        (0..n)
+            .map(|i| body_id(&read(v, &i.into(), || format!("body {i} of the list"))?))
+            .collect::<Result<_, _>>()?
+    } else {
+        return Err(bad(format!(
+            "the bodies must be a Uint32Array or an array of body ids, got {}",
+            describe(v)
+        )));
+    };
+    Ok(ids)
+}
+
+/// The most ids an array of bodies may list (more than any object has bodies; a
+/// `Uint32Array` is as long as its memory allows).
+const MAX_BODY_IDS: u32 = 1 << 24;
 
 /// `maxVertices`: an integer ≥ 3, [`DEFAULT_MAX_VERTICES`] when absent.
 fn max_vertices(v: Option<JsValue>) -> Result<usize, JsError> {
@@ -337,6 +434,37 @@ impl Fracture {
                 .body_mass_properties(&self.inner, body)
                 .map_err(js_error)?;
             Ok(kiretsu_mass(m.area, m.centroid.x, m.centroid.y, m.inertia))
+        })
+    }
+
+    /// The mass properties, convex parts and outline rings of each of `bodies` now (a
+    /// `Uint32Array` or an array of body ids; every body in id order when omitted or
+    /// `null`) in one call, as `massProperties`, `convexParts(body, maxVertices, frame)`
+    /// and `bodyOutline` give them one body at a time: what a physics engine takes of the
+    /// fragments a frame or a whole shattering breaks off. Fresh copies. Throws for bad
+    /// ids, `maxVertices` or `frame`, or an id the object does not have.
+    #[wasm_bindgen(js_name = bodiesGeometry, unchecked_return_type = "BodiesGeometry")]
+    pub fn js_bodies_geometry(
+        &self,
+        #[wasm_bindgen(unchecked_optional_param_type = "Uint32Array | number[] | null")]
+        bodies: Option<JsValue>,
+        #[wasm_bindgen(js_name = maxVertices, unchecked_optional_param_type = "number")]
+        max_vertices: Option<JsValue>,
+        #[wasm_bindgen(unchecked_optional_param_type = "'world' | 'centroid'")] frame: Option<
+            JsValue,
+        >,
+    ) -> Result<JsValue, JsError> {
+        let bodies = bodies
+            .filter(|v| !v.is_undefined() && !v.is_null())
+            .map(|v| body_ids(&v))
+            .transpose()?;
+        let max = self::max_vertices(max_vertices)?;
+        let frame = self::frame(frame)?;
+        with_scratch(|s| {
+            s.geometry
+                .bodies_geometry(&self.inner, bodies.as_deref(), max, frame, &mut s.batch)
+                .map_err(js_error)?;
+            Ok(s.batch_to_js())
         })
     }
 

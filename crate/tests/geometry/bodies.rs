@@ -4,7 +4,9 @@
 //! object in between — one kept workspace throughout, so a stale answer would show.
 
 use kiretsu::scenario::State;
-use kiretsu::{Error, Fracture, Frame, Geometry, Mesh, Polygons, DEFAULT_MAX_VERTICES};
+use kiretsu::{
+    BodiesGeometry, Error, Fracture, Frame, Geometry, Mesh, Polygons, DEFAULT_MAX_VERTICES,
+};
 
 use super::fracture;
 use super::shapes::*;
@@ -37,12 +39,63 @@ fn check_by_id(g: &mut Geometry, f: &Fracture, what: &str) -> usize {
         fresh.mesh(p, &[cells], None, &mut want_mesh).unwrap();
         assert_eq!(got_mesh, want_mesh, "{what}: mesh");
     }
+    check_batch(g, f, None, what);
+    // Some bodies, in another order, one twice.
+    let some: Vec<u32> = (0..bodies.len() as u32)
+        .rev()
+        .step_by(2)
+        .chain([0])
+        .collect();
+    check_batch(g, f, Some(&some), what);
     let lists: Vec<&[u32]> = bodies.iter().map(|b| &b.cells[..]).collect();
     let rect = Some((glam::DVec2::new(-5.0, 10.0), glam::DVec2::new(300.0, 90.0)));
     g.body_mesh(f, None, rect, &mut got_mesh).unwrap();
     fresh.mesh(p, &lists, rect, &mut want_mesh).unwrap();
     assert_eq!(got_mesh, want_mesh, "{what}: the mesh of every body");
     bodies.len()
+}
+
+/// `bodies_geometry` of `ids` (every body for `None`) with `g`, against a fresh workspace
+/// given each body's cells, at both vertex limits and in both frames.
+fn check_batch(g: &mut Geometry, f: &Fracture, ids: Option<&[u32]>, what: &str) {
+    let (p, bodies) = (f.pattern(), f.bodies());
+    let mut fresh = Geometry::new();
+    let mut want = Polygons::new();
+    let mut batch = BodiesGeometry::new();
+    for max in [3, DEFAULT_MAX_VERTICES] {
+        for frame in [Frame::World, Frame::Centroid] {
+            let what = format!("{what}: batch of {ids:?} ({max}, {frame:?})");
+            g.bodies_geometry(f, ids, max, frame, &mut batch).unwrap();
+            let all: Vec<u32> = (0..bodies.len() as u32).collect();
+            assert_eq!(batch.bodies, ids.unwrap_or(&all), "{what}");
+            assert_eq!(batch.part_starts.len(), batch.len() + 1, "{what}");
+            assert_eq!(batch.ring_starts.len(), batch.len() + 1, "{what}");
+            for (i, &b) in batch.bodies.iter().enumerate() {
+                let cells = &bodies[b as usize].cells;
+                assert_eq!(
+                    batch.mass[i],
+                    fresh.mass_properties(p, cells).unwrap(),
+                    "{what}"
+                );
+                fresh.convex_parts(p, cells, max, frame, &mut want).unwrap();
+                let parts = batch.part_starts[i] as usize..batch.part_starts[i + 1] as usize;
+                let got: Vec<_> = parts.map(|k| batch.parts.polygon(k)).collect();
+                assert_eq!(
+                    got,
+                    want.iter().collect::<Vec<_>>(),
+                    "{what}: body {b}'s parts"
+                );
+                fresh.outline(p, cells, &mut want).unwrap();
+                let rings = batch.ring_starts[i] as usize..batch.ring_starts[i + 1] as usize;
+                let got: Vec<_> = rings.map(|k| batch.outlines.polygon(k)).collect();
+                assert_eq!(
+                    got,
+                    want.iter().collect::<Vec<_>>(),
+                    "{what}: body {b}'s rings"
+                );
+            }
+        }
+    }
 }
 
 #[test]
@@ -124,6 +177,18 @@ fn a_body_the_object_does_not_have_is_an_error_and_writes_nothing() {
         "the UV rectangle must be finite with a positive width and height, got (0, 0) to (10, 0)"
     );
     assert_eq!(mesh, mesh_before);
+    let mut batch = BodiesGeometry::new();
+    g.bodies_geometry(&f, None, 8, Frame::World, &mut batch)
+        .unwrap();
+    let batch_before = batch.clone();
+    let e = g.bodies_geometry(&f, Some(&[0, 1]), 8, Frame::World, &mut batch);
+    assert_eq!(e.unwrap_err().to_string(), one);
+    let e = g.bodies_geometry(&f, Some(&[0]), 2, Frame::World, &mut batch);
+    assert_eq!(
+        e.unwrap_err().to_string(),
+        "max_vertices must be at least 3, got 2"
+    );
+    assert_eq!(batch, batch_before);
 
     f.strike([200.0, 190.0], [0.0, -1.0], None).unwrap();
     f.propagate(4000.0).unwrap();
