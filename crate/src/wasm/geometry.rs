@@ -16,7 +16,8 @@ use std::cell::RefCell;
 use wasm_bindgen::prelude::*;
 
 use super::glue::{bad, js_error};
-use super::read::{describe, expect_number, rect};
+use super::js::{is_array, kiretsu_copy_f64};
+use super::read::{describe, expect_number, length, read, reason, rect};
 use super::Fracture;
 use crate::error::Num;
 use crate::{BodiesGeometry, Frame, Geometry, Mesh, Polygons, DEFAULT_MAX_VERTICES};
