@@ -272,6 +272,54 @@ pub enum Error {
         /// Its upper corner.
         max: [f64; 2],
     },
+    /// A strike id the object does not have.
+    NoSuchStrike {
+        /// The id given.
+        strike: u32,
+        /// How many strikes are recorded (ids `0..count`).
+        count: usize,
+    },
+    /// A refinement factor outside (0, 1).
+    BadRefineFactor {
+        /// The value given.
+        value: f64,
+    },
+    /// A refinement floor (the smallest cell size) that is not a positive number.
+    BadRefineFloor {
+        /// The value given.
+        value: f64,
+    },
+    /// A refinement depth beyond [`MAX_REFINE_DEPTH`](crate::MAX_REFINE_DEPTH).
+    RefineDepthLimit {
+        /// The depth asked for.
+        value: u32,
+        /// The deepest taken.
+        limit: u32,
+    },
+    /// A refinement asked of an object made without the `refine` option.
+    RefineOff,
+    /// A refinement of an object already at its options' deepest level.
+    RefineTooDeep {
+        /// The object's depth.
+        depth: u32,
+        /// The deepest its options allow.
+        max_depth: u32,
+    },
+    /// A refinement whose cell size would fall below the options' floor.
+    RefineBelowFloor {
+        /// The cell size it would have.
+        cell_size: f64,
+        /// The smallest the options allow.
+        min_cell_size: f64,
+    },
+    /// A body whose outline is no valid object outline (its boundary pinches at a point,
+    /// so its rings touch): `error` says how.
+    Unrefinable {
+        /// The body.
+        body: u32,
+        /// What the outline's checks found.
+        error: Box<Error>,
+    },
 }
 
 impl fmt::Display for Error {
@@ -281,6 +329,7 @@ impl fmt::Display for Error {
             .or_else(|| object(self, f))
             .or_else(|| image(self, f))
             .or_else(|| body(self, f))
+            .or_else(|| refine(self, f))
             .unwrap_or_else(|| unreachable!("every error has a message"))
     }
 }
@@ -530,6 +579,52 @@ fn body(e: &Error, f: &mut fmt::Formatter<'_>) -> Option<fmt::Result> {
                 "the texture rectangle must be finite with a positive width and height, \
                  got ({x0}, {y0}) to ({x1}, {y1})"
             )
+        }
+        _ => return None,
+    })
+}
+
+/// The message of an error about refining an object; `None` for the others.
+fn refine(e: &Error, f: &mut fmt::Formatter<'_>) -> Option<fmt::Result> {
+    Some(match e {
+        Error::BadRefineFactor { value } => write!(
+            f,
+            "the refinement factor must be a number between 0 and 1 (both excluded), got {}",
+            Num(*value)
+        ),
+        Error::BadRefineFloor { value } => write!(
+            f,
+            "the refinement's smallest cell size must be a positive number, got {}",
+            Num(*value)
+        ),
+        Error::RefineDepthLimit { value, limit } => write!(
+            f,
+            "the refinement's depth must be at most {limit}, got {value}"
+        ),
+        Error::NoSuchStrike { strike, count } => write!(
+            f,
+            "strike {strike} does not exist: {count} strikes are recorded (ids from 0)"
+        ),
+        Error::RefineOff => write!(
+            f,
+            "this object cannot be refined: it was made without the refine option"
+        ),
+        Error::RefineTooDeep { depth, max_depth } => write!(
+            f,
+            "this object is at refinement depth {depth}, the deepest its options allow \
+             (max depth {max_depth})"
+        ),
+        Error::RefineBelowFloor {
+            cell_size,
+            min_cell_size,
+        } => write!(
+            f,
+            "refining would make cells of size {}, below the smallest allowed ({})",
+            Num(*cell_size),
+            Num(*min_cell_size)
+        ),
+        Error::Unrefinable { body, error } => {
+            write!(f, "body {body} cannot be refined: its outline is invalid ({error})")
         }
         _ => return None,
     })

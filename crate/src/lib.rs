@@ -30,6 +30,7 @@ mod grid;
 mod nonmax;
 mod outline;
 mod pattern;
+mod refine;
 #[cfg(feature = "render")]
 pub mod render;
 mod rng;
@@ -44,12 +45,13 @@ pub mod wasm;
 pub use error::Error;
 pub use events::{Event, EventKind};
 pub use fracture::{
-    Anchor, BodyInfo, EventIter, Events, Fracture, Material, Model, Options, StrikeInfo, Tip,
-    SURFACE_TOLERANCE,
+    Anchor, BodyInfo, EventIter, Events, Fracture, Material, Model, Options, Refine, StrikeInfo,
+    Tip, MAX_REFINE_DEPTH, SURFACE_TOLERANCE,
 };
 pub use geometry::{Frame, Geometry, MassProperties, Mesh, Polygons, DEFAULT_MAX_VERTICES};
 pub use outline::{Outline, ToOutline, MIN_EXTENT};
 pub use pattern::{Cell, Edge, Pattern, MAX_CELLS, MAX_GRID};
+pub use refine::DEBRIS_RADIUS_PER_REACH;
 pub use rng::Rng;
 pub use sampling::Sampler;
 pub use trace::{islands_from_alpha, outline_from_alpha, Rings, MAX_TRACE_PIXELS, MIN_TRACE_AREA};

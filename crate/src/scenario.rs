@@ -30,7 +30,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
 use crate::events::EventKind;
-use crate::fracture::{Anchor, BodyInfo, Fracture, Material, Model, Options};
+use crate::fracture::{Anchor, BodyInfo, Fracture, Material, Model, Options, Refine};
 use crate::geometry::{Frame, Geometry, Polygons, DEFAULT_MAX_VERTICES};
 use crate::outline::{Outline, ToOutline};
 
@@ -58,6 +58,10 @@ pub struct Scenario {
     /// The cells these anchors touch are anchored (points and polylines).
     #[serde(default)]
     pub anchors: Vec<AnchorSpec>,
+    /// How bodies may be refined into objects of their own (`{"factor": 0.4,
+    /// "min_cell_size": 2, "max_depth": 3}`); none by default.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub refine: Option<RefineSpec>,
     /// What to do, in order.
     #[serde(default)]
     pub actions: Vec<Action>,
@@ -292,6 +296,33 @@ pub enum Action {
     Propagate(f64),
     /// Move world time to this time (either way).
     Seek(f64),
+    /// Replace the object by a body's refinement (`Fracture::refine`), struck where the
+    /// blow lands if a strike is given (`Fracture::refine_struck`); later actions act on
+    /// the new object.
+    Refine(RefineAction),
+}
+
+/// A `refine` action: `{"body": 3}`, or `{"body": 3, "strike": {...}}`.
+#[derive(Clone, Debug, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct RefineAction {
+    /// The body refined.
+    pub body: u32,
+    /// The blow carried on into the new object, if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub strike: Option<StrikeSpec>,
+}
+
+/// The `refine` option as a scenario writes it (see [`Refine`]).
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct RefineSpec {
+    /// The refined object's cell size over its parent's, in (0, 1).
+    pub factor: f64,
+    /// The smallest cell size a refinement may make.
+    pub min_cell_size: f64,
+    /// How many times over an object may be refined.
+    pub max_depth: u32,
 }
 
 /// A strike as written in a scenario.
@@ -331,6 +362,11 @@ impl Scenario {
             },
             step_size: self.step_size,
             anchors: self.anchors.iter().map(Anchor::from).collect(),
+            refine: self.refine.map(|r| Refine {
+                factor: r.factor,
+                min_cell_size: r.min_cell_size,
+                max_depth: r.max_depth,
+            }),
         }
     }
 
@@ -348,7 +384,8 @@ impl Scenario {
         Ok(f)
     }
 
-    /// Applies action `i` to `f`; an error names the action.
+    /// Applies action `i` to `f` (a `refine` action puts the new object in its place); an
+    /// error names the action and leaves `f` as it was.
     pub fn apply(&self, f: &mut Fracture, i: usize) -> Result<(), Error> {
         let result = match &self.actions[i] {
             Action::Strike(s) => f.strike(s.point, s.direction, s.reach).map(|_| ()),
@@ -358,6 +395,11 @@ impl Scenario {
             }
             Action::Propagate(d) => f.propagate(*d),
             Action::Seek(t) => f.seek(*t),
+            Action::Refine(RefineAction { body, strike }) => match strike {
+                None => f.refine(*body),
+                Some(s) => f.refine_struck(*body, s.point, s.direction, s.reach),
+            }
+            .map(|child| *f = child),
         };
         result.map_err(|e| Error::Scenario {
             message: format!("action {i}: {e}"),

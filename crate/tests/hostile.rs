@@ -74,6 +74,7 @@ fn options(cell_size: f64) -> Options {
         model: Model::BreakPoints,
         step_size: 4.0,
         anchors: vec![[5.0, 5.0].into()],
+        refine: None,
     }
 }
 

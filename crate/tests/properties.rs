@@ -61,6 +61,7 @@ fn options(model: Model, seed: u64, m: (f64, f64, f64)) -> Options {
         model,
         step_size: 3.0,
         anchors: vec![],
+        refine: None,
     }
 }
 

@@ -86,6 +86,7 @@ fn fragments_detached_at_one_time_are_logged_in_body_order() {
             .into(),
             [within(u, -100.0, 100.0), -0.0].into(),
         ],
+        refine: None,
     };
     let mut f = Fracture::new(&outline, &options).unwrap();
     f.set_material(Material {

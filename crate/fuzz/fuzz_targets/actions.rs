@@ -163,6 +163,7 @@ fuzz_target!(|input: Input| {
                 .into()
             })
             .collect(),
+        refine: None,
     };
     let Ok(mut f) = Fracture::new(&points, &options) else {
         return;

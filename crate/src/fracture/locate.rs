@@ -87,6 +87,14 @@ fn nearest_on_rings<'a>(rings: impl IntoIterator<Item = &'a [DVec2]>, p: DVec2) 
     best
 }
 
+/// The nearest point to `p` on any of the rings (each closed), `None` for no ring.
+pub(crate) fn nearest_point_on_rings<'a>(
+    rings: impl IntoIterator<Item = &'a [DVec2]>,
+    p: DVec2,
+) -> Option<DVec2> {
+    nearest_on_rings(rings, p).map(|n| n.point)
+}
+
 /// How near two points count as one where only rounding parts them: a billionth of a
 /// cell size, or a few ulps of coordinates of `magnitude`.
 pub(super) fn rounding(pattern: &Pattern, magnitude: f64) -> f64 {

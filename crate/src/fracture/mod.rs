@@ -28,6 +28,8 @@ mod event_view;
 mod graph;
 /// Distances and times as integer heap keys.
 mod key;
+/// An object's place among refinements: the root seed and the cell-id path.
+mod lineage;
 /// Where a point lands: in a cell, on the surface within a tolerance, on a given body.
 mod locate;
 /// Strikes on a body the app has moved, mapped back through its transform.
@@ -46,8 +48,9 @@ mod timeline;
 mod world;
 
 pub use event_view::{EventIter, Events};
+pub(crate) use locate::nearest_point_on_rings;
 pub use locate::SURFACE_TOLERANCE;
 pub use object::Fracture;
-pub use options::{Anchor, Material, Model, Options};
+pub use options::{Anchor, Material, Model, Options, Refine, MAX_REFINE_DEPTH};
 pub use queries::{BodyInfo, Tip};
 pub use strike::StrikeInfo;

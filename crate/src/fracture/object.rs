@@ -8,7 +8,8 @@ use crate::pattern::Pattern;
 use super::anchors::anchored_cells;
 use super::bodies::Body;
 use super::graph::Graph;
-use super::options::{check_step_size, Anchor};
+use super::lineage::Lineage;
+use super::options::{check_step_size, Anchor, Refine};
 use super::strike::Strike;
 use super::world::{EdgeState, Hit, NodeState, World};
 use super::{Material, Model, Options};
@@ -24,6 +25,10 @@ pub struct Fracture {
     pub(super) anchors: Vec<Anchor>,
     pub(super) anchored: Vec<bool>,
     pub(super) anchored_cells: u32,
+    /// How its bodies may be refined into objects of their own.
+    pub(super) refine: Option<Refine>,
+    /// Its place among refinements.
+    pub(super) lineage: Lineage,
     /// World time shown: base + steps·Δd, so n steps land exactly on n·Δd.
     pub(super) base: f64,
     pub(super) steps: u64,
@@ -58,28 +63,34 @@ impl Fracture {
     }
 
     /// Builds a fracture object over an already built pattern (patterns are immutable and
-    /// may be cloned to make several objects). `options.cell_size` and `seed` are ignored.
+    /// may be cloned to make several objects). `options.cell_size` and `seed` are ignored;
+    /// the object is at refinement depth 0.
     pub fn from_pattern(pattern: Pattern, options: &Options) -> Result<Fracture, Error> {
         options.material.validate()?;
         check_step_size(options.step_size)?;
+        if let Some(refine) = &options.refine {
+            refine.validate()?;
+        }
         let anchored = anchored_cells(&pattern, &options.anchors)?;
         let anchored_cells = anchored.iter().filter(|&&a| a).count() as u32;
         let world = World::new(&pattern, anchored_cells);
         Ok(Fracture {
             graph: Graph::new(&pattern),
-            pattern,
             material: options.material,
             model: options.model,
             step_size: options.step_size,
             anchors: options.anchors.clone(),
             anchored,
             anchored_cells,
+            refine: options.refine,
+            lineage: Lineage::root(pattern.seed()),
             base: 0.0,
             steps: 0,
             horizon: 0.0,
             strikes: Vec::new(),
             world,
             drained: 0,
+            pattern,
         })
     }
 
@@ -102,6 +113,24 @@ impl Fracture {
     /// The anchors, as given.
     pub fn anchors(&self) -> &[Anchor] {
         &self.anchors
+    }
+    /// How its bodies may be refined (`None`: not at all).
+    pub fn refine_options(&self) -> Option<Refine> {
+        self.refine
+    }
+    /// Its refinement depth: 0 for an object built from an outline or a pattern, one more
+    /// than its parent's for one made by [`refine`](Self::refine).
+    pub fn depth(&self) -> u32 {
+        self.lineage.depth()
+    }
+    /// Its place among refinements.
+    pub(crate) fn lineage(&self) -> &Lineage {
+        &self.lineage
+    }
+    /// The same object placed at `lineage` (what a refinement makes of a new object).
+    pub(crate) fn with_lineage(mut self, lineage: Lineage) -> Fracture {
+        self.lineage = lineage;
+        self
     }
     /// Whether cell `c` is anchored.
     pub fn is_anchored(&self, c: u32) -> bool {
@@ -141,5 +170,6 @@ impl Fracture {
             + w.log.heap_bytes()
             + w.detached.capacity() * std::mem::size_of::<Record>()
             + self.anchored.capacity()
+            + self.lineage.path().len() * 4
     }
 }

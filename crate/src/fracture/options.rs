@@ -80,6 +80,51 @@ pub struct Options {
     /// The cells these anchors touch are anchored: the main body is the one holding them
     /// (a wall's foot: one [`Anchor::Polyline`] along it).
     pub anchors: Vec<Anchor>,
+    /// Whether and how far a body of the object may be refined into an object of its own
+    /// with finer cells ([`Fracture::refine`](crate::Fracture::refine)); `None` (the
+    /// default) keeps every piece final.
+    pub refine: Option<Refine>,
+}
+
+/// The deepest refinement [`Refine::max_depth`] may ask for: a piece of a piece, eight
+/// times over, is far finer than any game shows (at factor 0.4, 1/1500 of the cell size).
+pub const MAX_REFINE_DEPTH: u32 = 8;
+
+/// How a body is refined into a fracture object of its own (SPEC §4b): finer cells, down
+/// to a floor, a limited number of times.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Refine {
+    /// The refined object's cell size is its parent's times this, in (0, 1).
+    pub factor: f64,
+    /// No refined object gets a cell size below this (world units, finite and positive):
+    /// a refinement that would is refused.
+    pub min_cell_size: f64,
+    /// How many times over an object may be refined: the object built from an outline is
+    /// at depth 0, each refinement one deeper, and none goes past `max_depth` (at most
+    /// [`MAX_REFINE_DEPTH`]).
+    pub max_depth: u32,
+}
+
+impl Refine {
+    /// Checks the factor (in (0, 1)), the floor (finite, positive) and the depth (at most
+    /// [`MAX_REFINE_DEPTH`]).
+    pub fn validate(&self) -> Result<(), Error> {
+        if !(self.factor > 0.0 && self.factor < 1.0) {
+            return Err(Error::BadRefineFactor { value: self.factor });
+        }
+        if !(self.min_cell_size.is_finite() && self.min_cell_size > 0.0) {
+            return Err(Error::BadRefineFloor {
+                value: self.min_cell_size,
+            });
+        }
+        if self.max_depth > MAX_REFINE_DEPTH {
+            return Err(Error::RefineDepthLimit {
+                value: self.max_depth,
+                limit: MAX_REFINE_DEPTH,
+            });
+        }
+        Ok(())
+    }
 }
 
 /// What holds the main body in place: every cell it touches is anchored.
@@ -110,17 +155,21 @@ impl Default for Options {
             model: Model::BreakPoints,
             step_size: 4.0,
             anchors: Vec::new(),
+            refine: None,
         }
     }
 }
 
 impl Options {
-    /// Checks everything that needs no pattern: the material, the step size and that each
-    /// anchor is made of finite points, a polyline of two at least (whether it touches the
-    /// object needs the pattern).
+    /// Checks everything that needs no pattern: the material, the step size, the
+    /// refinement and that each anchor is made of finite points, a polyline of two at
+    /// least (whether it touches the object needs the pattern).
     pub(super) fn validate(&self) -> Result<(), Error> {
         self.material.validate()?;
         check_step_size(self.step_size)?;
+        if let Some(refine) = &self.refine {
+            refine.validate()?;
+        }
         for (i, a) in self.anchors.iter().enumerate() {
             a.points(i)?;
         }
