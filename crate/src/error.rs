@@ -624,7 +624,10 @@ fn refine(e: &Error, f: &mut fmt::Formatter<'_>) -> Option<fmt::Result> {
             Num(*min_cell_size)
         ),
         Error::Unrefinable { body, error } => {
-            write!(f, "body {body} cannot be refined: its outline is invalid ({error})")
+            write!(
+                f,
+                "body {body} cannot be refined: its outline is invalid ({error})"
+            )
         }
         _ => return None,
     })

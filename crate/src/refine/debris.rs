@@ -30,12 +30,10 @@ impl Fracture {
     pub fn refine_debris(&self, body: u32, strike: u32) -> Result<Option<Fracture>, Error> {
         let refine = self.refine_options().ok_or(Error::RefineOff)?;
         let strikes = self.strikes();
-        let s = strikes
-            .get(strike as usize)
-            .ok_or(Error::NoSuchStrike {
-                strike,
-                count: strikes.len(),
-            })?;
+        let s = strikes.get(strike as usize).ok_or(Error::NoSuchStrike {
+            strike,
+            count: strikes.len(),
+        })?;
         if body as usize >= self.body_count() {
             return Err(Error::NoSuchBody {
                 body,
@@ -43,12 +41,13 @@ impl Fracture {
             });
         }
         let finer = self.pattern().cell_size() * refine.factor;
-        if self.is_main(body) || self.depth() >= refine.max_depth || finer < refine.min_cell_size
-        {
+        if self.is_main(body) || self.depth() >= refine.max_depth || finer < refine.min_cell_size {
             return Ok(None);
         }
         let (q, distance) = self.nearest_on_body(body, s.point)?;
-        let radius = s.reach.map_or(f64::INFINITY, |r| DEBRIS_RADIUS_PER_REACH * r);
+        let radius = s
+            .reach
+            .map_or(f64::INFINITY, |r| DEBRIS_RADIUS_PER_REACH * r);
         if distance > radius {
             return Ok(None);
         }
@@ -61,7 +60,10 @@ impl Fracture {
     /// The point of body `body` nearest `p` (`p` itself inside it) and its distance.
     fn nearest_on_body(&self, body: u32, p: DVec2) -> Result<(DVec2, f64), Error> {
         let pattern = self.pattern();
-        if pattern.cell_at(p).is_some_and(|c| self.cell_body(c) == body) {
+        if pattern
+            .cell_at(p)
+            .is_some_and(|c| self.cell_body(c) == body)
+        {
             return Ok((p, 0.0));
         }
         let points = pattern.points();
@@ -69,7 +71,13 @@ impl Fracture {
         let polygons: Vec<Vec<DVec2>> = geometry
             .body_cells(self, body)?
             .iter()
-            .map(|&c| pattern.polygon(c).iter().map(|&k| points[k as usize]).collect())
+            .map(|&c| {
+                pattern
+                    .polygon(c)
+                    .iter()
+                    .map(|&k| points[k as usize])
+                    .collect()
+            })
             .collect();
         let q = nearest_point_on_rings(polygons.iter().map(Vec::as_slice), p).unwrap_or(p);
         Ok((q, (p - q).length()))
