@@ -16,7 +16,7 @@ use crate::error::{Error, Num};
 use crate::fracture::{self, Material};
 
 /// A strike's point and direction as JS gives them: four numbers.
-fn strike_numbers(
+pub(super) fn strike_numbers(
     x: &JsValue,
     y: &JsValue,
     dx: &JsValue,
@@ -31,7 +31,7 @@ fn strike_numbers(
 }
 
 /// A strike's reach as JS gives it: a number, or `undefined` or `null` for none.
-fn reach(reach: Option<JsValue>) -> Result<Option<f64>, JsError> {
+pub(super) fn reach(reach: Option<JsValue>) -> Result<Option<f64>, JsError> {
     reach
         .map(|r| {
             r.as_f64().ok_or_else(|| {
@@ -79,6 +79,19 @@ pub struct Fracture {
 }
 
 impl Fracture {
+    /// A core object with fresh buffers for its views.
+    pub(super) fn wrap(inner: fracture::Fracture) -> Fracture {
+        Fracture {
+            inner,
+            cells: CellViews::default(),
+            cracks: Cracks::default(),
+            items: Items::default(),
+            #[cfg(feature = "render")]
+            picture: Picture::new(),
+            frame_ready: false,
+        }
+    }
+
     /// [`js_strike`](Self::js_strike) with typed arguments (for Rust callers).
     pub fn strike(
         &mut self,
@@ -173,15 +186,7 @@ impl Fracture {
         let outline = read_outline(&outline)?;
         let options = self::options(&options.unwrap_or(JsValue::UNDEFINED))?;
         let inner = fracture::Fracture::new(&outline, &options).map_err(js_error)?;
-        Ok(Fracture {
-            inner,
-            cells: CellViews::default(),
-            cracks: Cracks::default(),
-            items: Items::default(),
-            #[cfg(feature = "render")]
-            picture: Picture::new(),
-            frame_ready: false,
-        })
+        Ok(Fracture::wrap(inner))
     }
 
     /// Strikes at `(x, y)` with force direction `(dx, dy)` and an optional reach (the

@@ -19,7 +19,7 @@ use wasm_bindgen::JsCast;
 
 use super::glue::{bad, js_error};
 use super::js::{is_array, kiretsu_copy_f64};
-use super::read::{describe, expect_number, length, read, reason};
+use super::read::{describe, expect_number, id, length, read, reason};
 use super::Fracture;
 use crate::error::Num;
 use crate::{Frame, Geometry, Mesh, Polygons, DEFAULT_MAX_VERTICES};
@@ -191,17 +191,9 @@ fn with_scratch<R>(op: impl FnOnce(&mut Scratch) -> Result<R, JsError>) -> Resul
     })
 }
 
-/// A body id: a JS number that is an integer `u32`. Whether the object has it is the
-/// core's to say.
+/// A body id: a JS number that is an integer `u32`.
 fn body_id(v: &JsValue) -> Result<u32, JsError> {
-    let x = expect_number(v, || "the body id".into())?;
-    if !(x.fract() == 0.0 && (0.0..=f64::from(u32::MAX)).contains(&x)) {
-        return Err(bad(format!(
-            "the body id must be an integer from 0 to 2^32 − 1, got {}",
-            Num(x)
-        )));
-    }
-    Ok(x as u32)
+    id(v, "the body id")
 }
 
 /// `maxVertices`: an integer ≥ 3, [`DEFAULT_MAX_VERTICES`] when absent.

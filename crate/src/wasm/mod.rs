@@ -34,7 +34,8 @@ mod glue; // core errors and bad JS values as thrown JS `Error`s; why no panic r
 mod js; // the JS functions imported: inline helpers, and standard ones that may throw
 mod options; // `FractureOptions` read from a JS object
 mod queries; // counts, the outline, the state JSON: numbers and copies
-mod read; // the caller's values read without a throw reaching wasm: numbers, points
+mod read; // the caller's values read without a throw reaching wasm: numbers, points, ids
+mod refine; // `refine`, `refineStruck`, `refineDebris`, `depth`: a body as a finer object of its own
 #[cfg(feature = "render")]
 mod render; // `render` and `transformBuffer`: the kept picture and the moved bodies
 mod trace; // `outlineFromAlpha` and `islandsFromAlpha`: rings traced from a sprite

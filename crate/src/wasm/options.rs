@@ -7,6 +7,7 @@ use js_sys::Float64Array;
 use wasm_bindgen::JsCast;
 
 use super::glue::bad;
+use super::refine::refine_option;
 use super::js::{is_array, object_keys};
 use super::read::{describe, expect_number, length, pair, points, quoted, read, reason, too_many};
 use crate::fracture::{Anchor, Model, Options};
@@ -15,8 +16,9 @@ use crate::fracture::{Anchor, Model, Options};
 const MAX_SEED: f64 = 9_007_199_254_740_992.0;
 
 /// The known fields of `FractureOptions` (`step` is the deprecated name of `stepSize`).
-const OPTION_FIELDS: [&str; 9] = [
+const OPTION_FIELDS: [&str; 10] = [
     "cellSize", "seed", "alpha", "beta", "gamma", "model", "stepSize", "step", "anchors",
+    "refine",
 ];
 
 /// Reads a `FractureOptions` object (`undefined` or `null` for all defaults).
@@ -94,6 +96,9 @@ pub(super) fn options(v: &JsValue) -> Result<Options, JsError> {
     }
     if let Some(a) = field("anchors")? {
         o.anchors = anchors(&a)?;
+    }
+    if let Some(r) = field("refine")? {
+        o.refine = refine_option(&r)?;
     }
     Ok(o)
 }

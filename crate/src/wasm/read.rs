@@ -79,6 +79,19 @@ pub(super) fn expect_number(v: &JsValue, what: impl FnOnce() -> String) -> Resul
         .ok_or_else(|| bad(format!("{} must be a number, got {}", what(), describe(v))))
 }
 
+/// An id (a body's, a strike's): a JS number that is an integer `u32`; `what` names it
+/// ("the body id"). Whether the object has it is the core's to say.
+pub(super) fn id(v: &JsValue, what: &str) -> Result<u32, JsError> {
+    let x = expect_number(v, || what.into())?;
+    if !(x.fract() == 0.0 && (0.0..=f64::from(u32::MAX)).contains(&x)) {
+        return Err(bad(format!(
+            "{what} must be an integer from 0 to 2^32 − 1, got {}",
+            Num(x)
+        )));
+    }
+    Ok(x as u32)
+}
+
 /// Refuses more than [`MAX_POINTS`] points; `what` names the whole, with its article.
 pub(super) fn too_many(what: &str, n: u32) -> Result<(), JsError> {
     if n > MAX_POINTS {

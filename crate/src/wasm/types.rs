@@ -38,6 +38,21 @@ export interface FractureOptions {
    * point anchors.
    */
   anchors?: Float64Array | ([number, number] | [number, number][] | Float64Array)[];
+  /**
+   * Whether and how far a body may become a `Fracture` of its own with finer cells
+   * (`refine`, `refineStruck`, `refineDebris`); absent or `null`: never.
+   */
+  refine?: RefineOptions | null;
+}
+
+/** How a body is refined into a `Fracture` of its own; every field is required. */
+export interface RefineOptions {
+  /** The new object's cell size over its parent's: a number in (0, 1), for example 0.4. */
+  factor: number;
+  /** The smallest cell size a refinement may make (world units, positive). */
+  minCellSize: number;
+  /** How many refinements deep an object may go: a whole number from 0 to 8. */
+  maxDepth: number;
 }
 
 /** Something that happened, at world time `time`. */
