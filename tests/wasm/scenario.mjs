@@ -13,12 +13,22 @@ export function scenarioOptions(s) {
     model: s.model ?? 'breakpoints',
     stepSize: s.step_size ?? s.step ?? 4,
     anchors: s.anchors ?? [],
+    ...(s.refine && {
+      refine: {
+        factor: s.refine.factor,
+        minCellSize: s.refine.min_cell_size,
+        maxDepth: s.refine.max_depth,
+      },
+    }),
   };
 }
 
-/** Builds the scenario's object with `Fracture` and applies every action; returns it. */
+/**
+ * Builds the scenario's object with `Fracture` and applies every action; returns it. A
+ * `refine` action puts the refined object in the place of the one it came from (freed).
+ */
 export function runScenario(Fracture, s) {
-  const f = new Fracture(s.outline, scenarioOptions(s));
+  let f = new Fracture(s.outline, scenarioOptions(s));
   for (const [i, action] of (s.actions ?? []).entries()) {
     const [[kind, arg]] = Object.entries(action);
     if (kind === 'strike') {
@@ -29,6 +39,13 @@ export function runScenario(Fracture, s) {
       f.propagate(arg);
     } else if (kind === 'seek') {
       f.seek(arg);
+    } else if (kind === 'refine') {
+      const blow = arg.strike;
+      const child = blow
+        ? f.refineStruck(arg.body, blow.point[0], blow.point[1], blow.direction[0], blow.direction[1], blow.reach ?? null)
+        : f.refine(arg.body);
+      f.free();
+      f = child;
     } else {
       throw new Error(`action ${i}: unknown kind ${kind}`);
     }
