@@ -601,10 +601,18 @@ fn refine(e: &Error, f: &mut fmt::Formatter<'_>) -> Option<fmt::Result> {
             f,
             "the refinement's depth must be at most {limit}, got {value}"
         ),
-        Error::NoSuchStrike { strike, count } => write!(
-            f,
-            "strike {strike} does not exist: {count} strikes are recorded (ids from 0)"
-        ),
+        Error::NoSuchStrike { strike, count } => match count {
+            0 => write!(f, "strike {strike} does not exist: there are no strikes"),
+            1 => write!(
+                f,
+                "strike {strike} does not exist: there is 1 strike (id 0)"
+            ),
+            _ => write!(
+                f,
+                "strike {strike} does not exist: there are {count} strikes (ids 0 to {})",
+                count - 1
+            ),
+        },
         Error::RefineOff => write!(
             f,
             "this object cannot be refined: it was made without the refine option"

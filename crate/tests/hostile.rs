@@ -22,7 +22,8 @@ use common::kiretsu;
 use glam::DVec2;
 use kiretsu::scenario::state_json;
 use kiretsu::{
-    Anchor, Fracture, Frame, Geometry, Material, Mesh, Model, Options, Outline, Polygons, Sampler,
+    Anchor, Fracture, Frame, Geometry, Material, Mesh, Model, Options, Outline, Polygons, Refine,
+    Sampler,
 };
 
 /// One call into the API, with its arguments.
@@ -46,6 +47,12 @@ enum Call {
     SetStepSize(f64),
     /// `set_material(material)` on [`object`].
     SetMaterial(Material),
+    /// `refine(body)` on [`object`].
+    Refine(u32),
+    /// `refine_struck(body, point, direction, reach)` on [`object`].
+    RefineStruck(u32, [f64; 2], [f64; 2], Option<f64>),
+    /// `refine_debris(body, strike)` on [`object`].
+    RefineDebris(u32, u32),
     /// `Geometry::body_outline` of a body of [`object`].
     BodyOutline(u32),
     /// `Geometry::body_mass_properties` of a body of [`object`].
@@ -74,9 +81,16 @@ fn options(cell_size: f64) -> Options {
         model: Model::BreakPoints,
         step_size: 4.0,
         anchors: vec![[5.0, 5.0].into()],
-        refine: None,
+        refine: Some(REFINE),
     }
 }
+
+/// The refinement every object is made with (it changes nothing until a body is refined).
+const REFINE: Refine = Refine {
+    factor: 0.4,
+    min_cell_size: 1.0,
+    max_depth: 2,
+};
 
 fn slab() -> Vec<[f64; 2]> {
     common::rect(200.0, 100.0)
@@ -117,6 +131,9 @@ fn apply(f: &mut Fracture, call: &Call) -> Result<(), kiretsu::Error> {
         Call::Seek(t) => f.seek(t),
         Call::SetStepSize(s) => f.set_step_size(s),
         Call::SetMaterial(m) => f.set_material(m),
+        Call::Refine(b) => f.refine(b).map(|_| ()),
+        Call::RefineStruck(b, p, d, r) => f.refine_struck(b, p, d, r).map(|_| ()),
+        Call::RefineDebris(b, k) => f.refine_debris(b, k).map(|_| ()),
         Call::BodyOutline(b) => Geometry::new().body_outline(f, b, &mut Polygons::new()),
         Call::BodyMass(b) => Geometry::new().body_mass_properties(f, b).map(|_| ()),
         Call::BodyParts(b, max) => {
@@ -1765,4 +1782,105 @@ fn cli_render_and_frames_take_extreme_objects() {
         // The first frame, one per step, one after the propagate.
         assert_eq!(std::fs::read_dir(&frames).unwrap().count(), 5, "{name}");
     }
+}
+
+#[test]
+fn refine_factor_outside_zero_to_one() {
+    for (factor, shown) in [
+        (0.0, "0"),
+        (1.0, "1"),
+        (-0.5, "-0.5"),
+        (f64::NAN, "NaN"),
+        (f64::INFINITY, "∞"),
+    ] {
+        check(
+            with(|o| o.refine = Some(Refine { factor, ..REFINE })),
+            format!("the refinement factor must be a number between 0 and 1 (both excluded), got {shown}")
+                .leak(),
+        );
+    }
+}
+
+#[test]
+fn refine_floor_not_positive() {
+    for (min_cell_size, shown) in [
+        (0.0, "0"),
+        (-1.0, "-1"),
+        (f64::NAN, "NaN"),
+        (f64::INFINITY, "∞"),
+    ] {
+        check(
+            with(|o| {
+                o.refine = Some(Refine {
+                    min_cell_size,
+                    ..REFINE
+                })
+            }),
+            format!("the refinement's smallest cell size must be a positive number, got {shown}")
+                .leak(),
+        );
+    }
+}
+
+#[test]
+fn refine_depth_over_the_limit() {
+    check(
+        with(|o| {
+            o.refine = Some(Refine {
+                max_depth: kiretsu::MAX_REFINE_DEPTH + 1,
+                ..REFINE
+            })
+        }),
+        "the refinement's depth must be at most 8, got 9",
+    );
+    check(
+        with(|o| {
+            o.refine = Some(Refine {
+                max_depth: kiretsu::MAX_REFINE_DEPTH,
+                ..REFINE
+            })
+        }),
+        VALID,
+    );
+}
+
+#[test]
+fn refine_a_body_that_does_not_exist() {
+    check(
+        Call::Refine(7),
+        "body 7 does not exist: there is 1 body now (id 0)",
+    );
+    check(
+        Call::RefineDebris(u32::MAX, 0),
+        "body 4294967295 does not exist: there is 1 body now (id 0)",
+    );
+    check(Call::Refine(0), VALID);
+}
+
+#[test]
+fn refine_struck_with_a_bad_blow() {
+    check(
+        Call::RefineStruck(0, [f64::NAN, 5.0], [0.0, -1.0], None),
+        "strike x is not a finite number",
+    );
+    check(
+        Call::RefineStruck(0, [50.0, 50.0], [0.0, 0.0], None),
+        "the strike direction must be a non-zero, finite vector",
+    );
+    check(
+        Call::RefineStruck(0, [50.0, 50.0], [0.0, -1.0], Some(-1.0)),
+        "the reach must be a positive number (or none), got -1",
+    );
+    check(
+        Call::RefineStruck(0, [500.0, 50.0], [0.0, -1.0], Some(40.0)),
+        VALID,
+    );
+}
+
+#[test]
+fn refine_debris_of_a_strike_that_does_not_exist() {
+    check(
+        Call::RefineDebris(0, 2),
+        "strike 2 does not exist: there are 2 strikes (ids 0 to 1)",
+    );
 }

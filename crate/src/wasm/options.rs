@@ -7,9 +7,9 @@ use js_sys::Float64Array;
 use wasm_bindgen::JsCast;
 
 use super::glue::bad;
-use super::refine::refine_option;
 use super::js::{is_array, object_keys};
 use super::read::{describe, expect_number, length, pair, points, quoted, read, reason, too_many};
+use super::refine::refine_option;
 use crate::fracture::{Anchor, Model, Options};
 
 /// The largest seed a JS number holds exactly.
@@ -17,8 +17,7 @@ const MAX_SEED: f64 = 9_007_199_254_740_992.0;
 
 /// The known fields of `FractureOptions` (`step` is the deprecated name of `stepSize`).
 const OPTION_FIELDS: [&str; 10] = [
-    "cellSize", "seed", "alpha", "beta", "gamma", "model", "stepSize", "step", "anchors",
-    "refine",
+    "cellSize", "seed", "alpha", "beta", "gamma", "model", "stepSize", "step", "anchors", "refine",
 ];
 
 /// Reads a `FractureOptions` object (`undefined` or `null` for all defaults).

@@ -74,7 +74,10 @@ impl Fracture {
         #[wasm_bindgen(unchecked_param_type = "number")] body: JsValue,
     ) -> Result<Fracture, JsError> {
         let body = id(&body, "the body id")?;
-        self.inner.refine(body).map(Fracture::wrap).map_err(js_error)
+        self.inner
+            .refine(body)
+            .map(Fracture::wrap)
+            .map_err(js_error)
     }
 
     /// `refine(body)`, then the new object struck where a blow at `(x, y)` lands on it —
