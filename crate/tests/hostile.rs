@@ -1550,7 +1550,7 @@ fn cli_cases() {
         ("missing_cell_size", r#"{"outline": [[0,0],[10,0],[0,10]]}"#.into(),
             "bad scenario: missing field `cell_size` at line 1 column 34"),
         ("unknown_field", scenario(r#""colour": 3"#),
-            "bad scenario: unknown field `colour`, expected one of `outline`, `cell_size`, `seed`, `material`, `model`, `step`, `step_size`, `anchors`, `actions` at line 1 column 72"),
+            "bad scenario: unknown field `colour`, expected one of `outline`, `cell_size`, `seed`, `material`, `model`, `step`, `step_size`, `anchors`, `refine`, `actions` at line 1 column 72"),
         ("unknown_model", scenario(r#""model": "springs""#),
             "bad scenario: unknown variant `springs`, expected `nodes` or `breakpoints` at line 1 column 82"),
         ("negative_seed", scenario(r#""seed": -1"#),
@@ -1618,8 +1618,17 @@ fn cli_cases() {
             action!("1", "propagating 1e308 from time 1e308 would pass the largest time, 1.7976931348623157e308")),
         // 2^64 − 1 steps take one advance, and time stops at the largest finite number.
         ("huge_steps", scenario(r#""actions": [{"strike": {"point": [100,99], "direction": [0,-1]}}, {"steps": 18446744073709551615}]"#), VALID),
+        ("refine_without_the_option", scenario(r#""actions": [{"refine": {"body": 0}}]"#),
+            action!("0", "this object cannot be refined: it was made without the refine option")),
+        ("refine_factor_one", scenario(r#""refine": {"factor": 1, "min_cell_size": 1, "max_depth": 2}"#),
+            "the refinement factor must be a number between 0 and 1 (both excluded), got 1"),
+        ("refine_missing_floor", scenario(r#""refine": {"factor": 0.5, "max_depth": 2}"#),
+            "bad scenario: missing field `min_cell_size` at line 1 column 105"),
+        ("refine_a_missing_body", scenario(r#""refine": {"factor": 0.5, "min_cell_size": 1, "max_depth": 2}, "actions": [{"refine": {"body": 3}}]"#),
+            action!("0", "body 3 does not exist: there is 1 body now (id 0)")),
+        ("refine_struck", scenario(r#""refine": {"factor": 0.5, "min_cell_size": 1, "max_depth": 2}, "actions": [{"refine": {"body": 0, "strike": {"point": [50,50], "direction": [0,1]}}}, {"steps": 5}]"#), VALID),
         ("unknown_action", scenario(r#""actions": [{"explode": 1}]"#),
-            "bad scenario: unknown variant `explode`, expected one of `strike`, `steps`, `propagate`, `seek` at line 1 column 86"),
+            "bad scenario: unknown variant `explode`, expected one of `strike`, `steps`, `propagate`, `seek`, `refine` at line 1 column 86"),
     ];
     let failures: Vec<String> = cases
         .iter()
