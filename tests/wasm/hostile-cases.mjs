@@ -12,7 +12,11 @@
 const SLAB = [[0, 0], [200, 0], [200, 100], [0, 100]];
 const OPTIONS = {
   cellSize: 12, seed: 7, alpha: 2, beta: 0.2, gamma: 1, model: 'breakpoints', stepSize: 4, anchors: [[5, 5]],
+  refine: { factor: 0.4, minCellSize: 1, maxDepth: 2 },
 };
+const REFINE = OPTIONS.refine;
+const FACTOR = (got) => `the refinement factor must be a number between 0 and 1 (both excluded), got ${got}`;
+const FLOOR = (got) => `the refinement's smallest cell size must be a positive number, got ${got}`;
 const opts = (extra) => ({ ...OPTIONS, ...extra });
 const boom = () => { throw new Error('boom'); };
 const revoked = () => { const r = Proxy.revocable({}, {}); r.revoke(); return r.proxy; };
@@ -80,7 +84,7 @@ export const BUILD = [
   ['options: an array', () => [SLAB, [12]], 'the options must be an object, got an array'],
   ['options: a function', () => [SLAB, () => 12], 'the options must be an object, got a function'],
   ['options: true', () => [SLAB, true], 'the options must be an object, got true'],
-  ['options: an unknown field', () => [SLAB, { cellsize: 12 }], 'unknown option "cellsize" (known: cellSize, seed, alpha, beta, gamma, model, stepSize, step, anchors)'],
+  ['options: an unknown field', () => [SLAB, { cellsize: 12 }], 'unknown option "cellsize" (known: cellSize, seed, alpha, beta, gamma, model, stepSize, step, anchors, refine)'],
   ['options: a getter that throws', () => [SLAB, { get cellSize() { return boom(); } }], 'cannot read option cellSize: boom'],
   ['options: a Proxy whose ownKeys throws', () => [SLAB, new Proxy({}, { ownKeys: boom })], 'cannot read the options: boom'],
   ['options: a revoked Proxy', () => [SLAB, revoked()], "cannot read the options: Cannot perform 'IsArray' on a proxy that has been revoked"],
@@ -113,6 +117,20 @@ export const BUILD = [
   ['step, the old name, a string', () => [SLAB, opts({ stepSize: undefined, step: '4' })], 'option step must be a number, got "4"'],
   ['step, the old name, is stepSize', () => [SLAB, opts({ stepSize: undefined, step: 2.5 })], { like: () => [SLAB, opts({ stepSize: 2.5 })] }],
   ['stepSize and step both', () => [SLAB, opts({ step: 4 })], 'give option stepSize or its old name step, not both'],
+  // The refinement.
+  ['refine: factor 0', () => [SLAB, opts({ refine: { ...REFINE, factor: 0 } })], FACTOR('0')],
+  ['refine: factor 1', () => [SLAB, opts({ refine: { ...REFINE, factor: 1 } })], FACTOR('1')],
+  ['refine: factor NaN', () => [SLAB, opts({ refine: { ...REFINE, factor: NaN } })], FACTOR('NaN')],
+  ['refine: minCellSize negative', () => [SLAB, opts({ refine: { ...REFINE, minCellSize: -1 } })], FLOOR('-1')],
+  ['refine: minCellSize NaN', () => [SLAB, opts({ refine: { ...REFINE, minCellSize: NaN } })], FLOOR('NaN')],
+  ['refine: maxDepth over the limit', () => [SLAB, opts({ refine: { ...REFINE, maxDepth: 9 } })], "the refinement's depth must be at most 8, got 9"],
+  ['refine: maxDepth fractional', () => [SLAB, opts({ refine: { ...REFINE, maxDepth: 1.5 } })], "option refine's maxDepth must be a whole number from 0, got 1.5"],
+  ['refine: a string maxDepth', () => [SLAB, opts({ refine: { ...REFINE, maxDepth: '3' } })], `option refine's maxDepth must be a number, got "3"`],
+  ['refine: a missing field', () => [SLAB, opts({ refine: { factor: 0.4, maxDepth: 2 } })], "option refine's minCellSize must be a number, got undefined"],
+  ['refine: an unknown field', () => [SLAB, opts({ refine: { ...REFINE, depth: 2 } })], 'unknown field "depth" of option refine (known: factor, minCellSize, maxDepth)'],
+  ['refine: a number', () => [SLAB, opts({ refine: 0.4 })], 'option refine must be an object { factor, minCellSize, maxDepth } or null, got 0.4'],
+  ['refine: a getter that throws', () => [SLAB, opts({ refine: { ...REFINE, get factor() { return boom(); } } })], "cannot read option refine's factor: boom"],
+  ['refine: null is none', () => [SLAB, opts({ refine: null })], { like: () => [SLAB, opts({ refine: undefined })] }],
   // The anchors.
   ['anchors: outside the object', () => [SLAB, opts({ anchors: [[999, 999]] })], 'the anchor 0 point (999, 999) is outside the object'],
   ['anchors: a NaN coordinate', () => [SLAB, opts({ anchors: [[5, 5], [NaN, 5]] })], 'anchor 1 x is not a finite number'],
@@ -297,6 +315,18 @@ export const CALLS = [
   ['mesh with a string in the UV rectangle', (f) => f.mesh(0, [0, 0, '10', 10]), `the UV rectangle's maxX must be a number, got "10"`],
   ['mesh with a UV rectangle whose getter throws', (f) => f.mesh(0, Object.defineProperty([0, 0, 1, 1], 1, { get: boom })), `cannot read the UV rectangle's minY: boom`],
   ['mesh with a revoked Proxy UV rectangle', (f) => f.mesh(0, revoked()), "cannot read the UV rectangle: Cannot perform 'IsArray' on a proxy that has been revoked"],
+  // refine, refineStruck, refineDebris: the object is left as it was.
+  ['refine a body that does not exist', (f) => f.refine(1), NO_BODY(1)],
+  ['refine body −1', (f) => f.refine(-1), BODY_ID('-1')],
+  ['refine a string body', (f) => f.refine('0'), 'the body id must be a number, got "0"'],
+  ['refine leaves the object as it was', (f) => f.refine(0).free(), { like: () => {} }],
+  ['refineStruck with a zero direction', (f) => f.refineStruck(0, 50, 50, 0, 0), 'the strike direction must be a non-zero, finite vector'],
+  ['refineStruck at a string x', (f) => f.refineStruck(0, '50', 50, 0, -1), 'strike x must be a number, got "50"'],
+  ['refineStruck with a negative reach', (f) => f.refineStruck(0, 50, 50, 0, -1, -10), REACH('-10')],
+  ['refineStruck of a body that does not exist', (f) => f.refineStruck(4, 50, 50, 0, -1), NO_BODY(4)],
+  ['refineDebris of a strike that does not exist', (f) => f.refineDebris(0, 7), 'strike 7 does not exist: there are 2 strikes (ids 0 to 1)'],
+  ['refineDebris of strike 0.5', (f) => f.refineDebris(0, 0.5), 'the strike id must be an integer from 0 to 2^32 − 1, got 0.5'],
+  ['refineDebris of the main body is undefined', (f) => { if (f.refineDebris(0, 0) !== undefined) throw new Error('refined the main body'); }, { like: () => {} }],
   // Members used without their object.
   ['a method taken off its object', (f) => { const { step } = f; step(); }, `kiretsu: Fracture.step() called on undefined${AWAY}`],
   ['a method called on another object', (f, Fracture) => Fracture.prototype.seek.call({}, 1), `kiretsu: Fracture.seek() called on something that is not a Fracture${AWAY}`],
