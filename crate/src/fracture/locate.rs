@@ -68,11 +68,14 @@ fn nearest_on_rings<'a>(rings: impl IntoIterator<Item = &'a [DVec2]>, p: DVec2) 
             if best.is_some_and(|best| best.distance2 <= distance2) {
                 continue;
             }
-            // At a corner the way across is between the two sides' normals.
+            // At a corner the way across is between the two sides' normals: the sides'
+            // directions summed as unit vectors, so a long side does not outweigh a short
+            // one (the probe across would then miss a narrow wedge).
+            let side = |from: DVec2, to: DVec2| (to - from).normalize_or_zero();
             let along = if q == a {
-                (a - ring[(i + n - 1) % n]) + (b - a)
+                side(ring[(i + n - 1) % n], a) + side(a, b)
             } else if q == b {
-                (b - a) + (ring[(i + 2) % n] - b)
+                side(a, b) + side(b, ring[(i + 2) % n])
             } else {
                 b - a
             };
@@ -286,6 +289,28 @@ mod tests {
             let centroid = f.pattern().cells()[c as usize].centroid;
             assert_eq!(f.cell_at(centroid.into()), Some(c));
             assert_eq!(f.body_at(centroid.into()), Some(0));
+        }
+    }
+
+    #[test]
+    fn a_corner_between_a_long_side_and_a_short_one_is_on_the_surface() {
+        // A piece whose corner at (207.76, 200) joins a long side to one a fiftieth as
+        // long: probing across the long side alone misses the wedge between them.
+        let ring = [
+            [216.6833160477888, 193.5434508598558],
+            [217.30670086632665, 193.66746274740254],
+            [221.1651911930462, 200.0],
+            [207.76226432038044, 200.0],
+            [207.78276959238926, 199.7309858289349],
+        ];
+        let options = Options {
+            cell_size: 2.56,
+            seed: 3,
+            ..Options::default()
+        };
+        let f = Fracture::new(&ring, &options).unwrap();
+        for corner in ring {
+            assert!(f.cell_at(corner).is_some(), "{corner:?}");
         }
     }
 }
