@@ -41,7 +41,7 @@ function pane() {
 }
 
 /** Runs every measurement with the `kiretsu` module; times in milliseconds. */
-export function run({ Fracture, outlineFromAlpha }, { buildRuns = 5, frameCells = 10_000, frameRuns = 5, geometryRuns = 7, traceRuns = 20 } = {}) {
+export function run({ Fracture, outlineFromAlpha }, { buildRuns = 5, frameCells = 10_000, frameRuns = 5, geometryRuns = 7, traceRuns = 20, refineRuns = 50 } = {}) {
   const now = () => performance.now();
   // 1. Building a 100k-cell object (sampling, Voronoi, clipping, graph, timeline).
   const builds = [];
@@ -154,6 +154,32 @@ export function run({ Fracture, outlineFromAlpha }, { buildRuns = 5, frameCells 
       trace512.push({ tolerance, rings: rings.length, points, ...stats(times) });
     }
   }
+  // 6. Refining one cell into about 100 cells (crate/examples/refine_sizes.rs's figure): the
+  //    largest one-cell piece a blow of reach 150 knocks off a wall of cell size 40, at
+  //    factor 0.12.
+  let refine1;
+  {
+    const wall = [[0, 0], [400, 0], [400, 200], [0, 200]];
+    const f = new Fracture(wall, { cellSize: 40, seed: 3, refine: { factor: 0.12, minCellSize: 1, maxDepth: 1 } });
+    f.strike(200, 200, 0, -1, 150);
+    f.propagate(2000);
+    const bodies = f.bodies();
+    let body = -1;
+    bodies.forEach((b, id) => {
+      if (!b.main && b.cells.length === 1 && (body < 0 || b.area > bodies[body].area)) body = id;
+    });
+    const times = [];
+    let cells = 0;
+    for (let i = 0; i < refineRuns; i++) {
+      const t0 = now();
+      const child = f.refine(body);
+      times.push(now() - t0);
+      cells = child.cellCount;
+      child.free();
+    }
+    refine1 = { cells, ...stats(times) };
+    f.free();
+  }
   const minOver = (key) => runs[0][key].map((_, i) => Math.min(...runs.map((r) => r[key][i])));
   const result = {
     build100k: { cells: cells100k, ...stats(builds) },
@@ -163,6 +189,7 @@ export function run({ Fracture, outlineFromAlpha }, { buildRuns = 5, frameCells 
     render10k: { width: 960, height: 540, ...stats(renders) },
     geometry10k: geometry,
     trace512,
+    refine1,
   };
   return result;
 }

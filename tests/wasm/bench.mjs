@@ -62,5 +62,7 @@ c.trace512.forEach((t, i) => {
   console.log(`  outlineFromAlpha of a 512×512 sprite (a pane with two holes), tolerance ${t.tolerance}: ${t.rings} rings, ` +
     `${t.points} points; min ${ms(t.min)}, median ${ms(t.p50)} (${t.n} runs; Node min ${ms(node.trace512[i].min)})`);
 });
+console.log(`  refine one cell into ${c.refine1.cells} cells: min ${ms(c.refine1.min)}, median ${ms(c.refine1.p50)} ` +
+  `(${c.refine1.n} runs; Node min ${ms(node.refine1.min)})`);
 console.log(`  (raw, all runs: frame mean ${ms(c.frame10kRaw.mean)}, p95 ${ms(c.frame10kRaw.p95)}, max ${ms(c.frame10kRaw.max)})`);
 console.log(`  (Node ${process.version}: build min ${ms(node.build100k.min)}, frame mean ${ms(node.frame10k.mean)}, p95 ${ms(node.frame10k.p95)})`);
