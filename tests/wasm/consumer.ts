@@ -2,7 +2,7 @@
 // `tsc --noEmit --strict`. The `@ts-expect-error` lines prove the types are precise: each
 // must be rejected (tsc fails if one is accepted, as it would be with `any`).
 import init, { Fracture, initSync, islandsFromAlpha, outlineFromAlpha } from 'kiretsu';
-import type { BodyInfo, BodyMesh, FractureOptions, KiretsuEvent, InitOutput, MassProperties, OutlineInput, OutlineRing, Polygons } from 'kiretsu';
+import type { BodyInfo, BodyMesh, FractureOptions, KiretsuEvent, InitOutput, MassProperties, OutlineInput, OutlineRing, Polygons, RefineOptions } from 'kiretsu';
 
 declare const canvas: { width: number; height: number };
 declare function draw(image: { data: Uint8ClampedArray; width: number; height: number }): void;
@@ -159,4 +159,21 @@ export async function main(bytes: Uint8Array): Promise<void> {
   // @ts-expect-error: detachedAt may be null
   const d: number = bodies[0].detachedAt;
   void d;
+
+  // A body as a finer object of its own: refined, refined and struck, debris near a strike.
+  const refine: RefineOptions = { factor: 0.4, minCellSize: 2, maxDepth: 3 };
+  const coarse = new Fracture([[0, 0], [400, 0], [400, 200], [0, 200]], { cellSize: 40, refine });
+  const none = new Fracture([[0, 0], [1, 0], [0, 1]], { refine: null });
+  const piece: Fracture = coarse.refine(0);
+  const struck: Fracture = coarse.refineStruck(0, 200, 195, 0, -1, 60);
+  const debris: Fracture | undefined = struck.refineDebris(0, 0);
+  const depth: number = piece.depth;
+  void [none, debris, depth];
+  // @ts-expect-error: a refine option has every field
+  new Fracture([[0, 0], [1, 0], [0, 1]], { refine: { factor: 0.4 } });
+  // @ts-expect-error: refineDebris may make nothing
+  const always: Fracture = struck.refineDebris(0, 0);
+  void always;
+  // @ts-expect-error: the depth is read-only
+  piece.depth = 2;
 }

@@ -40,6 +40,9 @@ test('the declarations name the contract: FractureOptions, KiretsuEvent, BodyInf
     "convexParts(body: number, maxVertices?: number, frame?: 'world' | 'centroid'): Polygons;",
     'massProperties(body: number): MassProperties;',
     'mesh(body?: number, uvRect?: [number, number, number, number] | Float64Array): BodyMesh;',
+    'export interface RefineOptions', 'refine?: RefineOptions | null;', 'refine(body: number): Fracture;',
+    'refineStruck(body: number, x: number, y: number, dx: number, dy: number, reach?: number | null): Fracture;',
+    'refineDebris(body: number, strike: number): Fracture | undefined;', 'readonly depth: number;',
   ]) {
     assert.ok(dts.includes(want), `missing: ${want}`);
   }
