@@ -1,6 +1,7 @@
-//! Refinement (issue 19): a one-cell piece made a fracture object of its own with about
-//! 100 cells, the figure `crate/examples/refine_sizes.rs` prints and `npm run bench:wasm`
-//! measures in wasm (goal ≤ 0.3 ms there).
+//! Refinement (issue 19): the largest one-cell piece a blow knocks off a wall of cell size
+//! 40 made a fracture object of its own with about 100 cells (factor 0.12), as
+//! `npm run bench:wasm` measures it in wasm (goal ≤ 0.3 ms there).
+#![allow(missing_docs)] // criterion's macros generate undocumented items
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use kiretsu::{Fracture, Options, Refine};

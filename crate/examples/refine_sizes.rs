@@ -8,10 +8,9 @@
 //! ```
 //!
 //! Prints, for each wall, how many pieces broke off and a histogram of their areas in
-//! powers of two, then how long refining one cell into about 100 cells takes.
+//! powers of two. (How long refining one cell into about 100 takes is `benches/refine.rs`.)
 
 use std::collections::BTreeMap;
-use std::time::Instant;
 
 use kiretsu::{EventKind, Fracture, Options, Refine};
 
@@ -56,7 +55,6 @@ fn main() {
         println!("\n{name}: {} pieces, {refined} refinements", areas.len());
         histogram(&areas);
     }
-    time_refinement();
 }
 
 /// Runs `f`'s cracks to their end and adds the area of every piece it ends in to `areas`
@@ -104,41 +102,4 @@ fn histogram(areas: &[f64]) {
         let bar = "#".repeat((n * 50).div_ceil(most));
         println!("  area {:>7.1} – {:>7.1}  {n:>5}  {bar}", lo, 2.0 * lo);
     }
-}
-
-/// The fastest of many refinements of the largest one-cell piece of a cell-size-40 wall
-/// at factor 0.12: about 100 cells.
-fn time_refinement() {
-    let options = Options {
-        cell_size: 40.0,
-        seed: 3,
-        refine: Some(Refine {
-            factor: 0.12,
-            min_cell_size: 1.0,
-            max_depth: 1,
-        }),
-        ..Options::default()
-    };
-    let mut wall = Fracture::new(&WALL, &options).expect("the wall");
-    wall.strike([200.0, 200.0], [0.0, -1.0], Some(150.0))
-        .expect("a blow");
-    wall.propagate(SETTLE).expect("time runs on");
-    let one_cell = |b: &u32| !wall.is_main(*b) && wall.body(*b).is_some_and(|i| i.cells.len() == 1);
-    let area = |b: &u32| wall.body(*b).map_or(0.0, |i| i.area);
-    let body = (0..wall.body_count() as u32)
-        .filter(one_cell)
-        .max_by(|a, b| area(a).total_cmp(&area(b)))
-        .expect("a one-cell piece");
-    let cells = wall.refine(body).expect("refined").pattern().cells().len();
-    let mut best = f64::INFINITY;
-    for _ in 0..200 {
-        let t = Instant::now();
-        let child = wall.refine(body).expect("refined");
-        best = best.min(t.elapsed().as_secs_f64());
-        std::hint::black_box(child);
-    }
-    println!(
-        "\nrefining one cell into {cells} cells: {:.3} ms (fastest of 200)",
-        best * 1e3
-    );
 }

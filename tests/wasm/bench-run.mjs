@@ -154,7 +154,7 @@ export function run({ Fracture, outlineFromAlpha }, { buildRuns = 5, frameCells 
       trace512.push({ tolerance, rings: rings.length, points, ...stats(times) });
     }
   }
-  // 6. Refining one cell into about 100 cells (crate/examples/refine_sizes.rs's figure): the
+  // 6. Refining one cell into about 100 cells (crate/benches/refine.rs natively): the
   //    largest one-cell piece a blow of reach 150 knocks off a wall of cell size 40, at
   //    factor 0.12.
   let refine1;

@@ -7,8 +7,10 @@ use js_sys::Float64Array;
 use wasm_bindgen::JsCast;
 
 use super::glue::bad;
-use super::js::{is_array, object_keys};
-use super::read::{describe, expect_number, length, pair, points, quoted, read, reason, too_many};
+use super::js::is_array;
+use super::read::{
+    describe, expect_number, length, object_of, pair, points, read, reason, too_many,
+};
 use super::refine::refine_option;
 use crate::fracture::{Anchor, Model, Options};
 
@@ -26,23 +28,9 @@ pub(super) fn options(v: &JsValue) -> Result<Options, JsError> {
     if v.is_undefined() || v.is_null() {
         return Ok(o);
     }
-    let unreadable = |e: JsValue| bad(format!("cannot read the options: {}", reason(&e)));
-    if !v.is_object() || is_array(v).map_err(unreadable)? {
-        return Err(bad(format!(
-            "the options must be an object, got {}",
-            describe(v)
-        )));
-    }
-    for key in object_keys(v).map_err(unreadable)?.iter() {
-        let key = key.as_string().unwrap_or_default();
-        if !OPTION_FIELDS.contains(&key.as_str()) {
-            return Err(bad(format!(
-                "unknown option {} (known: {})",
-                quoted(&key),
-                OPTION_FIELDS.join(", ")
-            )));
-        }
-    }
+    object_of(v, "the options", "an object", &OPTION_FIELDS, |key| {
+        format!("unknown option {key}")
+    })?;
     let field = |name: &str| -> Result<Option<JsValue>, JsError> {
         let value = read(v, &JsValue::from_str(name), || format!("option {name}"))?;
         Ok((!value.is_undefined()).then_some(value))

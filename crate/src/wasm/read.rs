@@ -7,7 +7,7 @@ use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
 use super::glue::bad;
-use super::js::{is_array, kiretsu_copy_f64};
+use super::js::{is_array, kiretsu_copy_f64, object_keys};
 use crate::error::Num;
 
 /// The most points an outline or the anchors may have from JS: far beyond any real
@@ -77,6 +77,36 @@ pub(super) fn length(v: &JsValue, what: impl FnOnce() -> String) -> Result<u32, 
 pub(super) fn expect_number(v: &JsValue, what: impl FnOnce() -> String) -> Result<f64, JsError> {
     v.as_f64()
         .ok_or_else(|| bad(format!("{} must be a number, got {}", what(), describe(v))))
+}
+
+/// Checks that `v` is an object, not an array, whose keys are all `fields`. `what` names
+/// it in the messages (`cannot read {what}: …`, `{what} must be {expected}, got …`);
+/// `unknown` says what a key outside `fields` is (`unknown option "x"`).
+pub(super) fn object_of(
+    v: &JsValue,
+    what: &str,
+    expected: &str,
+    fields: &[&str],
+    unknown: impl Fn(&str) -> String,
+) -> Result<(), JsError> {
+    let unreadable = |e: JsValue| bad(format!("cannot read {what}: {}", reason(&e)));
+    if !v.is_object() || is_array(v).map_err(unreadable)? {
+        return Err(bad(format!(
+            "{what} must be {expected}, got {}",
+            describe(v)
+        )));
+    }
+    for key in object_keys(v).map_err(unreadable)?.iter() {
+        let key = key.as_string().unwrap_or_default();
+        if !fields.contains(&key.as_str()) {
+            return Err(bad(format!(
+                "{} (known: {})",
+                unknown(&quoted(&key)),
+                fields.join(", ")
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// An id (a body's, a strike's): a JS number that is an integer `u32`; `what` names it

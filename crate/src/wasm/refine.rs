@@ -6,8 +6,7 @@ use wasm_bindgen::prelude::*;
 
 use super::fracture::{reach, strike_numbers};
 use super::glue::{bad, js_error};
-use super::js::{is_array, object_keys};
-use super::read::{describe, expect_number, id, quoted, read, reason};
+use super::read::{expect_number, id, object_of, read};
 use super::Fracture;
 use crate::error::Num;
 use crate::fracture::Refine;
@@ -21,23 +20,13 @@ pub(super) fn refine_option(v: &JsValue) -> Result<Option<Refine>, JsError> {
     if v.is_null() {
         return Ok(None);
     }
-    let unreadable = |e: JsValue| bad(format!("cannot read option refine: {}", reason(&e)));
-    if !v.is_object() || is_array(v).map_err(unreadable)? {
-        return Err(bad(format!(
-            "option refine must be an object {{ factor, minCellSize, maxDepth }} or null, got {}",
-            describe(v)
-        )));
-    }
-    for key in object_keys(v).map_err(unreadable)?.iter() {
-        let key = key.as_string().unwrap_or_default();
-        if !REFINE_FIELDS.contains(&key.as_str()) {
-            return Err(bad(format!(
-                "unknown field {} of option refine (known: {})",
-                quoted(&key),
-                REFINE_FIELDS.join(", ")
-            )));
-        }
-    }
+    object_of(
+        v,
+        "option refine",
+        "an object { factor, minCellSize, maxDepth } or null",
+        &REFINE_FIELDS,
+        |key| format!("unknown field {key} of option refine"),
+    )?;
     let number = |name: &str| -> Result<f64, JsError> {
         let what = || format!("option refine's {name}");
         let value = read(v, &JsValue::from_str(name), what)?;
