@@ -22,11 +22,11 @@ impl Fracture {
     /// `|p − q|`: the blow runs on into the piece, and its own fragments near `q` take the
     /// rule in turn, so pieces get finer towards the impact down to the depth limit.
     ///
-    /// `None`, and nothing made, for the main body, a fragment beyond the radius, or an
-    /// object whose next level would pass `max_depth` or go below `min_cell_size` (the
-    /// piece stays whole). Errors for an object made without [`Options::refine`]
-    /// (crate::Options::refine), a strike or body it does not have, or a body
-    /// [`refine`](Self::refine) refuses.
+    /// `None`, and nothing made, for the main body, a fragment beyond the radius, one whose
+    /// boundary pinches (no outline), or an object whose next level would pass `max_depth`
+    /// or go below `min_cell_size`: the piece stays whole. Errors for an object made
+    /// without [`Options::refine`](crate::Options::refine), or a strike or body it does not
+    /// have.
     pub fn refine_debris(&self, body: u32, strike: u32) -> Result<Option<Fracture>, Error> {
         let refine = self.refine_options().ok_or(Error::RefineOff)?;
         let strikes = self.strikes();
@@ -51,7 +51,10 @@ impl Fracture {
         if distance > radius {
             return Ok(None);
         }
-        let mut child = self.refine(body)?;
+        let mut child = match self.refine(body) {
+            Err(Error::Unrefinable { .. }) => return Ok(None),
+            other => other?,
+        };
         let reach = s.reach.map(|r| r - distance);
         child.strike(q.into(), s.direction.into(), reach)?;
         Ok(Some(child))

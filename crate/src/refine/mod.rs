@@ -34,8 +34,7 @@ impl Fracture {
     /// ([`Error::RefineBelowFloor`]), has no body `body` now, or when the body's boundary
     /// pinches at a point, which no outline takes ([`Error::Unrefinable`]).
     pub fn refine(&self, body: u32) -> Result<Fracture, Error> {
-        let (outline, first_cell) = self.refinable(body)?;
-        let cell_size = self.pattern().cell_size() * self.refine_factor();
+        let (outline, first_cell, cell_size) = self.refinable(body)?;
         let lineage = self.lineage().child(first_cell);
         let pattern = Pattern::new(outline, cell_size, lineage.seed())?;
         let options = Options {
@@ -80,14 +79,9 @@ impl Fracture {
         nearest_point_on_rings(outline.rings(), p).unwrap_or(p)
     }
 
-    /// The refine factor (1 when refinement is off, which [`refinable`] refuses first).
-    fn refine_factor(&self) -> f64 {
-        self.refine_options().map_or(1.0, |r| r.factor)
-    }
-
-    /// Checks that body `body` may be refined now, and returns its boundary as an outline
-    /// and its smallest cell id.
-    fn refinable(&self, body: u32) -> Result<(Outline, u32), Error> {
+    /// Checks that body `body` may be refined now, and returns its boundary as an outline,
+    /// its smallest cell id and the refined cell size.
+    fn refinable(&self, body: u32) -> Result<(Outline, u32, f64), Error> {
         let refine = self.refine_options().ok_or(Error::RefineOff)?;
         if self.depth() >= refine.max_depth {
             return Err(Error::RefineTooDeep {
@@ -114,6 +108,6 @@ impl Fracture {
             body,
             error: Box::new(error),
         })?;
-        Ok((outline, first_cell))
+        Ok((outline, first_cell, cell_size))
     }
 }

@@ -99,8 +99,8 @@ impl Fracture {
     /// the strike's reach (any distance for an unlimited reach), it is refined and the new
     /// object struck there in the strike's direction with the reach less that distance;
     /// its own fragments take the rule in turn. `undefined` for the main body, a fragment
-    /// beyond the radius, or an object whose next level would pass `maxDepth` or go below
-    /// `minCellSize` (the piece stays whole). Throws for an object made without the
+    /// beyond the radius or whose boundary pinches at a point, or an object whose next
+    /// level would pass `maxDepth` or go below `minCellSize` (the piece stays whole). Throws for an object made without the
     /// `refine` option, or a body or strike it does not have.
     #[wasm_bindgen(js_name = refineDebris)]
     pub fn js_refine_debris(
