@@ -22,7 +22,8 @@ use common::kiretsu;
 use glam::DVec2;
 use kiretsu::scenario::state_json;
 use kiretsu::{
-    Anchor, Fracture, Frame, Geometry, Material, Mesh, Model, Options, Outline, Polygons, Sampler,
+    Anchor, Fracture, Frame, Geometry, Material, Mesh, Model, Options, Outline, Polygons, Refine,
+    Sampler,
 };
 
 /// One call into the API, with its arguments.
@@ -46,6 +47,12 @@ enum Call {
     SetStepSize(f64),
     /// `set_material(material)` on [`object`].
     SetMaterial(Material),
+    /// `refine(body)` on [`object`].
+    Refine(u32),
+    /// `refine_struck(body, point, direction, reach)` on [`object`].
+    RefineStruck(u32, [f64; 2], [f64; 2], Option<f64>),
+    /// `refine_debris(body, strike)` on [`object`].
+    RefineDebris(u32, u32),
     /// `Geometry::body_outline` of a body of [`object`].
     BodyOutline(u32),
     /// `Geometry::body_mass_properties` of a body of [`object`].
@@ -74,8 +81,16 @@ fn options(cell_size: f64) -> Options {
         model: Model::BreakPoints,
         step_size: 4.0,
         anchors: vec![[5.0, 5.0].into()],
+        refine: Some(REFINE),
     }
 }
+
+/// The refinement every object is made with (it changes nothing until a body is refined).
+const REFINE: Refine = Refine {
+    factor: 0.4,
+    min_cell_size: 1.0,
+    max_depth: 2,
+};
 
 fn slab() -> Vec<[f64; 2]> {
     common::rect(200.0, 100.0)
@@ -116,6 +131,9 @@ fn apply(f: &mut Fracture, call: &Call) -> Result<(), kiretsu::Error> {
         Call::Seek(t) => f.seek(t),
         Call::SetStepSize(s) => f.set_step_size(s),
         Call::SetMaterial(m) => f.set_material(m),
+        Call::Refine(b) => f.refine(b).map(|_| ()),
+        Call::RefineStruck(b, p, d, r) => f.refine_struck(b, p, d, r).map(|_| ()),
+        Call::RefineDebris(b, k) => f.refine_debris(b, k).map(|_| ()),
         Call::BodyOutline(b) => Geometry::new().body_outline(f, b, &mut Polygons::new()),
         Call::BodyMass(b) => Geometry::new().body_mass_properties(f, b).map(|_| ()),
         Call::BodyParts(b, max) => {
@@ -1532,7 +1550,7 @@ fn cli_cases() {
         ("missing_cell_size", r#"{"outline": [[0,0],[10,0],[0,10]]}"#.into(),
             "bad scenario: missing field `cell_size` at line 1 column 34"),
         ("unknown_field", scenario(r#""colour": 3"#),
-            "bad scenario: unknown field `colour`, expected one of `outline`, `cell_size`, `seed`, `material`, `model`, `step`, `step_size`, `anchors`, `actions` at line 1 column 72"),
+            "bad scenario: unknown field `colour`, expected one of `outline`, `cell_size`, `seed`, `material`, `model`, `step`, `step_size`, `anchors`, `refine`, `actions` at line 1 column 72"),
         ("unknown_model", scenario(r#""model": "springs""#),
             "bad scenario: unknown variant `springs`, expected `nodes` or `breakpoints` at line 1 column 82"),
         ("negative_seed", scenario(r#""seed": -1"#),
@@ -1600,8 +1618,17 @@ fn cli_cases() {
             action!("1", "propagating 1e308 from time 1e308 would pass the largest time, 1.7976931348623157e308")),
         // 2^64 − 1 steps take one advance, and time stops at the largest finite number.
         ("huge_steps", scenario(r#""actions": [{"strike": {"point": [100,99], "direction": [0,-1]}}, {"steps": 18446744073709551615}]"#), VALID),
+        ("refine_without_the_option", scenario(r#""actions": [{"refine": {"body": 0}}]"#),
+            action!("0", "this object cannot be refined: it was made without the refine option")),
+        ("refine_factor_one", scenario(r#""refine": {"factor": 1, "min_cell_size": 1, "max_depth": 2}"#),
+            "the refinement factor must be a number between 0 and 1 (both excluded), got 1"),
+        ("refine_missing_floor", scenario(r#""refine": {"factor": 0.5, "max_depth": 2}"#),
+            "bad scenario: missing field `min_cell_size` at line 1 column 105"),
+        ("refine_a_missing_body", scenario(r#""refine": {"factor": 0.5, "min_cell_size": 1, "max_depth": 2}, "actions": [{"refine": {"body": 3}}]"#),
+            action!("0", "body 3 does not exist: there is 1 body now (id 0)")),
+        ("refine_struck", scenario(r#""refine": {"factor": 0.5, "min_cell_size": 1, "max_depth": 2}, "actions": [{"refine": {"body": 0, "strike": {"point": [50,50], "direction": [0,1]}}}, {"steps": 5}]"#), VALID),
         ("unknown_action", scenario(r#""actions": [{"explode": 1}]"#),
-            "bad scenario: unknown variant `explode`, expected one of `strike`, `steps`, `propagate`, `seek` at line 1 column 86"),
+            "bad scenario: unknown variant `explode`, expected one of `strike`, `steps`, `propagate`, `seek`, `refine` at line 1 column 86"),
     ];
     let failures: Vec<String> = cases
         .iter()
@@ -1764,4 +1791,105 @@ fn cli_render_and_frames_take_extreme_objects() {
         // The first frame, one per step, one after the propagate.
         assert_eq!(std::fs::read_dir(&frames).unwrap().count(), 5, "{name}");
     }
+}
+
+#[test]
+fn refine_factor_outside_zero_to_one() {
+    for (factor, shown) in [
+        (0.0, "0"),
+        (1.0, "1"),
+        (-0.5, "-0.5"),
+        (f64::NAN, "NaN"),
+        (f64::INFINITY, "∞"),
+    ] {
+        check(
+            with(|o| o.refine = Some(Refine { factor, ..REFINE })),
+            format!("the refinement factor must be a number between 0 and 1 (both excluded), got {shown}")
+                .leak(),
+        );
+    }
+}
+
+#[test]
+fn refine_floor_not_positive() {
+    for (min_cell_size, shown) in [
+        (0.0, "0"),
+        (-1.0, "-1"),
+        (f64::NAN, "NaN"),
+        (f64::INFINITY, "∞"),
+    ] {
+        check(
+            with(|o| {
+                o.refine = Some(Refine {
+                    min_cell_size,
+                    ..REFINE
+                })
+            }),
+            format!("the refinement's smallest cell size must be a positive number, got {shown}")
+                .leak(),
+        );
+    }
+}
+
+#[test]
+fn refine_depth_over_the_limit() {
+    check(
+        with(|o| {
+            o.refine = Some(Refine {
+                max_depth: kiretsu::MAX_REFINE_DEPTH + 1,
+                ..REFINE
+            })
+        }),
+        "the refinement's depth must be at most 8, got 9",
+    );
+    check(
+        with(|o| {
+            o.refine = Some(Refine {
+                max_depth: kiretsu::MAX_REFINE_DEPTH,
+                ..REFINE
+            })
+        }),
+        VALID,
+    );
+}
+
+#[test]
+fn refine_a_body_that_does_not_exist() {
+    check(
+        Call::Refine(7),
+        "body 7 does not exist: there is 1 body now (id 0)",
+    );
+    check(
+        Call::RefineDebris(u32::MAX, 0),
+        "body 4294967295 does not exist: there is 1 body now (id 0)",
+    );
+    check(Call::Refine(0), VALID);
+}
+
+#[test]
+fn refine_struck_with_a_bad_blow() {
+    check(
+        Call::RefineStruck(0, [f64::NAN, 5.0], [0.0, -1.0], None),
+        "strike x is not a finite number",
+    );
+    check(
+        Call::RefineStruck(0, [50.0, 50.0], [0.0, 0.0], None),
+        "the strike direction must be a non-zero, finite vector",
+    );
+    check(
+        Call::RefineStruck(0, [50.0, 50.0], [0.0, -1.0], Some(-1.0)),
+        "the reach must be a positive number (or none), got -1",
+    );
+    check(
+        Call::RefineStruck(0, [500.0, 50.0], [0.0, -1.0], Some(40.0)),
+        VALID,
+    );
+}
+
+#[test]
+fn refine_debris_of_a_strike_that_does_not_exist() {
+    check(
+        Call::RefineDebris(0, 2),
+        "strike 2 does not exist: there are 2 strikes (ids 0 to 1)",
+    );
 }

@@ -45,6 +45,9 @@ test('the declarations name the contract: FractureOptions, KiretsuEvent, BodyInf
     'static fromPattern(bytes: Uint8Array, options?: FractureOptions): Fracture;', 'patternBytes(): Uint8Array;',
     'static bakePattern(outline: OutlineInput, options?: FractureOptions): Uint8Array;',
     'export function buildPattern(outline: OutlineInput, options?: FractureOptions): Promise<Uint8Array>;',
+    'export interface RefineOptions', 'refine?: RefineOptions | null;', 'refine(body: number): Fracture;',
+    'refineStruck(body: number, x: number, y: number, dx: number, dy: number, reach?: number | null): Fracture;',
+    'refineDebris(body: number, strike: number): Fracture | undefined;', 'readonly depth: number;',
   ]) {
     assert.ok(dts.includes(want), `missing: ${want}`);
   }

@@ -16,7 +16,7 @@ use crate::error::{Error, Num};
 use crate::fracture::{self, Material};
 
 /// A strike's point and direction as JS gives them: four numbers.
-fn strike_numbers(
+pub(super) fn strike_numbers(
     x: &JsValue,
     y: &JsValue,
     dx: &JsValue,
@@ -31,7 +31,7 @@ fn strike_numbers(
 }
 
 /// A strike's reach as JS gives it: a number, or `undefined` or `null` for none.
-fn reach(reach: Option<JsValue>) -> Result<Option<f64>, JsError> {
+pub(super) fn reach(reach: Option<JsValue>) -> Result<Option<f64>, JsError> {
     reach
         .map(|r| {
             r.as_f64().ok_or_else(|| {
