@@ -78,6 +78,7 @@ fn options() -> Options {
         model: Model::BreakPoints,
         step_size: 3.0,
         anchors: Vec::new(),
+        refine: None,
     }
 }
 
