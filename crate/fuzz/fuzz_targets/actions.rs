@@ -1,5 +1,7 @@
 //! A random outline and a random sequence of calls — strike, step, propagate, seek,
-//! set_step_size, set_material — with arbitrary numbers, NaN and ∞ included. Nothing may panic;
+//! set_step_size, set_material, refine — with arbitrary numbers, NaN and ∞ included. A
+//! refinement leaves its parent as it was and is a sound object of its own covering the
+//! body it was made from. Nothing may panic;
 //! every refused call leaves `state_json` unchanged; the invariants hold after every call;
 //! cracks never heal as time moves forward; and the final state equals a fresh object
 //! that replays only the strikes that landed (SPEC §4: the world at T is a function of
@@ -8,7 +10,7 @@
 
 use arbitrary::{Arbitrary, Unstructured};
 use kiretsu::scenario::{state_json, OutlineSpec};
-use kiretsu::{Fracture, Material, Model, Options};
+use kiretsu::{Fracture, Material, Model, Options, Refine};
 use kiretsu_fuzz::{
     check_fracture, check_pattern, cracked_set, refused_changes_nothing, small_enough, MAX_ACTIONS,
     MAX_POINTS,
@@ -78,6 +80,11 @@ enum Act {
     Seek(Num),
     SetStep(Num),
     SetMaterial(Num, Num, Num),
+    /// `refine` (or `refine_struck` at a point, in a direction, with a reach) of a body.
+    Refine {
+        body: u16,
+        struck: Option<(Num, Num, Num, Num)>,
+    },
 }
 
 #[derive(Debug, Arbitrary)]
@@ -94,7 +101,39 @@ struct Input {
     step: Num,
     material: (Num, Num, Num),
     anchors: Vec<(Num, Num)>,
+    /// The refine option: factor (unit numbers: 0.25 .. 0.9), floor (a fraction of the
+    /// cell size) and depth.
+    refine: Option<(Num, Num, u8)>,
     actions: Vec<Act>,
+}
+
+/// A refinement of `body` of `f` (struck as `struck` asks): the parent unchanged, and a
+/// child that is a sound object whose cells cover the body.
+fn refine(f: &Fracture, body: u32, struck: Option<(Num, Num, Num, Num)>, scale: f64) {
+    let before = state_json(f);
+    let child = match struck {
+        None => f.refine(body),
+        Some((x, y, dx, dy)) => {
+            let p = [
+                x.within(-100.0, 100.0) * scale,
+                y.within(-100.0, 100.0) * scale,
+            ];
+            f.refine_struck(body, p, [dx.within(-1.0, 1.0), dy.within(-1.0, 1.0)], None)
+        }
+    };
+    assert!(state_json(f) == before, "refining changed the parent");
+    let Ok(child) = child else {
+        return;
+    };
+    check_pattern(&child);
+    check_fracture(&child);
+    assert_eq!(child.depth(), f.depth() + 1);
+    let want = f.bodies()[body as usize].area;
+    let got: f64 = child.pattern().cells().iter().map(|c| c.area).sum();
+    assert!(
+        (got - want).abs() <= 1e-9 * want.max(1e-300),
+        "the refined cells cover {got}, the body {want}"
+    );
 }
 
 fn outline(shape: &Shape, scale: f64) -> Vec<[f64; 2]> {
@@ -119,7 +158,6 @@ fn outline(shape: &Shape, scale: f64) -> Vec<[f64; 2]> {
                     x.within(-100.0, 100.0) * scale,
                     y.within(-100.0, 100.0) * scale,
                 ]
-                .into()
             })
             .collect(),
     }
@@ -133,7 +171,9 @@ fuzz_target!(|input: Input| {
     let points = outline(&input.shape, scale);
     let size = 200.0 * scale;
     let cell_size = input.cell.within(size / 24.0, size / 3.0);
-    if !small_enough(&OutlineSpec::Ring(points.clone()), cell_size) || input.actions.len() > MAX_ACTIONS {
+    if !small_enough(&OutlineSpec::Ring(points.clone()), cell_size)
+        || input.actions.len() > MAX_ACTIONS
+    {
         return;
     }
     let material = |(a, b, c): (Num, Num, Num)| Material {
@@ -163,7 +203,11 @@ fuzz_target!(|input: Input| {
                 .into()
             })
             .collect(),
-        refine: None,
+        refine: input.refine.map(|(factor, floor, depth)| Refine {
+            factor: factor.within(0.25, 0.9),
+            min_cell_size: floor.within(0.05, 1.0) * cell_size,
+            max_depth: u32::from(depth % 4),
+        }),
     };
     let Ok(mut f) = Fracture::new(&points, &options) else {
         return;
@@ -213,6 +257,11 @@ fuzz_target!(|input: Input| {
                 if refused_changes_nothing(&mut f, |f| f.set_material(m)).is_some() {
                     current_material = m;
                 }
+            }
+            Act::Refine { body, struck } => {
+                // Mostly a body the object has, sometimes one past them.
+                let body = u32::from(body) % (f.body_count() as u32 + 1);
+                refine(&f, body, struck, scale);
             }
         }
         check_fracture(&f);
