@@ -78,24 +78,21 @@ fn check_batch(g: &mut Geometry, f: &Fracture, ids: Option<&[u32]>, what: &str) 
                     "{what}"
                 );
                 fresh.convex_parts(p, cells, max, frame, &mut want).unwrap();
-                let parts = batch.part_starts[i] as usize..batch.part_starts[i + 1] as usize;
-                let got: Vec<_> = parts.map(|k| batch.parts.polygon(k)).collect();
-                assert_eq!(
-                    got,
-                    want.iter().collect::<Vec<_>>(),
-                    "{what}: body {b}'s parts"
-                );
+                let got = polygons_of(&batch.parts, &batch.part_starts, i);
+                assert_eq!(got, want.iter().collect::<Vec<_>>(), "{what}: {b}'s parts");
                 fresh.outline(p, cells, &mut want).unwrap();
-                let rings = batch.ring_starts[i] as usize..batch.ring_starts[i + 1] as usize;
-                let got: Vec<_> = rings.map(|k| batch.outlines.polygon(k)).collect();
-                assert_eq!(
-                    got,
-                    want.iter().collect::<Vec<_>>(),
-                    "{what}: body {b}'s rings"
-                );
+                let got = polygons_of(&batch.outlines, &batch.ring_starts, i);
+                assert_eq!(got, want.iter().collect::<Vec<_>>(), "{what}: {b}'s rings");
             }
         }
     }
+}
+
+/// Body `i`'s polygons of `all`, by the per-body ranges `starts`.
+fn polygons_of<'a>(all: &'a Polygons, starts: &[u32], i: usize) -> Vec<&'a [[f64; 2]]> {
+    (starts[i] as usize..starts[i + 1] as usize)
+        .map(|k| all.polygon(k))
+        .collect()
 }
 
 #[test]
