@@ -47,8 +47,12 @@ for (const [name, s] of scenarios) {
     const baked = Fracture.bakePattern(s.outline, options);
     assert.ok(Buffer.from(baked).equals(Buffer.from(native)), 'wasm and native bake other bytes');
 
+    const first = new Fracture(s.outline, options);
+    assert.ok(Buffer.from(first.patternBytes()).equals(Buffer.from(native)));
+    first.free();
+    // (A scenario's refine action puts the refined object in its place: its pattern is
+    // that object's, the state is compared below.)
     const built = runScenario(Fracture, s);
-    assert.ok(Buffer.from(built.patternBytes()).equals(Buffer.from(native)));
     const state = built.stateJson();
     built.free();
     for (const bytes of [baked, native]) {
@@ -105,7 +109,7 @@ const REFUSED = [
   ['options: another seed', () => [slabBytes(), { seed: 8 }],
     "option seed is 8, but the pattern was baked with 7: leave it out, or give the pattern's"],
   ['options: an unknown field', () => [slabBytes(), { cellsize: 12 }],
-    'unknown option "cellsize" (known: cellSize, seed, alpha, beta, gamma, model, stepSize, step, anchors)'],
+    'unknown option "cellsize" (known: cellSize, seed, alpha, beta, gamma, model, stepSize, step, anchors, refine)'],
   ['options: a bad material', () => [slabBytes(), { alpha: -1 }], 'alpha must be a positive number, got -1'],
   ['options: an anchor outside', () => [slabBytes(), { anchors: [[500, 5]] }], 'the anchor 0 point (500, 5) is outside the object'],
 ];
