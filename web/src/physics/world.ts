@@ -9,7 +9,9 @@
 import type RAPIER from '@dimforge/rapier2d-compat';
 import type { Fracture, KiretsuEvent } from 'kiretsu';
 import { FractureBodies } from 'kiretsu/rapier';
-import type { Ball, Hit, Piece } from 'kiretsu/rapier';
+import type { Ball, Hit, Motion, Piece } from 'kiretsu/rapier';
+import { RefinedBodies } from './refined-bodies';
+import type { Blow } from './refined-bodies';
 
 /** Rapier's module, initialised (`await RAPIER.init()`). */
 export type RapierModule = typeof RAPIER;
@@ -38,6 +40,13 @@ export function warmRapier(rapier: RapierModule): void {
   world.free();
 }
 
+/**
+ * The shattered pieces' debris budget over the object's: their rigid bodies are small and
+ * lie in piles (a step's costliest kind), and half again as many cost the coarse preset's
+ * strike a visible hitch.
+ */
+const SHARD_BUDGET = 0.5;
+
 /** Seconds a ball stays after it comes to rest, and the most balls at once (the oldest go first). */
 const BALL_REST_SECONDS = 4;
 const MAX_BALLS = 12;
@@ -55,9 +64,13 @@ export class Physics {
   private readonly world: RAPIER.World;
   /** Per ball: seconds it has been asleep. */
   private readonly resting = new Map<Ball, number>();
+  /** The bodies of the pieces shattered into objects of their own. */
+  private readonly shards = new Set<RefinedBodies>();
+  /** The object's pieces taken out of play because an object of their own took their place. */
+  private readonly retiredPieces = new Set<Piece>();
 
   /** `fracture`'s bodies in a new world; `maxPieces`: the debris budget. */
-  constructor(rapier: RapierModule, fracture: Fracture, cellSize: number, maxPieces: number) {
+  constructor(private readonly rapier: RapierModule, fracture: Fracture, cellSize: number, maxPieces: number) {
     const b = fracture.bounds();
     const [x0, y0, x1, y1] = [b[0]!, b[1]!, b[2]!, b[3]!];
     const size = Math.max(x1 - x0, y1 - y0, 1e-9);
@@ -91,9 +104,64 @@ export class Physics {
     this.bodies.update(events);
   }
 
-  /** The world again from the fracture object now, every fragment in its place, at rest. */
+  /**
+   * The world again from the fracture object now, every fragment in its place, at rest;
+   * the shattered pieces' bodies are gone (the caller frees their objects).
+   */
   reset(): void {
+    for (const r of this.shards) r.free();
+    this.shards.clear();
+    this.retiredPieces.clear();
     this.bodies.reset();
+  }
+
+  /**
+   * The bodies of `fracture`, an object made of a piece that moved with `from` about its
+   * point `home` (object frame): pieces that go on as it moved, burst
+   * apart by `blow` as hard as a strike kicks what it breaks off. The shattered pieces'
+   * pieces have a debris budget of their own, `SHARD_BUDGET` of the object's: beyond it
+   * the smallest new ones are debris.
+   */
+  shatter(fracture: Fracture, from: Motion, home: readonly [number, number], blow: Blow): RefinedBodies {
+    const size = this.bodies.size;
+    let room = Math.ceil(SHARD_BUDGET * this.bodies.maxPieces);
+    for (const r of this.shards) room -= r.rigid();
+    const burst = { speed: 0.6 * size, falloff: 0.2 * size };
+    const r = new RefinedBodies(this.rapier, this.world, fracture, from, home, blow, burst, Math.max(0, room), size);
+    this.shards.add(r);
+    return r;
+  }
+
+  /** Takes the bodies of a shattered piece out of the world. */
+  release(r: RefinedBodies): void {
+    r.free();
+    this.shards.delete(r);
+  }
+
+  /**
+   * Takes the object's piece `p` out of play, an object of its own in its place: asleep
+   * and disabled (no motion, no contacts), it is drawn and struck nowhere, nor is any
+   * piece that breaks off it later.
+   */
+  retire(p: Piece): void {
+    this.retiredPieces.add(p);
+    const rigid = p.rigid as RAPIER.RigidBody | null;
+    if (!rigid) return;
+    rigid.sleep();
+    rigid.setEnabled(false);
+  }
+
+  /** Whether piece `p` (or a piece it broke off) was taken out of play. */
+  retired(p: Piece): boolean {
+    if (this.retiredPieces.size === 0) return false;
+    for (let q: Piece | null = p; q; q = q.parent) if (this.retiredPieces.has(q)) return true;
+    return false;
+  }
+
+  /** Takes out of play the pieces from `from` on that broke off a piece taken out (see `retire`). */
+  retireOffspring(from: number): void {
+    const pieces = this.bodies.pieces;
+    for (let i = from; i < pieces.length; i++) if (!this.retiredPieces.has(pieces[i]!) && this.retired(pieces[i]!)) this.retire(pieces[i]!);
   }
 
   /**
@@ -105,6 +173,7 @@ export class Physics {
     if (!(dt > 0)) return [];
     this.world.timestep = dt;
     const hits = this.bodies.step();
+    for (const r of this.shards) r.afterStep(dt);
     this.tidyBalls(dt);
     return hits;
   }
@@ -121,15 +190,24 @@ export class Physics {
     return this.resting.keys();
   }
 
-  /** Pieces and balls moving now. */
+  /** Pieces (the shattered ones' too) and balls moving now. */
   moving(): number {
     let n = this.bodies.moving();
+    // A piece out of play may be woken by its object (a piece breaking off it); it stays put.
+    for (const p of this.retiredPieces) {
+      if (!p.rigid || p.debris || p.rigid.isSleeping()) continue;
+      n--;
+      (p.rigid as RAPIER.RigidBody).sleep();
+    }
+    for (const r of this.shards) n += r.moving();
     for (const ball of this.resting.keys()) if (!ball.rigid.isSleeping()) n++;
     return n;
   }
 
   /** Frees the world and everything in it. */
   free(): void {
+    for (const r of this.shards) r.free();
+    this.shards.clear();
     this.bodies.free();
     this.world.free();
   }
