@@ -1,11 +1,22 @@
 // The pieces physics moves, this frame, and their motion rows: refilled every frame from
-// the physics' pieces, in the order they broke off.
+// the pieces of one object (the page's, or a shattered piece's), in the order they were made.
 
 import type { Piece, Place } from 'kiretsu/rapier';
 import { M_ALPHA, M_ANGLE, M_BODY, M_COS, M_CX, M_CY, M_RADIUS, M_SIN, M_TX, M_TY, MOTION } from '../physics';
-import type { Airborne, Physics } from '../physics';
+import type { Airborne } from '../physics';
 import type { View } from '../view';
 import { newRigid } from '../view';
+
+/** One object's pieces as physics moves them (kiretsu/rapier's `FractureBodies` is one). */
+export interface PieceSource {
+  readonly pieces: readonly Piece[];
+  /** Writes where piece `p` is now; false once it is gone. */
+  place(p: Piece, out: Place): boolean;
+  /** Seconds debris falls before it is gone. */
+  readonly debrisLife: number;
+  /** The object's size (a gone piece's row is this far below, times 100). */
+  readonly size: number;
+}
 
 export class InFlight {
   /** The pieces on the canvas (one array, refilled by `refill`). */
@@ -33,19 +44,20 @@ export class InFlight {
   }
 
   /**
-   * Refills `flying` with the pieces on a `w` × `h` canvas (the same array: thousands of
-   * entries a frame) and `gone` with the others; debris fades over its life.
+   * Refills `flying` with the pieces of `bodies` on a `w` × `h` canvas (the same array:
+   * thousands of entries a frame) and `gone` with the others and those `hidden` says are
+   * out of play; debris fades over its life.
    */
-  refill(physics: Physics, view: View, w: number, h: number): void {
+  refill(bodies: PieceSource, view: View, w: number, h: number, hidden: ((p: Piece) => boolean) | null = null): void {
     this.clear();
-    const bodies = physics.bodies, pieces = bodies.pieces, n = pieces.length, life = bodies.debrisLife;
+    const pieces = bodies.pieces, n = pieces.length, life = bodies.debrisLife;
     if (MOTION * n > this.motion.length) this.motion = new Float64Array(2 * MOTION * n);
     if (MOTION * n > this.goneRows.length) this.goneRows = new Float64Array(2 * MOTION * n);
     const motion = this.motion, goneRows = this.goneRows, s = view.scale, now = this.place;
     for (let i = 0; i < n; i++) {
       const p = pieces[i]!, a = this.entry(i, p);
       const onCanvas = this.flying.length, m = MOTION * onCanvas, g = MOTION * this.gone.length;
-      if (!bodies.place(p, now)) {
+      if ((hidden && hidden(p)) || !bodies.place(p, now)) {
         this.row(goneRows, g, p, 0, 0, -100 * bodies.size, 0);
         this.gone.push(a);
         continue;

@@ -329,7 +329,7 @@ export class Scene {
       this.air.clear();
       return;
     }
-    this.air.refill(physics, view, w, h);
+    this.air.refill(physics.bodies, view, w, h);
   }
 
   /** Whether a body is a fragment that physics moves (with gravity on). */

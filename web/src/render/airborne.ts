@@ -38,13 +38,17 @@ export class Airborne2D {
     return fr.flying.length > MANY_PIECES;
   }
 
-  /** Draws the pieces in the air; `tips`: the crack tips, drawn with the small pieces by hand (see `byHand`). */
-  draw(fr: Frame, tips: Points | null): void {
+  /**
+   * Draws the pieces in the air; `tips`: the crack tips, drawn with the small pieces by
+   * hand when `byHand` (see `byHand`). `paths`: the store of `fr.geometry`'s pieces, when
+   * it is not the one given at construction (one renderer drawing several objects' pieces).
+   */
+  draw(fr: Frame, tips: Points | null, paths: PiecePaths = this.paths, byHand = Airborne2D.byHand(fr)): void {
     if (fr.flying.length === 0) return;
     const { ctx, view, geometry, dpr } = fr;
     // A few pieces: all as anti-aliased paths. Many: the small ones by hand.
     let large = fr.flying;
-    if (Airborne2D.byHand(fr)) {
+    if (byHand) {
       large = this.largeList;
       this.largeList.length = 0;
       const small = fr.texture ? SMALL_TEXTURED_PIECE : SMALL_PIECE;
@@ -57,7 +61,7 @@ export class Airborne2D {
     const s = view.scale;
     for (const a of large) {
       const cells = fr.bodies.cells(a.piece.body);
-      const rim = this.paths.rim(geometry, a.piece, cells);
+      const rim = paths.rim(geometry, a.piece, cells);
       view.apply(ctx, a.rigid);
       // Debris fades out.
       ctx.globalAlpha = a.alpha;
@@ -70,7 +74,7 @@ export class Airborne2D {
         ctx.strokeStyle = COLORS.rim;
         ctx.lineWidth = (2 * RIM_WIDTH * dpr) / s;
         ctx.lineCap = 'round';
-        ctx.stroke(this.paths.broken(geometry, a.piece, cells));
+        ctx.stroke(paths.broken(geometry, a.piece, cells));
         ctx.restore();
       } else {
         ctx.fillStyle = COLORS.fragment;
@@ -78,7 +82,7 @@ export class Airborne2D {
         if (cells.length > 1) {
           ctx.strokeStyle = COLORS.border;
           ctx.lineWidth = (0.8 * dpr) / s;
-          ctx.stroke(this.paths.cells(geometry, a.piece, cells));
+          ctx.stroke(paths.cells(geometry, a.piece, cells));
         }
       }
       ctx.strokeStyle = COLORS.crack;

@@ -19,6 +19,7 @@
 // - `canvas2d`: the Canvas 2D renderer.
 // - `skia`: the tiny-skia renderer.
 
+export { Airborne2D } from './airborne';
 export { BodyIndex } from './body-index';
 export { Canvas2DRenderer } from './canvas2d';
 export { countBefore } from './frame';
