@@ -1,6 +1,7 @@
 // Everything that makes a scene, and its round trip through the page's query string,
 // so a link reproduces the scene: the object, the material, the speed and the strikes.
 
+import type { RefineOptions } from 'kiretsu';
 import type { Pt, ShapeName } from './shapes';
 import { SHAPES } from './shapes';
 
@@ -42,6 +43,11 @@ export interface Settings {
   gravity: boolean;
   /** The debris budget: the most pieces with collisions (beyond it the smallest become debris that falls and fades). */
   budget: number;
+  /**
+   * Refinement near the impact: every fragment that breaks off near a strike is refined by
+   * the debris rule (`refineDebris`), finer towards the blow.
+   */
+  refineDebris: boolean;
   /** Direction of a plain click, degrees counter-clockwise from +x (−90 = down). */
   dir: number;
   autoplay: boolean;
@@ -66,11 +72,18 @@ export const DEFAULTS: Readonly<Settings> = {
   renderer: '2d',
   gravity: true,
   budget: 100,
+  refineDebris: false,
   dir: -90,
   autoplay: true,
   strikes: [],
   t: null,
 };
+
+/**
+ * The playground's refinement: a piece's own cells 0.4 of its object's, three levels deep,
+ * none below half a world unit (the 400-unit slab's 12-unit cells reach 0.77 at level 3).
+ */
+export const REFINE: Readonly<RefineOptions> = { factor: 0.4, minCellSize: 0.5, maxDepth: 3 };
 
 export const SLOW_FACTORS: readonly number[] = [1, 0.5, 0.25, 0.1];
 
@@ -83,14 +96,21 @@ export interface Preset {
   beta: number;
   gamma: number;
   reach: number | null;
+  /** The cell size it builds with (else the scene's), and whether it refines near the impact. */
+  cell?: number;
+  refineDebris: boolean;
 }
 
-/** The paper's figures (downward strike from the top of a slab). */
+/** The paper's figures (downward strike from the top of a slab), and coarse cells refined near the impact. */
 export const PRESETS: readonly Preset[] = [
-  { id: 'fig2', label: 'Fig. 2', title: 'α 2.0, β 0.2, γ 1.0, node separation: cracks spread across the force', model: 'nodes', alpha: 2.0, beta: 0.2, gamma: 1.0, reach: null },
-  { id: 'fig3', label: 'Fig. 3', title: 'α 0.7, β 2.5, γ 1.0, node separation: cracks run along the force', model: 'nodes', alpha: 0.7, beta: 2.5, gamma: 1.0, reach: null },
-  { id: 'fig4', label: 'Fig. 4', title: 'break points, isotropic, reach 100: tips race along edges and stop', model: 'breakpoints', alpha: 1, beta: 1, gamma: 1, reach: 100 },
-  { id: 'iso', label: 'Isotropic', title: 'α = β = γ = 1, break points, unlimited reach', model: 'breakpoints', alpha: 1, beta: 1, gamma: 1, reach: null },
+  { id: 'fig2', label: 'Fig. 2', title: 'α 2.0, β 0.2, γ 1.0, node separation: cracks spread across the force', model: 'nodes', alpha: 2.0, beta: 0.2, gamma: 1.0, reach: null, refineDebris: false },
+  { id: 'fig3', label: 'Fig. 3', title: 'α 0.7, β 2.5, γ 1.0, node separation: cracks run along the force', model: 'nodes', alpha: 0.7, beta: 2.5, gamma: 1.0, reach: null, refineDebris: false },
+  { id: 'fig4', label: 'Fig. 4', title: 'break points, isotropic, reach 100: tips race along edges and stop', model: 'breakpoints', alpha: 1, beta: 1, gamma: 1, reach: 100, refineDebris: false },
+  { id: 'iso', label: 'Isotropic', title: 'α = β = γ = 1, break points, unlimited reach', model: 'breakpoints', alpha: 1, beta: 1, gamma: 1, reach: null, refineDebris: false },
+  {
+    id: 'coarse', label: 'Coarse + refine', title: 'cells of 40, reach 120: fragments near the blow break again, finer towards it (up to 3 levels); chunks farther off stay whole',
+    model: 'breakpoints', alpha: 1, beta: 1, gamma: 1, reach: 120, cell: 40, refineDebris: true,
+  },
 ];
 
 export function cloneSettings(s: Readonly<Settings>): Settings {
@@ -125,6 +145,7 @@ export function toQuery(s: Readonly<Settings>): string {
   if (s.renderer !== d.renderer) q.set('renderer', s.renderer);
   if (s.gravity !== d.gravity) q.set('gravity', s.gravity ? '1' : '0');
   if (s.budget !== d.budget) q.set('budget', String(s.budget));
+  if (s.refineDebris !== d.refineDebris) q.set('refineDebris', s.refineDebris ? '1' : '0');
   if (s.dir !== d.dir) q.set('dir', num(s.dir));
   if (s.autoplay !== d.autoplay) q.set('autoplay', s.autoplay ? '1' : '0');
   if (s.strikes.length > 0) {
@@ -219,6 +240,7 @@ export function fromQuery(search: string): Parsed {
     if (Number.isInteger(v) && v >= 0) s.budget = v;
     else problems.push(`URL parameter budget=${v} is not a whole number of pieces`);
   });
+  flag('refineDebris', (v) => (s.refineDebris = v));
   number('dir', (v) => (s.dir = v));
   flag('autoplay', (v) => (s.autoplay = v));
   const k = q.get('k');

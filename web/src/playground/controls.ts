@@ -194,6 +194,8 @@ export class Controls {
         s.beta = p.beta;
         s.gamma = p.gamma;
         s.reach = p.reach;
+        if (p.cell !== undefined) s.cell = p.cell;
+        s.refineDebris = p.refineDebris;
         s.dir = -90;
         if (this.host.rebuild(s)) {
           this.messages.hide();

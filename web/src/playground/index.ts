@@ -4,7 +4,8 @@
 //
 // - `scene`: the fracture object and what happens to it (and the physics that moves its
 //   pieces); `history`: the page's logs of strikes, cracks and fragments; `in-flight`:
-//   the pieces physics moves, this frame.
+//   the pieces physics moves, this frame; `refined`: the pieces shattered into objects of
+//   their own.
 // - `screen`: the canvas, the stage rectangle and the view that fits the object into it.
 // - `frame-loop`: stepping and drawing once per animation frame, and their timings.
 // - `picture`: the renderers and the `Frame` each draws; `overlay`: what is drawn over it.
@@ -21,6 +22,8 @@
 import type { RapierModule } from '../physics';
 import { DEFAULTS, cloneSettings, fromQuery } from '../settings';
 import type { Settings } from '../settings';
+import type { Motion, Piece } from 'kiretsu/rapier';
+import type { Geometry } from '../render';
 import type { Pt } from '../shapes';
 import type { Rect } from '../view';
 import { Controls, directionOf } from './controls';
@@ -52,6 +55,33 @@ import { UrlSync } from './url';
 
 /** A ball thrown by a drag flies at this many world units per second per world unit dragged. */
 const THROW_PER_SECOND = 8;
+
+/** Piece `p` of an object of `geo` moving with `now` (null once gone), as the test hook reports it; `depth`: its object's. */
+function pieceState(p: Piece, now: Motion | null, geo: Geometry, cells: Uint32Array, depth: number): PieceState {
+  const t = { x: now?.x ?? NaN, y: now?.y ?? NaN }, a = now?.angle ?? 0;
+  const c = Math.cos(a), s = Math.sin(a);
+  const world = (x: number, y: number): [number, number] => [t.x + c * (x - p.cx) - s * (y - p.cy), t.y + s * (x - p.cx) + c * (y - p.cy)];
+  let minY = Infinity, inside: [number, number] = [NaN, NaN], insideHome: [number, number] = [NaN, NaN];
+  for (const cell of cells) {
+    const a = geo.offsets[cell]!, b = geo.offsets[cell + 1]!;
+    let mx = 0, my = 0;
+    for (let k = a; k < b; k++) {
+      const [, y] = world(geo.coords[2 * k]!, geo.coords[2 * k + 1]!);
+      minY = Math.min(minY, y);
+      mx += geo.coords[2 * k]! / (b - a);
+      my += geo.coords[2 * k + 1]! / (b - a);
+    }
+    if (Number.isNaN(inside[0])) {
+      inside = world(mx, my);
+      insideHome = [mx, my];
+    }
+  }
+  const r = p.rigid;
+  return {
+    body: p.body, cells: p.cells, x: t.x, y: t.y, home: [p.cx, p.cy], minY, inside, insideHome, debris: p.debris, gone: p.gone,
+    resting: r !== null && !p.debris && r.isSleeping(), depth,
+  };
+}
 
 /** The sprite a query string names (`sprite=`, and `texture=0` for the flat colours), or null. */
 function spriteFromQuery(search: string, problems: string[]): { sprite: Sprite | null; textured: boolean } {
@@ -262,8 +292,9 @@ export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHo
     return this.scene.activeTips();
   }
 
+  /** Pieces and balls moving, and fragments waiting for the debris rule (with gravity on). */
   flying(): number {
-    return this.scene.settings.gravity ? (this.scene.physics?.moving() ?? 0) : 0;
+    return this.scene.settings.gravity ? (this.scene.physics?.moving() ?? 0) + this.scene.refined.waiting() : 0;
   }
 
   /** The floor and walls with gravity on, the ground under an anchored object without. */
@@ -344,7 +375,8 @@ export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHo
 
   state(): PlaygroundState {
     const f = this.scene.fracture, h = this.scene.history, s = this.scene.settings, physics = this.scene.physics;
-    const pieces = s.gravity && physics ? physics.pieces : [];
+    const pieces = s.gravity && physics ? physics.pieces.filter((p) => !physics.retired(p)) : [];
+    const shards = s.gravity ? this.scene.refined.counts() : { rigid: 0, resting: 0, debris: 0 };
     return {
       time: f?.time ?? 0,
       stepSize: f?.stepSize ?? 0,
@@ -360,15 +392,17 @@ export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHo
       renderer: s.renderer,
       model: s.model,
       flying: this.flying(),
-      pieces: pieces.filter((p) => p.rigid !== null).length,
-      resting: pieces.filter((p) => p.rigid?.isSleeping()).length,
-      debris: pieces.filter((p) => p.debris && !p.gone).length,
+      pieces: pieces.filter((p) => p.rigid !== null).length + shards.rigid,
+      resting: pieces.filter((p) => p.rigid?.isSleeping()).length + shards.resting,
+      debris: pieces.filter((p) => p.debris && !p.gone).length + shards.debris,
       balls: physics ? [...physics.balls].length : 0,
       message: this.messages.text,
       frames: this.loop.frames,
       sprite: this.scene.sprite ? (this.scene.sprite.sample ?? 'dropped') : null,
       textured: this.scene.texture() !== null,
       rings: this.scene.geometry?.outline.length ?? 0,
+      refinements: this.scene.refined.made,
+      deepest: this.scene.refined.deepest,
     };
   }
 
@@ -376,27 +410,11 @@ export class Playground implements FrameWork, ControlsHost, InputHost, DrawingHo
     const physics = this.scene.physics, geo = this.scene.geometry;
     if (!physics || !geo || !this.scene.settings.gravity) return [];
     const bodies = this.scene.bodies();
-    return physics.pieces.map((p): PieceState => {
-      const r = p.rigid, now = physics.bodies.motionOf(p), t = { x: now?.x ?? NaN, y: now?.y ?? NaN }, a = now?.angle ?? 0;
-      const c = Math.cos(a), s = Math.sin(a);
-      const world = (x: number, y: number): [number, number] => [t.x + c * (x - p.cx) - s * (y - p.cy), t.y + s * (x - p.cx) + c * (y - p.cy)];
-      let minY = Infinity, inside: [number, number] = [NaN, NaN];
-      for (const cell of bodies.cells(p.body)) {
-        const a = geo.offsets[cell]!, b = geo.offsets[cell + 1]!;
-        let mx = 0, my = 0;
-        for (let k = a; k < b; k++) {
-          const [, y] = world(geo.coords[2 * k]!, geo.coords[2 * k + 1]!);
-          minY = Math.min(minY, y);
-          mx += geo.coords[2 * k]! / (b - a);
-          my += geo.coords[2 * k + 1]! / (b - a);
-        }
-        if (Number.isNaN(inside[0])) inside = world(mx, my);
-      }
-      return {
-        body: p.body, cells: p.cells, x: t.x, y: t.y, home: [p.cx, p.cy], minY, inside, debris: p.debris, gone: p.gone,
-        resting: r !== null && !p.debris && r.isSleeping(),
-      };
-    });
+    const out = physics.pieces.filter((p) => !physics.retired(p)).map((p) => pieceState(p, physics.bodies.motionOf(p), geo, bodies.cells(p.body), 0));
+    for (const sh of this.scene.refined.list) {
+      for (const p of sh.bodies.pieces) if (!p.gone) out.push(pieceState(p, sh.bodies.motionOf(p), sh.geometry, sh.index.cells(p.body), sh.fracture.depth));
+    }
+    return out;
   }
 
   worldToClient(x: number, y: number): [number, number] {

@@ -1,11 +1,14 @@
 // The picture of a frame: the scene's state now handed to the chosen renderer as one
-// `Frame`.
+// `Frame`, then the pieces of shattered pieces over it (each object's pieces as Canvas 2D
+// draws pieces in the air, as paths: a shattered piece has few of them), whichever
+// renderer drew the object.
 
-import { Canvas2DRenderer, PiecePaths, SkiaRenderer, widthsFor } from '../render';
+import { Airborne2D, Canvas2DRenderer, PiecePaths, SkiaRenderer, widthsFor } from '../render';
 import type { Frame, Renderer } from '../render';
 import type { RendererName } from '../settings';
 import { errorText } from './dom';
 import type { Probe } from './probe';
+import type { Shattered } from './refined';
 import type { Scene } from './scene';
 import type { Screen } from './screen';
 
@@ -21,6 +24,9 @@ export class Picture {
     '2d': new Canvas2DRenderer(this.paths),
     skia: new SkiaRenderer(),
   };
+  /** The shattered pieces' pieces, and each object's paths (gone with the object). */
+  private readonly shards = new Airborne2D(new PiecePaths());
+  private readonly shardPaths = new WeakMap<Shattered, PiecePaths>();
 
   constructor(private readonly probe: Probe) {}
 
@@ -82,6 +88,30 @@ export class Picture {
     } catch (e) {
       return { error: `${renderer.name}: ${errorText(e)}` };
     }
+    const t1 = probe.start();
+    if (s.gravity) this.drawShards(fr, scene);
+    probe.book('page: shattered pieces', t1);
     return { error: null };
+  }
+
+  /** Each shattered piece's pieces, drawn moved over the frame `fr` of the object. */
+  private drawShards(fr: Frame, scene: Scene): void {
+    for (const sh of scene.refined.list) {
+      if (sh.air.flying.length === 0) continue;
+      let paths = this.shardPaths.get(sh);
+      if (!paths) this.shardPaths.set(sh, (paths = new PiecePaths()));
+      const own: Frame = {
+        ...fr,
+        fracture: sh.fracture,
+        geometry: sh.geometry,
+        owner: sh.owner,
+        bodies: sh.index,
+        flying: sh.air.flying,
+        gone: sh.air.gone,
+        motion: sh.air.motion,
+        widths: widthsFor((sh.cellSize * fr.view.scale) / fr.dpr, fr.dpr),
+      };
+      this.shards.draw(own, null, paths, false);
+    }
   }
 }

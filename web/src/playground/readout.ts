@@ -1,9 +1,15 @@
-// What the page shows of the run: the readout strip (cells, tips, fragments, time and the
-// frame timings) and the timeline's position.
+// What the page shows of the run: the readout strip (cells, tips, fragments, pieces
+// shattered again, time and the frame timings) and the timeline's position.
 
 import { byId, fmt } from './dom';
 import type { FrameLoop } from './frame-loop';
 import type { Scene } from './scene';
+
+/** Pieces shattered into objects of their own and the deepest level, as the readout shows them. */
+function refinedText(scene: Scene): string {
+  const r = scene.refined;
+  return r.made === 0 ? '0' : `${r.made} · depth ${r.deepest}`;
+}
 
 export class Readout {
   private readoutAt = 0;
@@ -41,6 +47,7 @@ export class Readout {
       ['cells', f.cellCount.toLocaleString('en')],
       ['active tips', String(this.scene.activeTips())],
       ['fragments', String(fragments)],
+      ['refined', refinedText(this.scene)],
       ['t', fmt(f.time, 1)],
       ['step', `${fmt(loop.stepMs, 2)} ms`],
       ['render', `${fmt(loop.renderMs, 2)} ms`],

@@ -3,16 +3,17 @@
 // moves the pieces that broke off, and the body of every cell now. Every change of world
 // time goes through here (step, seek, strike, replay), so the page's logs and the physics
 // follow the engine's: a step steps physics too (and a ball's contact becomes a strike),
-// a seek builds the physics again from the bodies at that time.
+// a seek builds the physics again from the bodies at that time (and drops the pieces
+// shattered into objects of their own: every piece is whole in its place again).
 
 import { Fracture } from 'kiretsu';
 import type { FractureOptions, KiretsuEvent } from 'kiretsu';
-import type { Hit } from 'kiretsu/rapier';
+import type { Hit, Piece } from 'kiretsu/rapier';
 import { Physics, warmRapier } from '../physics';
 import type { RapierModule } from '../physics';
 import { BodyIndex, Geometry } from '../render';
 import type { SpriteTexture } from '../render';
-import { cloneSettings } from '../settings';
+import { REFINE, cloneSettings } from '../settings';
 import type { Settings, StrikeRecord } from '../settings';
 import { bottomAnchors, counterClockwise, shapeOutline } from '../shapes';
 import type { Pt } from '../shapes';
@@ -21,6 +22,8 @@ import { errorText, fmt } from './dom';
 import { History } from './history';
 import { InFlight } from './in-flight';
 import type { Probe } from './probe';
+import { Refinements } from './refined';
+import type { ShardLanding, Taken } from './refined';
 import type { Sprite } from './sprite';
 
 /** The most cells the playground builds (the engine allows far more; a page should not). */
@@ -75,6 +78,10 @@ export class Scene {
   readonly history = new History();
   /** The pieces physics moves, this frame. */
   readonly air = new InFlight();
+  /** The pieces shattered into objects of their own (with gravity on). */
+  readonly refined = new Refinements((depth) => this.settings.cell * REFINE.factor ** depth);
+  /** Whether a piece of the object is out of play (an object of its own took its place). */
+  private readonly retired = (p: Piece): boolean => this.physics?.retired(p) ?? false;
   /** The body of every cell now. */
   owner = new Uint32Array(0);
   private bodyIndex: BodyIndex | null = null;
@@ -108,6 +115,7 @@ export class Scene {
       gamma: s.gamma,
       model: s.model,
       stepSize: s.dd * s.slow,
+      refine: { ...REFINE },
     };
     if (s.anchor) options.anchors = bottomAnchors(outline, s.cell);
     let f: Fracture;
@@ -127,6 +135,7 @@ export class Scene {
       if (this.geometry === geometry) geometry.warm();
       warmRapier(this.rapier);
     }, 0);
+    this.refined.clear(this.physics);
     this.physics?.free();
     this.physics = new Physics(this.rapier, f, s.cell, s.budget);
     this.settings = cloneSettings(s);
@@ -161,6 +170,7 @@ export class Scene {
   /** Turns gravity on or off: on, the physics is built again from the bodies now, every piece in its place. */
   setGravity(on: boolean): void {
     this.settings.gravity = on;
+    this.refined.clear(this.physics);
     if (on) this.physics?.reset();
     this.events.changed();
   }
@@ -226,6 +236,10 @@ export class Scene {
     const t1 = this.probe.start();
     const hits = physics.advance(f.stepSize);
     this.probe.book('physics step', t1);
+    const t2 = this.probe.start();
+    this.refined.work(physics);
+    this.refined.prune(physics);
+    this.probe.book('refinement', t2);
     for (const hit of hits) this.strikeHit(hit);
   }
 
@@ -317,9 +331,57 @@ export class Scene {
     const physics = this.physics;
     if (!physics || !this.settings.gravity) return;
     const t0 = this.probe.start();
-    if (change === 'seek') physics.reset();
-    else physics.update(events);
+    if (change === 'seek') {
+      this.refined.clear(null);
+      physics.reset();
+    } else {
+      const before = physics.bodies.pieces.length;
+      physics.update(events);
+      if (this.settings.refineDebris) this.refineDebris(physics, events);
+      physics.retireOffspring(before);
+    }
     this.probe.book('physics: pieces', t0);
+  }
+
+  /** Each fragment that broke off waits for the debris rule (one near the strike becomes an object of its own, in its place). */
+  private refineDebris(physics: Physics, events: readonly KiretsuEvent[]): void {
+    const f = this.fracture;
+    if (!f) return;
+    for (const ev of events) {
+      if (ev.kind !== 'fragment_detached') continue;
+      const k = this.history.strikes[ev.strike], len = k ? Math.hypot(k.dx, k.dy) : 0;
+      const blow = k && len > 0 ? { x: k.x, y: k.y, dx: k.dx / len, dy: k.dy / len } : { x: ev.centroid[0], y: ev.centroid[1], dx: 0, dy: -1 };
+      const body = ev.body;
+      this.refined.wait({ parent: f, body, strike: ev.strike, blow, piece: () => Scene.taken(physics, body) });
+    }
+  }
+
+  /** The object's piece of body `body` as a refinement takes it, or null when there is none in play. */
+  private static taken(physics: Physics, body: number): Taken | null {
+    const p = physics.bodies.piece(body), from = p && !physics.retired(p) ? physics.bodies.motionOf(p) : null;
+    return p && from ? { from, home: [p.cx, p.cy], retire: () => physics.retire(p) } : null;
+  }
+
+  /**
+   * Shatters the object's piece `piece` (moving under physics) where a click landed on it
+   * ((x, y) towards (dx, dy), object frame) into an object of its own in its place (see
+   * `Refinements`). Returns why not (then nothing changed), or null.
+   */
+  shatterPiece(piece: Piece, x: number, y: number, dx: number, dy: number): string | null {
+    const f = this.fracture, physics = this.physics, taken = physics ? Scene.taken(physics, piece.body) : null;
+    if (!f || !physics || !taken) return 'that piece is gone';
+    const refused = this.refined.shatter(physics, f, piece.body, taken, x, y, dx, dy, this.settings.reach);
+    if (refused === null) this.events.changed();
+    return refused;
+  }
+
+  /** Shatters a shattered object's piece where a click landed on it; as `shatterPiece`. */
+  shatterShard(at: ShardLanding): string | null {
+    const physics = this.physics;
+    if (!physics) return 'that piece is gone';
+    const refused = this.refined.shatterShard(physics, at, this.settings.reach);
+    if (refused === null) this.events.changed();
+    return refused;
   }
 
   /** Refills the pieces physics moves (none without gravity), for a `w` × `h` canvas. */
@@ -329,7 +391,8 @@ export class Scene {
       this.air.clear();
       return;
     }
-    this.air.refill(physics.bodies, view, w, h);
+    this.air.refill(physics.bodies, view, w, h, this.retired);
+    this.refined.refreshAir(view, w, h);
   }
 
   /** Whether a body is a fragment that physics moves (with gravity on). */
@@ -346,7 +409,7 @@ export class Scene {
     if (h.strikes.some((k) => k.time > t)) return true;
     const quiet = 2.5 * this.settings.cell * h.maxFactor + 2 * f.stepSize;
     if (t - h.lastActivity < quiet) return true;
-    return this.settings.gravity && (this.physics?.moving() ?? 0) > 0;
+    return this.settings.gravity && (this.physics?.moving() ?? 0) + this.refined.waiting() > 0;
   }
 
   activeTips(): number {

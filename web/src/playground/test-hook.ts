@@ -36,6 +36,9 @@ export interface PlaygroundState {
   textured: boolean;
   /** The object's outline rings: the outer one and its holes. */
   rings: number;
+  /** Pieces shattered into objects of their own (since the physics was last built), and the deepest level. */
+  refinements: number;
+  deepest: number;
 }
 
 /** A piece physics moves: its body, cells, where its centroid is, its lowest point and a point inside it (world units). */
@@ -47,11 +50,14 @@ export interface PieceState {
   minY: number;
   /** Where its centroid was in the object when it broke off (world units: the object's frame). */
   home: [number, number];
-  /** The centre of its first cell. */
+  /** The centre of its first cell, and that point in the object's frame (where it was before anything broke). */
   inside: [number, number];
+  insideHome: [number, number];
   resting: boolean;
   debris: boolean;
   gone: boolean;
+  /** Its object's refinement depth: 0 for the object's own pieces, 1 and more for a shattered piece's. */
+  depth: number;
 }
 
 export interface TestHook {
@@ -66,7 +72,10 @@ export interface TestHook {
   worldToClient(x: number, y: number): [number, number];
   /** The canvas rectangle holding the object, in canvas pixels. */
   stage(): Rect & { dpr: number };
-  /** Every piece physics moves (none with gravity off), in the order they broke off. */
+  /**
+   * Every piece physics moves (none with gravity off): the object's, in the order they
+   * broke off (but those shattered), then the shattered pieces' pieces.
+   */
   pieces(): PieceState[];
   /** The floor's height and the walls' x (world units), or null. */
   ground(): Ground | null;
