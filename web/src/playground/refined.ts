@@ -25,8 +25,9 @@ import { errorText } from './dom';
 import { InFlight } from './in-flight';
 
 /**
- * The most shattered objects at once: each costs a new pattern (~0.7 ms for the coarse
- * preset's) and a pass of the picture.
+ * The most shattered objects at once: each costs 2 to 3 ms to make (the core's pattern,
+ * events and body geometry of a small object: in Node, the coarse preset's take 0.7, 0.5
+ * and 1.1 ms) and a pass of the picture each frame.
  */
 export const MAX_OBJECTS = 64;
 /** At most this many rounds of doubling distance crack a new object through. */
@@ -85,8 +86,8 @@ export interface Waiting {
   piece(): Taken | null;
 }
 
-/** Fragments the debris rule looks at each step (one refined costs about a millisecond). */
-const WORK_PER_STEP = 4;
+/** Fragments the debris rule looks at each step (one it refines costs 2 to 3 ms: see `MAX_OBJECTS`). */
+const WORK_PER_STEP = 2;
 
 /** Strikes `f` all the way: propagates until no tip moves, by doubling distances. */
 function crackThrough(f: Fracture): void {
