@@ -29,7 +29,7 @@ fn options(model: Model) -> Options {
         model,
         step_size: 6.5,
         anchors: vec![[W * 0.5, 1.0].into()],
-        refine: None,
+        ..Options::default()
     }
 }
 

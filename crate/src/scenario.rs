@@ -33,6 +33,7 @@ use crate::events::EventKind;
 use crate::fracture::{Anchor, BodyInfo, Fracture, Material, Model, Options, Refine};
 use crate::geometry::{Frame, Geometry, Polygons, DEFAULT_MAX_VERTICES};
 use crate::outline::{Outline, ToOutline};
+use crate::sampling::Sampler;
 
 /// A scenario file: how to build an object and what to do with it.
 #[derive(Clone, Debug, PartialEq, Deserialize, Serialize)]
@@ -45,6 +46,9 @@ pub struct Scenario {
     /// Seed of the site sampler.
     #[serde(default)]
     pub seed: u64,
+    /// "bridson" (the paper's sampler, the default) or "darts".
+    #[serde(default, skip_serializing_if = "is_default_sampler")]
+    pub sampler: Sampler,
     /// α, β, γ (default 1, 1, 1).
     #[serde(default)]
     pub material: MaterialSpec,
@@ -69,6 +73,10 @@ pub struct Scenario {
 
 fn default_step_size() -> f64 {
     4.0
+}
+
+fn is_default_sampler(sampler: &Sampler) -> bool {
+    *sampler == Sampler::default()
 }
 
 /// An anchor as written in a scenario: a point `[x, y]`, or a polyline
@@ -351,6 +359,7 @@ impl Scenario {
         Options {
             cell_size: self.cell_size,
             seed: self.seed,
+            sampler: self.sampler,
             material: Material {
                 alpha: self.material.alpha,
                 beta: self.material.beta,

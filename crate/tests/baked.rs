@@ -14,10 +14,14 @@ use common::*;
 use glam::DVec2;
 use kiretsu::render::{render, Style, View};
 use kiretsu::scenario::state_json;
-use kiretsu::{Fracture, Material, Model, Options, Outline, Pattern};
+use kiretsu::{Fracture, Material, Model, Options, Outline, Pattern, Sampler};
 
 fn build(rings: &[Vec<[f64; 2]>], r: f64, seed: u64) -> Pattern {
     Pattern::new(Outline::from_rings(rings).unwrap(), r, seed).unwrap()
+}
+
+fn build_with(rings: &[Vec<[f64; 2]>], r: f64, seed: u64, sampler: Sampler) -> Pattern {
+    Pattern::with_sampler(Outline::from_rings(rings).unwrap(), r, seed, sampler).unwrap()
 }
 
 /// A small pattern whose bytes the hostile cases change (a few dozen cells, both kinds of
@@ -44,7 +48,7 @@ fn everything(p: &Pattern) -> String {
         "{:?}",
         (
             outline,
-            (p.cell_size(), p.seed()),
+            (p.cell_size(), p.seed(), p.sampler()),
             (p.sites(), p.points(), p.cells(), p.edges()),
             (poly, starts, nodes, cells),
         )
@@ -78,7 +82,7 @@ fn options() -> Options {
         model: Model::BreakPoints,
         step_size: 3.0,
         anchors: Vec::new(),
-        refine: None,
+        ..Options::default()
     }
 }
 
@@ -142,8 +146,8 @@ fn shapes() -> Vec<Shape> {
 #[test]
 fn a_loaded_pattern_is_the_baked_one_bit_for_bit() {
     for (name, outline, r) in shapes() {
-        for seed in [0, 11] {
-            let built = build(&outline, r, seed);
+        for (seed, sampler) in [(0, Sampler::Darts), (11, Sampler::Bridson)] {
+            let built = build_with(&outline, r, seed, sampler);
             let bytes = built.to_bytes();
             let loaded = Pattern::from_bytes(&bytes).unwrap_or_else(|e| panic!("{name}: {e}"));
             loaded.check_invariants().unwrap();
@@ -190,11 +194,12 @@ fn the_format_is_as_documented() {
     let b = p.to_bytes();
     let l = Layout::of(&b);
     assert_eq!(&b[..4], b"KPAT");
-    assert_eq!(u32_at(&b, 4), 1);
+    assert_eq!(u32_at(&b, 4), 2);
     assert_eq!(f64_at(&b, 8), p.cell_size());
     assert_eq!(u64::from_le_bytes(b[16..24].try_into().unwrap()), p.seed());
-    assert_eq!(u32_at(&b, 24), 1);
-    assert_eq!(u32_at(&b, 28) as usize, p.outline().points().len());
+    assert_eq!(u32_at(&b, 24), 0); // Bridson's
+    assert_eq!(u32_at(&b, 28), 1);
+    assert_eq!(u32_at(&b, 32) as usize, p.outline().points().len());
     assert_eq!(f64_at(&b, l.outline + 16), p.outline().points()[1].x);
     assert_eq!(l.site_count, p.sites().len());
     assert_eq!(f64_at(&b, l.sites + 8), p.sites()[0].y);
@@ -211,6 +216,18 @@ fn the_format_is_as_documented() {
     let stored = [0, 1, 2, 3].map(|k| u32_at(&b, at + 4 * k));
     assert_eq!(stored, [e.nodes[0], e.nodes[1], e.cells[0], e.cells[1]]);
     assert_eq!(l.end, b.len());
+}
+
+#[test]
+fn version_1_loads_as_drawn_by_bridson() {
+    // Version 1 is version 2 without the sampler field; its patterns were Bridson's.
+    let p = build_with(&[l_shape()], 60.0, 3, Sampler::Bridson);
+    let mut b = p.to_bytes();
+    put_u32(&mut b, 4, 1);
+    b.drain(24..28);
+    let loaded = Pattern::from_bytes(&b).unwrap();
+    assert_eq!(loaded.sampler(), Sampler::Bridson);
+    assert_eq!(everything(&loaded), everything(&p));
 }
 
 /// Where each section of a baked pattern starts, and its counts (a second reading of
@@ -234,9 +251,9 @@ struct Layout {
 
 impl Layout {
     fn of(b: &[u8]) -> Layout {
-        let rings = u32_at(b, 24) as usize;
-        let corner_count: usize = (0..rings).map(|i| u32_at(b, 28 + 4 * i) as usize).sum();
-        let outline = 28 + 4 * rings;
+        let rings = u32_at(b, 28) as usize;
+        let corner_count: usize = (0..rings).map(|i| u32_at(b, 32 + 4 * i) as usize).sum();
+        let outline = 32 + 4 * rings;
         let site_count = u32_at(b, outline + 16 * corner_count) as usize;
         let sites = outline + 16 * corner_count + 4;
         let node_count = u32_at(b, sites + 16 * site_count) as usize;
@@ -399,9 +416,14 @@ refuses!(
         "{PREFIX} 0, not a baked kiretsu pattern: it starts with 89 50 4e 47, not \"KPAT\""
     )
 );
-refuses!(another_version, |b, _, _| put_u32(b, 4, 2), |_, _| format!(
-    "{PREFIX} 4, format version 2; this build of kiretsu reads version 1"
+refuses!(another_version, |b, _, _| put_u32(b, 4, 3), |_, _| format!(
+    "{PREFIX} 4, format version 3; this build of kiretsu reads versions 1 and 2"
 ));
+refuses!(
+    an_unknown_sampler,
+    |b, _, _| put_u32(b, 24, 2),
+    |_, _| format!("{PREFIX} 24, the sampler must be 0 (Bridson's) or 1 (darts), got 2")
+);
 refuses!(
     cut_in_the_cell_size,
     |b, _, _| b.truncate(12),
@@ -447,8 +469,8 @@ refuses!(
          350000000 cells, more than the limit of 2000000"
     )
 );
-refuses!(no_rings, |b, _, _| put_u32(b, 24, 0), |_, _| format!(
-    "{PREFIX} 24, an outline has at least one ring, this has none"
+refuses!(no_rings, |b, _, _| put_u32(b, 28, 0), |_, _| format!(
+    "{PREFIX} 28, an outline has at least one ring, this has none"
 ));
 refuses!(
     an_outline_that_crosses_itself,

@@ -82,6 +82,7 @@ fn options(cell_size: f64) -> Options {
         step_size: 4.0,
         anchors: vec![[5.0, 5.0].into()],
         refine: Some(REFINE),
+        ..Options::default()
     }
 }
 
@@ -1550,9 +1551,11 @@ fn cli_cases() {
         ("missing_cell_size", r#"{"outline": [[0,0],[10,0],[0,10]]}"#.into(),
             "bad scenario: missing field `cell_size` at line 1 column 34"),
         ("unknown_field", scenario(r#""colour": 3"#),
-            "bad scenario: unknown field `colour`, expected one of `outline`, `cell_size`, `seed`, `material`, `model`, `step`, `step_size`, `anchors`, `refine`, `actions` at line 1 column 72"),
+            "bad scenario: unknown field `colour`, expected one of `outline`, `cell_size`, `seed`, `sampler`, `material`, `model`, `step`, `step_size`, `anchors`, `refine`, `actions` at line 1 column 72"),
         ("unknown_model", scenario(r#""model": "springs""#),
             "bad scenario: unknown variant `springs`, expected `nodes` or `breakpoints` at line 1 column 82"),
+        ("unknown_sampler", scenario(r#""sampler": "roberts""#),
+            "bad scenario: unknown variant `roberts`, expected `bridson` or `darts` at line 1 column 84"),
         ("negative_seed", scenario(r#""seed": -1"#),
             "bad scenario: invalid value: integer `-1`, expected u64 at line 1 column 74"),
         ("negative_steps", scenario(r#""actions": [{"steps": -1}]"#),

@@ -5,7 +5,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use kiretsu::scenario::state_json;
-use kiretsu::{Fracture, Material, Model, Options};
+use kiretsu::{Fracture, Material, Model, Options, Sampler};
 use proptest::prelude::*;
 
 /// A random star-shaped (hence simple) outline around (0, 0): `n` vertices at increasing
@@ -53,6 +53,8 @@ fn options(model: Model, seed: u64, m: (f64, f64, f64)) -> Options {
     Options {
         cell_size: 12.0,
         seed,
+        // Both samplers, by the seed's parity.
+        sampler: Sampler::ALL[(seed % 2) as usize],
         material: Material {
             alpha: m.0,
             beta: m.1,

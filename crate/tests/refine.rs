@@ -9,7 +9,7 @@ mod common;
 
 use kiretsu::scenario::State;
 use kiretsu::{
-    Error, Fracture, Material, Model, Options, Refine, Rng, DEBRIS_RADIUS_PER_REACH,
+    Error, Fracture, Material, Model, Options, Refine, Rng, Sampler, DEBRIS_RADIUS_PER_REACH,
     MAX_REFINE_DEPTH,
 };
 
@@ -131,6 +131,21 @@ fn refined_sites_keep_the_finer_distance() {
         for b in &sites[i + 1..] {
             assert!(a.distance(*b) >= r, "sites {a} and {b} closer than {r}");
         }
+    }
+}
+
+#[test]
+fn a_refinement_draws_its_sites_with_its_parents_sampler() {
+    for sampler in Sampler::ALL {
+        let o = Options {
+            sampler,
+            ..options(25.0, Some(REFINE))
+        };
+        let f = Fracture::new(&common::rect(400.0, 200.0), &o).unwrap();
+        assert_eq!(f.pattern().sampler(), sampler);
+        let child = f.refine(0).unwrap();
+        assert_eq!(child.pattern().sampler(), sampler);
+        assert_eq!(child.refine(0).unwrap().pattern().sampler(), sampler);
     }
 }
 

@@ -56,7 +56,7 @@ fn scenario_numbers_parse_to_the_nearest_f64() {
 /// by ordering the held-back fragments by body before writing them.
 #[test]
 fn fragments_detached_at_one_time_are_logged_in_body_order() {
-    use kiretsu::{EventKind, Fracture, Material, Model, Options};
+    use kiretsu::{EventKind, Fracture, Material, Model, Options, Sampler};
     // The fuzz target's mapping of its unit numbers onto ranges.
     let within = |u: f64, lo: f64, hi: f64| lo + (hi - lo) * u;
     let u = 0.5843137254901961;
@@ -71,6 +71,8 @@ fn fragments_detached_at_one_time_are_logged_in_body_order() {
     let options = Options {
         cell_size: 200.0 / 24.0,
         seed: 10778586796826924437,
+        // The sampler the case was found with.
+        sampler: Sampler::Bridson,
         material: Material {
             alpha: m,
             beta: m,

@@ -46,7 +46,7 @@ fn options(model: Model) -> Options {
         model,
         step_size: 3.0,
         anchors: vec![[2.0, 2.0].into()],
-        refine: None,
+        ..Options::default()
     }
 }
 

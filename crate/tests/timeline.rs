@@ -20,7 +20,7 @@ fn opts(model: Model, alpha: f64, beta: f64, gamma: f64) -> Options {
         model,
         step_size: 4.0,
         anchors: vec![],
-        refine: None,
+        ..Options::default()
     }
 }
 

@@ -98,8 +98,10 @@ const REFUSED = [
     'not a baked pattern this build can load: at byte 0, the bytes end in the magic: 4 bytes are needed, 0 remain'],
   ['bytes: a PNG', () => [new Uint8Array([0x89, 0x50, 0x4e, 0x47, 13, 10, 26, 10])],
     'not a baked pattern this build can load: at byte 0, not a baked kiretsu pattern: it starts with 89 50 4e 47, not "KPAT"'],
-  ['bytes: another version', () => { const b = slabBytes(); b[4] = 2; return [b]; },
-    'not a baked pattern this build can load: at byte 4, format version 2; this build of kiretsu reads version 1'],
+  ['bytes: another version', () => { const b = slabBytes(); b[4] = 3; return [b]; },
+    'not a baked pattern this build can load: at byte 4, format version 3; this build of kiretsu reads versions 1 and 2'],
+  ['bytes: an unknown sampler', () => { const b = slabBytes(); b[24] = 2; return [b]; },
+    'not a baked pattern this build can load: at byte 24, the sampler must be 0 (Bridson\'s) or 1 (darts), got 2'],
   ['bytes: one byte short', () => [slabBytes().subarray(0, -1)], () => {
     const [n, edges] = [slabBytes().length, edgeCount()];
     return `not a baked pattern this build can load: at byte ${n - 16 * edges - 4}, ${edges} edges need at least ${16 * edges} bytes, ${16 * edges - 1} remain`;
@@ -108,8 +110,10 @@ const REFUSED = [
     "option cellSize is 10, but the pattern was baked with 12: leave it out, or give the pattern's"],
   ['options: another seed', () => [slabBytes(), { seed: 8 }],
     "option seed is 8, but the pattern was baked with 7: leave it out, or give the pattern's"],
+  ['options: another sampler', () => [slabBytes(), { sampler: 'darts' }],
+    "option sampler is 'darts', but the pattern was baked with 'bridson': leave it out, or give the pattern's"],
   ['options: an unknown field', () => [slabBytes(), { cellsize: 12 }],
-    'unknown option "cellsize" (known: cellSize, seed, alpha, beta, gamma, model, stepSize, step, anchors, refine)'],
+    'unknown option "cellsize" (known: cellSize, seed, sampler, alpha, beta, gamma, model, stepSize, step, anchors, refine)'],
   ['options: a bad material', () => [slabBytes(), { alpha: -1 }], 'alpha must be a positive number, got -1'],
   ['options: an anchor outside', () => [slabBytes(), { anchors: [[500, 5]] }], 'the anchor 0 point (500, 5) is outside the object'],
 ];

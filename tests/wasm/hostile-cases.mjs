@@ -84,7 +84,7 @@ export const BUILD = [
   ['options: an array', () => [SLAB, [12]], 'the options must be an object, got an array'],
   ['options: a function', () => [SLAB, () => 12], 'the options must be an object, got a function'],
   ['options: true', () => [SLAB, true], 'the options must be an object, got true'],
-  ['options: an unknown field', () => [SLAB, { cellsize: 12 }], 'unknown option "cellsize" (known: cellSize, seed, alpha, beta, gamma, model, stepSize, step, anchors, refine)'],
+  ['options: an unknown field', () => [SLAB, { cellsize: 12 }], 'unknown option "cellsize" (known: cellSize, seed, sampler, alpha, beta, gamma, model, stepSize, step, anchors, refine)'],
   ['options: a getter that throws', () => [SLAB, { get cellSize() { return boom(); } }], 'cannot read option cellSize: boom'],
   ['options: a Proxy whose ownKeys throws', () => [SLAB, new Proxy({}, { ownKeys: boom })], 'cannot read the options: boom'],
   ['options: a revoked Proxy', () => [SLAB, revoked()], "cannot read the options: Cannot perform 'IsArray' on a proxy that has been revoked"],
@@ -103,6 +103,10 @@ export const BUILD = [
   ['alpha ∞', () => [SLAB, opts({ alpha: Infinity })], 'alpha must be a positive number, got ∞'],
   ['alpha a string', () => [SLAB, opts({ alpha: '2' })], 'option alpha must be a number, got "2"'],
   ['gamma an object', () => [SLAB, opts({ gamma: {} })], 'option gamma must be a number, got an object'],
+  // The sampler.
+  ['sampler unknown', () => [SLAB, opts({ sampler: 'roberts' })], "option sampler must be 'bridson' or 'darts', got \"roberts\""],
+  ['sampler a number', () => [SLAB, opts({ sampler: 0 })], "option sampler must be 'bridson' or 'darts', got 0"],
+  ['sampler null', () => [SLAB, opts({ sampler: null })], "option sampler must be 'bridson' or 'darts', got null"],
   // The model.
   ['model unknown', () => [SLAB, opts({ model: 'A' })], "option model must be 'nodes' or 'breakpoints', got \"A\""],
   ['model a number', () => [SLAB, opts({ model: 1 })], "option model must be 'nodes' or 'breakpoints', got 1"],

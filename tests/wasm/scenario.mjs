@@ -7,6 +7,7 @@ export function scenarioOptions(s) {
   return {
     cellSize: s.cell_size,
     seed: s.seed ?? 0,
+    ...(s.sampler && { sampler: s.sampler }),
     alpha: m.alpha,
     beta: m.beta,
     gamma: m.gamma,

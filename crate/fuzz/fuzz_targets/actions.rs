@@ -10,7 +10,7 @@
 
 use arbitrary::{Arbitrary, Unstructured};
 use kiretsu::scenario::{state_json, OutlineSpec};
-use kiretsu::{Fracture, Material, Model, Options, Refine};
+use kiretsu::{Fracture, Material, Model, Options, Refine, Sampler};
 use kiretsu_fuzz::{
     check_fracture, check_pattern, cracked_set, refused_changes_nothing, small_enough, MAX_ACTIONS,
     MAX_POINTS,
@@ -184,6 +184,8 @@ fuzz_target!(|input: Input| {
     let options = Options {
         cell_size,
         seed: input.seed,
+        // Both samplers, without another input field (the corpus keeps its meaning).
+        sampler: Sampler::ALL[(input.seed % 2) as usize],
         material: material(input.material),
         model: if input.nodes_model {
             Model::Nodes

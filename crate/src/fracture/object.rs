@@ -58,13 +58,14 @@ impl Fracture {
     pub fn new(outline: &(impl ToOutline + ?Sized), options: &Options) -> Result<Fracture, Error> {
         options.validate()?;
         let outline = outline.to_outline()?;
-        let pattern = Pattern::new(outline, options.cell_size, options.seed)?;
+        let pattern =
+            Pattern::with_sampler(outline, options.cell_size, options.seed, options.sampler)?;
         Fracture::from_pattern(pattern, options)
     }
 
     /// Builds a fracture object over an already built pattern (patterns are immutable and
-    /// may be cloned to make several objects). `options.cell_size` and `seed` are ignored;
-    /// the object is at refinement depth 0.
+    /// may be cloned to make several objects). `options.cell_size`, `seed` and `sampler`
+    /// are ignored; the object is at refinement depth 0.
     pub fn from_pattern(pattern: Pattern, options: &Options) -> Result<Fracture, Error> {
         options.material.validate()?;
         check_step_size(options.step_size)?;

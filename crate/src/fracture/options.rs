@@ -4,6 +4,7 @@
 use glam::DVec2;
 
 use crate::error::{finite, Error};
+use crate::sampling::Sampler;
 
 /// Which of the paper's two propagation models drives the cracks.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -70,6 +71,9 @@ pub struct Options {
     pub cell_size: f64,
     /// Seed of the site sampler.
     pub seed: u64,
+    /// Which Poisson-disk sampler draws the sites ([`Sampler::Bridson`] by default, as
+    /// in the paper).
+    pub sampler: Sampler,
     /// Directional material parameters.
     pub material: Material,
     /// Propagation model.
@@ -151,6 +155,7 @@ impl Default for Options {
         Options {
             cell_size: 20.0,
             seed: 0,
+            sampler: Sampler::default(),
             material: Material::default(),
             model: Model::BreakPoints,
             step_size: 4.0,

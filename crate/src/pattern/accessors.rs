@@ -4,6 +4,7 @@ use glam::DVec2;
 
 use super::{Cell, Edge, Pattern};
 use crate::outline::Outline;
+use crate::sampling::Sampler;
 
 impl Pattern {
     /// This pattern's identity: unique among the patterns built by this process (a clone
@@ -23,6 +24,10 @@ impl Pattern {
     /// The seed the sites were drawn from.
     pub fn seed(&self) -> u64 {
         self.seed
+    }
+    /// The sampler that drew the sites.
+    pub fn sampler(&self) -> Sampler {
+        self.sampler
     }
     /// The Poisson-disk sites.
     pub fn sites(&self) -> &[DVec2] {

@@ -21,7 +21,7 @@ use glam::DVec2;
 
 use crate::error::Error;
 use crate::outline::Outline;
-use crate::sampling::{check_size, SiteGrid};
+use crate::sampling::{check_size, Sampler, SiteGrid};
 
 use node_grid::NodeGrid;
 pub(crate) use polygon::{area_centroid, polygon_contains};
@@ -65,6 +65,7 @@ pub struct Pattern {
     outline: Outline,
     cell_size: f64,
     seed: u64,
+    sampler: Sampler,
     sites: Vec<DVec2>,
     site_grid: SiteGrid,
     site_cell_starts: Vec<u32>,
@@ -85,9 +86,21 @@ pub struct Pattern {
 
 impl Pattern {
     /// Builds the pattern of `outline` with cell size `cell_size` (the Poisson-disk
-    /// minimum distance `r`) from `seed`.
+    /// minimum distance `r`) from `seed`, its sites drawn by the default sampler
+    /// ([`Sampler::default`]).
     pub fn new(outline: Outline, cell_size: f64, seed: u64) -> Result<Pattern, Error> {
+        Pattern::with_sampler(outline, cell_size, seed, Sampler::default())
+    }
+
+    /// As [`new`](Self::new), the sites drawn by `sampler` ([`Sampler::Bridson`] makes
+    /// the paper's patterns).
+    pub fn with_sampler(
+        outline: Outline,
+        cell_size: f64,
+        seed: u64,
+        sampler: Sampler,
+    ) -> Result<Pattern, Error> {
         check_size(&outline, cell_size)?;
-        build::build(outline, cell_size, seed)
+        build::build(outline, cell_size, seed, sampler)
     }
 }

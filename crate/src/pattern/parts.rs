@@ -8,7 +8,7 @@ use super::node_grid::NodeGrid;
 use super::rims::Rims;
 use super::{Cell, Edge, Pattern};
 use crate::outline::Outline;
-use crate::sampling::SiteGrid;
+use crate::sampling::{Sampler, SiteGrid};
 
 /// Hands out pattern identities: every pattern built or loaded gets a number no other
 /// pattern of this process has, so caches keyed on it cannot mistake one for another.
@@ -19,6 +19,7 @@ pub(super) struct Parts {
     pub outline: Outline,
     pub cell_size: f64,
     pub seed: u64,
+    pub sampler: Sampler,
     pub sites: Vec<DVec2>,
     /// The nodes (`0..node_count`), then the outline's corners.
     pub points: Vec<DVec2>,
@@ -40,6 +41,7 @@ impl Parts {
             outline,
             cell_size,
             seed,
+            sampler,
             sites,
             points,
             node_count,
@@ -60,6 +62,7 @@ impl Parts {
             outline,
             cell_size,
             seed,
+            sampler,
             sites,
             site_grid,
             site_cell_starts,

@@ -25,8 +25,9 @@ impl Fracture {
     /// body's boundary rings, its cell size this object's times the refine factor, its
     /// depth this object's plus one. Material, model, step size and refine options are
     /// this object's; it has no anchors, no strikes, and its time is 0. Its sites are
-    /// seeded from the depth-0 object's seed and the cell-id path (this object's path and
-    /// the body's smallest cell id), so the same history gives the same object.
+    /// drawn by this object's sampler, seeded from the depth-0 object's seed and the
+    /// cell-id path (this object's path and the body's smallest cell id), so the same
+    /// history gives the same object.
     ///
     /// Errors (and nothing is made) when the object was made without
     /// [`Options::refine`], is at its `max_depth` already
@@ -36,7 +37,8 @@ impl Fracture {
     pub fn refine(&self, body: u32) -> Result<Fracture, Error> {
         let (outline, first_cell, cell_size) = self.refinable(body)?;
         let lineage = self.lineage().child(first_cell);
-        let pattern = Pattern::new(outline, cell_size, lineage.seed())?;
+        let sampler = self.pattern().sampler();
+        let pattern = Pattern::with_sampler(outline, cell_size, lineage.seed(), sampler)?;
         let options = Options {
             material: self.material(),
             model: self.model(),

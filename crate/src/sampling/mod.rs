@@ -13,6 +13,7 @@ mod darts;
 mod dense;
 
 use glam::DVec2;
+use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
 use crate::grid::{for_each_tiled, Grid};
@@ -20,11 +21,14 @@ use crate::outline::Outline;
 
 use dense::Dense;
 
-/// Which Poisson-disk sampler draws a pattern's sites.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+/// Which Poisson-disk sampler draws a pattern's sites. In scenario files, by its
+/// [`name`](Sampler::name).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Deserialize, Serialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Sampler {
     /// Bridson's sampler (`k = 30` candidates in the annulus `[r, 2r]` around an active
-    /// sample), as in the paper.
+    /// sample), as in the paper: its figures are drawn with it.
+    #[default]
     Bridson,
     /// Dart throwing per background cell, in a shuffled order (several times faster than
     /// Bridson's, with the same statistics within SPEC §1's tolerances).
@@ -44,6 +48,22 @@ const MAX_GRID: u64 = 16 * MAX_SITES;
 const DENSITY: f64 = 0.70;
 
 impl Sampler {
+    /// Every sampler, as [`name`](Self::name) lists them in errors.
+    pub const ALL: [Sampler; 2] = [Sampler::Bridson, Sampler::Darts];
+
+    /// The sampler's name in JS options and scenario files: `"darts"` or `"bridson"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Sampler::Darts => "darts",
+            Sampler::Bridson => "bridson",
+        }
+    }
+
+    /// The sampler of this [`name`](Self::name), if it is one.
+    pub fn from_name(name: &str) -> Option<Sampler> {
+        Sampler::ALL.into_iter().find(|s| s.name() == name)
+    }
+
     /// Poisson-disk points inside `outline`, no two closer than `cell_size`, the same for
     /// the same `seed` on every platform: the sites a [`Pattern`](crate::Pattern) of that
     /// cell size grows its cells from. Numbered tile by tile (nearby points have nearby
@@ -127,12 +147,6 @@ impl SiteGrid {
         *slot = i;
         Ok(())
     }
-}
-
-/// Poisson-disk samples inside `outline` with minimum distance `r`, reproducible from
-/// `seed`, by Bridson's sampler.
-pub(crate) fn poisson_disk(outline: &Outline, r: f64, seed: u64) -> (Vec<DVec2>, SiteGrid) {
-    sample(outline, r, seed, Sampler::Bridson)
 }
 
 /// Poisson-disk samples inside `outline` with minimum distance `r`, reproducible from

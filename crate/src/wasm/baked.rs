@@ -18,7 +18,7 @@ use crate::pattern::Pattern;
 
 #[wasm_bindgen]
 impl Fracture {
-    /// Builds the pattern of `outline` with `options.cellSize` and `options.seed` and
+    /// Builds the pattern of `outline` with `options.cellSize`, `seed` and `sampler` and
     /// returns it baked (see `docs/baked-format.md`), without making an object over it.
     /// The other options are read as `new Fracture` reads them and do not change the
     /// bytes, so one options object serves this and `fromPattern`. Throws as `new
@@ -31,7 +31,9 @@ impl Fracture {
         let outline = read_outline(&outline)?;
         let options = self::options(&options.unwrap_or(JsValue::UNDEFINED))?;
         let outline = Outline::from_rings(&outline).map_err(js_error)?;
-        let pattern = Pattern::new(outline, options.cell_size, options.seed).map_err(js_error)?;
+        let pattern =
+            Pattern::with_sampler(outline, options.cell_size, options.seed, options.sampler)
+                .map_err(js_error)?;
         Ok(pattern.to_bytes())
     }
 
@@ -44,8 +46,8 @@ impl Fracture {
 
     /// Makes an object over a baked pattern (from `patternBytes`, `bakePattern`,
     /// `buildPattern` or `kiretsu bake`), as `new Fracture` would over the pattern it was
-    /// baked from. The pattern fixes `cellSize` and `seed`: given, they must be the
-    /// pattern's (so the options it was baked with can be passed again), else this
+    /// baked from. The pattern fixes `cellSize`, `seed` and `sampler`: given, they must be
+    /// the pattern's (so the options it was baked with can be passed again), else this
     /// throws. Throws for bytes that are not a baked pattern, naming the byte.
     #[wasm_bindgen(js_name = fromPattern)]
     pub fn from_pattern(
@@ -81,6 +83,13 @@ impl Fracture {
         }
         if given("seed")? && read_options.seed != pattern.seed() {
             return Err(baked_with("seed", read_options.seed, pattern.seed()));
+        }
+        if given("sampler")? && read_options.sampler != pattern.sampler() {
+            return Err(baked_with(
+                "sampler",
+                format!("'{}'", read_options.sampler.name()),
+                format!("'{}'", pattern.sampler().name()),
+            ));
         }
         let inner = fracture::Fracture::from_pattern(pattern, &read_options).map_err(js_error)?;
         Ok(Fracture::wrap(inner))

@@ -13,13 +13,15 @@ use super::read::{
 };
 use super::refine::refine_option;
 use crate::fracture::{Anchor, Model, Options};
+use crate::sampling::Sampler;
 
 /// The largest seed a JS number holds exactly.
 const MAX_SEED: f64 = 9_007_199_254_740_992.0;
 
 /// The known fields of `FractureOptions` (`step` is the deprecated name of `stepSize`).
-const OPTION_FIELDS: [&str; 10] = [
-    "cellSize", "seed", "alpha", "beta", "gamma", "model", "stepSize", "step", "anchors", "refine",
+const OPTION_FIELDS: [&str; 11] = [
+    "cellSize", "seed", "sampler", "alpha", "beta", "gamma", "model", "stepSize", "step",
+    "anchors", "refine",
 ];
 
 /// Reads a `FractureOptions` object (`undefined` or `null` for all defaults).
@@ -80,6 +82,22 @@ pub(super) fn options(v: &JsValue) -> Result<Options, JsError> {
                 )))
             }
         };
+    }
+    if let Some(s) = field("sampler")? {
+        o.sampler = s
+            .as_string()
+            .and_then(|name| Sampler::from_name(&name))
+            .ok_or_else(|| {
+                let names: Vec<String> = Sampler::ALL
+                    .iter()
+                    .map(|s| format!("'{}'", s.name()))
+                    .collect();
+                bad(format!(
+                    "option sampler must be {}, got {}",
+                    names.join(" or "),
+                    describe(&s)
+                ))
+            })?;
     }
     if let Some(a) = field("anchors")? {
         o.anchors = anchors(&a)?;

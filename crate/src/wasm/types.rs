@@ -17,6 +17,11 @@ export interface FractureOptions {
   cellSize?: number;
   /** Seed of the site sampler: an integer from 0 to 2^53, default 0. */
   seed?: number;
+  /**
+   * The site sampler: `'bridson'` (Bridson's, as in the paper, the default) or `'darts'`
+   * (dart throwing per grid cell: several times faster, with the same statistics).
+   */
+  sampler?: 'darts' | 'bridson';
   /** Weight factor along the force, default 1. */
   alpha?: number;
   /** Weight factor across the force, default 1. */

@@ -4,13 +4,13 @@
 use glam::DVec2;
 
 use super::read::{bad, u32_at, Reader};
-use super::{MAGIC, VERSION};
+use super::{sampler_code, MAGIC, VERSION, VERSION_1};
 use crate::error::{Error, Num};
 use crate::outline::Outline;
 use crate::pattern::parts::Parts;
 use crate::pattern::rims::Rims;
 use crate::pattern::{area_centroid, Cell, Edge, Pattern};
-use crate::sampling::{check_size, SiteGrid};
+use crate::sampling::{check_size, Sampler, SiteGrid};
 
 /// Where the sections that [`check`](super::check) reports on start.
 pub(super) struct Layout {
@@ -36,14 +36,22 @@ pub(super) fn load(bytes: &[u8]) -> Result<(Pattern, Layout), Error> {
         ));
     }
     let version = r.u32("the version")?;
-    if version != VERSION {
+    if version != VERSION && version != VERSION_1 {
         return Err(bad(
             4,
-            format!("format version {version}; this build of kiretsu reads version {VERSION}"),
+            format!(
+                "format version {version}; this build of kiretsu reads versions {VERSION_1} \
+                 and {VERSION}"
+            ),
         ));
     }
     let cell_size = r.f64("the cell size")?;
     let seed = r.u64("the seed")?;
+    let sampler = if version == VERSION_1 {
+        Sampler::Bridson
+    } else {
+        sampler(&mut r)?
+    };
     let outline = outline(&mut r)?;
     check_size(&outline, cell_size).map_err(|e| bad(8, format!("the cell size: {e}")))?;
     let (sites, site_grid) = sites(&mut r, &outline, cell_size)?;
@@ -66,6 +74,7 @@ pub(super) fn load(bytes: &[u8]) -> Result<(Pattern, Layout), Error> {
         outline,
         cell_size,
         seed,
+        sampler,
         sites,
         points,
         node_count,
@@ -82,6 +91,21 @@ pub(super) fn load(bytes: &[u8]) -> Result<(Pattern, Layout), Error> {
         edges: edges_at,
     };
     Ok((parts.index(site_grid), layout))
+}
+
+/// The sampler field: a code [`sampler_code`] gives.
+fn sampler(r: &mut Reader) -> Result<Sampler, Error> {
+    let at = r.at;
+    let code = r.u32("the sampler")?;
+    Sampler::ALL
+        .into_iter()
+        .find(|&s| sampler_code(s) == code)
+        .ok_or_else(|| {
+            bad(
+                at,
+                format!("the sampler must be 0 (Bridson's) or 1 (darts), got {code}"),
+            )
+        })
 }
 
 /// The outline, which must come back exactly as it was stored (its polygons name its

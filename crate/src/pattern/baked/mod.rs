@@ -2,7 +2,7 @@
 //! milliseconds to build at 100k cells; baked (on the CLI, or in a worker) it loads in a
 //! few milliseconds, and behaves exactly as the pattern it was baked from.
 //!
-//! # The format, version 1
+//! # The format, version 2
 //!
 //! Little-endian throughout; every array's length comes before it. Only what cannot be
 //! recomputed cheaply is stored: each cell's area and centroid and each edge's length
@@ -14,9 +14,10 @@
 //! | bytes | field |
 //! | --- | --- |
 //! | 4 | magic: `KPAT` |
-//! | 4 | `u32` format version: 1 |
+//! | 4 | `u32` format version: 2 |
 //! | 8 | `f64` cell size |
 //! | 8 | `u64` seed |
+//! | 4 | `u32` the sampler that drew the sites: 0 Bridson's, 1 darts |
 //! | 4 | `u32` ring count `R` (the outer ring, then the holes) |
 //! | 4 `R` | `u32` points per ring |
 //! | 16 per point | the rings' points, `f64` x then y, ring after ring, as the outline stores them (the outer ring counter-clockwise, holes clockwise) |
@@ -31,7 +32,8 @@
 //! | 4 | `u32` edge count `E` |
 //! | 16 `E` | per edge `u32`s: its two nodes, the cell on the left of the first → second, the cell on its right |
 //!
-//! Nothing follows the last edge.
+//! Nothing follows the last edge. Version 1 is version 2 without the sampler's field
+//! (its patterns were all drawn by Bridson's sampler); it still loads.
 //!
 //! # Loading untrusted bytes
 //!
@@ -58,12 +60,24 @@ mod write; // `Pattern::to_bytes`
 
 use super::Pattern;
 use crate::error::Error;
+use crate::sampling::Sampler;
 
 /// The first four bytes of a baked pattern.
 const MAGIC: [u8; 4] = *b"KPAT";
 
-/// The format version this build writes and reads.
-const VERSION: u32 = 1;
+/// The format version this build writes (it reads [`VERSION_1`] too).
+const VERSION: u32 = 2;
+
+/// The first version: no sampler field, every pattern drawn by Bridson's sampler.
+const VERSION_1: u32 = 1;
+
+/// The sampler field's codes: 0 Bridson's, 1 darts.
+fn sampler_code(sampler: Sampler) -> u32 {
+    match sampler {
+        Sampler::Bridson => 0,
+        Sampler::Darts => 1,
+    }
+}
 
 impl Pattern {
     /// Loads a pattern from bytes [`Pattern::to_bytes`] wrote. The pattern behaves exactly

@@ -2,7 +2,7 @@
 
 use glam::DVec2;
 
-use super::{MAGIC, VERSION};
+use super::{sampler_code, MAGIC, VERSION};
 use crate::pattern::Pattern;
 
 impl Pattern {
@@ -12,7 +12,7 @@ impl Pattern {
     pub fn to_bytes(&self) -> Vec<u8> {
         let nodes = &self.points[..self.node_count as usize];
         let rings = || self.outline.rings();
-        let len = 28
+        let len = 32
             + 4 * rings().len()
             + 16 * self.outline.corners().len()
             + 4
@@ -29,6 +29,7 @@ impl Pattern {
         out.extend_from_slice(&VERSION.to_le_bytes());
         out.extend_from_slice(&self.cell_size.to_le_bytes());
         out.extend_from_slice(&self.seed.to_le_bytes());
+        out.extend_from_slice(&sampler_code(self.sampler).to_le_bytes());
         // Every count is below 2³² (the pattern numbers everything with u32).
         put_u32s(&mut out, [rings().len() as u32]);
         put_u32s(&mut out, rings().map(|r| r.len() as u32));

@@ -16,7 +16,7 @@ use super::parts::Parts;
 use super::Pattern;
 use crate::error::Error;
 use crate::outline::Outline;
-use crate::sampling::poisson_disk;
+use crate::sampling::{sample, Sampler};
 
 use cells::Cells;
 use clip::Graph;
@@ -25,8 +25,13 @@ use renumber::renumber;
 use voronoi::Voronoi;
 
 /// Builds the pattern of `outline` (the cell size already checked).
-pub(super) fn build(outline: Outline, cell_size: f64, seed: u64) -> Result<Pattern, Error> {
-    let (sites, site_grid) = poisson_disk(&outline, cell_size, seed);
+pub(super) fn build(
+    outline: Outline,
+    cell_size: f64,
+    seed: u64,
+    sampler: Sampler,
+) -> Result<Pattern, Error> {
+    let (sites, site_grid) = sample(&outline, cell_size, seed, sampler);
     let mut graph = if sites.len() < 2 {
         Graph::empty(&outline)
     } else {
@@ -58,6 +63,7 @@ pub(super) fn build(outline: Outline, cell_size: f64, seed: u64) -> Result<Patte
         outline,
         cell_size,
         seed,
+        sampler,
         sites,
         points,
         node_count,

@@ -240,7 +240,7 @@ mod tests {
         // Sampled sites, then a whole-number grid centred on 0 whose mean is exactly 0:
         // there distances tie ((3, 4), (4, 3), (5, 0), ...) and the x/y tie-break decides.
         let o = Outline::new(&[[0.0, 0.0], [80.0, 0.0], [80.0, 50.0], [0.0, 50.0]]).unwrap();
-        let (sampled, _) = crate::sampling::poisson_disk(&o, 4.0, 11);
+        let (sampled, _) = crate::sampling::sample(&o, 4.0, 11, crate::Sampler::default());
         let grid: Vec<DVec2> = (-6..=6)
             .flat_map(|x| (-6..=6).map(move |y| DVec2::new(x as f64, y as f64)))
             .collect();
