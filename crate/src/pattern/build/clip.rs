@@ -4,6 +4,7 @@
 
 use glam::DVec2;
 
+use super::pieces::flat_map_pieces;
 use super::voronoi::{End, Seg, Voronoi};
 use crate::outline::{Crossing, Outline};
 
@@ -16,6 +17,17 @@ pub(super) struct Graph {
     pub edge_sites: Vec<[u32; 2]>,
     /// Per outline edge: (parameter, node) of the surface nodes on it.
     pub splits: Vec<Vec<(f64, u32)>>,
+}
+
+/// Where a Voronoi segment lies against the outline.
+#[derive(Clone, Copy)]
+enum Place {
+    /// Wholly inside, between two Voronoi vertices: an edge as it is.
+    Inside,
+    /// Wholly outside (or unbounded and away from the outline): nothing of it is kept.
+    Outside,
+    /// Near the outline: cut against it.
+    Across,
 }
 
 /// What clipping reuses from one segment to the next.
@@ -51,19 +63,36 @@ impl Graph {
             crossing_node: Vec::new(),
             stops: Vec::new(),
         };
-        for s in voronoi.segments() {
-            if !outline.near_boundary(s.p, s.q) {
-                // Wholly inside or wholly outside.
-                if let [End::Vertex(f), End::Vertex(g)] = s.ends {
-                    if outline.contains((s.p + s.q) * 0.5) {
+        // Where each segment lies, found in pieces; the graph is then made in order.
+        let places = flat_map_pieces(voronoi.segment_count(), |segments| {
+            segments
+                .map(|i| {
+                    let s = voronoi.segment_at(i);
+                    if outline.near_boundary(s.p, s.q) {
+                        Place::Across
+                    } else if matches!(s.ends, [End::Vertex(_), End::Vertex(_)])
+                        && outline.contains((s.p + s.q) * 0.5)
+                    {
+                        Place::Inside
+                    } else {
+                        Place::Outside
+                    }
+                })
+                .collect()
+        });
+        for (i, place) in places.into_iter().enumerate() {
+            match place {
+                Place::Outside => {}
+                Place::Inside => {
+                    let s = voronoi.segment_at(i);
+                    if let [End::Vertex(f), End::Vertex(g)] = s.ends {
                         let u = graph.vertex_node(&mut scratch.vertex_node, voronoi, f);
                         let v = graph.vertex_node(&mut scratch.vertex_node, voronoi, g);
                         graph.push_edge(u, v, s.sites);
                     }
                 }
-                continue;
+                Place::Across => graph.cut(outline, voronoi, &voronoi.segment_at(i), &mut scratch),
             }
-            graph.cut(outline, voronoi, &s, &mut scratch);
         }
         graph
     }

@@ -7,6 +7,7 @@ use glam::DVec2;
 
 use super::arrangement_error;
 use super::clip::Graph;
+use super::pieces::flat_map_pieces;
 use crate::error::Error;
 use crate::outline::Outline;
 use crate::pattern::area_centroid;
@@ -110,38 +111,64 @@ impl HalfEdges {
 fn successors(points: &[DVec2], origin: &[u32]) -> Vec<u32> {
     let np = points.len();
     let (out_starts, out) = csr(np, origin.iter().enumerate().map(|(h, &o)| (o, h as u32)));
-    let mut next = vec![0u32; origin.len()];
-    let mut keys: Vec<(f64, u32)> = Vec::new();
-    for p in 0..np {
-        let slice = &out[out_starts[p] as usize..out_starts[p + 1] as usize];
-        let o = points[p];
-        keys.clear();
-        keys.extend(
-            slice
-                .iter()
-                .map(|&h| (pseudo_angle(points[origin[h as usize ^ 1] as usize] - o), h)),
-        );
-        for i in 1..keys.len() {
-            let key = keys[i];
-            let mut j = i;
-            while j > 0
-                && key
-                    .0
-                    .total_cmp(&keys[j - 1].0)
-                    .then(key.1.cmp(&keys[j - 1].1))
-                    .is_lt()
-            {
-                keys[j] = keys[j - 1];
-                j -= 1;
+    // The points in pieces, each giving (half-edge, its successor) pairs.
+    let pairs = flat_map_pieces(np, |range| {
+        let mut pairs =
+            Vec::with_capacity(out_starts[range.end] as usize - out_starts[range.start] as usize);
+        let mut keys: Vec<(f64, u32)> = Vec::new();
+        for p in range {
+            sorted_around(
+                points,
+                origin,
+                &out[out_starts[p] as usize..out_starts[p + 1] as usize],
+                p,
+                &mut keys,
+            );
+            let deg = keys.len();
+            for (k, &(_, h)) in keys.iter().enumerate() {
+                pairs.push((h ^ 1, keys[if k == 0 { deg - 1 } else { k - 1 }].1));
             }
-            keys[j] = key;
         }
-        let deg = keys.len();
-        for (k, &(_, h)) in keys.iter().enumerate() {
-            next[h as usize ^ 1] = keys[if k == 0 { deg - 1 } else { k - 1 }].1;
-        }
+        pairs
+    });
+    let mut next = vec![0u32; origin.len()];
+    for (h, n) in pairs {
+        next[h as usize] = n;
     }
     next
+}
+
+/// The half-edges `slice` leaving point `p`, sorted counter-clockwise by (pseudo-angle,
+/// half-edge) into `keys`.
+fn sorted_around(
+    points: &[DVec2],
+    origin: &[u32],
+    slice: &[u32],
+    p: usize,
+    keys: &mut Vec<(f64, u32)>,
+) {
+    let o = points[p];
+    keys.clear();
+    keys.extend(
+        slice
+            .iter()
+            .map(|&h| (pseudo_angle(points[origin[h as usize ^ 1] as usize] - o), h)),
+    );
+    for i in 1..keys.len() {
+        let key = keys[i];
+        let mut j = i;
+        while j > 0
+            && key
+                .0
+                .total_cmp(&keys[j - 1].0)
+                .then(key.1.cmp(&keys[j - 1].1))
+                .is_lt()
+        {
+            keys[j] = keys[j - 1];
+            j -= 1;
+        }
+        keys[j] = key;
+    }
 }
 
 /// A pseudo-angle of `d` in `[0, 4)`, increasing counter-clockwise from +x; no trigonometry.

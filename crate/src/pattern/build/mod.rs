@@ -9,6 +9,7 @@ mod cells; // the faces as cells, and each edge's two cells
 mod clip; // the Voronoi segments cut against the outline: the crack graph
 mod faces; // the arrangement's half-edges and the faces they bound
 mod holes; // holes no Voronoi edge reaches, each cut to its cell's rim
+mod pieces; // work cut into pieces by its size, on threads where there are some
 mod renumber; // nodes tile by tile, edges by their first node
 mod voronoi; // the Delaunay triangulation's dual: Voronoi segments and their ends
 
@@ -81,5 +82,45 @@ pub(super) fn build(
 fn arrangement_error(what: &str) -> Error {
     Error::Pattern {
         message: format!("{what}; another seed or cell size avoids it"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::pieces::with_threads;
+    use super::*;
+
+    #[test]
+    fn one_thread_or_many_build_the_same_bytes() {
+        // A concave outline with a hole, large enough to be cut into pieces.
+        let outline = Outline::from_rings(&[
+            vec![
+                [0.0, 0.0],
+                [900.0, 0.0],
+                [900.0, 500.0],
+                [450.0, 250.0],
+                [0.0, 500.0],
+            ],
+            vec![
+                [200.0, 100.0],
+                [300.0, 100.0],
+                [300.0, 200.0],
+                [200.0, 200.0],
+            ],
+        ])
+        .unwrap();
+        let build = |threads| {
+            with_threads(threads, || {
+                Pattern::with_sampler(outline.clone(), 3.0, 5, Sampler::Darts).unwrap()
+            })
+        };
+        let one = build(1);
+        assert!(one.cells().len() > 20_000);
+        for threads in [2, 3, 8] {
+            assert!(
+                build(threads).to_bytes() == one.to_bytes(),
+                "{threads} threads"
+            );
+        }
     }
 }

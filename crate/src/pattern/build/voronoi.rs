@@ -5,6 +5,8 @@
 use glam::DVec2;
 use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation};
 
+use super::pieces::flat_map_pieces;
+
 use crate::error::Error;
 use crate::outline::Outline;
 
@@ -66,11 +68,20 @@ impl<'a> Voronoi<'a> {
                 what: format!("an outline coordinate (too large to triangulate: {e:?})"),
             })?;
         let nf = tri.num_all_faces();
-        let mut circumcentres = vec![DVec2::ZERO; nf];
-        for f in tri.inner_faces() {
-            let c = f.circumcenter();
-            circumcentres[f.fix().index()] = DVec2::new(c.x, c.y);
-        }
+        // The outer face has none (zero in its place).
+        let circumcentres = flat_map_pieces(nf, |faces| {
+            tri.fixed_all_faces()
+                .skip(faces.start)
+                .take(faces.len())
+                .map(|f| match tri.face(f).as_inner() {
+                    Some(f) => {
+                        let c = f.circumcenter();
+                        DVec2::new(c.x, c.y)
+                    }
+                    None => DVec2::ZERO,
+                })
+                .collect()
+        });
         let (min, max) = outline.bounds();
         let mut v = Voronoi {
             sites,
@@ -123,9 +134,14 @@ impl<'a> Voronoi<'a> {
         self.circumcentres[f as usize]
     }
 
-    /// The segments, unbounded ones cut far outside the object.
-    pub fn segments(&self) -> impl Iterator<Item = Seg> + '_ {
-        self.edges.iter().map(|&e| self.segment(e))
+    /// The number of segments.
+    pub fn segment_count(&self) -> usize {
+        self.edges.len()
+    }
+
+    /// Segment `i`, cut far outside the object if unbounded.
+    pub fn segment_at(&self, i: usize) -> Seg {
+        self.segment(self.edges[i])
     }
 
     /// The unit left normal of the Delaunay edge a→b: the direction of its segment.
