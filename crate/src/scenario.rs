@@ -46,7 +46,7 @@ pub struct Scenario {
     /// Seed of the site sampler.
     #[serde(default)]
     pub seed: u64,
-    /// "bridson" (the paper's sampler, the default) or "darts".
+    /// "darts" (the default) or "bridson" (the paper's sampler).
     #[serde(default, skip_serializing_if = "is_default_sampler")]
     pub sampler: Sampler,
     /// α, β, γ (default 1, 1, 1).

@@ -55,6 +55,8 @@ fn options(model: Model, cell_size: f64, seed: u64) -> Options {
     Options {
         cell_size,
         seed,
+        // The slab of seed 6 and the stars of seeds 0–5 were chosen on Bridson's patterns.
+        sampler: kiretsu::Sampler::Bridson,
         model,
         step_size: 4.0,
         ..Options::default()

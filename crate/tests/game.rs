@@ -260,6 +260,8 @@ fn moved(p: DVec2, centre: DVec2, offset: DVec2, angle: f64) -> DVec2 {
 fn with_a_piece() -> (Fracture, u32) {
     let o = Options {
         anchors: vec![[5.0, 5.0].into()],
+        // Bridson's pattern of this seed: the cut leaves its right half whole.
+        sampler: kiretsu::Sampler::Bridson,
         ..options(Model::BreakPoints)
     };
     let mut f = Fracture::new(&rect(400.0, 60.0), &o).unwrap();

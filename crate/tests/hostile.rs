@@ -540,7 +540,9 @@ fn outline_far_from_the_origin_loses_precision() {
     let mut opts = options(100.0);
     opts.anchors.clear();
     check(Call::New(triangle.clone(), opts.clone()), VALID);
+    // Bridson's sites from seed 0 meet a rounding that the arrangement refuses.
     opts.seed = 0;
+    opts.sampler = kiretsu::Sampler::Bridson;
     check(
         Call::New(triangle, opts),
         "could not build the pattern: the Voronoi arrangement has more than one outer face; \

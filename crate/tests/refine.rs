@@ -38,7 +38,12 @@ fn wall(refine: Option<Refine>) -> Fracture {
 /// The wall struck at its top with a limited reach and run until the cracks stop: one-cell
 /// fragments near the strike and farther off, and the main body.
 fn struck_wall() -> Fracture {
-    let mut f = wall(Some(REFINE));
+    // Bridson's pattern of this seed breaks debris both near the strike and farther off.
+    let o = Options {
+        sampler: Sampler::Bridson,
+        ..options(25.0, Some(REFINE))
+    };
+    let mut f = Fracture::new(&common::rect(400.0, 200.0), &o).unwrap();
     f.strike([200.0, 195.0], [0.0, -1.0], Some(150.0)).unwrap();
     f.propagate(1000.0).unwrap();
     assert!(f.body_count() > 10, "the strike broke pieces off");

@@ -216,7 +216,7 @@ test('render moves bodies by transforms; bad rows throw and draw nothing', () =>
   f.propagate(400);
   const bodies = f.bodies();
   const b = bodies.findIndex((x) => !x.main);
-  assert.ok(b > 0, 'a fragment');
+  assert.ok(b >= 0, 'a fragment'); // findIndex: -1 when there is none
   const still = f.render(200, 100).slice();
   // Far away: the fragment leaves a hole (background) where it was.
   const away = f.render(200, 100, new Float64Array([b, 1e4, 0, 0])).slice();

@@ -125,9 +125,12 @@ test('crackEdges and crackBodies give each crack segment its edge and the bodies
   f.free();
 });
 
-/** A low wall anchored at its left end, cut through so that its right half falls off. */
+/**
+ * A low wall anchored at its left end, cut through so that its right half falls off (on
+ * Bridson's pattern of this seed, as crate/tests/game.rs).
+ */
 function withAPiece() {
-  const f = new Fracture([[0, 0], [400, 0], [400, 60], [0, 60]], { cellSize: 12, seed: 7, anchors: [[5, 5]] });
+  const f = new Fracture([[0, 0], [400, 0], [400, 60], [0, 60]], { cellSize: 12, seed: 7, sampler: 'bridson', anchors: [[5, 5]] });
   f.strike(200, 60, 0, -1, 70);
   f.propagate(400);
   const piece = f.bodies().map((b, i) => [b, i]).filter(([b]) => !b.main).sort(([a], [b]) => b.cells.length - a.cells.length)[0][1];

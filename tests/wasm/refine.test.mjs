@@ -17,7 +17,8 @@ const OPTIONS = { cellSize: 25, seed: 19, stepSize: 4, refine: REFINE };
 
 /** The wall struck at its top with a limited reach, run until the cracks stop. */
 function struckWall(Fracture) {
-  const f = new Fracture(WALL, OPTIONS);
+  // Bridson's pattern of this seed breaks debris both near the strike and farther off.
+  const f = new Fracture(WALL, { ...OPTIONS, sampler: 'bridson' });
   f.strike(200, 195, 0, -1, 150);
   f.propagate(1000);
   return f;

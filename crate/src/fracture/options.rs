@@ -71,8 +71,8 @@ pub struct Options {
     pub cell_size: f64,
     /// Seed of the site sampler.
     pub seed: u64,
-    /// Which Poisson-disk sampler draws the sites ([`Sampler::Bridson`] by default, as
-    /// in the paper).
+    /// Which Poisson-disk sampler draws the sites ([`Sampler::Darts`] by default;
+    /// [`Sampler::Bridson`] makes the paper's patterns).
     pub sampler: Sampler,
     /// Directional material parameters.
     pub material: Material,

@@ -28,10 +28,10 @@ use dense::Dense;
 pub enum Sampler {
     /// Bridson's sampler (`k = 30` candidates in the annulus `[r, 2r]` around an active
     /// sample), as in the paper: its figures are drawn with it.
-    #[default]
     Bridson,
     /// Dart throwing per background cell, in a shuffled order (several times faster than
-    /// Bridson's, with the same statistics within SPEC §1's tolerances).
+    /// Bridson's, with the same statistics within SPEC §1's tolerances): the default.
+    #[default]
     Darts,
 }
 

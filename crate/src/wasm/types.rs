@@ -18,8 +18,8 @@ export interface FractureOptions {
   /** Seed of the site sampler: an integer from 0 to 2^53, default 0. */
   seed?: number;
   /**
-   * The site sampler: `'bridson'` (Bridson's, as in the paper, the default) or `'darts'`
-   * (dart throwing per grid cell: several times faster, with the same statistics).
+   * The site sampler: `'darts'` (dart throwing per grid cell, the default) or `'bridson'`
+   * (Bridson's, as in the paper: several times slower, with the same statistics).
    */
   sampler?: 'darts' | 'bridson';
   /** Weight factor along the force, default 1. */
