@@ -421,8 +421,8 @@ fn a_strike_on_a_fragment_cracks_only_that_fragment() {
         let o = Options {
             cell_size: 10.0,
             seed,
-            // The fragments found on Bridson's patterns (darts, seed 2: a surface node of
-            // the fragment that the second strike does not reach; see the report).
+            // On Bridson's patterns. (The first found on darts' patterns, seed 2, has an
+            // inner edge whose surface node the second strike never reaches.)
             sampler: kiretsu::Sampler::Bridson,
             ..opts(Model::BreakPoints, 0.3, 3.0, 1.0)
         };
