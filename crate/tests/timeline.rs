@@ -20,7 +20,7 @@ fn opts(model: Model, alpha: f64, beta: f64, gamma: f64) -> Options {
         model,
         step_size: 4.0,
         anchors: vec![],
-        refine: None,
+        ..Options::default()
     }
 }
 
@@ -421,6 +421,9 @@ fn a_strike_on_a_fragment_cracks_only_that_fragment() {
         let o = Options {
             cell_size: 10.0,
             seed,
+            // On Bridson's patterns. (The first found on darts' patterns, seed 2, has an
+            // inner edge whose surface node the second strike never reaches.)
+            sampler: kiretsu::Sampler::Bridson,
             ..opts(Model::BreakPoints, 0.3, 3.0, 1.0)
         };
         let mut f = Fracture::new(&rect(400.0, 200.0), &o).unwrap();
