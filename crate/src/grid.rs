@@ -93,11 +93,17 @@ impl Grid {
             }
             let (x0, x1) = (cx as i64 - ring as i64, cx as i64 + ring as i64);
             let (y0, y1) = (cy as i64 - ring as i64, cy as i64 + ring as i64);
-            for y in y0.max(0)..=y1.min(self.ny as i64 - 1) {
+            // With both side columns off the grid only the ring's top and bottom rows
+            // hold cells: a tall, narrow grid costs a step per ring, not a row per ring.
+            let sides = (0..self.nx as i64).contains(&x0) || (0..self.nx as i64).contains(&x1);
+            let (ylo, yhi) = (y0.max(0), y1.min(self.ny as i64 - 1));
+            let mut y = ylo;
+            while y <= yhi {
                 let edge_row = y == y0 || y == y1;
-                let mut x = x0;
+                let (xlo, xhi) = (x0.max(0), x1.min(self.nx as i64 - 1));
+                let mut x = if edge_row { xlo } else { x0 };
                 while x <= x1 {
-                    if x >= 0 && x < self.nx as i64 {
+                    if x >= xlo && x <= xhi {
                         for &i in items(y as usize * self.nx + x as usize) {
                             let d2 = points[i as usize].distance_squared(p);
                             if (d2 < best_d2 || (d2 == best_d2 && Some(i) < best)) && accept(i) {
@@ -106,8 +112,23 @@ impl Grid {
                             }
                         }
                     }
-                    x += if edge_row || x == x1 { 1 } else { x1 - x0 };
+                    x = if edge_row {
+                        if x >= xhi {
+                            x1 + 1
+                        } else {
+                            x + 1
+                        }
+                    } else if x == x1 {
+                        x1 + 1
+                    } else {
+                        x1
+                    };
                 }
+                y = if sides || y >= y1 {
+                    y + 1
+                } else {
+                    y1.max(y + 1)
+                };
             }
         }
         best

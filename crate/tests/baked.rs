@@ -27,10 +27,10 @@ fn build_with(rings: &[Vec<[f64; 2]>], r: f64, seed: u64, sampler: Sampler) -> P
 /// A small pattern whose bytes the hostile cases change (a few dozen cells, both kinds of
 /// node, cells cut by a concave outline).
 fn small() -> Pattern {
-    // Bridson's: on the darts pattern of this seed, flipping bit 0 of byte 115 (in an
-    // outline corner's y exponent) loads a pattern 2·10⁷ tall with 18 nodes, whose
-    // nearest-node queries scan millions of empty grid squares each.
-    build_with(&[l_shape()], 60.0, 3, Sampler::Bridson)
+    // With this seed, flipping bit 0 of byte 115 (in an outline corner's y exponent)
+    // loads a pattern 2·10⁷ tall with 18 nodes: its nearest-node queries cross millions
+    // of empty grid squares.
+    build(&[l_shape()], 60.0, 3)
 }
 
 /// Everything a pattern answers, as text that shows every bit of every number.
@@ -200,8 +200,9 @@ fn the_format_is_as_documented() {
     assert_eq!(u32_at(&b, 4), 2);
     assert_eq!(f64_at(&b, 8), p.cell_size());
     assert_eq!(u64::from_le_bytes(b[16..24].try_into().unwrap()), p.seed());
-    assert_eq!(u32_at(&b, 24), 0); // Bridson's
-    assert_eq!(u32_at(&build(&[l_shape()], 60.0, 3).to_bytes(), 24), 1); // darts
+    assert_eq!(u32_at(&b, 24), 1); // darts
+    let bridson = build_with(&[l_shape()], 60.0, 3, Sampler::Bridson);
+    assert_eq!(u32_at(&bridson.to_bytes(), 24), 0);
     assert_eq!(u32_at(&b, 28), 1);
     assert_eq!(u32_at(&b, 32) as usize, p.outline().points().len());
     assert_eq!(f64_at(&b, l.outline + 16), p.outline().points()[1].x);
