@@ -9,11 +9,13 @@
 //! Builds the square of `benches/core.rs` with about CELLS cells (default 100,000), then
 //! REPS times (default 5) clones it, strikes it at the top centre with unlimited reach and
 //! steps by Δd = cell size until every crack has run (the benchmark's "full shattering"),
-//! printing the fastest and median time and the page faults of each shattering (from
-//! /proc, where there is one). `--toggle-collect` counts only the shattering.
+//! printing the fastest and median time, the page faults of each shattering (from
+//! /proc, where there is one) and a digest of the last one's state JSON, so two builds
+//! can be shown to compute the same thing. `--toggle-collect` counts only the shattering.
 
 use std::time::Instant;
 
+use kiretsu::scenario::State;
 use kiretsu::{Fracture, Model, Options};
 
 const CELL: f64 = 10.0;
@@ -38,7 +40,7 @@ fn main() {
     let f = Fracture::new(&square, &options).expect("a square");
     let mut times = Vec::new();
     let mut faults = Vec::new();
-    let mut events = 0;
+    let mut last = None;
     for _ in 0..reps.max(1) {
         let mut g = f.clone();
         let before = minor_faults();
@@ -49,8 +51,15 @@ fn main() {
             (Some(a), Some(b)) => (b - a).to_string(),
             _ => "?".into(),
         });
-        events = g.events().len();
+        last = Some(g);
     }
+    let g = last.expect("one shattering at least");
+    let events = g.events().len();
+    let digest = fnv1a(
+        serde_json::to_string(&State::of(&g))
+            .expect("a state")
+            .as_bytes(),
+    );
     times.sort_by(f64::total_cmp);
     println!(
         "{} cells, model {model:?}, {events} events: fastest {:.1} ms, median {:.1} ms of {}",
@@ -60,6 +69,14 @@ fn main() {
         times.len()
     );
     println!("page faults per shattering: {}", faults.join(" "));
+    println!("state digest: {digest:016x}");
+}
+
+/// FNV-1a over `bytes`: enough to tell two states apart.
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ b as u64).wrapping_mul(0x100_0000_01b3)
+    })
 }
 
 #[inline(never)]
