@@ -127,6 +127,9 @@ impl Fracture {
     /// later strike). Both ends have one, as a crack starts only from strikes reaching its
     /// ends.
     fn splitting_strike(&self, e: u32, tau: f64) -> u32 {
+        if self.strikes.len() == 1 {
+            return 0; // every hit is the one strike's: no need to walk them
+        }
         let first_at = |n: u32| {
             self.world
                 .hits_on(n)

@@ -25,6 +25,7 @@ impl Distances {
         (n.wrapping_mul(0x9E37_79B9) as usize >> 7) & mask
     }
 
+    #[inline]
     pub(super) fn get(&self, n: u32) -> f64 {
         if !self.dense.is_empty() {
             return match self.dense[n as usize] {
@@ -48,11 +49,17 @@ impl Distances {
 
     /// Sets the distance of node `n` (below `u32::MAX`, as every node id is); `node_count`
     /// sizes the dense form when the table grows past an eighth of the graph.
+    #[inline] // the dense form's store, once or twice per node settled
     pub(super) fn set(&mut self, n: u32, d: f64, node_count: usize) {
         if !self.dense.is_empty() {
             self.dense[n as usize] = !d.to_bits();
             return;
         }
+        self.set_sparse(n, d, node_count);
+    }
+
+    #[inline(never)]
+    fn set_sparse(&mut self, n: u32, d: f64, node_count: usize) {
         if 2 * (self.len + 1) > self.keys.len() {
             if 8 * (self.len + 1) > node_count {
                 let mut dense = vec![0u64; node_count];
