@@ -1,6 +1,6 @@
 //! Crack-time candidates: when an edge cracks, from the strikes that reached its ends.
 
-use super::key::Key;
+use super::key::{Key, Keyed};
 use super::world::{Hit, Hits};
 use super::{Fracture, Model};
 
@@ -87,7 +87,7 @@ impl Fracture {
                 self.world.edges[e as usize].crack = tau;
                 self.world.edges[e as usize].front = front;
                 if tau < best {
-                    self.world.pending.push((Key::new(tau), e));
+                    self.world.pending.push(Keyed::new(Key::new(tau), e));
                 }
             }
         }

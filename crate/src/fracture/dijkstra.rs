@@ -7,7 +7,7 @@ use crate::nonmax::NonMax;
 
 use super::candidates::Hop;
 use super::distances::Distances;
-use super::key::Key;
+use super::key::{Key, Keyed};
 use super::world::Hit;
 use super::{Fracture, Model};
 
@@ -18,12 +18,12 @@ impl Fracture {
         let nodes = self.pattern.node_count();
         loop {
             let s = &mut self.strikes[k];
-            let Some(&Reverse((key, n))) = s.heap.peek() else {
+            let Some(&Reverse(entry)) = s.heap.peek() else {
                 s.distances = Distances::default();
                 s.heap = BinaryHeap::new();
                 return false;
             };
-            let d = key.get();
+            let (d, n) = (entry.key().get(), entry.id());
             let at = s.info.time + d;
             if !(at < t && d < s.reach) {
                 return true;
@@ -64,7 +64,7 @@ impl Fracture {
                 let s = &mut self.strikes[k];
                 if nd < known && nd < reach {
                     s.distances.set(v, nd, nodes);
-                    s.heap.push(Reverse((Key::new(nd), v)));
+                    s.heap.push(Reverse(Keyed::new(Key::new(nd), v)));
                 }
                 let hop = Hop {
                     e,
@@ -92,7 +92,7 @@ impl Fracture {
         let s = &mut self.strikes[k];
         if nd < s.distances.get(v) && nd < s.reach {
             s.distances.set(v, nd, nodes);
-            s.heap.push(Reverse((Key::new(nd), v)));
+            s.heap.push(Reverse(Keyed::new(Key::new(nd), v)));
         }
     }
 

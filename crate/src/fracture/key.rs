@@ -14,3 +14,20 @@ impl Key {
         f64::from_bits(self.0)
     }
 }
+
+/// A key with a node's or an edge's id, ordered by the key and then the id — as the pair
+/// `(Key, u32)` orders — packed in one integer, so the heaps and sorts compare it at once.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub(super) struct Keyed(u128);
+
+impl Keyed {
+    pub(super) fn new(key: Key, id: u32) -> Keyed {
+        Keyed(u128::from(key.0) << 32 | u128::from(id))
+    }
+    pub(super) fn key(self) -> Key {
+        Key((self.0 >> 32) as u64)
+    }
+    pub(super) fn id(self) -> u32 {
+        self.0 as u32
+    }
+}

@@ -8,7 +8,7 @@ use glam::DVec2;
 use crate::error::{finite, Error};
 
 use super::distances::Distances;
-use super::key::Key;
+use super::key::{Key, Keyed};
 use super::locate::{landing, Landing};
 use super::{Fracture, Material};
 
@@ -50,7 +50,7 @@ pub(super) struct Strike {
     /// Empty (and freed) once the strike has nothing left to settle.
     pub(super) distances: Distances,
     /// Its Dijkstra's frontier: (tentative distance, node), nearest first.
-    pub(super) heap: BinaryHeap<Reverse<(Key, u32)>>,
+    pub(super) heap: BinaryHeap<Reverse<Keyed>>,
 }
 
 impl Strike {
@@ -181,7 +181,7 @@ impl Fracture {
                 self.world.reserve(&self.pattern);
             }
             strike.distances.set(r, 0.0, self.pattern.node_count());
-            strike.heap.push(Reverse((Key::new(0.0), r)));
+            strike.heap.push(Reverse(Keyed::new(Key::new(0.0), r)));
             self.world.active.push(id);
         }
         self.strikes.push(strike);

@@ -129,19 +129,20 @@ impl Fracture {
         // Candidates come only from settling, so those due before `t` are all known now:
         // crack them in (time, edge) order; drop superseded ones on the way.
         let mut due = std::mem::take(&mut w.due);
-        w.pending.retain(|&(key, e)| {
+        w.pending.retain(|&c| {
+            let (key, e) = (c.key(), c.id());
             if key.get() != w.edges[e as usize].crack || w.cracked.contains(e) {
                 false // a better candidate for the edge exists, or it cracked
             } else if key.get() < t {
-                due.push((key, e));
+                due.push(c);
                 false
             } else {
                 true
             }
         });
         due.sort_unstable();
-        for &(key, e) in &due {
-            let tau = key.get();
+        for &c in &due {
+            let (tau, e) = (c.key().get(), c.id());
             if self.world.cracked.contains(e) {
                 continue;
             }

@@ -7,7 +7,7 @@ use crate::union_find::UnionFind;
 
 use super::bit_set::BitSet;
 use super::bodies::Body;
-use super::key::Key;
+use super::key::Keyed;
 
 /// A node reached by a strike at a distance (a linked list per node).
 #[derive(Clone, Copy, Debug)]
@@ -72,9 +72,9 @@ pub(super) struct World {
     pub(super) edges: Vec<EdgeState>,
     pub(super) cracked: BitSet,
     /// Crack-time candidates not yet due (the crack front's width, give or take).
-    pub(super) pending: Vec<(Key, u32)>,
+    pub(super) pending: Vec<Keyed>,
     /// Scratch: the candidates due in the current advance.
-    pub(super) due: Vec<(Key, u32)>,
+    pub(super) due: Vec<Keyed>,
     /// Fragments detached at the time of the latest crack, not yet logged.
     pub(super) detached: Vec<Record>,
     /// Edges some strike has reached an end of and that had not cracked by the horizon (at
