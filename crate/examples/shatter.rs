@@ -10,8 +10,8 @@
 //! REPS times (default 5) clones it, strikes it at the top centre with unlimited reach and
 //! steps by Δd = cell size until every crack has run (the benchmark's "full shattering"),
 //! printing the fastest and median time, the page faults of each shattering (from
-//! /proc, where there is one) and a digest of the last one's state JSON, so two builds
-//! can be shown to compute the same thing. `--toggle-collect` counts only the shattering.
+//! /proc, where there is one) and a digest of the state JSON after one more (untimed),
+//! so two builds can be shown to compute the same thing. `--toggle-collect` counts only the shattering.
 
 use std::time::Instant;
 
@@ -40,7 +40,6 @@ fn main() {
     let f = Fracture::new(&square, &options).expect("a square");
     let mut times = Vec::new();
     let mut faults = Vec::new();
-    let mut last = None;
     for _ in 0..reps.max(1) {
         let mut g = f.clone();
         let before = minor_faults();
@@ -51,9 +50,11 @@ fn main() {
             (Some(a), Some(b)) => (b - a).to_string(),
             _ => "?".into(),
         });
-        last = Some(g);
     }
-    let g = last.expect("one shattering at least");
+    // Once more, untimed, for the digest: its allocations would change the timed runs'
+    // page faults (the allocator keeps what it freed).
+    let mut g = f.clone();
+    shatter(&mut g, [side / 2.0, side - 1.0], side * 2.0);
     let events = g.events().len();
     let digest = fnv1a(
         serde_json::to_string(&State::of(&g))
