@@ -152,6 +152,13 @@ impl Log {
         (self.starts.len() - 2) as u32
     }
 
+    /// Room for `fragments` more fragments of `cells` cells in all.
+    pub fn reserve_fragments(&mut self, fragments: usize, cells: usize) {
+        self.cells.reserve(cells);
+        self.starts.reserve(fragments);
+        self.origins.reserve(fragments);
+    }
+
     /// The cells of fragment `i`.
     pub fn cells(&self, i: u32) -> &[u32] {
         &self.cells[self.starts[i as usize] as usize..self.starts[i as usize + 1] as usize]

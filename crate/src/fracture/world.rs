@@ -159,6 +159,7 @@ impl World {
         }
         let (nodes, edges, cells) = (p.node_count(), p.edges().len(), p.cells().len());
         room(&mut self.log.records, nodes + edges + cells);
+        self.log.reserve_fragments(cells, cells);
         room(&mut self.hits, nodes);
         room(&mut self.open, edges);
         room(&mut self.bodies, cells + 1);
