@@ -1,8 +1,10 @@
 //! What happened, and when: the events a fracture emits for games to sync effects to.
 //!
-//! The log keeps one 16-byte [`Record`] per event (a full shattering logs about six per
-//! cell) and the fragments' cells in one flat list; an [`Event`] is made from its record
-//! only when asked for, through the fracture's [`Events`](crate::Events) view.
+//! The log keeps one 4-byte [`Record`] per event (a full shattering logs about six per
+//! cell), naming what happened, and the fragments' cells in one flat list; an [`Event`] is
+//! made from its record only when asked for, through the fracture's
+//! [`Events`](crate::Events) view, its time and the rest read from the node, edge or body
+//! the record names (all final once logged).
 
 use glam::DVec2;
 
@@ -81,34 +83,26 @@ pub(crate) enum Kind {
     Fragment = 2,
 }
 
-/// One event as logged: its time, `kind << 30 | id` (so tags order as (kind, id), the
-/// log's order among events at one time) and a second number — the strike of a node
-/// reached, the fragment's index into the log's cell lists and origins.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Record {
-    pub time: f64,
-    pub tag: u32,
-    pub aux: u32,
-}
+/// One event as logged: `kind << 30 | id`, so records order as (kind, id), the log's
+/// order among events at one time. Its time is the node's reach time, the edge's crack
+/// time or the body's detachment time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub(crate) struct Record(u32);
 
 impl Record {
-    pub fn new(time: f64, kind: Kind, id: u32, aux: u32) -> Record {
+    pub fn new(kind: Kind, id: u32) -> Record {
         debug_assert!(id < 1 << ID_BITS, "an id of 30 bits: {id}");
-        Record {
-            time,
-            tag: (kind as u32) << ID_BITS | id,
-            aux,
-        }
+        Record((kind as u32) << ID_BITS | id)
     }
     pub fn kind(self) -> Kind {
-        match self.tag >> ID_BITS {
+        match self.0 >> ID_BITS {
             0 => Kind::Node,
             1 => Kind::Edge,
             _ => Kind::Fragment,
         }
     }
     pub fn id(self) -> u32 {
-        self.tag & ((1 << ID_BITS) - 1)
+        self.0 & ((1 << ID_BITS) - 1)
     }
 }
 

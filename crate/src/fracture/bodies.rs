@@ -20,6 +20,8 @@ pub(super) struct Body {
     pub(super) area: f64,
     /// How many anchored cells it holds.
     pub(super) anchored: u32,
+    /// Its index among the log's fragments, once it is one.
+    pub(super) fragment: Option<NonMax>,
 }
 
 impl Fracture {
@@ -28,10 +30,7 @@ impl Fracture {
         self.world.cracked.insert(e);
         let edge = self.pattern.edges()[e as usize];
         let [a, b] = edge.nodes;
-        self.world
-            .log
-            .records
-            .push(Record::new(tau, Kind::Edge, e, 0));
+        self.world.log.records.push(Record::new(Kind::Edge, e));
         // Planar duality: the crack closes a loop, and so separates its two cells, exactly
         // when its ends were already joined.
         if !self.world.joined.union(a, b) {
@@ -98,6 +97,7 @@ impl Fracture {
             detached: if new_is_main { f64::INFINITY } else { tau },
             area,
             anchored,
+            fragment: None,
         });
         let detached_body = if new_is_main {
             w.bodies[parent as usize].detached = tau;
@@ -117,8 +117,8 @@ impl Fracture {
             let rest = (0..cell_body.len() as u32).filter(|&c| cell_body[c as usize] == parent);
             w.log.add_fragment(rest, origin)
         };
-        let record = Record::new(tau, Kind::Fragment, detached_body, index);
-        w.detached.push(record);
+        w.bodies[detached_body as usize].fragment = NonMax::new(index);
+        w.detached.push(Record::new(Kind::Fragment, detached_body));
         w.queues[side] = cells;
     }
 

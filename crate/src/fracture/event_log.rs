@@ -17,12 +17,7 @@ impl Fracture {
             if time > tau {
                 break;
             }
-            let strike = w.nodes[n as usize]
-                .strike
-                .expect("a node reached has its strike");
-            w.log
-                .records
-                .push(Record::new(time, Kind::Node, n, strike.get()));
+            w.log.records.push(Record::new(Kind::Node, n));
             i += 1;
         }
         i
@@ -31,10 +26,10 @@ impl Fracture {
     /// Logs the fragments detached before `tau` (they follow every crack at their time).
     pub(super) fn flush_detached(&mut self, tau: f64) {
         let w = &mut self.world;
-        if w.detached.first().is_some_and(|ev| ev.time < tau) {
+        if w.detached.first().is_some_and(|&r| w.time_of(r) < tau) {
             // In body order: a crack that leaves the split-off side as the main body
             // detaches the older body, so ids need not arrive in order.
-            w.detached.sort_by_key(|r| r.tag);
+            w.detached.sort_unstable();
             w.log.records.append(&mut w.detached);
         }
     }

@@ -112,7 +112,8 @@ impl Fracture {
     /// How many events have happened by now (a prefix of the log).
     pub(super) fn emitted(&self) -> usize {
         let t = self.time();
-        self.world.log.records.partition_point(|r| r.time < t)
+        let w = &self.world;
+        w.log.records.partition_point(|&r| w.time_of(r) < t)
     }
 
     /// Every event so far, in time order.
@@ -133,10 +134,14 @@ impl Fracture {
     fn logged(&self, i: usize) -> Event {
         let r = self.world.log.records[i];
         let id = r.id();
+        let time = self.world.time_of(r);
         let kind = match r.kind() {
             Kind::Node => EventKind::NodeReached {
                 node: id,
-                strike: r.aux,
+                strike: self.world.nodes[id as usize]
+                    .strike
+                    .expect("a node reached has its strike")
+                    .get(),
                 pos: self.pattern.node(id),
             },
             Kind::Edge => {
@@ -150,9 +155,13 @@ impl Fracture {
                 EventKind::EdgeCracked { edge: id, point }
             }
             Kind::Fragment => {
-                let cells = self.world.log.cells(r.aux).to_vec();
+                let index = self.world.bodies[id as usize]
+                    .fragment
+                    .expect("a fragment logged has its index")
+                    .get();
+                let cells = self.world.log.cells(index).to_vec();
                 let (area, centroid) = self.area_centroid(&cells);
-                let origin = self.world.log.origin(r.aux);
+                let origin = self.world.log.origin(index);
                 EventKind::FragmentDetached {
                     body: id,
                     parent: origin.parent,
@@ -163,7 +172,7 @@ impl Fracture {
                 }
             }
         };
-        Event { time: r.time, kind }
+        Event { time, kind }
     }
 }
 

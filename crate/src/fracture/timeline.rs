@@ -157,8 +157,10 @@ impl Fracture {
         self.world.fresh.clear();
         let w = &mut self.world;
         w.open.retain(|&e| !w.cracked.contains(e));
-        debug_assert!(self.world.log.records[first_new..]
-            .is_sorted_by(|a, b| (a.time, a.tag) < (b.time, b.tag)));
+        debug_assert!(self.world.log.records[first_new..].is_sorted_by(|&a, &b| {
+            let w = &self.world;
+            (w.time_of(a), a) < (w.time_of(b), b)
+        }));
         self.horizon = t;
     }
 }

@@ -1,6 +1,6 @@
 //! Everything derived from the strikes: what each node, edge and cell has come to.
 
-use crate::events::{Log, Record};
+use crate::events::{Kind, Log, Record};
 use crate::nonmax::NonMax;
 use crate::pattern::Pattern;
 use crate::union_find::UnionFind;
@@ -140,6 +140,7 @@ impl World {
                 detached: f64::INFINITY,
                 area: p.cells().iter().map(|c| c.area).sum(),
                 anchored: anchored_cells,
+                fragment: None,
             }],
             cell_body: vec![0; p.cells().len()],
             log: Log::default(),
@@ -163,6 +164,17 @@ impl World {
         room(&mut self.hits, nodes);
         room(&mut self.open, edges);
         room(&mut self.bodies, cells + 1);
+    }
+
+    /// When the event `r` names happened: the node's reach time, the edge's crack time,
+    /// the body's detachment (each final once logged).
+    pub(super) fn time_of(&self, r: Record) -> f64 {
+        let id = r.id() as usize;
+        match r.kind() {
+            Kind::Node => self.nodes[id].reached,
+            Kind::Edge => self.edges[id].crack,
+            Kind::Fragment => self.bodies[id].detached,
+        }
     }
 
     /// The hits on node `n`, latest first.
