@@ -10,8 +10,9 @@
 //! REPS times (default 5) clones it, strikes it at the top centre with unlimited reach and
 //! steps by Δd = cell size until every crack has run (the benchmark's "full shattering"),
 //! printing the fastest and median time, the page faults of each shattering (from
-//! /proc, where there is one) and a digest of the state JSON after one more (untimed),
-//! so two builds can be shown to compute the same thing. `--toggle-collect` counts only the shattering.
+//! /proc, where there is one), and after one more (untimed) the object's heap per cell
+//! and a digest of its state JSON, so two builds can be shown to compute the same thing.
+//! `--toggle-collect` counts only the shattering.
 
 use std::time::Instant;
 
@@ -70,6 +71,10 @@ fn main() {
         times.len()
     );
     println!("page faults per shattering: {}", faults.join(" "));
+    println!(
+        "heap after it: {:.0} B/cell",
+        g.heap_bytes() as f64 / f.pattern().cells().len() as f64
+    );
     println!("state digest: {digest:016x}");
 }
 
