@@ -1,13 +1,13 @@
 //! Everything derived from the strikes: what each node, edge and cell has come to.
 
-use crate::events::{Log, Record};
+use crate::events::{Kind, Log, Record};
 use crate::nonmax::NonMax;
 use crate::pattern::Pattern;
 use crate::union_find::UnionFind;
 
 use super::bit_set::BitSet;
 use super::bodies::Body;
-use super::key::Key;
+use super::key::Keyed;
 
 /// A node reached by a strike at a distance (a linked list per node).
 #[derive(Clone, Copy, Debug)]
@@ -72,9 +72,9 @@ pub(super) struct World {
     pub(super) edges: Vec<EdgeState>,
     pub(super) cracked: BitSet,
     /// Crack-time candidates not yet due (the crack front's width, give or take).
-    pub(super) pending: Vec<(Key, u32)>,
+    pub(super) pending: Vec<Keyed>,
     /// Scratch: the candidates due in the current advance.
-    pub(super) due: Vec<(Key, u32)>,
+    pub(super) due: Vec<Keyed>,
     /// Fragments detached at the time of the latest crack, not yet logged.
     pub(super) detached: Vec<Record>,
     /// Edges some strike has reached an end of and that had not cracked by the horizon (at
@@ -140,6 +140,7 @@ impl World {
                 detached: f64::INFINITY,
                 area: p.cells().iter().map(|c| c.area).sum(),
                 anchored: anchored_cells,
+                fragment: None,
             }],
             cell_body: vec![0; p.cells().len()],
             log: Log::default(),
@@ -159,9 +160,21 @@ impl World {
         }
         let (nodes, edges, cells) = (p.node_count(), p.edges().len(), p.cells().len());
         room(&mut self.log.records, nodes + edges + cells);
+        self.log.reserve_fragments(cells, cells);
         room(&mut self.hits, nodes);
         room(&mut self.open, edges);
         room(&mut self.bodies, cells + 1);
+    }
+
+    /// When the event `r` names happened: the node's reach time, the edge's crack time,
+    /// the body's detachment (each final once logged).
+    pub(super) fn time_of(&self, r: Record) -> f64 {
+        let id = r.id() as usize;
+        match r.kind() {
+            Kind::Node => self.nodes[id].reached,
+            Kind::Edge => self.edges[id].crack,
+            Kind::Fragment => self.bodies[id].detached,
+        }
     }
 
     /// The hits on node `n`, latest first.
