@@ -12,6 +12,7 @@
 
 export { FractureBodies } from './bodies.js';
 export type { FractureBodiesOptions, Hit, Landing, Piece, Place } from './bodies.js';
+export { carried } from './motion.js';
 export type { Motion } from './motion.js';
 export type { Ball } from './projectiles.js';
 export type { Collider, Rapier, RigidBody, Vector, World } from './rapier-api.js';

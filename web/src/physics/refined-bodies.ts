@@ -10,6 +10,7 @@
 
 import type RAPIER from '@dimforge/rapier2d-compat';
 import type { Fracture, Polygons } from 'kiretsu';
+import { carried } from 'kiretsu/rapier';
 import type { Motion, Piece, Place } from 'kiretsu/rapier';
 
 /** A blow in the object's frame: where it landed and its direction (of unit length). */
@@ -28,16 +29,6 @@ export interface Burst {
 
 /** Seconds a shattered piece's debris falls before it is gone (as kiretsu/rapier's by default). */
 const DEBRIS_LIFE = 1;
-
-/**
- * The motion of the point `(x, y)` (object frame) of something moving with `m` about its
- * point `(hx, hy)`: the same angle and spin, the velocity `v + ω × r`.
- */
-export function motionAt(m: Motion, hx: number, hy: number, x: number, y: number): Motion {
-  const c = Math.cos(m.angle), s = Math.sin(m.angle), ox = x - hx, oy = y - hy;
-  const rx = c * ox - s * oy, ry = s * ox + c * oy;
-  return { x: m.x + rx, y: m.y + ry, angle: m.angle, vx: m.vx - m.spin * ry, vy: m.vy + m.spin * rx, spin: m.spin };
-}
 
 /** How far the points `coords` (flat x,y) reach from (cx, cy). */
 function reachOf(coords: Float64Array, cx: number, cy: number): number {
@@ -100,7 +91,7 @@ export class RefinedBodies {
       this.pieces.push(p);
       this.byBody.set(body, p);
       // Away from the blow, along its direction and outwards from it, weaker farther off.
-      const m = motionAt(from, home[0], home[1], cx, cy);
+      const m = carried(from, cx - home[0], cy - home[1]);
       const ux = cx - blow.x, uy = cy - blow.y, d = Math.hypot(ux, uy);
       const v = (burst.speed * burst.falloff) / (burst.falloff + d);
       const bx = 0.6 * blow.dx + (d > 0 ? (0.4 * ux) / d : 0), by = 0.6 * blow.dy + (d > 0 ? (0.4 * uy) / d : 0);
