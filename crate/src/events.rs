@@ -104,6 +104,10 @@ impl Record {
     pub fn id(self) -> u32 {
         self.0 & ((1 << ID_BITS) - 1)
     }
+    /// The record as one integer, ordered as the records are.
+    pub fn bits(self) -> u32 {
+        self.0
+    }
 }
 
 /// Where a fragment came from: the body it broke away from and the strike that did it.

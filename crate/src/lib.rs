@@ -37,6 +37,7 @@ mod rng;
 mod sampling;
 pub mod scenario;
 mod sin_cos;
+mod sort;
 mod trace;
 mod union_find;
 #[cfg(target_arch = "wasm32")]

@@ -3,6 +3,7 @@
 //! time.
 
 use crate::events::{Kind, Record};
+use crate::sort::sort_by_key;
 
 use super::Fracture;
 
@@ -29,7 +30,7 @@ impl Fracture {
         if w.detached.first().is_some_and(|&r| w.time_of(r) < tau) {
             // In body order: a crack that leaves the split-off side as the main body
             // detaches the older body, so ids need not arrive in order.
-            w.detached.sort_unstable();
+            sort_by_key(&mut w.detached, |r| u128::from(r.bits()));
             w.log.records.append(&mut w.detached);
         }
     }

@@ -6,6 +6,7 @@ use std::ops::Range;
 use glam::DVec2;
 
 use crate::pattern::Pattern;
+use crate::sort::sort_by_key;
 use crate::union_find::UnionFind;
 
 /// One end of an edge seen from a node: the node at the other end and the edge, packed as
@@ -102,7 +103,7 @@ impl Graph {
         let nn = p.node_count();
         let edge_count = p.edges().len() as u32;
         let mut surface = surface_links(p);
-        surface.sort_by_key(|l| l.from);
+        sort_by_key(&mut surface, |l| u128::from(l.from));
         let mut starts = Vec::with_capacity(nn + 1);
         let mut links = Vec::with_capacity(2 * p.edges().len() + surface.len());
         starts.push(0);

@@ -3,6 +3,7 @@
 use glam::DVec2;
 
 use crate::events::Kind;
+use crate::sort::sort_by_key;
 
 use super::world::Hit;
 use super::{Fracture, Model, StrikeInfo};
@@ -87,7 +88,9 @@ impl Fracture {
     /// The crack tips now (break-point model only), ordered by edge then node.
     pub fn tips(&self) -> Vec<Tip> {
         let mut tips: Vec<Tip> = self.unordered_tips().collect();
-        tips.sort_by_key(|tip| (tip.edge, tip.from));
+        sort_by_key(&mut tips, |tip| {
+            u128::from(tip.edge) << 32 | u128::from(tip.from)
+        });
         tips
     }
 
@@ -158,7 +161,7 @@ impl Fracture {
             .map(|e| (e, self.edge_front(e)))
             .filter(|(_, f)| f[0] > 0.0 || f[1] > 0.0)
             .collect();
-        out.sort_by_key(|x| x.0);
+        sort_by_key(&mut out, |x| u128::from(x.0));
         out
     }
 

@@ -4,6 +4,7 @@ use glam::DVec2;
 
 use crate::error::Error;
 
+use super::key::{Key, Keyed};
 use super::locate::Landing;
 use super::options::check_step_size;
 use super::world::World;
@@ -118,17 +119,23 @@ impl Fracture {
         // (sorted by time and id) are merged with the cracks (due in time and edge order);
         // the fragments a crack detaches wait until no more edges crack at that time.
         let w = &mut self.world;
+        // The nodes sorted as (time, id) keys, in the candidates' scratch (empty until
+        // below), so one sort of keys serves both.
+        let mut due = std::mem::take(&mut w.due);
         let nodes = &w.nodes;
-        w.fresh.sort_unstable_by(|&a, &b| {
-            nodes[a as usize]
-                .reached
-                .total_cmp(&nodes[b as usize].reached)
-                .then(a.cmp(&b))
-        });
+        due.extend(
+            w.fresh
+                .iter()
+                .map(|&a| Keyed::new(Key::new(nodes[a as usize].reached), a)),
+        );
+        due.sort_unstable();
+        for (node, k) in w.fresh.iter_mut().zip(&due) {
+            *node = k.id();
+        }
+        due.clear();
         let mut next_node = 0;
         // Candidates come only from settling, so those due before `t` are all known now:
         // crack them in (time, edge) order; drop superseded ones on the way.
-        let mut due = std::mem::take(&mut w.due);
         w.pending.retain(|&c| {
             let (key, e) = (c.key(), c.id());
             if key.get() != w.edges[e as usize].crack || w.cracked.contains(e) {

@@ -18,6 +18,7 @@ use super::shapes::CellShapes;
 use super::triangulate::{Diagonal, Triangulator};
 use super::turn::{clean, Keep, Points, Turn};
 use super::Body;
+use crate::sort::{f64_key, sort_by_key};
 
 /// Working memory of the decomposition, kept between bodies.
 #[derive(Clone, Debug, Default)]
@@ -192,10 +193,9 @@ impl PartScratch {
             }
             let length = |d: &Diagonal| points.get(d.x).distance_squared(points.get(d.y));
             let mut diagonals = std::mem::take(&mut self.diagonals);
-            diagonals.sort_unstable_by(|a, b| {
-                length(b)
-                    .total_cmp(&length(a))
-                    .then((a.x, a.y).cmp(&(b.x, b.y)))
+            // Longest first, then by their ends.
+            sort_by_key(&mut diagonals, |d| {
+                u128::from(!f64_key(length(d))) << 64 | u128::from(d.x) << 32 | u128::from(d.y)
             });
             for d in &diagonals {
                 let (p, q) = (self.find(first + d.with), self.find(first + d.against));

@@ -15,6 +15,7 @@ use super::polygons::Polygons;
 use super::stamps::StampMap;
 use super::turn::{clean, Keep, Points};
 use super::Body;
+use crate::sort::{f64_key, sort_by_key};
 
 /// In `next`: no further half-edge leaves the point.
 const LAST: u32 = u32::MAX;
@@ -53,11 +54,9 @@ pub(super) fn outline_rings(s: &mut RingScratch, body: &Body, out: &mut Polygons
         s.boundary(body);
         s.trace(points);
     }
-    s.rings.sort_by(|a, b| {
-        (a.0 < 0.0)
-            .cmp(&(b.0 < 0.0))
-            .then(b.0.abs().total_cmp(&a.0.abs()))
-            .then(a.1.cmp(&b.1))
+    // Outer rings (positive areas) first, each kind largest first, then by start.
+    sort_by_key(&mut s.rings, |r| {
+        u128::from(r.0 < 0.0) << 96 | u128::from(!f64_key(r.0.abs())) << 32 | u128::from(r.1)
     });
     out.clear();
     for &(_, start, len) in &s.rings {
@@ -221,7 +220,7 @@ mod tests {
             at: &points,
             tolerance: super::super::turn::Tolerance::new(1e-9),
         });
-        s.rings.sort_by(|a, b| b.0.total_cmp(&a.0));
+        sort_by_key(&mut s.rings, |r| u128::from(!f64_key(r.0)));
         s.rings
             .iter()
             .map(|&(area, start, len)| {

@@ -4,6 +4,7 @@
 use glam::DVec2;
 
 use crate::error::{finite, Error};
+use crate::sort::{f64_key, sort_by_key};
 
 /// The ring `points` as given, without a closing repeat of its first point (many formats
 /// write polygons closed), checked on its own. `ring` is its number in the outline (0 for
@@ -69,12 +70,9 @@ pub(super) fn is_flat(pts: &[DVec2], area: f64) -> bool {
 
 fn check_repeated(pts: &[DVec2]) -> Result<(), Error> {
     let mut order: Vec<usize> = (0..pts.len()).collect();
-    order.sort_by(|&a, &b| {
-        pts[a]
-            .x
-            .total_cmp(&pts[b].x)
-            .then(pts[a].y.total_cmp(&pts[b].y))
-            .then(a.cmp(&b))
+    // By x, then y, then index (the sort is stable).
+    sort_by_key(&mut order, |&a| {
+        u128::from(f64_key(pts[a].x)) << 64 | u128::from(f64_key(pts[a].y))
     });
     for w in order.windows(2) {
         if pts[w[0]] == pts[w[1]] {

@@ -4,6 +4,7 @@
 use glam::DVec2;
 
 use super::edge_grid::Edges;
+use crate::sort::{f64_key, sort_by_key};
 
 pub(super) fn cross(a: DVec2, b: DVec2) -> f64 {
     a.x * b.y - a.y * b.x
@@ -49,7 +50,7 @@ pub(super) fn first_touch(edges: Edges<'_>) -> Option<(usize, usize)> {
     }
     let mut order: Vec<usize> = (0..n).collect();
     let min_x = |i: usize| edges.points[i].x.min(edges.points[end(i)].x);
-    order.sort_by(|&a, &b| min_x(a).total_cmp(&min_x(b)).then(a.cmp(&b)));
+    sort_by_key(&mut order, |&a| u128::from(f64_key(min_x(a)))); // ties by index
     let mut active: Vec<usize> = Vec::new();
     for &i in &order {
         let (a, b) = edges.get(i);

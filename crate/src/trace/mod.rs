@@ -11,6 +11,7 @@ mod simplify;
 use glam::DVec2;
 
 use crate::error::Error;
+use crate::sort::{f64_key, sort_by_key};
 
 /// One island's outline: the outer ring (counter-clockwise, y up) first, then its holes
 /// (clockwise), each ring a list of points without the first repeated at the end.
@@ -162,6 +163,6 @@ fn islands(rings: &[rings::Ring]) -> Vec<Island> {
             islands[i].area += ring.area;
         }
     }
-    islands.sort_by(|a, b| b.area.total_cmp(&a.area));
+    sort_by_key(&mut islands, |i| u128::from(!f64_key(i.area)));
     islands
 }

@@ -7,6 +7,7 @@ use glam::DVec2;
 use super::pieces::flat_map_pieces;
 use super::voronoi::{End, Seg, Voronoi};
 use crate::outline::{Crossing, Outline};
+use crate::sort::{f64_key, sort_by_key};
 
 /// The crack graph as clipping leaves it, numbered in the order it was found.
 pub(super) struct Graph {
@@ -106,7 +107,7 @@ impl Graph {
             stops,
         } = scratch;
         outline.crossings(s.p, s.q, xs);
-        xs.sort_by(|x, y| x.t.total_cmp(&y.t).then(x.edge.cmp(&y.edge)));
+        sort_by_key(xs, |x| u128::from(f64_key(x.t)) << 32 | u128::from(x.edge));
         crossing_node.clear();
         crossing_node.resize(xs.len(), None);
         stops.clear();

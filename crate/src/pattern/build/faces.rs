@@ -13,6 +13,7 @@ use crate::outline::Outline;
 use crate::pattern::area_centroid;
 use crate::pattern::csr::csr;
 use crate::pattern::rims::Rims;
+use crate::sort::{f64_key, sort_by_key};
 
 /// The arrangement's half-edges in twin pairs (2k, 2k+1): the graph's edges first (2e
 /// runs along edge e, 2e + 1 back), then the outline's pieces, each with the object on
@@ -70,7 +71,7 @@ impl HalfEdges {
         for r in 0..outline.ring_count() {
             for i in outline.ring_corners(r) {
                 let splits = &mut graph.splits[i as usize];
-                splits.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+                sort_by_key(splits, |x| u128::from(f64_key(x.0)) << 32 | u128::from(x.1));
                 let mut prev = node_count + i;
                 for &(_, n) in splits.iter() {
                     origin.extend([prev, n]);

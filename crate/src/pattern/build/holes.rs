@@ -22,6 +22,7 @@ use crate::error::Error;
 use crate::outline::{Crossing, Outline};
 use crate::pattern::area_centroid;
 use crate::sampling::SiteGrid;
+use crate::sort::{f64_key, sort_by_key};
 
 /// The direction of the cuts: `(1, φ)` normalised, φ the golden ratio.
 const SLANT: DVec2 = DVec2::new(0.525_731_112_119_133_6, 0.850_650_808_352_039_9);
@@ -90,7 +91,7 @@ pub(super) fn cut_lone_holes(
         if let Some(edges) = site.and_then(|s| site_edges.get(&s)) {
             stops.extend(edges.iter().filter_map(|&e| meet_edge(graph, e, p, q)));
         }
-        stops.sort_by(|a, b| a.t.total_cmp(&b.t));
+        sort_by_key(&mut stops, |s| u128::from(f64_key(s.t)));
         let on_hole = |stop: &Stop| match stop.at {
             Meets::Ring(x) if outline.ring_of(x.edge) == hole => Some(x),
             _ => None,
