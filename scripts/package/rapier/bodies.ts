@@ -14,7 +14,7 @@ import type { Fracture, KiretsuEvent } from 'kiretsu';
 import { Cells } from './cells.js';
 import { kick, reachOf } from './kick.js';
 import type { Kick, StrikeRecord } from './kick.js';
-import { carried, fallen, kicked } from './motion.js';
+import { carried, fallen, kicked, objectPoint } from './motion.js';
 import type { Motion } from './motion.js';
 import { Projectiles } from './projectiles.js';
 import type { Ball } from './projectiles.js';
@@ -371,9 +371,7 @@ export class FractureBodies {
   /** World point (x, y) in body `body`'s object coordinates (the same point for the main body). */
   toObject(body: number, x: number, y: number): [number, number] {
     const p = this.byBody.get(body), m = p ? this.motionOf(p) : null;
-    if (!p || !m) return [x, y];
-    const c = Math.cos(m.angle), s = Math.sin(m.angle), ux = x - m.x, uy = y - m.y;
-    return [p.cx + c * ux + s * uy, p.cy - s * ux + c * uy];
+    return p && m ? objectPoint(m, p.cx, p.cy, x, y) : [x, y];
   }
 
   /** Where object point (x, y) of piece `p` is now (world), or null once it is gone. */

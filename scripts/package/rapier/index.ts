@@ -6,13 +6,14 @@
 // - `kick`: how a strike kicks the pieces it breaks off, and how a projectile's impulse
 //   becomes a strike's reach.
 // - `projectiles`: balls and the contacts they make.
-// - `motion`: a piece's motion as numbers, carried to another of its points, and a fall.
+// - `motion`: a piece's motion as numbers, carried to another of its points, a world point
+//   in the object's frame, and a fall.
 // - `cells`: the object's cells, and the point of a body nearest a given point.
 // - `rapier-api`: the part of Rapier's API used, as structural types.
 
 export { FractureBodies } from './bodies.js';
 export type { FractureBodiesOptions, Hit, Landing, Piece, Place } from './bodies.js';
-export { carried } from './motion.js';
+export { carried, objectPoint } from './motion.js';
 export type { Motion } from './motion.js';
 export type { Ball } from './projectiles.js';
 export type { Collider, Rapier, RigidBody, Vector, World } from './rapier-api.js';

@@ -1,5 +1,6 @@
 // A piece's motion as numbers: where its centroid is, its angle and their rates. Moving a
-// motion to another point of the same piece, and a particle's fall under gravity.
+// motion to another point of the same piece, a world point back into the object's frame,
+// and a particle's fall under gravity.
 
 /** A piece's motion: its centroid at (x, y) (world), turned by `angle`; velocity (vx, vy) and `spin` (rad/s). */
 export interface Motion {
@@ -18,6 +19,15 @@ export interface Motion {
 export function carried(m: Motion, ox: number, oy: number): Motion {
   const c = Math.cos(m.angle), s = Math.sin(m.angle), rx = c * ox - s * oy, ry = s * ox + c * oy;
   return { x: m.x + rx, y: m.y + ry, angle: m.angle, vx: m.vx - m.spin * ry, vy: m.vy + m.spin * rx, spin: m.spin };
+}
+
+/**
+ * Where the world point (x, y) is in the object's frame, for a piece moving with `m` whose
+ * centroid is (cx, cy) there: the piece's move undone.
+ */
+export function objectPoint(m: Motion, cx: number, cy: number, x: number, y: number): [number, number] {
+  const c = Math.cos(m.angle), s = Math.sin(m.angle), ux = x - m.x, uy = y - m.y;
+  return [cx + c * ux + s * uy, cy - s * ux + c * uy];
 }
 
 /** `m` with a change of velocity and spin added (none if `change` is null). */

@@ -17,6 +17,7 @@
 // or gravity switched drops them all with the physics.
 
 import type { Fracture } from 'kiretsu';
+import { objectPoint } from 'kiretsu/rapier';
 import type { Motion, Piece } from 'kiretsu/rapier';
 import type { Blow, Physics, RefinedBodies } from '../physics';
 import { BodyIndex, Geometry } from '../render';
@@ -97,12 +98,6 @@ function crackThrough(f: Fracture): void {
     f.propagate(d);
     if (f.activeTipCount === 0) break;
   }
-}
-
-/** The world point (x, y) in the object frame of a piece moving with `m` about its centroid (cx, cy). */
-function toObject(m: Motion, cx: number, cy: number, x: number, y: number): [number, number] {
-  const c = Math.cos(m.angle), s = Math.sin(m.angle), ux = x - m.x, uy = y - m.y;
-  return [cx + c * ux + s * uy, cy - s * ux + c * uy];
 }
 
 /** The distance from (x, y) to the nearest side of `cells` of `geo`, 0 inside one. */
@@ -235,7 +230,7 @@ export class Refinements {
       for (let k = pieces.length - 1; k >= 0; k--) {
         const p = pieces[k]!, m = p.debris ? null : s.bodies.motionOf(p);
         if (!m || Math.hypot(x - m.x, y - m.y) > p.radius + tolerance) continue;
-        const [ox, oy] = toObject(m, p.cx, p.cy, x, y);
+        const [ox, oy] = objectPoint(m, p.cx, p.cy, x, y);
         if (distanceToCells(s.geometry, s.index.cells(p.body), ox, oy) > tolerance) continue;
         const c = Math.cos(m.angle), sn = Math.sin(m.angle);
         return { shard: s, piece: p, x: ox, y: oy, dx: c * dx + sn * dy, dy: -sn * dx + c * dy };
