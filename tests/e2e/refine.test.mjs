@@ -1,7 +1,8 @@
 // Pieces that break again, in the playground, in headless Chromium (harness.mjs): a click
 // on a fallen piece of one cell shatters it into an object of its own whose pieces fall in
 // turn, a click on one of those shatters it again, down to the depth limit, where a click
-// changes nothing, and a seek puts every piece back whole; a sprite's shattered pieces
+// changes nothing, and a seek puts every piece back whole; a ball thrown at a broken-off
+// piece of one cell shatters it as a click does; a sprite's shattered pieces
 // show their part of its picture; the coarse preset refines the fragments near a strike,
 // finer towards it, and its link replays that.
 //
@@ -93,6 +94,48 @@ describe('refinement in the playground', () => {
     const back = await hook(page, (t) => window.__kiretsu.seek(t), afterClick.time);
     assert.equal(back.refinements, 0, 'a seek drops the shattered pieces');
     assert.ok((await pieces(page)).every((p) => p.depth === 0), 'only the object\'s own pieces');
+    assert.deepEqual(errors, []);
+    await close();
+  });
+
+  test('a ball thrown at a broken-off piece of one cell shatters it', async () => {
+    // The slab struck down at the top: the pieces it breaks off settle in the crater, the
+    // top ones open to the sky.
+    const { page, errors, close } = await open('?autoplay=0&reach=80');
+    await clickWorld(page, 200, 199);
+    assert.ok((await settle(page, 2500)).rest);
+    const all = solid(await pieces(page));
+    const clear = (t) => !all.some((p) => p !== t && Math.abs(p.x - t.x) < 12 && p.y > t.y);
+    const target = all.filter((p) => p.resting && p.cells === 1 && p.depth === 0 && clear(p)).sort((a, b) => Math.abs(a.x - 200) - Math.abs(b.x - 200))[0];
+    assert.ok(target, 'a piece of one cell at rest, open above');
+    const before = await state(page);
+    // A drag from empty space above it, towards it, throws a ball down onto it.
+    const [x, y] = target.inside;
+    const [x0, y0] = await hook(page, (xy) => window.__kiretsu.worldToClient(xy[0], xy[1]), [x, y + 50]);
+    const [x1, y1] = await hook(page, (xy) => window.__kiretsu.worldToClient(xy[0], xy[1]), [x, y + 20]);
+    await page.mouse.move(x0, y0);
+    await page.mouse.down();
+    await page.mouse.move(x1, y1, { steps: 6 });
+    await page.mouse.up();
+    await page.mouse.move(2, 2);
+    const thrown = await state(page);
+    assert.equal(thrown.strikes, before.strikes, 'the drag struck nothing itself');
+    assert.equal(thrown.balls, 1, 'it threw a ball');
+    const frames = await hook(page, () => {
+      const k = window.__kiretsu;
+      for (let i = 1; i <= 300; i++) if (k.stepFrame().refinements > 0) return i;
+      return 0;
+    });
+    const s = await state(page);
+    assert.ok(frames > 0, `the ball shattered a piece (${s.strikes - before.strikes} strikes since the throw)`);
+    assert.ok(s.strikes > before.strikes, `the ball struck the piece, as a click does: ${s.strikes - before.strikes} strikes`);
+    assert.equal(s.deepest, 1);
+    assert.ok((await settle(page, 1500)).rest);
+    const own = solid(await pieces(page)).filter((p) => p.depth === 1);
+    console.log(`a ball thrown at piece ${target.body} shattered it after ${frames} frames into ${own.length} pieces`);
+    assert.ok(own.length >= 2, `it broke into pieces: ${own.length}`);
+    await painted(page);
+    await shot(page, 'refine-ball.png');
     assert.deepEqual(errors, []);
     await close();
   });

@@ -288,10 +288,19 @@ export class Scene {
     else this.fracture?.strike(x, y, dx, dy, reach);
   }
 
-  /** A ball's contact with the object: a strike there, in its direction, with the reach of its impulse. */
+  /**
+   * A ball's contact with the object: a strike there, in its direction, with the reach of
+   * its impulse. A piece of one cell, which the strike cannot crack, shatters as a click
+   * shatters it (nothing is said when it may not: the ball just bounces off).
+   */
   private strikeHit(hit: Hit): void {
     const refused = this.strike(hit.x, hit.y, hit.dx, hit.dy, hit.reach);
-    if (refused !== null) this.events.report(`a ball's strike: ${refused}`);
+    if (refused !== null) {
+      this.events.report(`a ball's strike: ${refused}`);
+      return;
+    }
+    const piece = this.physics?.bodies.piece(hit.body);
+    if (piece && piece.cells === 1) this.shatterPiece(piece, hit.x, hit.y, hit.dx, hit.dy, hit.reach);
   }
 
   /** After any change of world time (`change`: what changed it): the page's logs, and physics. */
@@ -365,12 +374,13 @@ export class Scene {
   /**
    * Shatters the object's piece `piece` (moving under physics) where a click landed on it
    * ((x, y) towards (dx, dy), object frame) into an object of its own in its place (see
-   * `Refinements`). Returns why not (then nothing changed), or null.
+   * `Refinements`), with the blow's `reach` (the settings' unless given). Returns why not
+   * (then nothing changed), or null.
    */
-  shatterPiece(piece: Piece, x: number, y: number, dx: number, dy: number): string | null {
+  shatterPiece(piece: Piece, x: number, y: number, dx: number, dy: number, reach: number | null = this.settings.reach): string | null {
     const f = this.fracture, physics = this.physics, taken = physics ? Scene.taken(physics, piece.body) : null;
     if (!f || !physics || !taken) return 'that piece is gone';
-    const refused = this.refined.shatter(physics, f, piece.body, taken, x, y, dx, dy, this.settings.reach);
+    const refused = this.refined.shatter(physics, f, piece.body, taken, x, y, dx, dy, reach);
     if (refused === null) this.events.changed();
     return refused;
   }
