@@ -2,7 +2,7 @@
 // on a fallen piece of one cell shatters it into an object of its own whose pieces fall in
 // turn, a click on one of those shatters it again, down to the depth limit, where a click
 // changes nothing, and a seek puts every piece back whole; a ball thrown at a broken-off
-// piece of one cell shatters it as a click does; a sprite's shattered pieces
+// piece of one cell shatters it as a click does, and one at its pieces shatters them; a sprite's shattered pieces
 // show their part of its picture; the coarse preset refines the fragments near a strike,
 // finer towards it, and its link replays that.
 //
@@ -98,44 +98,67 @@ describe('refinement in the playground', () => {
     await close();
   });
 
-  test('a ball thrown at a broken-off piece of one cell shatters it', async () => {
+  test('a ball thrown at a broken-off piece of one cell shatters it, and one at its pieces shatters them', async () => {
     // The slab struck down at the top: the pieces it breaks off settle in the crater, the
     // top ones open to the sky.
     const { page, errors, close } = await open('?autoplay=0&reach=80');
     await clickWorld(page, 200, 199);
     assert.ok((await settle(page, 2500)).rest);
-    const all = solid(await pieces(page));
-    const clear = (t) => !all.some((p) => p !== t && Math.abs(p.x - t.x) < 12 && p.y > t.y);
-    const target = all.filter((p) => p.resting && p.cells === 1 && p.depth === 0 && clear(p)).sort((a, b) => Math.abs(a.x - 200) - Math.abs(b.x - 200))[0];
-    assert.ok(target, 'a piece of one cell at rest, open above');
-    const before = await state(page);
-    // A drag from empty space above it, towards it, throws a ball down onto it.
-    const [x, y] = target.inside;
-    const [x0, y0] = await hook(page, (xy) => window.__kiretsu.worldToClient(xy[0], xy[1]), [x, y + 50]);
-    const [x1, y1] = await hook(page, (xy) => window.__kiretsu.worldToClient(xy[0], xy[1]), [x, y + 20]);
-    await page.mouse.move(x0, y0);
-    await page.mouse.down();
-    await page.mouse.move(x1, y1, { steps: 6 });
-    await page.mouse.up();
-    await page.mouse.move(2, 2);
-    const thrown = await state(page);
-    assert.equal(thrown.strikes, before.strikes, 'the drag struck nothing itself');
-    assert.equal(thrown.balls, 1, 'it threw a ball');
-    const frames = await hook(page, () => {
-      const k = window.__kiretsu;
-      for (let i = 1; i <= 300; i++) if (k.stepFrame().refinements > 0) return i;
-      return 0;
-    });
-    const s = await state(page);
-    assert.ok(frames > 0, `the ball shattered a piece (${s.strikes - before.strikes} strikes since the throw)`);
-    assert.ok(s.strikes > before.strikes, `the ball struck the piece, as a click does: ${s.strikes - before.strikes} strikes`);
+    /** Throws a ball down onto the piece of `depth` (one cell at depth 0) nearest x = 200 with nothing above it; returns it and the frames until a piece at that depth shattered. */
+    const throwAt = async (depth) => {
+      const all = solid(await pieces(page));
+      const clear = (t) => !all.some((p) => p !== t && Math.abs(p.x - t.x) < 12 && p.y > t.y);
+      const target = all
+        .filter((p) => p.resting && p.depth === depth && (depth > 0 || p.cells === 1) && clear(p))
+        .sort((a, b) => Math.abs(a.x - 200) - Math.abs(b.x - 200))[0];
+      assert.ok(target, `a piece at depth ${depth} at rest, open above`);
+      const before = await state(page);
+      // A drag from empty space above it, towards it, throws the ball.
+      const [x, y] = target.inside;
+      const [x0, y0] = await hook(page, (xy) => window.__kiretsu.worldToClient(xy[0], xy[1]), [x, y + 50]);
+      const [x1, y1] = await hook(page, (xy) => window.__kiretsu.worldToClient(xy[0], xy[1]), [x, y + 20]);
+      await page.mouse.move(x0, y0);
+      await page.mouse.down();
+      await page.mouse.move(x1, y1, { steps: 6 });
+      await page.mouse.up();
+      await page.mouse.move(2, 2);
+      const thrown = await state(page);
+      assert.equal(thrown.strikes, before.strikes, 'the drag struck nothing itself');
+      assert.equal(thrown.balls, before.balls + 1, 'it threw a ball');
+      const frames = await hook(page, (deeper) => {
+        const k = window.__kiretsu;
+        for (let i = 1; i <= 300; i++) if (k.stepFrame().deepest >= deeper) return i;
+        return 0;
+      }, depth + 1);
+      return { target, before, frames };
+    };
+
+    const first = await throwAt(0);
+    let s = await state(page);
+    assert.ok(first.frames > 0, `the ball shattered a piece (${s.strikes - first.before.strikes} strikes since the throw)`);
+    assert.ok(s.strikes > first.before.strikes, `the ball struck the piece, as a click does: ${s.strikes - first.before.strikes} strikes`);
     assert.equal(s.deepest, 1);
     assert.ok((await settle(page, 1500)).rest);
     const own = solid(await pieces(page)).filter((p) => p.depth === 1);
-    console.log(`a ball thrown at piece ${target.body} shattered it after ${frames} frames into ${own.length} pieces`);
+    console.log(`a ball thrown at piece ${first.target.body} shattered ${s.refinements} piece(s) after ${first.frames} frames into ${own.length} pieces`);
     assert.ok(own.length >= 2, `it broke into pieces: ${own.length}`);
     await painted(page);
     await shot(page, 'refine-ball.png');
+
+    // Once the first ball is taken away (it rests on those pieces), a ball on one of them
+    // shatters it in turn.
+    const gone = await hook(page, () => {
+      const k = window.__kiretsu;
+      for (let i = 1; i <= 900; i++) if (k.stepFrame().balls === 0) return i;
+      return 0;
+    });
+    assert.ok(gone > 0, 'the first ball came to rest and was taken away');
+    const second = await throwAt(1);
+    s = await state(page);
+    assert.ok(second.frames > 0, `the second ball shattered a piece of the shattered one: ${s.refinements} refinements`);
+    assert.equal(s.deepest, 2);
+    assert.ok((await settle(page, 1500)).rest);
+    console.log(`the second ball shattered a piece at depth 1 after ${second.frames} frames: ${solid(await pieces(page)).filter((p) => p.depth === 2).length} pieces at depth 2`);
     assert.deepEqual(errors, []);
     await close();
   });

@@ -82,6 +82,21 @@ export interface Hit {
   reach: number;
 }
 
+/**
+ * A projectile's contact with a collider that is not the object's (the game's own bodies,
+ * the floor), strong enough to strike: world coordinates, the reach as a `Hit`'s.
+ */
+export interface OtherHit {
+  ball: Ball;
+  /** The handle of the collider touched. */
+  collider: number;
+  x: number;
+  y: number;
+  dx: number;
+  dy: number;
+  reach: number;
+}
+
 /** Where a piece is: its centroid (world) and its angle. */
 export interface Place {
   x: number;
@@ -148,6 +163,8 @@ export class FractureBodies {
   private readonly parentMotions = new Map<Piece, Motion | null>();
   /** Rigid pieces made since the last step whose kick is still to come. */
   private kicks: Piece[] = [];
+  /** The last step's contacts with colliders not the object's. */
+  private others: OtherHit[] = [];
   private strikes: StrikeRecord[] = [];
   private readonly projectiles: Projectiles;
 
@@ -264,6 +281,7 @@ export class FractureBodies {
     this.stale.clear();
     this.debris = [];
     this.kicks = [];
+    this.others = [];
     this.sync();
     this.rebuildStand();
     const main = this.cells.main;
@@ -279,7 +297,8 @@ export class FractureBodies {
   /**
    * Steps the world (its `timestep`), moves and ages the debris, and returns the
    * projectiles' new contacts with the object as strikes to make (`strike(hit.x, hit.y,
-   * hit.dx, hit.dy, hit.reach)`), in the order they happened.
+   * hit.dx, hit.dy, hit.reach)`), in the order they happened; those with other colliders
+   * are `otherHits()`.
    */
   step(): Hit[] {
     if (this.standStale !== null && this.clock - this.standStale >= STAND_LAG) this.rebuildStand();
@@ -308,10 +327,15 @@ export class FractureBodies {
     }
     this.debris.length = kept;
     const hits: Hit[] = [];
+    this.others = [];
     for (const c of this.projectiles.contacts()) {
       const body = this.bodyOfCollider(c.other);
       const reach = reachOf(c.impulse, this.opts.reachPerImpulse, this.opts.minReach);
-      if (body === null || reach === null) continue;
+      if (reach === null) continue;
+      if (body === null) {
+        this.others.push({ ball: c.ball, collider: c.other, x: c.x, y: c.y, dx: c.dx, dy: c.dy, reach });
+        continue;
+      }
       const at = this.landOn(body, c.x, c.y);
       if (!at) continue;
       const [dx, dy] = this.directionToObject(body, c.dx, c.dy);
@@ -366,6 +390,15 @@ export class FractureBodies {
     }
     const main = this.landOn(this.cells.main, x, y, bestDistance);
     return main ?? best;
+  }
+
+  /**
+   * The projectiles' new contacts in the last `step()` with colliders that are not the
+   * object's, as strong as a `Hit` (world coordinates): for a game whose own bodies break
+   * or take damage when a ball hits them.
+   */
+  otherHits(): readonly OtherHit[] {
+    return this.others;
   }
 
   /** World point (x, y) in body `body`'s object coordinates (the same point for the main body). */

@@ -12,7 +12,7 @@
 // - `rapier-api`: the part of Rapier's API used, as structural types.
 
 export { FractureBodies } from './bodies.js';
-export type { FractureBodiesOptions, Hit, Landing, Piece, Place } from './bodies.js';
+export type { FractureBodiesOptions, Hit, Landing, OtherHit, Piece, Place } from './bodies.js';
 export { carried, objectPoint } from './motion.js';
 export type { Motion } from './motion.js';
 export type { Ball } from './projectiles.js';

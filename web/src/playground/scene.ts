@@ -8,7 +8,7 @@
 
 import { Fracture } from 'kiretsu';
 import type { FractureOptions, KiretsuEvent } from 'kiretsu';
-import type { Hit, Piece } from 'kiretsu/rapier';
+import type { Ball, Hit, OtherHit, Piece } from 'kiretsu/rapier';
 import { Physics, warmRapier } from '../physics';
 import type { RapierModule } from '../physics';
 import { BodyIndex, Geometry } from '../render';
@@ -23,7 +23,7 @@ import { History } from './history';
 import { InFlight } from './in-flight';
 import type { Probe } from './probe';
 import { Refinements } from './refined';
-import type { ShardLanding, Taken } from './refined';
+import type { ShardLanding, Shattered, Taken } from './refined';
 import type { Sprite } from './sprite';
 
 /** The most cells the playground builds (the engine allows far more; a page should not). */
@@ -82,6 +82,8 @@ export class Scene {
   readonly refined = new Refinements((depth) => this.settings.cell * REFINE.factor ** depth);
   /** Whether a piece of the object is out of play (an object of its own took its place). */
   private readonly retired = (p: Piece): boolean => this.physics?.retired(p) ?? false;
+  /** Per ball, the shattered objects its blows made (see `shardHit`). */
+  private readonly shattered = new WeakMap<Ball, Set<Shattered>>();
   /** The body of every cell now. */
   owner = new Uint32Array(0);
   private bodyIndex: BodyIndex | null = null;
@@ -241,6 +243,7 @@ export class Scene {
     this.refined.prune(physics);
     this.probe.book('refinement', t2);
     for (const hit of hits) this.strikeHit(hit);
+    for (const hit of physics.bodies.otherHits()) this.shardHit(hit);
   }
 
   /** Moves to world time `time`; says whether the engine could. */
@@ -300,7 +303,27 @@ export class Scene {
       return;
     }
     const piece = this.physics?.bodies.piece(hit.body);
-    if (piece && piece.cells === 1) this.shatterPiece(piece, hit.x, hit.y, hit.dx, hit.dy, hit.reach);
+    if (piece && piece.cells === 1 && this.shatterPiece(piece, hit.x, hit.y, hit.dx, hit.dy, hit.reach) === null) this.madeBy(hit.ball);
+  }
+
+  /**
+   * A ball's contact with a shattered piece's piece shatters it, as a click does (its
+   * other contacts do nothing) — but not the pieces of what the same ball shattered: the
+   * ball meets them as new colliders right after its blow, and one blow shatters once.
+   */
+  private shardHit(hit: OtherHit): void {
+    const at = this.refined.locate(hit.x, hit.y, hit.dx, hit.dy);
+    if (!at || at.piece.collider?.handle !== hit.collider || this.shattered.get(hit.ball)?.has(at.shard)) return;
+    if (this.shatterShard(at, hit.reach) === null) this.madeBy(hit.ball);
+  }
+
+  /** Notes the newest shattered object as made by `ball`. */
+  private madeBy(ball: Ball): void {
+    const made = this.refined.list[this.refined.list.length - 1];
+    if (!made) return;
+    const set = this.shattered.get(ball) ?? new Set<Shattered>();
+    set.add(made);
+    this.shattered.set(ball, set);
   }
 
   /** After any change of world time (`change`: what changed it): the page's logs, and physics. */
@@ -386,10 +409,10 @@ export class Scene {
   }
 
   /** Shatters a shattered object's piece where a click landed on it; as `shatterPiece`. */
-  shatterShard(at: ShardLanding): string | null {
+  shatterShard(at: ShardLanding, reach: number | null = this.settings.reach): string | null {
     const physics = this.physics;
     if (!physics) return 'that piece is gone';
-    const refused = this.refined.shatterShard(physics, at, this.settings.reach);
+    const refused = this.refined.shatterShard(physics, at, reach);
     if (refused === null) this.events.changed();
     return refused;
   }
