@@ -93,42 +93,25 @@ impl Grid {
             }
             let (x0, x1) = (cx as i64 - ring as i64, cx as i64 + ring as i64);
             let (y0, y1) = (cy as i64 - ring as i64, cy as i64 + ring as i64);
-            // With both side columns off the grid only the ring's top and bottom rows
-            // hold cells: a tall, narrow grid costs a step per ring, not a row per ring.
-            let sides = (0..self.nx as i64).contains(&x0) || (0..self.nx as i64).contains(&x1);
-            let (ylo, yhi) = (y0.max(0), y1.min(self.ny as i64 - 1));
-            let mut y = ylo;
-            while y <= yhi {
-                let edge_row = y == y0 || y == y1;
-                let (xlo, xhi) = (x0.max(0), x1.min(self.nx as i64 - 1));
-                let mut x = if edge_row { xlo } else { x0 };
-                while x <= x1 {
-                    if x >= xlo && x <= xhi {
-                        for &i in items(y as usize * self.nx + x as usize) {
-                            let d2 = points[i as usize].distance_squared(p);
-                            if (d2 < best_d2 || (d2 == best_d2 && Some(i) < best)) && accept(i) {
-                                best_d2 = d2;
-                                best = Some(i);
-                            }
-                        }
+            let (nx, ny) = (self.nx as i64, self.ny as i64);
+            let mut visit = |x: i64, y: i64| {
+                for &i in items(y as usize * self.nx + x as usize) {
+                    let d2 = points[i as usize].distance_squared(p);
+                    if (d2 < best_d2 || (d2 == best_d2 && Some(i) < best)) && accept(i) {
+                        best_d2 = d2;
+                        best = Some(i);
                     }
-                    x = if edge_row {
-                        if x >= xhi {
-                            x1 + 1
-                        } else {
-                            x + 1
-                        }
-                    } else if x == x1 {
-                        x1 + 1
-                    } else {
-                        x1
-                    };
                 }
-                y = if sides || y >= y1 {
-                    y + 1
-                } else {
-                    y1.max(y + 1)
-                };
+            };
+            // The ring's cells on the grid: its top and bottom rows, then its side columns
+            // between them — so a tall, narrow grid costs a step per ring, not a row per
+            // ring. (The order of visits does not matter: ties go to the lowest index.)
+            let ends = |a: i64, b: i64| [a, b].into_iter().take(if a == b { 1 } else { 2 });
+            for y in ends(y0, y1).filter(|y| (0..ny).contains(y)) {
+                (x0.max(0)..=x1.min(nx - 1)).for_each(|x| visit(x, y));
+            }
+            for x in ends(x0, x1).filter(|x| (0..nx).contains(x)) {
+                ((y0 + 1).max(0)..=(y1 - 1).min(ny - 1)).for_each(|y| visit(x, y));
             }
         }
         best
