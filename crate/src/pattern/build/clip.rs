@@ -23,8 +23,8 @@ pub(super) struct Graph {
 /// Where a Voronoi segment lies against the outline.
 #[derive(Clone, Copy)]
 enum Place {
-    /// Wholly inside, between two Voronoi vertices: an edge as it is.
-    Inside,
+    /// Wholly inside, between two Voronoi vertices (by face index): an edge as it is.
+    Inside(u32, u32),
     /// Wholly outside (or unbounded and away from the outline): nothing of it is kept.
     Outside,
     /// Near the outline: cut against it.
@@ -69,14 +69,12 @@ impl Graph {
             segments
                 .map(|i| {
                     let s = voronoi.segment_at(i);
-                    if outline.near_boundary(s.p, s.q) {
-                        Place::Across
-                    } else if matches!(s.ends, [End::Vertex(_), End::Vertex(_)])
-                        && outline.contains((s.p + s.q) * 0.5)
-                    {
-                        Place::Inside
-                    } else {
-                        Place::Outside
+                    match s.ends {
+                        _ if outline.near_boundary(s.p, s.q) => Place::Across,
+                        [End::Vertex(f), End::Vertex(g)] if outline.contains((s.p + s.q) * 0.5) => {
+                            Place::Inside(f, g)
+                        }
+                        _ => Place::Outside,
                     }
                 })
                 .collect()
@@ -84,13 +82,10 @@ impl Graph {
         for (i, place) in places.into_iter().enumerate() {
             match place {
                 Place::Outside => {}
-                Place::Inside => {
-                    let s = voronoi.segment_at(i);
-                    if let [End::Vertex(f), End::Vertex(g)] = s.ends {
-                        let u = graph.vertex_node(&mut scratch.vertex_node, voronoi, f);
-                        let v = graph.vertex_node(&mut scratch.vertex_node, voronoi, g);
-                        graph.push_edge(u, v, s.sites);
-                    }
+                Place::Inside(f, g) => {
+                    let u = graph.vertex_node(&mut scratch.vertex_node, voronoi, f);
+                    let v = graph.vertex_node(&mut scratch.vertex_node, voronoi, g);
+                    graph.push_edge(u, v, voronoi.segment_at(i).sites);
                 }
                 Place::Across => graph.cut(outline, voronoi, &voronoi.segment_at(i), &mut scratch),
             }
