@@ -1,14 +1,14 @@
 // kiretsu/rapier's motion arithmetic as the package ships it: `carried` moves a piece's
 // motion to another of its points, `objectPoint` takes a world point back into the
 // object's frame — one undoes the other, for any angle, and a carried point moves with
-// the piece's velocity and spin.
+// the piece's velocity and spin; `fallen` is a free fall under gravity.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { pkgDir } from './harness.mjs';
 
-const { carried, objectPoint } = await import(pathToFileURL(join(pkgDir, 'kiretsu-rapier.js')).href);
+const { carried, fallen, objectPoint } = await import(pathToFileURL(join(pkgDir, 'kiretsu-rapier.js')).href);
 
 const close = (a, b, what) => assert.ok(Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(b)), `${what}: ${a} against ${b}`);
 
@@ -38,4 +38,16 @@ test('a point carried a quarter turn from the centroid moves with the spin acros
   const [x, y] = objectPoint(m, 5, 5, 0, 10);
   close(x, 15, 'object x');
   close(y, 5, 'object y');
+});
+
+test('fallen is a free fall: the velocity grows by g·t, the place by v·t + g·t²/2, the spin turns it', () => {
+  const m = { x: 10, y: 50, angle: 0.5, vx: 2, vy: 3, spin: -1 };
+  assert.deepEqual(fallen(m, 0, 0, -9), m);
+  const f = fallen(m, 2, 1, -9);
+  close(f.x, 10 + 2 * 2 + 0.5 * 1 * 4, 'x');
+  close(f.y, 50 + 3 * 2 - 0.5 * 9 * 4, 'y');
+  close(f.vx, 2 + 2, 'vx');
+  close(f.vy, 3 - 18, 'vy');
+  close(f.angle, 0.5 - 2, 'angle');
+  assert.equal(f.spin, m.spin);
 });

@@ -10,7 +10,7 @@
 
 import type RAPIER from '@dimforge/rapier2d-compat';
 import type { Fracture, Polygons } from 'kiretsu';
-import { carried } from 'kiretsu/rapier';
+import { carried, fallen } from 'kiretsu/rapier';
 import type { Motion, Piece, Place } from 'kiretsu/rapier';
 
 /** A blow in the object's frame: where it landed and its direction (of unit length). */
@@ -139,12 +139,7 @@ export class RefinedBodies {
       const t = r.translation(), v = r.linvel();
       return { x: t.x, y: t.y, angle: r.rotation(), vx: v.x, vy: v.y, spin: r.angvel() };
     }
-    if (!m) return null;
-    const t = this.clock;
-    return {
-      x: m.x + m.vx * t + 0.5 * this.gx * t * t, y: m.y + m.vy * t + 0.5 * this.gy * t * t, angle: m.angle + m.spin * t,
-      vx: m.vx + this.gx * t, vy: m.vy + this.gy * t, spin: m.spin,
-    };
+    return m ? fallen(m, this.clock, this.gx, this.gy) : null;
   }
 
   /** Writes where piece `p` is now into `out`; false once it is gone. */
