@@ -1,14 +1,15 @@
 // kiretsu/rapier's motion arithmetic as the package ships it: `carried` moves a piece's
 // motion to another of its points, `objectPoint` takes a world point back into the
-// object's frame — one undoes the other, for any angle, and a carried point moves with
-// the piece's velocity and spin; `fallen` is a free fall under gravity.
+// object's frame (`objectDirection` a direction) — one undoes the other, for any angle,
+// and a carried point moves with the piece's velocity and spin; `fallen` is a free fall
+// under gravity.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { pkgDir } from './harness.mjs';
 
-const { carried, fallen, objectPoint } = await import(pathToFileURL(join(pkgDir, 'kiretsu-rapier.js')).href);
+const { carried, fallen, objectDirection, objectPoint } = await import(pathToFileURL(join(pkgDir, 'kiretsu-rapier.js')).href);
 
 const close = (a, b, what) => assert.ok(Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(b)), `${what}: ${a} against ${b}`);
 
@@ -50,4 +51,10 @@ test('fallen is a free fall: the velocity grows by g·t, the place by v·t + g·
   close(f.vy, 3 - 18, 'vy');
   close(f.angle, 0.5 - 2, 'angle');
   assert.equal(f.spin, m.spin);
+});
+
+test("objectDirection turns a world direction back by the piece's angle", () => {
+  const [dx, dy] = objectDirection({ x: 5, y: 5, angle: Math.PI / 2, vx: 0, vy: 0, spin: 0 }, 0, -1);
+  close(dx, -1, 'dx'); // down in the world is −x in a frame turned a quarter
+  close(dy, 0, 'dy');
 });

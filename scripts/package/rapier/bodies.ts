@@ -14,7 +14,7 @@ import type { Fracture, KiretsuEvent } from 'kiretsu';
 import { Cells } from './cells.js';
 import { kick, reachOf } from './kick.js';
 import type { Kick, StrikeRecord } from './kick.js';
-import { carried, fallen, kicked, objectPoint } from './motion.js';
+import { carried, fallen, kicked, objectDirection, objectPoint } from './motion.js';
 import type { Motion } from './motion.js';
 import { Projectiles } from './projectiles.js';
 import type { Ball } from './projectiles.js';
@@ -418,9 +418,7 @@ export class FractureBodies {
   /** World direction (dx, dy) in body `body`'s object coordinates. */
   directionToObject(body: number, dx: number, dy: number): [number, number] {
     const p = this.byBody.get(body), m = p ? this.motionOf(p) : null;
-    if (!m) return [dx, dy];
-    const c = Math.cos(m.angle), s = Math.sin(m.angle);
-    return [c * dx + s * dy, -s * dx + c * dy];
+    return m ? objectDirection(m, dx, dy) : [dx, dy];
   }
 
   /** Piece `p`'s motion now (its centroid's place, its angle and their rates; world), or null once gone. */

@@ -1,6 +1,6 @@
 // A piece's motion as numbers: where its centroid is, its angle and their rates. Moving a
-// motion to another point of the same piece, a world point back into the object's frame,
-// and a particle's fall under gravity.
+// motion to another point of the same piece, a world point or direction back into the
+// object's frame, and a particle's fall under gravity.
 
 /** A piece's motion: its centroid at (x, y) (world), turned by `angle`; velocity (vx, vy) and `spin` (rad/s). */
 export interface Motion {
@@ -28,6 +28,12 @@ export function carried(m: Motion, ox: number, oy: number): Motion {
 export function objectPoint(m: Motion, cx: number, cy: number, x: number, y: number): [number, number] {
   const c = Math.cos(m.angle), s = Math.sin(m.angle), ux = x - m.x, uy = y - m.y;
   return [cx + c * ux + s * uy, cy - s * ux + c * uy];
+}
+
+/** The world direction (dx, dy) in the object's frame, for a piece moving with `m`: its turn undone. */
+export function objectDirection(m: Motion, dx: number, dy: number): [number, number] {
+  const c = Math.cos(m.angle), s = Math.sin(m.angle);
+  return [c * dx + s * dy, -s * dx + c * dy];
 }
 
 /** `m` with a change of velocity and spin added (none if `change` is null). */

@@ -17,7 +17,7 @@
 // or gravity switched drops them all with the physics.
 
 import type { Fracture } from 'kiretsu';
-import { objectPoint } from 'kiretsu/rapier';
+import { objectDirection, objectPoint } from 'kiretsu/rapier';
 import type { Motion, Piece } from 'kiretsu/rapier';
 import type { Blow, Physics, RefinedBodies } from '../physics';
 import { BodyIndex, Geometry } from '../render';
@@ -232,8 +232,8 @@ export class Refinements {
         if (!m || Math.hypot(x - m.x, y - m.y) > p.radius + tolerance) continue;
         const [ox, oy] = objectPoint(m, p.cx, p.cy, x, y);
         if (distanceToCells(s.geometry, s.index.cells(p.body), ox, oy) > tolerance) continue;
-        const c = Math.cos(m.angle), sn = Math.sin(m.angle);
-        return { shard: s, piece: p, x: ox, y: oy, dx: c * dx + sn * dy, dy: -sn * dx + c * dy };
+        const [odx, ody] = objectDirection(m, dx, dy);
+        return { shard: s, piece: p, x: ox, y: oy, dx: odx, dy: ody };
       }
     }
     return null;
